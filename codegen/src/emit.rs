@@ -1,0 +1,274 @@
+//! The emitter: kernels (named outputs over a shared DAG) become Rust functions of straight-line
+//! SSA `let` bindings, built with `quote`, checked with `syn` and formatted with `prettyplease`.
+
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::{format_ident, quote};
+
+use crate::graph::Graph;
+use crate::lower::{OpCount, Op, Program, Value};
+use crate::node::{Func, Id, SymId};
+
+/// One generated function.
+#[derive(Clone, Debug)]
+pub struct Kernel {
+    /// Function name (snake case).
+    pub name: String,
+    /// Name of the struct it returns (camel case).
+    pub output_type: String,
+    /// One-line description for the doc comment.
+    pub doc: String,
+    /// Symbols passed as plain `f64` arguments (such as `s`, `theta`); every other symbol is read
+    /// from the inputs struct.
+    pub args: Vec<SymId>,
+    /// Output field names and their expressions.
+    pub outputs: Vec<(String, Id)>,
+}
+
+/// A generated source file: one inputs struct shared by its kernels.
+#[derive(Clone, Debug)]
+pub struct Module {
+    /// First comment line, such as `Generated from models/torus.model by peristome-codegen.`
+    pub header: String,
+    /// Name of the inputs struct.
+    pub input_type: String,
+    pub kernels: Vec<Kernel>,
+}
+
+/// The emitted source and an op-count report per kernel.
+#[derive(Clone, Debug)]
+pub struct Emitted {
+    pub code: String,
+    pub reports: Vec<(String, OpCount)>,
+}
+
+/// Errors of the emitter: names that are not Rust identifiers, or a bug caught by `syn`.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum EmitError {
+    #[error("`{0}` is not a valid Rust identifier")]
+    BadIdent(String),
+    #[error("generated code does not parse ({0}); this is a bug in the emitter")]
+    Unparsable(String),
+}
+
+fn ident(name: &str) -> Result<Ident, EmitError> {
+    match syn::parse_str::<Ident>(name) {
+        Ok(i) if !name.starts_with("r#") => Ok(i),
+        _ => Err(EmitError::BadIdent(name.to_string())),
+    }
+}
+
+fn literal(c: f64) -> TokenStream {
+    let lit = Literal::f64_unsuffixed(c);
+    quote!(#lit)
+}
+
+/// Emits a module of kernels over `g`.
+pub fn emit(g: &Graph, module: &Module) -> Result<Emitted, EmitError> {
+    let input_type = ident(&module.input_type)?;
+    let mut kernels = Vec::new();
+    let mut used_inputs: Vec<SymId> = Vec::new();
+    let mut per_kernel = Vec::new();
+    for k in &module.kernels {
+        let roots: Vec<Id> = k.outputs.iter().map(|(_, id)| *id).collect();
+        let needs: Vec<SymId> = g
+            .free_symbols(&roots)
+            .into_iter()
+            .filter(|s| !k.args.contains(s))
+            .collect();
+        used_inputs.extend(&needs);
+        per_kernel.push(needs);
+    }
+    used_inputs.sort();
+    used_inputs.dedup();
+    let mut reports = Vec::new();
+    for (k, needs) in module.kernels.iter().zip(&per_kernel) {
+        let (tokens, count) = emit_kernel(g, k, &input_type, needs)?;
+        reports.push((k.name.clone(), count));
+        kernels.push(tokens);
+    }
+    let fields = used_inputs
+        .iter()
+        .map(|&s| {
+            let sym = g.symbol(s);
+            let name = ident(&sym.ident)?;
+            let doc = format!("`{}`", sym.name);
+            Ok(quote!(#[doc = #doc] pub #name: f64,))
+        })
+        .collect::<Result<Vec<_>, EmitError>>()?;
+    let field_names: Vec<&str> = used_inputs
+        .iter()
+        .map(|&s| g.symbol(s).ident.as_str())
+        .collect();
+    let file = quote! {
+        /// Values of the symbols the kernels read (variables passed as arguments excluded).
+        #[derive(Clone, Copy, Debug, Default, PartialEq)]
+        pub struct #input_type { #(#fields)* }
+
+        /// The fields of the inputs struct, in declaration order.
+        pub const INPUT_FIELDS: &[&str] = &[#(#field_names),*];
+
+        #(#kernels)*
+    };
+    let parsed =
+        syn::parse_file(&file.to_string()).map_err(|e| EmitError::Unparsable(e.to_string()))?;
+    let mut code = format!("// {}\n// Do not edit by hand.\n\n", module.header);
+    code.push_str(&prettyplease::unparse(&parsed));
+    Ok(Emitted { code, reports })
+}
+
+fn emit_kernel(
+    g: &Graph,
+    k: &Kernel,
+    input_type: &Ident,
+    needs: &[SymId],
+) -> Result<(TokenStream, OpCount), EmitError> {
+    let mut program = Program::new();
+    let outputs: Vec<Value> = k
+        .outputs
+        .iter()
+        .map(|(_, id)| program.lower(g, *id))
+        .collect();
+    let count = program.count(&outputs);
+    let live = program.live(&outputs);
+    let mut names: Vec<Option<TokenStream>> = vec![None; program.ops().len()];
+    let mut lets = Vec::new();
+    let mut next = 0usize;
+    let mut fresh = || {
+        let i = format_ident!("v{}", next);
+        next += 1;
+        i
+    };
+    for v in live {
+        let name = |v: Value, names: &[Option<TokenStream>]| {
+            names[v.0 as usize].clone().expect("operands come first")
+        };
+        let rhs = match program.op(v) {
+            Op::Input(s) => {
+                let id = ident(&g.symbol(s).ident)?;
+                names[v.0 as usize] = Some(if k.args.contains(&s) {
+                    quote!(#id)
+                } else {
+                    quote!(inp.#id)
+                });
+                continue;
+            }
+            Op::Const(c) => {
+                names[v.0 as usize] = Some(literal(c.get()));
+                continue;
+            }
+            Op::Add(a, b) => binary(&names, a, b, quote!(+)),
+            Op::Sub(a, b) => binary(&names, a, b, quote!(-)),
+            Op::Mul(a, b) => binary(&names, a, b, quote!(*)),
+            Op::Div(a, b) => binary(&names, a, b, quote!(/)),
+            Op::Neg(a) => {
+                let a = name(a, &names);
+                quote!(-#a)
+            }
+            Op::Powi(a, n) => {
+                let a = name(a, &names);
+                match n {
+                    2 => quote!(#a * #a),
+                    3 => quote!(#a * #a * #a),
+                    4 => {
+                        let sq = fresh();
+                        lets.push(quote!(let #sq = #a * #a;));
+                        quote!(#sq * #sq)
+                    }
+                    n => {
+                        let n = Literal::i32_unsuffixed(n as i32);
+                        quote!(#a.powi(#n))
+                    }
+                }
+            }
+            Op::Sqrt(a) => {
+                let a = name(a, &names);
+                quote!(#a.sqrt())
+            }
+            Op::Powf(a, b) => {
+                let (a, b) = (name(a, &names), name(b, &names));
+                quote!(#a.powf(#b))
+            }
+            Op::Call(f, a) => {
+                let a = name(a, &names);
+                let m = method(f);
+                quote!(#a.#m())
+            }
+            Op::Call2(f, a, b) => {
+                let (a, b) = (name(a, &names), name(b, &names));
+                let m = method(f);
+                quote!(#a.#m(#b))
+            }
+        };
+        let var = fresh();
+        lets.push(quote!(let #var = #rhs;));
+        names[v.0 as usize] = Some(quote!(#var));
+    }
+    let fn_name = ident(&k.name)?;
+    let out_type = ident(&k.output_type)?;
+    let mut fields = Vec::new();
+    let mut inits = Vec::new();
+    for ((field, _), v) in k.outputs.iter().zip(&outputs) {
+        let f = ident(field)?;
+        let value = names[v.0 as usize].clone().expect("outputs are live");
+        fields.push(quote!(pub #f: f64,));
+        inits.push(quote!(#f: #value,));
+    }
+    let args = k
+        .args
+        .iter()
+        .map(|&s| {
+            let used = needs_arg(&program, &outputs, s);
+            let base = &g.symbol(s).ident;
+            let name = if used { base.clone() } else { format!("_{base}") };
+            let id = ident(&name)?;
+            Ok(quote!(#id: f64))
+        })
+        .collect::<Result<Vec<_>, EmitError>>()?;
+    let inp = if needs.is_empty() {
+        format_ident!("_inp")
+    } else {
+        format_ident!("inp")
+    };
+    let doc = format!(" {}", k.doc);
+    let counts = format!(" Cost: {count}.");
+    let struct_doc = format!(" Outputs of [`{}`].", k.name);
+    let needs_const = format_ident!("{}_INPUTS", k.name.to_uppercase());
+    let needs_doc = format!(" The inputs [`{}`] reads.", k.name);
+    let need_names: Vec<&str> = needs.iter().map(|&s| g.symbol(s).ident.as_str()).collect();
+    let tokens = quote! {
+        #[doc = #struct_doc]
+        #[derive(Clone, Copy, Debug, Default, PartialEq)]
+        pub struct #out_type { #(#fields)* }
+
+        #[doc = #needs_doc]
+        pub const #needs_const: &[&str] = &[#(#need_names),*];
+
+        #[doc = #doc]
+        #[doc = ""]
+        #[doc = #counts]
+        #[inline]
+        #[allow(clippy::approx_constant, clippy::too_many_lines, clippy::let_and_return)]
+        pub fn #fn_name(#inp: &#input_type, #(#args),*) -> #out_type {
+            #(#lets)*
+            #out_type { #(#inits)* }
+        }
+    };
+    Ok((tokens, count))
+}
+
+fn needs_arg(program: &Program, outputs: &[Value], s: SymId) -> bool {
+    program
+        .live(outputs)
+        .into_iter()
+        .any(|v| program.op(v) == Op::Input(s))
+}
+
+fn binary(names: &[Option<TokenStream>], a: Value, b: Value, op: TokenStream) -> TokenStream {
+    let a = names[a.0 as usize].clone().expect("operands come first");
+    let b = names[b.0 as usize].clone().expect("operands come first");
+    quote!(#a #op #b)
+}
+
+fn method(f: Func) -> Ident {
+    Ident::new(f.name(), Span::call_site())
+}

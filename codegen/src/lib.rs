@@ -1,0 +1,31 @@
+//! peristome-codegen: a hash-consed expression DAG that differentiates formulas written over a
+//! moving frame, simplifies them by op count and emits straight-line Rust.
+//!
+//! It knows nothing of peristomes: a model file declares variables, functions, a frame and
+//! formulas; callers pick the outputs they want emitted.
+
+mod canon;
+mod diff;
+mod display;
+mod emit;
+mod frame;
+mod graph;
+mod interp;
+mod lower;
+mod model;
+mod node;
+mod parse;
+mod simplify;
+mod symbol;
+
+pub use display::Show;
+pub use emit::{emit, EmitError, Emitted, Kernel, Module};
+pub use frame::{Frame, Vector};
+pub use graph::Graph;
+pub use interp::Env;
+pub use lower::{OpCount, Program};
+pub use model::{Binding, BindingKind, Model, Value};
+pub use node::{Func, Id, Node, Num, SymId};
+pub use parse::ParseError;
+pub use simplify::{expand_one_level, Simplifier};
+pub use symbol::{Symbol, SymbolKind};
