@@ -38,7 +38,8 @@ impl Graph {
                     let half = self.num(c / 2.0);
                     let two = self.num(2.0);
                     let coefficient = self.intern(Node::Mul(vec![half, two].into_boxed_slice()));
-                    children.push(self.intern(Node::Mul(vec![coefficient, base].into_boxed_slice())));
+                    children
+                        .push(self.intern(Node::Mul(vec![coefficient, base].into_boxed_slice())));
                 }
             }
         }

@@ -5,7 +5,7 @@ use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
 use crate::graph::Graph;
-use crate::lower::{OpCount, Op, Program, Value};
+use crate::lower::{Op, OpCount, Program, Value};
 use crate::node::{Func, Id, SymId};
 
 /// One generated function.
@@ -91,7 +91,7 @@ pub fn emit(g: &Graph, module: &Module) -> Result<Emitted, EmitError> {
         .map(|&s| {
             let sym = g.symbol(s);
             let name = ident(&sym.ident)?;
-            let doc = format!("`{}`", sym.name);
+            let doc = format!(" `{}`", sym.name);
             Ok(quote!(#[doc = #doc] pub #name: f64,))
         })
         .collect::<Result<Vec<_>, EmitError>>()?;
@@ -219,7 +219,11 @@ fn emit_kernel(
         .map(|&s| {
             let used = needs_arg(&program, &outputs, s);
             let base = &g.symbol(s).ident;
-            let name = if used { base.clone() } else { format!("_{base}") };
+            let name = if used {
+                base.clone()
+            } else {
+                format!("_{base}")
+            };
             let id = ident(&name)?;
             Ok(quote!(#id: f64))
         })

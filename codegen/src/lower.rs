@@ -56,7 +56,12 @@ pub struct OpCount {
 impl OpCount {
     /// All operations, sympy style.
     pub fn total(&self) -> usize {
-        self.adds + self.muls + self.divs + self.negs + self.pows + self.calls.values().sum::<usize>()
+        self.adds
+            + self.muls
+            + self.divs
+            + self.negs
+            + self.pows
+            + self.calls.values().sum::<usize>()
     }
 }
 
@@ -195,20 +200,15 @@ impl Program {
                     Some(c) => (c, &fs[1..]),
                     None => (1.0, &fs[..]),
                 };
-                let mut v = self.lower_product(g, rest);
-                if c.abs() != 1.0 {
-                    let k = self.constant(c.abs());
-                    v = self.push(Op::Mul(k, v));
-                }
-                (c < 0.0, v)
+                (c < 0.0, self.lower_product(g, rest, c.abs()))
             }
             _ => (false, self.lower(g, id)),
         }
     }
 
-    /// A product of factors with no numeric coefficient: `num / den`.
-    fn lower_product(&mut self, g: &Graph, factors: &[Id]) -> Value {
-        let mut num: Option<Value> = None;
+    /// `coefficient * factors` as `num / den`, the coefficient leading the numerator.
+    fn lower_product(&mut self, g: &Graph, factors: &[Id], coefficient: f64) -> Value {
+        let mut num: Option<Value> = (coefficient != 1.0).then(|| self.constant(coefficient));
         let mut den: Option<Value> = None;
         for &f in factors {
             let (slot, v) = match g.node(f) {

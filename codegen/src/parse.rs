@@ -18,7 +18,6 @@
 //! `x.powi(2)`), and `diff(e, var)`, `vector(a, b, c)`, `dot(u, v)`, `cross(u, v)`, `norm(u)`.
 
 use proc_macro2::Span;
-use syn::parse::Parser;
 use syn::spanned::Spanned;
 use syn::{BinOp, Expr, Lit, Pat, Stmt, UnOp};
 
@@ -54,12 +53,25 @@ struct Located {
 
 type Result<T> = std::result::Result<T, Located>;
 
+/// An error at `span` (of the wrapped source, whose first line is the opening brace).
 fn at(span: Span, message: impl Into<String>) -> Located {
     let start = span.start();
     Located {
-        line: start.line.max(1),
+        line: start.line.saturating_sub(1).max(1),
         column: start.column + 1,
         message: message.into(),
+    }
+}
+
+/// An error just after the last character of `src` that is not white space.
+fn end_of(src: &str, message: String) -> Located {
+    let content = src.trim_end();
+    let line = content.lines().count().max(1);
+    let column = content.lines().last().map_or(0, |l| l.chars().count()) + 1;
+    Located {
+        line,
+        column,
+        message,
     }
 }
 
@@ -95,14 +107,18 @@ fn reserved(name: &str) -> Option<String> {
         || Func::from_name(name).is_some()
         || constant(name).is_some()
     {
-        return Some(format!("`{name}` is a built-in name and cannot be redefined"));
+        return Some(format!(
+            "`{name}` is a built-in name and cannot be redefined"
+        ));
     }
     let digits_after = |prefix: &str| {
         name.strip_prefix(prefix)
             .is_some_and(|rest| !rest.is_empty() && rest.bytes().all(|b| b.is_ascii_digit()))
     };
     if name == "inp" || digits_after("v") {
-        return Some(format!("`{name}` is reserved for generated code; choose another name"));
+        return Some(format!(
+            "`{name}` is reserved for generated code; choose another name"
+        ));
     }
     if let Some(i) = name.rfind("_d") {
         if digits_after(&name[..i + 2]) {
@@ -158,22 +174,63 @@ impl Model {
             message: e.message,
         };
         check_brackets(src).map_err(located)?;
-        let stmts = syn::Block::parse_within
-            .parse_str(src)
-            .map_err(|e| located(at(e.span(), format!("not valid model syntax: {e}"))))?;
-        let mut builder = Builder {
-            model: Model {
-                graph: Graph::new(),
-                frame: None,
-                bindings: Vec::new(),
-            },
-            depth: 0,
-        };
-        for stmt in &stmts {
-            builder.statement(stmt).map_err(located)?;
-        }
-        Ok(builder.model)
+        // syn parses, and drops, nested expressions recursively: give it a stack of its own so
+        // that a pathological file is an error message, never a stack overflow.
+        std::thread::scope(|scope| {
+            std::thread::Builder::new()
+                .name("model-parser".into())
+                .stack_size(PARSER_STACK)
+                .spawn_scoped(scope, || parse_statements(src))
+                .map_err(|e| Located {
+                    line: 1,
+                    column: 1,
+                    message: format!("could not start the parser: {e}"),
+                })
+                .and_then(|handle| {
+                    handle.join().unwrap_or_else(|_| {
+                        Err(Located {
+                            line: 1,
+                            column: 1,
+                            message:
+                                "internal error: the parser panicked (please report this file)"
+                                    .into(),
+                        })
+                    })
+                })
+        })
+        .map_err(located)
     }
+}
+
+/// Stack for the parser thread.
+const PARSER_STACK: usize = 64 << 20;
+
+fn parse_statements(src: &str) -> Result<Model> {
+    // Wrapped in a block on lines of their own: spans are one line down (see `at`), and an
+    // error at the closing brace means the file ended too early.
+    let wrapped = format!("{{\n{src}\n}}");
+    let block: syn::Block = syn::parse_str(&wrapped).map_err(|e| {
+        let message = format!("not valid model syntax: {e}");
+        let start = e.span().start();
+        if start.line >= src.lines().count() + 2 || start.line == 0 {
+            end_of(src, message)
+        } else {
+            at(e.span(), message)
+        }
+    })?;
+    let stmts = block.stmts;
+    let mut builder = Builder {
+        model: Model {
+            graph: Graph::new(),
+            frame: None,
+            bindings: Vec::new(),
+        },
+        depth: 0,
+    };
+    for stmt in &stmts {
+        builder.statement(stmt)?;
+    }
+    Ok(builder.model)
 }
 
 struct Builder {
@@ -189,12 +246,7 @@ impl Builder {
     fn statement(&mut self, stmt: &Stmt) -> Result<()> {
         let local = match stmt {
             Stmt::Local(local) => local,
-            other => {
-                return Err(at(
-                    other.span(),
-                    "expected a `let NAME = ...;` statement",
-                ))
-            }
+            other => return Err(at(other.span(), "expected a `let NAME = ...;` statement")),
         };
         if !local.attrs.is_empty() {
             return Err(at(local.attrs[0].span(), "attributes are not allowed here"));
@@ -203,16 +255,22 @@ impl Builder {
             return Err(at(local.span(), "a `let` needs a value: `let NAME = ...;`"));
         };
         if let Some((_, diverge)) = &init.diverge {
-            return Err(at(diverge.span(), "`let ... else` is not part of the model language"));
+            return Err(at(
+                diverge.span(),
+                "`let ... else` is not part of the model language",
+            ));
         }
-        let line = local.let_token.span.start().line;
+        let line = local.let_token.span.start().line.saturating_sub(1).max(1);
         if let Pat::Slice(slice) = &local.pat {
             return self.frame_declaration(slice, &init.expr, line);
         }
         let (name, span) = binding_name(&local.pat)?;
         self.check_new_name(&name, span)?;
         let (value, kind) = match declaration_call(&init.expr) {
-            Some((decl, call)) => (self.declaration(&name, decl, call)?, BindingKind::Declaration),
+            Some((decl, call)) => (
+                self.declaration(&name, decl, call)?,
+                BindingKind::Declaration,
+            ),
             None => (self.expr(&init.expr)?, BindingKind::Definition),
         };
         self.model.bindings.push(Binding {
@@ -248,7 +306,11 @@ impl Builder {
             } else {
                 Err(at(
                     call.span(),
-                    format!("`{decl}` takes {n} argument{}, found {}", plural(n), args.len()),
+                    format!(
+                        "`{decl}` takes {n} argument{}, found {}",
+                        plural(n),
+                        args.len()
+                    ),
                 ))
             }
         };
@@ -305,7 +367,10 @@ impl Builder {
             ));
         };
         if slice.elems.len() != 3 {
-            return Err(at(slice.span(), "a frame has exactly three vectors: `[T, N, B]`"));
+            return Err(at(
+                slice.span(),
+                "a frame has exactly three vectors: `[T, N, B]`",
+            ));
         }
         if self.model.frame.is_some() {
             return Err(at(call.span(), "a model has at most one frame"));
@@ -322,11 +387,18 @@ impl Builder {
         if call.args.len() != 2 {
             return Err(at(
                 call.span(),
-                format!("`frame` takes 2 arguments (a variable and a 3x3 array of rates), found {}", call.args.len()),
+                format!(
+                    "`frame` takes 2 arguments (a variable and a 3x3 array of rates), found {}",
+                    call.args.len()
+                ),
             ));
         }
         let var = self.variable_arg(&call.args[0])?;
-        let rows = array_elems(&call.args[1], 3, "the rates must be a 3x3 array `[[..], [..], [..]]`")?;
+        let rows = array_elems(
+            &call.args[1],
+            3,
+            "the rates must be a 3x3 array `[[..], [..], [..]]`",
+        )?;
         let zero = self.g().num(0.0);
         let mut rates = [[zero; 3]; 3];
         for (i, row) in rows.iter().enumerate() {
@@ -336,7 +408,11 @@ impl Builder {
             }
         }
         let names: [String; 3] = [names[0].clone(), names[1].clone(), names[2].clone()];
-        let frame = Frame { names: names.clone(), var, rates };
+        let frame = Frame {
+            names: names.clone(),
+            var,
+            rates,
+        };
         if let Some((i, j)) = frame.antisymmetry_violation(self.g()) {
             return Err(at(
                 call.args[1].span(),
@@ -439,7 +515,10 @@ impl Builder {
             other => return Err(at(other.span(), "expected a number")),
         };
         if !(suffix.is_empty() || suffix == "f64") {
-            return Err(at(lit.span(), format!("unsupported literal suffix `{suffix}`; numbers are f64")));
+            return Err(at(
+                lit.span(),
+                format!("unsupported literal suffix `{suffix}`; numbers are f64"),
+            ));
         }
         value
             .and_then(|v| self.g().try_num(v))
@@ -447,7 +526,12 @@ impl Builder {
     }
 
     fn path(&mut self, p: &syn::ExprPath) -> Result<Value> {
-        let segments: Vec<String> = p.path.segments.iter().map(|s| s.ident.to_string()).collect();
+        let segments: Vec<String> = p
+            .path
+            .segments
+            .iter()
+            .map(|s| s.ident.to_string())
+            .collect();
         let last = segments.last().cloned().unwrap_or_default();
         if segments.len() > 1 {
             let prefix_ok = matches!(
@@ -456,7 +540,10 @@ impl Builder {
             );
             return match constant(&last) {
                 Some(c) if prefix_ok => Ok(Value::Scalar(self.g().num(c))),
-                _ => Err(at(p.span(), format!("unknown path `{}`", segments.join("::")))),
+                _ => Err(at(
+                    p.span(),
+                    format!("unknown path `{}`", segments.join("::")),
+                )),
             };
         }
         if let Some(b) = self.model.get(&last) {
@@ -471,9 +558,32 @@ impl Builder {
         ))
     }
 
+    /// A chain of left-associative operators (`a + b - c + ...`) is walked iteratively, so that
+    /// long flat sums and products do not count against the nesting limit.
     fn binary(&mut self, b: &syn::ExprBinary) -> Result<Value> {
-        let l = self.expr(&b.left)?;
-        let r = self.expr(&b.right)?;
+        let class = |op: &BinOp| match op {
+            BinOp::Add(_) | BinOp::Sub(_) => 1,
+            BinOp::Mul(_) | BinOp::Div(_) => 2,
+            _ => 0,
+        };
+        let mut chain = vec![b];
+        let mut left = &*b.left;
+        while let Expr::Binary(inner) = left {
+            if class(&inner.op) == 0 || class(&inner.op) != class(&b.op) {
+                break;
+            }
+            chain.push(inner);
+            left = &inner.left;
+        }
+        let mut acc = self.expr(left)?;
+        for node in chain.iter().rev() {
+            let r = self.expr(&node.right)?;
+            acc = self.combine(node, acc, r)?;
+        }
+        Ok(acc)
+    }
+
+    fn combine(&mut self, b: &syn::ExprBinary, l: Value, r: Value) -> Result<Value> {
         let g = &mut self.model.graph;
         use Value::{Scalar as S, Vector as V};
         let out = match (b.op, l, r) {
@@ -490,16 +600,30 @@ impl Builder {
                 V(g.vscale(inv, v))
             }
             (BinOp::Add(_) | BinOp::Sub(_), _, _) => {
-                return Err(at(b.op.span(), "cannot add or subtract a scalar and a vector"))
+                return Err(at(
+                    b.op.span(),
+                    "cannot add or subtract a scalar and a vector",
+                ))
             }
             (BinOp::Mul(_), V(_), V(_)) => {
-                return Err(at(b.op.span(), "cannot multiply two vectors: use `dot(u, v)` or `cross(u, v)`"))
+                return Err(at(
+                    b.op.span(),
+                    "cannot multiply two vectors: use `dot(u, v)` or `cross(u, v)`",
+                ))
             }
             (BinOp::Div(_), _, V(_)) => return Err(at(b.op.span(), "cannot divide by a vector")),
             (BinOp::BitXor(_), _, _) => {
-                return Err(at(b.op.span(), "`^` is not a power here (it is xor in Rust): use `x.powi(n)` or `x.powf(y)`"))
+                return Err(at(
+                    b.op.span(),
+                    "`^` is not a power here (it is xor in Rust): use `x.powi(n)` or `x.powf(y)`",
+                ))
             }
-            _ => return Err(at(b.op.span(), "unsupported operator: expected `+`, `-`, `*` or `/`")),
+            _ => {
+                return Err(at(
+                    b.op.span(),
+                    "unsupported operator: expected `+`, `-`, `*` or `/`",
+                ))
+            }
         };
         Ok(out)
     }
@@ -530,7 +654,11 @@ impl Builder {
             } else {
                 Err(at(
                     span,
-                    format!("`{name}` takes {n} argument{}, found {}", plural(n), args.len()),
+                    format!(
+                        "`{name}` takes {n} argument{}, found {}",
+                        plural(n),
+                        args.len()
+                    ),
                 ))
             }
         };
@@ -555,7 +683,11 @@ impl Builder {
             "vector" => {
                 want(3)?;
                 self.need_frame(span)?;
-                let c = [self.scalar(args[0])?, self.scalar(args[1])?, self.scalar(args[2])?];
+                let c = [
+                    self.scalar(args[0])?,
+                    self.scalar(args[1])?,
+                    self.scalar(args[2])?,
+                ];
                 return Ok(Value::Vector(Vector::new(c)));
             }
             "dot" => {
@@ -584,7 +716,12 @@ impl Builder {
                 let n = self.scalar(args[1])?;
                 match self.model.graph.as_num(n) {
                     Some(k) if k.fract() == 0.0 && k.abs() <= 1.0e6 => self.g().pow(base, n),
-                    _ => return Err(at(args[1].span(), "`powi` needs an integer constant exponent")),
+                    _ => {
+                        return Err(at(
+                            args[1].span(),
+                            "`powi` needs an integer constant exponent",
+                        ))
+                    }
                 }
             }
             "powf" => {
@@ -622,7 +759,10 @@ fn binding_name(pat: &Pat) -> Result<(String, Span)> {
         Pat::Ident(p) if p.by_ref.is_none() && p.mutability.is_none() && p.subpat.is_none() => {
             Ok((p.ident.to_string(), p.ident.span()))
         }
-        Pat::Type(t) => Err(at(t.colon_token.span, "type annotations are not allowed: every value is an f64 or a vector")),
+        Pat::Type(t) => Err(at(
+            t.colon_token.span,
+            "type annotations are not allowed: every value is an f64 or a vector",
+        )),
         other => Err(at(other.span(), "expected a plain name after `let`")),
     }
 }
@@ -630,12 +770,17 @@ fn binding_name(pat: &Pat) -> Result<(String, Span)> {
 /// `Some((name, call))` when `e` is a call of one of the declaration forms.
 fn declaration_call(e: &Expr) -> Option<(&'static str, &syn::ExprCall)> {
     let Expr::Call(call) = e else { return None };
-    let Expr::Path(p) = &*call.func else { return None };
+    let Expr::Path(p) = &*call.func else {
+        return None;
+    };
     if p.path.segments.len() != 1 {
         return None;
     }
     let name = p.path.segments[0].ident.to_string();
-    DECLARATIONS.iter().find(|d| **d == name).map(|d| (*d, call))
+    DECLARATIONS
+        .iter()
+        .find(|d| **d == name)
+        .map(|d| (*d, call))
 }
 
 fn array_elems<'a>(e: &'a Expr, n: usize, what: &str) -> Result<Vec<&'a Expr>> {

@@ -11,7 +11,11 @@ pub enum SymbolKind {
     Parameter,
     /// The `order`-th derivative of the declared function `function` of the variable `of`.
     /// Differentiating it in `of` gives the next entry of the same jet.
-    Jet { function: String, of: SymId, order: u32 },
+    Jet {
+        function: String,
+        of: SymId,
+        order: u32,
+    },
     /// A symbol whose derivative in `of` is the expression `derivative` (for example an arc
     /// length `lambda` with `lambda' = alpha`).
     Integral { of: SymId, derivative: Id },

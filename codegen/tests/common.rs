@@ -50,9 +50,13 @@ pub fn check_text(expr: &str, text: &str) {
 /// An environment with every symbol set from a small deterministic sequence in [0.3, 1.3].
 pub fn sample_env(model: &Model, seed: u64) -> Env {
     let mut env = Env::new(&model.graph);
-    let mut state = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+    let mut state = seed
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
     for i in 0..model.graph.symbols().len() {
-        state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         let r = (state >> 11) as f64 / (1u64 << 53) as f64;
         env.set(sym(model, i), 0.3 + r);
     }

@@ -1,0 +1,183 @@
+//! Differential test of the emitter: random expressions and their derivatives are emitted as
+//! Rust, compiled with rustc, run, and compared with the interpreter; plus emitter properties.
+
+mod random_expr;
+
+use std::process::Command;
+
+use peristome_codegen::{emit, Env, Kernel, Model, Module};
+use proptest::strategy::{Strategy, ValueTree};
+use proptest::test_runner::{Config, TestRng, TestRunner};
+use random_expr::{expr, model_text, E};
+
+const CASES: usize = 60;
+const POINTS: [[f64; 3]; 4] = [
+    [0.3, 0.7, 1.1],
+    [1.25, 0.45, 0.6],
+    [0.8, 1.2, 0.35],
+    [0.55, 0.9, 1.3],
+];
+
+fn random_exprs(n: usize) -> Vec<E> {
+    let config = Config::default();
+    let rng = TestRng::from_seed(proptest::test_runner::RngAlgorithm::ChaCha, &[7; 32]);
+    let mut runner = TestRunner::new_with_rng(config, rng);
+    let strategy = expr();
+    (0..n)
+        .map(|_| strategy.new_tree(&mut runner).expect("tree").current())
+        .collect()
+}
+
+/// The random expressions and their x-derivatives as one kernel with arguments (x, y).
+fn module(exprs: &[E]) -> (Model, Module) {
+    let mut m = Model::parse(&model_text(exprs), "random").expect("valid");
+    let x = m.variable("x").unwrap();
+    let y = m.variable("y").unwrap();
+    let mut outputs = Vec::new();
+    for i in 0..exprs.len() {
+        let e = m.scalar(&format!("e{i}")).unwrap();
+        let d = m.graph.diff(e, x);
+        let d = m.graph.simplify(d);
+        outputs.push((format!("e{i}"), e));
+        outputs.push((format!("d{i}"), d));
+    }
+    let module = Module {
+        header: "Generated for the emitter's differential test.".into(),
+        input_type: "Inputs".into(),
+        kernels: vec![Kernel {
+            name: "all".into(),
+            output_type: "All".into(),
+            doc: "Every random expression and its x-derivative.".into(),
+            args: vec![x, y],
+            outputs,
+        }],
+    };
+    (m, module)
+}
+
+#[test]
+fn emitted_code_agrees_with_interpreter() {
+    let exprs = random_exprs(CASES);
+    let (m, module) = module(&exprs);
+    let emitted = emit(&m.graph, &module).expect("emits");
+    let dir = std::env::temp_dir().join(format!("peristome-emit-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let main = format!(
+        "{}\nfn main() {{\n let v: Vec<f64> = std::env::args().skip(1).map(|a| a.parse().unwrap()).collect();\n let out = all(&Inputs {{ a: v[2] }}, v[0], v[1]);\n println!(\"{{:?}}\", out);\n}}\n",
+        emitted.code
+    );
+    std::fs::write(dir.join("main.rs"), main).unwrap();
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let status = Command::new(rustc)
+        .args(["--edition", "2021", "-O", "-o"])
+        .arg(dir.join("bin"))
+        .arg(dir.join("main.rs"))
+        .status()
+        .expect("rustc runs");
+    assert!(status.success(), "emitted code did not compile");
+    let names: Vec<String> = module.kernels[0]
+        .outputs
+        .iter()
+        .map(|(n, _)| n.clone())
+        .collect();
+    let roots: Vec<_> = module.kernels[0]
+        .outputs
+        .iter()
+        .map(|(_, id)| *id)
+        .collect();
+    for p in POINTS {
+        let out = Command::new(dir.join("bin"))
+            .args(p.iter().map(|v| format!("{v:?}")))
+            .output()
+            .expect("runs");
+        let text = String::from_utf8(out.stdout).unwrap();
+        let mut env = Env::new(&m.graph);
+        env.set(m.variable("x").unwrap(), p[0])
+            .set(m.variable("y").unwrap(), p[1])
+            .set(m.graph.symbol_named("a").unwrap(), p[2]);
+        let want = m.graph.eval_many(&roots, &env);
+        for (name, w) in names.iter().zip(want) {
+            let got = field(&text, name);
+            assert!(
+                (got - w).abs() <= 1e-10 * (1.0 + w.abs()),
+                "{name} at {p:?}: compiled {got} vs interpreter {w}"
+            );
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The value of `name: value` in a `Debug`-printed struct.
+fn field(text: &str, name: &str) -> f64 {
+    let key = format!("{name}: ");
+    let start = text
+        .find(&key)
+        .unwrap_or_else(|| panic!("{name} missing in {text}"))
+        + key.len();
+    let rest = &text[start..];
+    let end = rest.find([',', ' ', '}']).unwrap_or(rest.len());
+    rest[..end].parse().unwrap()
+}
+
+#[test]
+fn emission_is_deterministic() {
+    let exprs = random_exprs(12);
+    let (m1, module1) = module(&exprs);
+    let (m2, module2) = module(&exprs);
+    let a = emit(&m1.graph, &module1).unwrap().code;
+    let b = emit(&m2.graph, &module2).unwrap().code;
+    assert_eq!(a, b);
+}
+
+#[test]
+fn common_subexpressions_are_computed_once() {
+    let src = "let x = variable();\nlet a = parameter();\nlet s = sin(x * a);\nlet p = s * s + 1.0;\nlet q = s * x;";
+    let m = Model::parse(src, "cse").unwrap();
+    let module = Module {
+        header: "cse".into(),
+        input_type: "In".into(),
+        kernels: vec![Kernel {
+            name: "k".into(),
+            output_type: "K".into(),
+            doc: "two outputs sharing sin(x a)".into(),
+            args: vec![m.variable("x").unwrap()],
+            outputs: vec![
+                ("p".into(), m.scalar("p").unwrap()),
+                ("q".into(), m.scalar("q").unwrap()),
+            ],
+        }],
+    };
+    let e = emit(&m.graph, &module).unwrap();
+    assert_eq!(e.code.matches(".sin()").count(), 1, "{}", e.code);
+    // x*a, sin, s^2 (1 pow), +1, s*x
+    let count = &e.reports[0].1;
+    assert_eq!(
+        (count.muls, count.pows, count.adds, count.calls["sin"]),
+        (2, 1, 1, 1)
+    );
+    assert_eq!(count.total(), 5);
+}
+
+#[test]
+fn integer_powers_become_products() {
+    let src = "let x = variable();\nlet p = x.powi(3) + x.powi(4) + x.powi(-2) + sqrt(x).powi(3);";
+    let m = Model::parse(src, "pow").unwrap();
+    let module = Module {
+        header: "pow".into(),
+        input_type: "In".into(),
+        kernels: vec![Kernel {
+            name: "k".into(),
+            output_type: "K".into(),
+            doc: "powers".into(),
+            args: vec![m.variable("x").unwrap()],
+            outputs: vec![("p".into(), m.scalar("p").unwrap())],
+        }],
+    };
+    let code = emit(&m.graph, &module).unwrap().code;
+    assert!(!code.contains("powi") && !code.contains("powf"), "{code}");
+    assert!(code.contains(".sqrt()"), "{code}");
+    assert!(
+        code.starts_with("// pow\n// Do not edit by hand."),
+        "{code}"
+    );
+}
