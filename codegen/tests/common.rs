@@ -1,6 +1,6 @@
 //! Helpers shared by the codegen test modules: a preamble of symbols and text-form checks.
 
-use peristome_codegen::{Env, Id, Model};
+use peristome_codegen::{Id, Model};
 
 /// Symbols every text case may use: variables `x`, `y`; parameters `a`, `b`, `c`; functions
 /// `u(x)`, `w(x)`.
@@ -45,26 +45,4 @@ pub fn check_text(expr: &str, text: &str) {
     let (mut m, ids) = parse_all(&[expr]);
     let s = m.graph.simplify(ids[0]);
     assert_eq!(m.graph.to_text(s), text, "simplifying `{expr}`");
-}
-
-/// An environment with every symbol set from a small deterministic sequence in [0.3, 1.3].
-pub fn sample_env(model: &Model, seed: u64) -> Env {
-    let mut env = Env::new(&model.graph);
-    let mut state = seed
-        .wrapping_mul(6364136223846793005)
-        .wrapping_add(1442695040888963407);
-    for i in 0..model.graph.symbols().len() {
-        state = state
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        let r = (state >> 11) as f64 / (1u64 << 53) as f64;
-        env.set(sym(model, i), 0.3 + r);
-    }
-    env
-}
-
-/// The symbol with index `i`.
-pub fn sym(model: &Model, i: usize) -> peristome_codegen::SymId {
-    let name = &model.graph.symbols()[i].name;
-    model.graph.symbol_named(name).expect("symbol by name")
 }
