@@ -1,6 +1,7 @@
 //! Differential test of the emitter: random expressions and their derivatives are emitted as
 //! Rust, compiled with rustc, run, and compared with the interpreter; plus emitter properties.
 
+#[allow(dead_code)] // Not every test binary uses every helper.
 mod random_expr;
 
 use std::process::Command;
