@@ -46,6 +46,13 @@ impl Graph {
                     let kn = self.num(k);
                     return self.mul(&[kn, p, db]);
                 }
+                if self.as_num(de) == Some(0.0) {
+                    // e b^(e - 1) b': unlike the general rule, finite where b = 0.
+                    let m1 = self.num(-1.0);
+                    let e1 = self.add(&[exponent, m1]);
+                    let p = self.pow(base, e1);
+                    return self.mul(&[exponent, p, db]);
+                }
                 // d(b^e) = b^e (e' ln b + e b' / b)
                 let ln_b = self.call1(Func::Ln, base);
                 let t1 = self.mul(&[de, ln_b]);
@@ -75,7 +82,8 @@ impl Graph {
                 let next = self.jet(&function, of, order + 1);
                 self.sym(next)
             }
-            SymbolKind::Integral { of, derivative } => {
+            SymbolKind::Integral { of, derivative }
+            | SymbolKind::Defined { of, derivative, .. } => {
                 if of == var {
                     derivative
                 } else {

@@ -19,15 +19,12 @@ pub struct Frame {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct Vector {
     pub c: [Id; 3],
-    /// A fixed direction (such as e_z) declared by its frame components: its derivative is zero
-    /// by declaration, not by differentiating the components.
-    pub fixed: bool,
 }
 
 impl Vector {
-    /// A vector with the given components, not fixed.
+    /// A vector with the given components.
     pub fn new(c: [Id; 3]) -> Vector {
-        Vector { c, fixed: false }
+        Vector { c }
     }
 }
 
@@ -44,6 +41,18 @@ impl Frame {
             }
         }
         None
+    }
+
+    /// The e_j component of d/d(var) of a vector whose components are `c` *without* the
+    /// derivative of the components: `sum_i c_i rates[i][j]`, zero when `var` is not the frame's.
+    pub fn rotation(&self, g: &mut Graph, c: [Id; 3], var: SymId) -> [Id; 3] {
+        std::array::from_fn(|j| {
+            if var != self.var {
+                return g.num(0.0);
+            }
+            let terms: Vec<Id> = (0..3).map(|i| g.mul(&[c[i], self.rates[i][j]])).collect();
+            g.add(&terms)
+        })
     }
 
     /// Basis vector `i` (0, 1 or 2).
@@ -101,12 +110,8 @@ impl Graph {
     }
 
     /// The partial derivative of a vector: components differentiated, plus the frame rates
-    /// when `var` is the frame's variable. A fixed vector has derivative zero.
+    /// when `var` is the frame's variable.
     pub fn vdiff(&mut self, a: Vector, var: SymId, frame: &Frame) -> Vector {
-        let zero = self.num(0.0);
-        if a.fixed {
-            return Vector::new([zero; 3]);
-        }
         let mut c: [Vec<Id>; 3] = std::array::from_fn(|i| vec![self.diff(a.c[i], var)]);
         if var == frame.var {
             for i in 0..3 {

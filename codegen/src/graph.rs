@@ -148,6 +148,37 @@ impl Graph {
         self.plain_symbol(name, SymbolKind::Integral { of, derivative })
     }
 
+    /// Declares a named function of `of` with the given value; its derivative is set later with
+    /// [`Graph::set_defined_derivative`] (zero until then).
+    pub fn defined(&mut self, name: &str, of: SymId, value: Id) -> SymId {
+        let zero = self.num(0.0);
+        self.plain_symbol(
+            name,
+            SymbolKind::Defined {
+                of,
+                value,
+                derivative: zero,
+            },
+        )
+    }
+
+    /// Sets the declared derivative of a symbol made by [`Graph::defined`].
+    pub fn set_defined_derivative(&mut self, sym: SymId, d: Id) {
+        if let SymbolKind::Defined { derivative, .. } = &mut self.symbols[sym.index()].kind {
+            *derivative = d;
+        }
+        // Derivatives taken before the rule was known are stale.
+        self.derivatives.clear();
+    }
+
+    /// The value expression of a defined symbol.
+    pub fn definition(&self, sym: SymId) -> Option<Id> {
+        match self.symbol(sym).kind {
+            SymbolKind::Defined { value, .. } => Some(value),
+            _ => None,
+        }
+    }
+
     /// Shorthand for a one-argument function call.
     pub fn call1(&mut self, func: Func, arg: Id) -> Id {
         self.call(func, &[arg])
@@ -183,7 +214,8 @@ impl Graph {
         self.pown(a, 0.5)
     }
 
-    /// Every node reachable from `roots`, in increasing id order (children first).
+    /// Every node reachable from `roots` (through definitions of defined symbols too), in
+    /// increasing id order: children, and definitions, come first.
     pub fn reachable(&self, roots: &[Id]) -> Vec<Id> {
         let mut seen = vec![false; self.nodes.len()];
         let mut stack: Vec<Id> = roots.to_vec();
@@ -191,7 +223,11 @@ impl Graph {
             if std::mem::replace(&mut seen[id.index()], true) {
                 continue;
             }
-            stack.extend_from_slice(self.node(id).children());
+            let node = self.node(id);
+            stack.extend_from_slice(node.children());
+            if let Node::Sym(sym) = node {
+                stack.extend(self.definition(*sym));
+            }
         }
         seen.iter()
             .enumerate()
@@ -200,12 +236,13 @@ impl Graph {
             .collect()
     }
 
-    /// The symbols that the expressions `roots` depend on, in symbol order.
+    /// The symbols whose values the expressions `roots` need (defined symbols are seen through).
     pub fn free_symbols(&self, roots: &[Id]) -> Vec<SymId> {
         let mut syms: Vec<SymId> = self
             .reachable(roots)
             .into_iter()
             .filter_map(|id| self.as_sym(id))
+            .filter(|&s| self.definition(s).is_none())
             .collect();
         syms.sort();
         syms

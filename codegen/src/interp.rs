@@ -53,7 +53,10 @@ impl Graph {
         let v = |id: &Id| values[id.index()];
         match node {
             Node::Num(n) => n.get(),
-            Node::Sym(s) => env.get(*s),
+            Node::Sym(s) => match self.definition(*s) {
+                Some(value) => values[value.index()],
+                None => env.get(*s),
+            },
             Node::Add(ts) => ts.iter().map(v).sum(),
             Node::Mul(fs) => fs.iter().map(v).product(),
             Node::Pow([b, e]) => {

@@ -130,7 +130,10 @@ impl Program {
                     self.push(Op::Const(*n))
                 }
             }
-            Node::Sym(s) => self.push(Op::Input(*s)),
+            Node::Sym(s) => match g.definition(*s) {
+                Some(value) => self.lower(g, value),
+                None => self.push(Op::Input(*s)),
+            },
             Node::Add(ts) => {
                 let ts = ts.to_vec();
                 self.lower_sum(g, &ts)

@@ -14,7 +14,8 @@ pub enum Value {
 /// What a `let` introduced.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum BindingKind {
-    /// `variable()`, `parameter()`, `function(..)`, `integral(..)`, `frame(..)`, `fixed(..)`.
+    /// `variable()`, `parameter()`, `function(..)`, `integral(..)`, `frame(..)`, `fixed(..)`,
+    /// `with_derivative(..)`.
     Declaration,
     /// Any other `let NAME = EXPR;`.
     Definition,

@@ -9,6 +9,7 @@
 //! let lambda = integral(s, alpha);    // a symbol with lambda' = alpha
 //! let [T, N, B] = frame(s, [[0.0, k, 0.0], [-k, 0.0, 0.0], [0.0, 0.0, 0.0]]);
 //! let e_z = fixed(a, b, c);           // a constant direction by its frame components
+//! let R = with_derivative(s, value, alpha * T); // a function of s with a declared derivative
 //! let P = R + rho * cos(theta) * N;   // any scalar or vector expression
 //! ```
 //!
@@ -75,13 +76,14 @@ fn end_of(src: &str, message: String) -> Located {
     }
 }
 
-const DECLARATIONS: [&str; 6] = [
+const DECLARATIONS: [&str; 7] = [
     "variable",
     "parameter",
     "function",
     "integral",
     "frame",
     "fixed",
+    "with_derivative",
 ];
 const VECTOR_BUILTINS: [&str; 4] = ["vector", "dot", "cross", "norm"];
 const OTHER_BUILTINS: [&str; 4] = ["diff", "sqrt", "powi", "powf"];
@@ -340,13 +342,23 @@ impl Builder {
             }
             "fixed" => {
                 arity(3)?;
-                self.need_frame(call.span())?;
+                let of = self.need_frame(call.span())?.var;
                 let c = [
                     self.scalar(args[0])?,
                     self.scalar(args[1])?,
                     self.scalar(args[2])?,
                 ];
-                Value::Vector(Vector { c, fixed: true })
+                let zero = self.g().num(0.0);
+                let value = Value::Vector(Vector::new(c));
+                let derivative = Value::Vector(Vector::new([zero; 3]));
+                self.with_derivative(name, of, value, derivative, call.span())?
+            }
+            "with_derivative" => {
+                arity(3)?;
+                let of = self.variable_arg(args[0])?;
+                let value = self.expr(args[1])?;
+                let derivative = self.expr(args[2])?;
+                self.with_derivative(name, of, value, derivative, call.span())?
             }
             "frame" => {
                 return Err(at(
@@ -357,6 +369,91 @@ impl Builder {
             _ => unreachable!("declaration names are listed in DECLARATIONS"),
         };
         Ok(value)
+    }
+
+    /// A function of `of` with a known value and a declared derivative; a vector becomes one
+    /// defined symbol per non-constant component, with the frame rotation taken out of its rate.
+    fn with_derivative(
+        &mut self,
+        name: &str,
+        of: SymId,
+        value: Value,
+        derivative: Value,
+        span: Span,
+    ) -> Result<Value> {
+        let parts: Vec<Id> = match value {
+            Value::Scalar(v) => vec![v],
+            Value::Vector(v) => v.c.to_vec(),
+        };
+        for &p in &parts {
+            self.check_depends_only_on(p, of, span)?;
+        }
+        match (value, derivative) {
+            (Value::Scalar(v), Value::Scalar(d)) => {
+                let sym = self.g().defined(name, of, v);
+                self.g().set_defined_derivative(sym, d);
+                Ok(Value::Scalar(self.g().sym(sym)))
+            }
+            (Value::Vector(v), Value::Vector(d)) => {
+                let frame = self.need_frame(span)?.clone();
+                let mut atoms = v.c;
+                let mut syms = [None; 3];
+                for j in 0..3 {
+                    if self.model.graph.as_num(v.c[j]).is_none() {
+                        let label = format!("{name}.{}", frame.names[j]);
+                        let sym = self.g().defined(&label, of, v.c[j]);
+                        syms[j] = Some(sym);
+                        atoms[j] = self.g().sym(sym);
+                    }
+                }
+                let rotation = frame.rotation(self.g(), atoms, of);
+                for j in 0..3 {
+                    let rate = self.g().sub(d.c[j], rotation[j]);
+                    match syms[j] {
+                        Some(sym) => self.g().set_defined_derivative(sym, rate),
+                        None => {
+                            let rate = self.g().simplify(rate);
+                            if self.model.graph.as_num(rate) != Some(0.0) {
+                                return Err(at(
+                                    span,
+                                    format!(
+                                        "the {} component is constant, but the declared derivative changes it",
+                                        frame.names[j]
+                                    ),
+                                ));
+                            }
+                        }
+                    }
+                }
+                Ok(Value::Vector(Vector::new(atoms)))
+            }
+            _ => Err(at(
+                span,
+                "the value and its derivative must both be scalars or both be vectors",
+            )),
+        }
+    }
+
+    /// Checks that `value` does not change with any variable other than `of`.
+    fn check_depends_only_on(&mut self, value: Id, of: SymId, span: Span) -> Result<()> {
+        for w in self.model.variables() {
+            if w == of {
+                continue;
+            }
+            let d = self.g().diff(value, w);
+            let d = self.g().simplify(d);
+            if self.model.graph.as_num(d) != Some(0.0) {
+                let (a, b) = (
+                    self.model.graph.symbol(of).name.clone(),
+                    self.model.graph.symbol(w).name.clone(),
+                );
+                return Err(at(
+                    span,
+                    format!("this is declared a function of `{a}` only, but it changes with `{b}`"),
+                ));
+            }
+        }
+        Ok(())
     }
 
     fn frame_declaration(&mut self, slice: &syn::PatSlice, init: &Expr, line: usize) -> Result<()> {

@@ -19,6 +19,13 @@ pub enum SymbolKind {
     /// A symbol whose derivative in `of` is the expression `derivative` (for example an arc
     /// length `lambda` with `lambda' = alpha`).
     Integral { of: SymId, derivative: Id },
+    /// A named function of `of` with a known `value` and a declared `derivative` in `of` (zero in
+    /// other variables). The simplifier treats it as an atom; evaluation and emission use `value`.
+    Defined {
+        of: SymId,
+        value: Id,
+        derivative: Id,
+    },
 }
 
 /// An entry of the symbol table.

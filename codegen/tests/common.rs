@@ -3,7 +3,8 @@
 use peristome_codegen::{Id, Model};
 
 /// Symbols every text case may use: variables `x`, `y`; parameters `a`, `b`, `c`; functions
-/// `u(x)`, `w(x)`.
+/// `u(x)`, `w(x)`; an integral `l` with `l' = a u`; `q = a x^2 + sin x` with a declared
+/// derivative.
 pub const PREAMBLE: &str = "
 let x = variable();
 let y = variable();
@@ -12,6 +13,8 @@ let b = parameter();
 let c = parameter();
 let u = function(x);
 let w = function(x);
+let l = integral(x, a * u);
+let q = with_derivative(x, a * x.powi(2) + sin(x), 2.0 * a * x + cos(x));
 ";
 
 /// Parses `exprs` after the preamble and returns the model with the ids of `e0, e1, ...`.

@@ -57,6 +57,9 @@ fn error_table() {
         ("let x = variable();\nlet y = std::f64::consts::NOPE;", 2, 9, "unknown path"),
         ("let x = variable();\nlet y = !x;", 2, 9, "only unary minus"),
         ("let y;", 1, 1, "needs a value"),
+        ("let x = variable();\nlet y = variable();\nlet q = with_derivative(x, x * y, y);", 3, 9, "changes with `y`"),
+        ("let x = variable();\nlet [T, N, B] = frame(x, [[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 0.0]]);\nlet R = with_derivative(x, vector(x, 0.0, 0.0), T);", 3, 9, "the N component is constant"),
+        ("let x = variable();\nlet [T, N, B] = frame(x, [[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 0.0]]);\nlet R = with_derivative(x, x, T);", 3, 9, "both be scalars or both be vectors"),
         ("let (a, b) = (1.0, 2.0);", 1, 5, "expected a plain name"),
     ];
     for &(src, line, column, fragment) in cases {
