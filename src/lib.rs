@@ -1,1 +1,7 @@
+//! peristome: mechanics of prey capture on the peristome of Nepenthes pitcher plants.
+//!
+//! The root crate joins the build-time generator (`peristome-codegen`, run by `build.rs`) and the
+//! runtime (`peristome-runtime`): it includes the kernels generated from `models/*.model`.
 
+pub mod generated;
+pub mod models;

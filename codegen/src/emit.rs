@@ -102,6 +102,7 @@ pub fn emit(g: &Graph, module: &Module) -> Result<Emitted, EmitError> {
     let file = quote! {
         /// Values of the symbols the kernels read (variables passed as arguments excluded).
         #[derive(Clone, Copy, Debug, Default, PartialEq)]
+        #[allow(non_snake_case)] // Model names such as `Theta` are kept as written.
         pub struct #input_type { #(#fields)* }
 
         /// The fields of the inputs struct, in declaration order.
@@ -251,7 +252,7 @@ fn emit_kernel(
         #[doc = ""]
         #[doc = #counts]
         #[inline]
-        #[allow(clippy::approx_constant, clippy::too_many_lines, clippy::let_and_return)]
+        #[allow(clippy::approx_constant, clippy::too_many_lines, clippy::let_and_return, non_snake_case)]
         pub fn #fn_name(#inp: &#input_type, #(#args),*) -> #out_type {
             #(#lets)*
             #out_type { #(#inits)* }

@@ -1,0 +1,110 @@
+//! One-call entry points: model text in, formatted Rust and op counts out (used by the build
+//! script and by `peristome codegen`).
+
+use crate::emit::{emit, EmitError, Emitted, Kernel, Module};
+use crate::lower::{OpCount, Program};
+use crate::mechanics::{Surface, SurfaceError};
+use crate::model::{BindingKind, Model, Value};
+use crate::parse::ParseError;
+
+/// Why a model file could not be turned into code.
+#[derive(Debug, thiserror::Error)]
+pub enum GenerateError {
+    #[error(transparent)]
+    Parse(#[from] ParseError),
+    #[error("{file}: {reason}")]
+    Surface { file: String, reason: SurfaceError },
+    #[error("{file}: {reason}")]
+    Emit { file: String, reason: EmitError },
+}
+
+/// Generated code with its reports.
+#[derive(Clone, Debug)]
+pub struct Generated {
+    pub emitted: Emitted,
+    /// Op count of the target set (G_ij, P_s x P_theta, Euler-Lagrange right-hand sides), for
+    /// surface models.
+    pub target: Option<OpCount>,
+    /// Nodes in the DAG after derivation and simplification.
+    pub nodes: usize,
+}
+
+fn header(file: &str) -> String {
+    format!("Generated from {file} by peristome-codegen.")
+}
+
+/// The surface kernels of a model file (see [`Surface`]).
+pub fn surface_module(src: &str, file: &str) -> Result<Generated, GenerateError> {
+    let mut model = Model::parse(src, file)?;
+    let surface = Surface::derive(&mut model).map_err(|reason| GenerateError::Surface {
+        file: file.to_string(),
+        reason,
+    })?;
+    let module = surface.module(&header(file));
+    let emitted = emit(&model.graph, &module).map_err(|reason| GenerateError::Emit {
+        file: file.to_string(),
+        reason,
+    })?;
+    let target = count(&model, &surface.target_kernel());
+    Ok(Generated {
+        emitted,
+        target: Some(target),
+        nodes: model.graph.len(),
+    })
+}
+
+/// Every scalar definition of a model (vectors by their frame components) as one kernel of all
+/// the model's variables: for inspecting models that are not surfaces.
+pub fn bindings_module(src: &str, file: &str) -> Result<Generated, GenerateError> {
+    let mut model = Model::parse(src, file)?;
+    let mut outputs = Vec::new();
+    let frame_names = model.frame.as_ref().map(|f| f.names.clone());
+    for b in model.bindings() {
+        if b.kind != BindingKind::Definition {
+            continue;
+        }
+        match (b.value, &frame_names) {
+            (Value::Scalar(id), _) => outputs.push((b.name.clone(), id)),
+            (Value::Vector(v), Some(names)) => {
+                for (n, c) in names.iter().zip(v.c) {
+                    outputs.push((format!("{}_{}", b.name, n), c));
+                }
+            }
+            (Value::Vector(_), None) => {}
+        }
+    }
+    let mut simp = crate::Simplifier::new();
+    for (_, id) in &mut outputs {
+        *id = simp.simplify(&mut model.graph, *id);
+    }
+    let module = Module {
+        header: header(file),
+        input_type: "Inputs".into(),
+        kernels: vec![Kernel {
+            name: "bindings".into(),
+            output_type: "Bindings".into(),
+            doc: "Every definition of the model.".into(),
+            args: model.variables(),
+            outputs,
+        }],
+    };
+    let emitted = emit(&model.graph, &module).map_err(|reason| GenerateError::Emit {
+        file: file.to_string(),
+        reason,
+    })?;
+    Ok(Generated {
+        emitted,
+        target: None,
+        nodes: model.graph.len(),
+    })
+}
+
+fn count(model: &Model, kernel: &Kernel) -> OpCount {
+    let mut program = Program::new();
+    let roots: Vec<_> = kernel
+        .outputs
+        .iter()
+        .map(|(_, id)| program.lower(&model.graph, *id))
+        .collect();
+    program.count(&roots)
+}

@@ -1,0 +1,30 @@
+//! Golden copy of the generated code of the torus model: fails when the committed snapshot is
+//! stale; `PERISTOME_BLESS=1 cargo test --test golden` rewrites it after an intended change.
+
+use std::path::Path;
+
+#[test]
+fn torus_kernels_match_the_committed_snapshot() {
+    let src = std::fs::read_to_string("models/torus.model").expect("torus model");
+    let generated =
+        peristome_codegen::surface_module(&src, "models/torus.model").expect("generates");
+    let golden = Path::new("tests/golden/torus.rs");
+    if std::env::var_os("PERISTOME_BLESS").is_some() {
+        std::fs::write(golden, &generated.emitted.code).expect("writes snapshot");
+        return;
+    }
+    let committed =
+        std::fs::read_to_string(golden).expect("snapshot exists (run with PERISTOME_BLESS=1)");
+    assert!(
+        committed == generated.emitted.code,
+        "tests/golden/torus.rs is stale: rerun with PERISTOME_BLESS=1 if the change is intended"
+    );
+}
+
+#[test]
+fn generation_is_byte_identical_across_runs() {
+    let src = include_str!("../models/peristome.model");
+    let a = peristome_codegen::surface_module(src, "models/peristome.model").unwrap();
+    let b = peristome_codegen::surface_module(src, "models/peristome.model").unwrap();
+    assert_eq!(a.emitted.code, b.emitted.code);
+}
