@@ -59,7 +59,7 @@ proptest! {
     #[test]
     fn cartesian_position_matches_frame_components(surf in surfaces(), s in 0.05..3.1f64, theta in -1.3..2.3f64) {
         let p = k::position(&surf.jets(s), s, theta);
-        let c = surf.to_cartesian(s, [p.p_t, p.p_n, p.p_b]);
+        let c = surf.cartesian(s, [p.p_t, p.p_n, p.p_b]);
         for (a, b) in c.iter().zip([p.x, p.y, p.z]) {
             prop_assert!((a - b).abs() < 1e-13);
         }
@@ -72,8 +72,8 @@ proptest! {
         let ps_fd = d4(|u| position(&surf, u, theta), s, h);
         let pt_fd = d4(|v| position(&surf, s, v), theta, h);
         let t = k::tangents(&jets, s, theta);
-        let ps = surf.to_cartesian(s, [t.ps_t, t.ps_n, t.ps_b]);
-        let pt = surf.to_cartesian(s, [t.pt_t, t.pt_n, t.pt_b]);
+        let ps = surf.cartesian(s, [t.ps_t, t.ps_n, t.ps_b]);
+        let pt = surf.cartesian(s, [t.pt_t, t.pt_n, t.pt_b]);
         let scale = dot(ps_fd, ps_fd).sqrt();
         for i in 0..3 {
             prop_assert!(close(ps[i], ps_fd[i], scale, 1e-7), "P_s[{i}]: {} vs {}", ps[i], ps_fd[i]);
@@ -88,7 +88,7 @@ proptest! {
         let area = dot(c, c).sqrt();
         prop_assert!(close(m.sqrt_det, area, area, 1e-7));
         let n = k::normal(&jets, s, theta);
-        let nc = surf.to_cartesian(s, [n.n_t, n.n_n, n.n_b]);
+        let nc = surf.cartesian(s, [n.n_t, n.n_n, n.n_b]);
         for i in 0..3 {
             prop_assert!((nc[i] - c[i] / area).abs() < 1e-7, "n[{i}]: {} vs {}", nc[i], c[i] / area);
         }

@@ -154,7 +154,7 @@ impl Surface {
     }
 
     /// A frame-component vector at `s` in Cartesian coordinates.
-    pub fn to_cartesian(&self, s: f64, v: [f64; 3]) -> [f64; 3] {
+    pub fn cartesian(&self, s: f64, v: [f64; 3]) -> [f64; 3] {
         let f = self.frame(s);
         std::array::from_fn(|i| v[0] * f[0][i] + v[1] * f[1][i] + v[2] * f[2][i])
     }
