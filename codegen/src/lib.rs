@@ -26,7 +26,7 @@ pub use frame::{Frame, Vector};
 pub use generate::{bindings_module, surface_module, GenerateError, Generated};
 pub use graph::Graph;
 pub use interp::Env;
-pub use lower::{OpCount, Program};
+pub use lower::{Checkpoint, OpCount, Program};
 pub use mechanics::{Surface, SurfaceError};
 pub use model::{Binding, BindingKind, Model, Value};
 pub use node::{Func, Id, Node, Num, SymId};

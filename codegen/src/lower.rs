@@ -29,11 +29,20 @@ pub enum Op {
 }
 
 /// A straight-line program and the DAG nodes it was lowered from.
-#[derive(Default, Debug)]
+#[derive(Clone, Default, Debug)]
 pub struct Program {
     ops: Vec<Op>,
     memo: HashMap<Op, Value>,
     lowered: HashMap<Id, Value>,
+    /// DAG nodes lowered since the program was created, in order (for [`Program::rollback`]).
+    lowered_log: Vec<Id>,
+}
+
+/// A point to return to with [`Program::rollback`].
+#[derive(Clone, Copy, Debug)]
+pub struct Checkpoint {
+    ops: usize,
+    lowered: usize,
 }
 
 /// Operation counts of a program, counted as `sympy.count_ops` counts them: each binary
@@ -100,7 +109,40 @@ impl Program {
         self.ops[v.0 as usize]
     }
 
+    /// The current state, to measure what lowering more would add and to undo it.
+    pub fn checkpoint(&self) -> Checkpoint {
+        Checkpoint {
+            ops: self.ops.len(),
+            lowered: self.lowered_log.len(),
+        }
+    }
+
+    /// Operations added since `c` (every one of them is needed by what was lowered since).
+    pub fn added_since(&self, c: Checkpoint) -> usize {
+        self.ops[c.ops..]
+            .iter()
+            .filter(|op| !matches!(op, Op::Input(_) | Op::Const(_)))
+            .count()
+    }
+
+    /// Forgets everything lowered since `c`.
+    pub fn rollback(&mut self, c: Checkpoint) {
+        for op in self.ops.drain(c.ops..) {
+            self.memo.remove(&op);
+        }
+        for id in self.lowered_log.drain(c.lowered..) {
+            self.lowered.remove(&id);
+        }
+    }
+
     fn push(&mut self, op: Op) -> Value {
+        // Commutative operations get their operands in a fixed order, so that `a * b` and
+        // `b * a` are one value.
+        let op = match op {
+            Op::Add(a, b) if b < a => Op::Add(b, a),
+            Op::Mul(a, b) if b < a => Op::Mul(b, a),
+            other => other,
+        };
         if let Some(&v) = self.memo.get(&op) {
             return v;
         }
@@ -134,17 +176,9 @@ impl Program {
                 Some(value) => self.lower(g, value),
                 None => self.push(Op::Input(*s)),
             },
-            Node::Add(ts) => {
-                let ts = ts.to_vec();
-                self.lower_sum(g, &ts)
-            }
-            Node::Mul(_) => {
-                let (negative, v) = self.lower_term(g, id);
-                if negative {
-                    self.push(Op::Neg(v))
-                } else {
-                    v
-                }
+            Node::Add(_) | Node::Mul(_) => {
+                let (k, v) = self.lower_scaled(g, id);
+                self.scale(k, v)
             }
             Node::Pow([b, e]) => match g.as_num(*e) {
                 Some(k) if k < 0.0 => {
@@ -169,16 +203,99 @@ impl Program {
             }
         };
         self.lowered.insert(id, v);
+        self.lowered_log.push(id);
         v
     }
 
-    /// A sum: positive terms added first, negative ones subtracted.
-    fn lower_sum(&mut self, g: &Graph, terms: &[Id]) -> Value {
-        let signed: Vec<(bool, Value)> = terms.iter().map(|&t| self.lower_term(g, t)).collect();
-        let mut positives = signed.iter().filter(|(n, _)| !n).map(|&(_, v)| v);
-        let negatives = signed.iter().filter(|(n, _)| *n).map(|&(_, v)| v);
-        let mut acc = positives.next();
-        for v in positives {
+    /// `k * v` (`v = None` stands for 1).
+    fn scale(&mut self, k: f64, v: Option<Value>) -> Value {
+        let Some(v) = v else {
+            return self.signed_constant(k);
+        };
+        let magnitude = if k.abs() == 1.0 {
+            v
+        } else {
+            let c = self.constant(k.abs());
+            self.push(Op::Mul(c, v))
+        };
+        if k < 0.0 {
+            self.push(Op::Neg(magnitude))
+        } else {
+            magnitude
+        }
+    }
+
+    fn signed_constant(&mut self, k: f64) -> Value {
+        let c = self.constant(k.abs());
+        if k < 0.0 {
+            self.push(Op::Neg(c))
+        } else {
+            c
+        }
+    }
+
+    /// A node as a numeric factor times a value (`None` for a pure number): the coefficient of
+    /// a product, and the common numeric content of a sum, are pulled out so that enclosing
+    /// products can fold them (`0.5 * (2 a + 2 b)` costs one addition).
+    fn lower_scaled(&mut self, g: &Graph, id: Id) -> (f64, Option<Value>) {
+        match g.node(id) {
+            Node::Num(n) => (n.get(), None),
+            Node::Mul(fs) => {
+                let fs = fs.to_vec();
+                let (c, rest) = match g.as_num(fs[0]) {
+                    Some(c) => (c, &fs[1..]),
+                    None => (1.0, &fs[..]),
+                };
+                let (k, v) = self.lower_product(g, rest);
+                (c * k, Some(v))
+            }
+            Node::Add(ts) => {
+                let ts = ts.to_vec();
+                let (k, v) = self.lower_sum(g, &ts);
+                (k, Some(v))
+            }
+            _ => (1.0, Some(self.lower(g, id))),
+        }
+    }
+
+    /// A sum as `content * (sum of terms / content)`, with the content chosen to leave the
+    /// fewest coefficient multiplications; positive terms are added first, negative ones
+    /// subtracted, each group in value order.
+    fn lower_sum(&mut self, g: &Graph, terms: &[Id]) -> (f64, Value) {
+        let parts: Vec<(f64, Option<Value>)> =
+            terms.iter().map(|&t| self.lower_scaled(g, t)).collect();
+        let muls = |content: f64| {
+            parts
+                .iter()
+                .filter(|(c, _)| (c / content).abs() != 1.0)
+                .count()
+                + usize::from(content.abs() != 1.0)
+        };
+        let mut content = 1.0;
+        for (c, _) in &parts {
+            let candidate = c.abs();
+            if candidate != 0.0 && muls(candidate) < muls(content) {
+                content = candidate;
+            }
+        }
+        if parts.iter().all(|(c, _)| *c < 0.0) {
+            content = -content;
+        }
+        let mut positives = Vec::new();
+        let mut negatives = Vec::new();
+        for (c, v) in &parts {
+            let k = c / content;
+            let magnitude = self.scale(k.abs(), *v);
+            if k < 0.0 {
+                negatives.push(magnitude);
+            } else {
+                positives.push(magnitude);
+            }
+        }
+        positives.sort();
+        negatives.sort();
+        let mut acc = positives.first().copied();
+        for &v in positives.iter().skip(1) {
             acc = Some(self.push(Op::Add(acc.expect("set"), v)));
         }
         for v in negatives {
@@ -187,53 +304,94 @@ impl Program {
                 Some(a) => self.push(Op::Sub(a, v)),
             });
         }
-        acc.expect("a sum has terms")
+        (content, acc.expect("a sum has terms"))
     }
 
-    /// A term as a sign and a magnitude (the coefficient's absolute value folded in).
-    fn lower_term(&mut self, g: &Graph, id: Id) -> (bool, Value) {
-        match g.node(id) {
-            Node::Num(n) => {
-                let c = n.get();
-                (c < 0.0, self.constant(c.abs()))
-            }
-            Node::Mul(fs) => {
-                let fs = fs.to_vec();
-                let (c, rest) = match g.as_num(fs[0]) {
-                    Some(c) => (c, &fs[1..]),
-                    None => (1.0, &fs[..]),
-                };
-                (c < 0.0, self.lower_product(g, rest, c.abs()))
-            }
-            _ => (false, self.lower(g, id)),
-        }
-    }
-
-    /// `coefficient * factors` as `num / den`, the coefficient leading the numerator.
-    fn lower_product(&mut self, g: &Graph, factors: &[Id], coefficient: f64) -> Value {
-        let mut num: Option<Value> = (coefficient != 1.0).then(|| self.constant(coefficient));
-        let mut den: Option<Value> = None;
+    /// A product of factors without its numeric coefficient, as `(content, num / den)`: the
+    /// content is what the sum factors contribute (see [`Program::lower_scaled`]). Integer powers with a common factor are taken together (`a^2 b^2 = (a b)^2`, with
+    /// `exp(2 u) = exp(u)^2`), and operands are multiplied in value order so that equal
+    /// partial products are shared.
+    fn lower_product(&mut self, g: &Graph, factors: &[Id]) -> (f64, Value) {
+        let mut coefficient = 1.0;
+        let mut num: Vec<Value> = Vec::new();
+        let mut den: Vec<Value> = Vec::new();
+        let mut powers: Vec<(bool, Power)> = Vec::new();
         for &f in factors {
-            let (slot, v) = match g.node(f) {
-                Node::Pow([b, e]) if g.as_num(*e).is_some_and(|k| k < 0.0) => {
-                    let k = -g.as_num(*e).expect("checked");
-                    (&mut den, self.lower_power(g, *b, k))
-                }
-                _ => (&mut num, self.lower(g, f)),
-            };
-            *slot = Some(match *slot {
-                None => v,
-                Some(acc) => self.push(Op::Mul(acc, v)),
-            });
-        }
-        match (num, den) {
-            (Some(n), None) => n,
-            (n, Some(d)) => {
-                let n = n.unwrap_or_else(|| self.constant(1.0));
-                self.push(Op::Div(n, d))
+            if let Some(p) = integer_power(g, f) {
+                powers.push(p);
+            } else if let Node::Add(ts) = g.node(f) {
+                let ts = ts.to_vec();
+                let (k, v) = self.lower_sum(g, &ts);
+                coefficient *= k;
+                num.push(v);
+            } else {
+                num.push(self.lower(g, f));
             }
-            (None, None) => self.constant(1.0),
         }
+        for negative in [false, true] {
+            let group: Vec<Power> = powers
+                .iter()
+                .filter(|(n, _)| *n == negative)
+                .map(|(_, p)| *p)
+                .collect();
+            let slot = if negative { &mut den } else { &mut num };
+            let common = group.iter().fold(0, |acc, p| gcd(acc, p.n));
+            if group.len() >= 2 && common >= 2 {
+                let inner: Vec<Value> = group
+                    .iter()
+                    .map(|p| self.lower_power_base(g, p, p.n / common))
+                    .collect();
+                let inner = self.product(inner);
+                slot.push(self.powi(inner, common));
+            } else {
+                for p in &group {
+                    let v = self.lower_power_base(g, p, p.n);
+                    slot.push(v);
+                }
+            }
+        }
+        let num = if num.is_empty() {
+            self.constant(1.0)
+        } else {
+            self.product(num)
+        };
+        if den.is_empty() {
+            (coefficient, num)
+        } else {
+            let d = self.product(den);
+            (coefficient, self.push(Op::Div(num, d)))
+        }
+    }
+
+    /// The product of values, multiplied in value order.
+    fn product(&mut self, mut values: Vec<Value>) -> Value {
+        values.sort();
+        let mut acc = values[0];
+        for &v in &values[1..] {
+            acc = self.push(Op::Mul(acc, v));
+        }
+        acc
+    }
+
+    fn powi(&mut self, base: Value, n: u32) -> Value {
+        match n {
+            0 => self.constant(1.0),
+            1 => base,
+            n => self.push(Op::Powi(base, n)),
+        }
+    }
+
+    /// `base^k` for a factor recognised by [`integer_power`].
+    fn lower_power_base(&mut self, g: &Graph, p: &Power, k: u32) -> Value {
+        let base = match p.base {
+            PowerBase::Node(b) => self.lower(g, b),
+            PowerBase::ExpOf(product, sign) => {
+                let (k, arg) = self.lower_product(g, factors_of(g, product));
+                let arg = self.scale(k * sign, Some(arg));
+                self.push(Op::Call(Func::Exp, arg))
+            }
+        };
+        self.powi(base, k)
     }
 
     /// `b^k` for a positive numeric exponent.
@@ -295,6 +453,74 @@ impl Program {
             }
         }
         c
+    }
+}
+
+/// The base of an integer power found in a product.
+#[derive(Clone, Copy, Debug)]
+enum PowerBase {
+    Node(Id),
+    /// `exp(c * rest)` seen as `exp(c / n * rest)^n`: the product node and the coefficient
+    /// left in the argument.
+    ExpOf(Id, f64),
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Power {
+    base: PowerBase,
+    n: u32,
+}
+
+/// A factor `b^n` or `b^-n` with integer n >= 2, or `exp(n u)`: `(is it in the denominator, power)`.
+fn integer_power(g: &Graph, f: Id) -> Option<(bool, Power)> {
+    match g.node(f) {
+        Node::Pow([b, e]) => {
+            let k = g.as_num(*e)?;
+            if k.fract() != 0.0 || k.abs() < 2.0 || k.abs() > 64.0 {
+                return None;
+            }
+            Some((
+                k < 0.0,
+                Power {
+                    base: PowerBase::Node(*b),
+                    n: k.abs() as u32,
+                },
+            ))
+        }
+        Node::Call(Func::Exp, args) => {
+            let Node::Mul(fs) = g.node(args[0]) else {
+                return None;
+            };
+            let c = g.as_num(fs[0])?;
+            if c.fract() != 0.0 || c.abs() < 2.0 || c.abs() > 8.0 {
+                return None;
+            }
+            Some((
+                false,
+                Power {
+                    base: PowerBase::ExpOf(args[0], c.signum()),
+                    n: c.abs() as u32,
+                },
+            ))
+        }
+        _ => None,
+    }
+}
+
+/// The factors of a product node after its numeric coefficient.
+fn factors_of(g: &Graph, product: Id) -> &[Id] {
+    match g.node(product) {
+        Node::Mul(fs) if g.as_num(fs[0]).is_some() => &fs[1..],
+        Node::Mul(fs) => fs,
+        _ => &[],
+    }
+}
+
+fn gcd(a: u32, b: u32) -> u32 {
+    if b == 0 {
+        a
+    } else {
+        gcd(b, a % b)
     }
 }
 

@@ -98,16 +98,23 @@ impl Surface {
         let g = &mut model.graph;
         let u_dot = g.parameter(&names[0]);
         let v_dot = g.parameter(&names[1]);
+        // One simplifier for everything: what is committed is computed anyway, so later
+        // choices are costed against it (tangents before the metric, the metric before its
+        // derivatives).
         let mut simp = Simplifier::new();
-        let mut sv =
-            |g: &mut crate::Graph, x: Vector| Vector::new(x.c.map(|c| simp.simplify(g, c)));
-        let position = sv(g, p);
+        let position = Vector::new(p.c.map(|c| simp.simplify(g, c)));
         let p_u = g.vdiff(position, u, &frame);
-        let p_u = sv(g, p_u);
+        let p_u = Vector::new(p_u.c.map(|c| simp.simplify(g, c)));
         let p_v = g.vdiff(position, v, &frame);
-        let p_v = sv(g, p_v);
-        let mut simp = Simplifier::new();
-        let mut s = |g: &mut crate::Graph, x: Id| simp.simplify(g, x);
+        let p_v = Vector::new(p_v.c.map(|c| simp.simplify(g, c)));
+        for c in p_u.c.iter().chain(&p_v.c) {
+            simp.commit(g, *c);
+        }
+        let mut s = |g: &mut crate::Graph, x: Id| {
+            let x = simp.simplify(g, x);
+            simp.commit(g, x);
+            x
+        };
         let cartesian = axes.map(|a| {
             let d = g.dot(position, a);
             s(g, d)

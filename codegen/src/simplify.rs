@@ -1,20 +1,26 @@
 //! Simplification by measured op counts: bottom-up, each sum or product is also tried in
 //! expanded form (one level of distribution, so that the canonical constructors can cancel
-//! terms and apply the Pythagorean identity), and the cheaper form is kept.
+//! terms and apply the Pythagorean identity), and the cheaper form is kept. "Cheaper" is the
+//! number of operations that lowering the form would add to a context program holding what is
+//! computed anyway (common subexpressions already paid for are free).
 
 use std::collections::HashMap;
 
 use crate::graph::Graph;
+use crate::lower::Program;
 use crate::node::{Id, Node};
 
 /// Largest number of terms one expansion may produce; larger expansions are not tried.
 const MAX_EXPANDED_TERMS: usize = 96;
 
-/// Memo tables for [`Graph::simplify`]; reuse one across outputs that share subexpressions.
+/// Memo tables for [`Graph::simplify`] and the context program costs are measured against;
+/// reuse one across outputs that share subexpressions, and [`Simplifier::commit`] what will be
+/// computed anyway.
 #[derive(Default)]
 pub struct Simplifier {
     simplified: HashMap<Id, Id>,
     cost: HashMap<Id, f64>,
+    context: Program,
 }
 
 impl Simplifier {
@@ -43,6 +49,20 @@ impl Simplifier {
         total
     }
 
+    /// Operations that computing `id` adds to the context program.
+    pub fn cost(&mut self, g: &Graph, id: Id) -> usize {
+        let c = self.context.checkpoint();
+        self.context.lower(g, id);
+        let n = self.context.added_since(c);
+        self.context.rollback(c);
+        n
+    }
+
+    /// Adds `id` to the context: later costs treat it, and its subexpressions, as computed.
+    pub fn commit(&mut self, g: &Graph, id: Id) {
+        self.context.lower(g, id);
+    }
+
     /// Simplifies `id`, returning an equal expression that is no more costly.
     pub fn simplify(&mut self, g: &mut Graph, id: Id) -> Id {
         if let Some(&s) = self.simplified.get(&id) {
@@ -69,13 +89,19 @@ impl Simplifier {
             }
         };
         let mut best = rebuilt;
+        let mut best_cost = None;
         if let Some(expanded) = expand_one_level(g, rebuilt) {
-            if self.tree_cost(g, expanded) < self.tree_cost(g, best) {
+            let (e, r) = (self.cost(g, expanded), self.cost(g, rebuilt));
+            if e < r {
                 best = expanded;
             }
+            best_cost = Some(e.min(r));
         }
-        if best != id && self.tree_cost(g, best) > self.tree_cost(g, id) {
-            best = id;
+        if best != id {
+            let best_cost = best_cost.unwrap_or_else(|| self.cost(g, best));
+            if best_cost > self.cost(g, id) {
+                best = id;
+            }
         }
         self.simplified.insert(id, best);
         self.simplified.insert(best, best);

@@ -44,7 +44,7 @@ proptest! {
         let env = env(&m, x, y, a);
         let (got, want) = (m.graph.eval(simple, &env), m.graph.eval(id, &env));
         prop_assert!(close(got, want, 1e-9), "{}: simplified {got} vs {want}", e.text());
-        prop_assert!(s.tree_cost(&m.graph, simple) <= s.tree_cost(&m.graph, id));
+        prop_assert!(s.cost(&m.graph, simple) <= s.cost(&m.graph, id));
     }
 
     #[test]
