@@ -28,3 +28,15 @@ fn generation_is_byte_identical_across_runs() {
     let b = peristome_codegen::surface_module(src, "models/peristome.model").unwrap();
     assert_eq!(a.emitted.code, b.emitted.code);
 }
+
+#[test]
+fn peristome_target_set_stays_within_400_operations() {
+    // G11, G12, G22, P_s x P_theta and the two Euler-Lagrange right-hand sides, after CSE,
+    // counted as sympy.count_ops counts. The target; a regression here is a real one.
+    let src = include_str!("../models/peristome.model");
+    let generated = peristome_codegen::surface_module(src, "models/peristome.model").unwrap();
+    let target = generated
+        .target
+        .expect("surface models report the target set");
+    assert!(target.total() <= 400, "target set grew to {target}");
+}

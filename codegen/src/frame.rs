@@ -113,16 +113,37 @@ impl Graph {
     /// when `var` is the frame's variable.
     pub fn vdiff(&mut self, a: Vector, var: SymId, frame: &Frame) -> Vector {
         let mut c: [Vec<Id>; 3] = std::array::from_fn(|i| vec![self.diff(a.c[i], var)]);
+        // The rotation terms again, multiplied into the terms of sum components, so that they
+        // can cancel against the components' own derivatives (R' = alpha T, say).
+        let mut spread = c.clone();
         if var == frame.var {
             for i in 0..3 {
-                for (j, cj) in c.iter_mut().enumerate() {
+                for j in 0..3 {
                     let r = frame.rates[i][j];
-                    if self.as_num(r) != Some(0.0) {
-                        cj.push(self.mul(&[a.c[i], r]));
+                    if self.as_num(r) == Some(0.0) {
+                        continue;
+                    }
+                    c[j].push(self.mul(&[a.c[i], r]));
+                    match self.node(a.c[i]).clone() {
+                        crate::Node::Add(terms) => {
+                            for t in terms.iter() {
+                                spread[j].push(self.mul(&[*t, r]));
+                            }
+                        }
+                        _ => spread[j].push(self.mul(&[a.c[i], r])),
                     }
                 }
             }
         }
-        Vector::new(std::array::from_fn(|j| self.add(&c[j])))
+        Vector::new(std::array::from_fn(|j| {
+            let plain = self.add(&c[j]);
+            let spread = self.add(&spread[j]);
+            let mut cost = crate::Simplifier::new();
+            if cost.cost(self, spread) < cost.cost(self, plain) {
+                spread
+            } else {
+                plain
+            }
+        }))
     }
 }

@@ -31,5 +31,5 @@ pub use mechanics::{Surface, SurfaceError};
 pub use model::{Binding, BindingKind, Model, Value};
 pub use node::{Func, Id, Node, Num, SymId};
 pub use parse::ParseError;
-pub use simplify::{expand_one_level, Simplifier};
+pub use simplify::{expand_one_level, factor_sum, Simplifier};
 pub use symbol::{Symbol, SymbolKind};

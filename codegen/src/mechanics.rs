@@ -146,6 +146,12 @@ impl Surface {
 
         // Christoffel terms of the first kind from derivatives of the metric.
         let half = g.num(0.5);
+        // e_z is constant, so dP_z/dq_i = P_i . e_z: reuses the tangents.
+        let pz = cartesian[2];
+        let pz_u = g.dot(p_u, axes[2]);
+        let pz_u = s(g, pz_u);
+        let pz_v = g.dot(p_v, axes[2]);
+        let pz_v = s(g, pz_v);
         let mut d = |g: &mut crate::Graph, x: Id, w: SymId| {
             let dx = g.diff(x, w);
             s(g, dx)
@@ -156,9 +162,6 @@ impl Surface {
         let g12_v = d(g, g12, v);
         let g22_u = d(g, g22, u);
         let g22_v = d(g, g22, v);
-        let pz = cartesian[2];
-        let pz_u = d(g, pz, u);
-        let pz_v = d(g, pz, v);
         let (ud, vd) = (g.sym(u_dot), g.sym(v_dot));
         let ud2 = g.pown(ud, 2.0);
         let vd2 = g.pown(vd, 2.0);
@@ -201,6 +204,24 @@ impl Surface {
         let kinetic = g.mul(&[half, kinetic]);
         let potential = g.mul(&[grav, pz]);
         let energy = g.add(&[kinetic, potential]);
+        // Common factors out, output by output, each costed against those before it.
+        let mut fac = Simplifier::new();
+        let mut f = |g: &mut crate::Graph, x: Id| {
+            let y = fac.factor(g, x);
+            fac.commit(g, y);
+            y
+        };
+        let p_u = Vector::new(p_u.c.map(|c| f(g, c)));
+        let p_v = Vector::new(p_v.c.map(|c| f(g, c)));
+        let [g11, g12, g22, sqrt_det] = [g11, g12, g22, sqrt_det].map(|x| f(g, x));
+        let cross = Vector::new(cross.c.map(|c| f(g, c)));
+        let normal = Vector::new(normal.c.map(|c| f(g, c)));
+        let [ez_n, friction] = [ez_n, friction].map(|x| f(g, x));
+        let rhs = [r1, r2].map(|x| f(g, x));
+        let accel = accel.map(|x| f(g, x));
+        let energy = f(g, energy);
+        let position = Vector::new(position.c.map(|c| f(g, c)));
+        let cartesian = cartesian.map(|x| f(g, x));
         Ok(Surface {
             u,
             v,
@@ -218,7 +239,7 @@ impl Surface {
             normal,
             ez_n,
             friction,
-            rhs: [r1, r2],
+            rhs,
             accel,
             energy,
         })

@@ -19,6 +19,7 @@ const MAX_EXPANDED_TERMS: usize = 96;
 #[derive(Default)]
 pub struct Simplifier {
     simplified: HashMap<Id, Id>,
+    factored: HashMap<Id, Id>,
     cost: HashMap<Id, f64>,
     context: Program,
 }
@@ -88,23 +89,65 @@ impl Simplifier {
                 g.call(*f, &args)
             }
         };
-        let mut best = rebuilt;
-        let mut best_cost = None;
+        let mut candidates = vec![rebuilt];
         if let Some(expanded) = expand_one_level(g, rebuilt) {
-            let (e, r) = (self.cost(g, expanded), self.cost(g, rebuilt));
-            if e < r {
-                best = expanded;
-            }
-            best_cost = Some(e.min(r));
+            candidates.push(expanded);
         }
-        if best != id {
-            let best_cost = best_cost.unwrap_or_else(|| self.cost(g, best));
-            if best_cost > self.cost(g, id) {
-                best = id;
+        if !candidates.contains(&id) {
+            candidates.push(id);
+        }
+        let mut best = rebuilt;
+        if candidates.len() > 1 {
+            let mut best_cost = usize::MAX;
+            for c in candidates {
+                let cost = self.cost(g, c);
+                if cost < best_cost || (cost == best_cost && c == rebuilt) {
+                    best = c;
+                    best_cost = cost;
+                }
             }
         }
         self.simplified.insert(id, best);
         self.simplified.insert(best, best);
+        best
+    }
+}
+
+impl Simplifier {
+    /// Takes common factors out of the sums of `id`, bottom-up, where that lowers the cost
+    /// (a final pass: factoring creates no cancellations, so it comes after simplification).
+    pub fn factor(&mut self, g: &mut Graph, id: Id) -> Id {
+        if let Some(&f) = self.factored.get(&id) {
+            return f;
+        }
+        let node = g.node(id).clone();
+        let rebuilt = match &node {
+            Node::Num(_) | Node::Sym(_) => id,
+            Node::Add(ts) => {
+                let ts: Vec<Id> = ts.iter().map(|&t| self.factor(g, t)).collect();
+                g.add(&ts)
+            }
+            Node::Mul(fs) => {
+                let fs: Vec<Id> = fs.iter().map(|&f| self.factor(g, f)).collect();
+                g.mul(&fs)
+            }
+            Node::Pow([b, e]) => {
+                let (b, e) = (self.factor(g, *b), self.factor(g, *e));
+                g.pow(b, e)
+            }
+            Node::Call(f, args) => {
+                let args: Vec<Id> = args.iter().map(|&a| self.factor(g, a)).collect();
+                g.call(*f, &args)
+            }
+        };
+        let mut best = rebuilt;
+        if let Node::Add(ts) = g.node(rebuilt).clone() {
+            let f = factor_sum(g, ts.to_vec());
+            if f != rebuilt && self.cost(g, f) < self.cost(g, rebuilt) {
+                best = f;
+            }
+        }
+        self.factored.insert(id, best);
         best
     }
 }
@@ -145,6 +188,52 @@ pub fn expand_one_level(g: &mut Graph, id: Id) -> Option<Id> {
         _ => return None,
     };
     Some(g.add(&terms))
+}
+
+/// Takes common factors out of a sum, greedily (the factor shared by most terms first, then
+/// recursively inside and outside the group): `a x + a y + b = a (x + y) + b`. A square counts
+/// as containing its base.
+pub fn factor_sum(g: &mut Graph, terms: Vec<Id>) -> Id {
+    let mut counts: std::collections::BTreeMap<Id, usize> = std::collections::BTreeMap::new();
+    let keys = |g: &Graph, t: Id| -> Vec<Id> {
+        let mut ks = Vec::new();
+        for f in g.factors(t) {
+            if g.as_num(f).is_some() {
+                continue;
+            }
+            ks.push(f);
+            if let Node::Pow([b, e]) = g.node(f) {
+                if g.as_num(*e).is_some_and(|k| k >= 2.0 && k.fract() == 0.0) {
+                    ks.push(*b);
+                }
+            }
+        }
+        ks.sort();
+        ks.dedup();
+        ks
+    };
+    for &t in &terms {
+        for k in keys(g, t) {
+            *counts.entry(k).or_insert(0) += 1;
+        }
+    }
+    let Some((&f, _)) = counts
+        .iter()
+        .filter(|(_, &n)| n >= 2)
+        .max_by_key(|(&k, &n)| (n, std::cmp::Reverse(k)))
+    else {
+        return g.add(&terms);
+    };
+    let (with, without): (Vec<Id>, Vec<Id>) = terms.iter().partition(|&&t| keys(g, t).contains(&f));
+    let inv = g.pown(f, -1.0);
+    let quotients: Vec<Id> = with.iter().map(|&t| g.mul(&[t, inv])).collect();
+    let inner = factor_sum(g, quotients);
+    let grouped = g.mul(&[f, inner]);
+    if without.is_empty() {
+        return grouped;
+    }
+    let rest = factor_sum(g, without);
+    g.add(&[grouped, rest])
 }
 
 /// Multiplies out the sum factors of one product term (integer powers of sums included).

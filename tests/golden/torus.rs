@@ -213,7 +213,7 @@ pub struct Accel {
 pub const ACCEL_INPUTS: &[&str] = &["a", "r", "phi", "g"];
 /// Accelerations (s'', theta'') of a point mass on the frictionless surface.
 ///
-/// Cost: 32 ops: 5 add, 14 mul, 2 div, 2 neg, 3 pow, 3 cos, 3 sin.
+/// Cost: 31 ops: 4 add, 14 mul, 2 div, 2 neg, 3 pow, 3 cos, 3 sin.
 #[inline]
 #[allow(
     clippy::approx_constant,
@@ -233,28 +233,27 @@ pub fn accel(inp: &Jets, s: f64, theta: f64, sdot: f64, thetadot: f64) -> Accel 
     let v8 = s.sin();
     let v9 = inp.phi.sin();
     let v10 = v8 * v9;
-    let v11 = v2 - inp.a;
-    let v12 = inp.g * v10;
-    let v13 = v11 * v12;
-    let v14 = v7 * 2.0;
-    let v15 = v14 - v13;
-    let v16 = v3 * v3;
-    let v17 = v15 / v16;
-    let v18 = -v17;
-    let v19 = sdot * sdot;
-    let v20 = v5 * v19;
-    let v21 = s.cos();
-    let v22 = v9 * v21;
-    let v23 = v4 * v22;
-    let v24 = inp.phi.cos();
-    let v25 = v2 * v24;
-    let v26 = v25 - v23;
-    let v27 = inp.g * v26;
-    let v28 = v27 - v20;
-    let v29 = inp.r * inp.r;
-    let v30 = v28 / v29;
-    let v31 = -v30;
-    Accel { sdd: v18, thetadd: v31 }
+    let v11 = v3 * inp.g;
+    let v12 = v10 * v11;
+    let v13 = v7 * 2.0;
+    let v14 = v12 + v13;
+    let v15 = v3 * v3;
+    let v16 = v14 / v15;
+    let v17 = -v16;
+    let v18 = sdot * sdot;
+    let v19 = v5 * v18;
+    let v20 = s.cos();
+    let v21 = v9 * v20;
+    let v22 = v4 * v21;
+    let v23 = inp.phi.cos();
+    let v24 = v2 * v23;
+    let v25 = v24 - v22;
+    let v26 = inp.g * v25;
+    let v27 = v26 - v19;
+    let v28 = inp.r * inp.r;
+    let v29 = v27 / v28;
+    let v30 = -v29;
+    Accel { sdd: v17, thetadd: v30 }
 }
 /// Outputs of [`energy`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
