@@ -124,6 +124,8 @@ fn emit_kernel(
     needs: &[SymId],
 ) -> Result<(TokenStream, OpCount), EmitError> {
     let mut program = Program::new();
+    let roots: Vec<Id> = k.outputs.iter().map(|(_, id)| *id).collect();
+    program.prepare(g, &roots);
     let outputs: Vec<Value> = k
         .outputs
         .iter()

@@ -36,6 +36,8 @@ pub struct Program {
     lowered: HashMap<Id, Value>,
     /// DAG nodes lowered since the program was created, in order (for [`Program::rollback`]).
     lowered_log: Vec<Id>,
+    /// Smallest integer offset per (base, symbolic exponent), from [`Program::prepare`].
+    power_groups: HashMap<(Id, Id), f64>,
 }
 
 /// A point to return to with [`Program::rollback`].
@@ -187,10 +189,7 @@ impl Program {
                     self.push(Op::Div(one, d))
                 }
                 Some(k) => self.lower_power(g, *b, k),
-                None => {
-                    let (b, e) = (self.lower(g, *b), self.lower(g, *e));
-                    self.push(Op::Powf(b, e))
-                }
+                None => self.lower_symbolic_power(g, *b, *e),
             },
             Node::Call(f, args) => {
                 let a = self.lower(g, args[0]);
@@ -394,6 +393,48 @@ impl Program {
         self.powi(base, k)
     }
 
+    /// Prepares for lowering `roots`: powers of one base whose symbolic exponents differ by
+    /// integers (`c^m`, `c^(m-1)`, `c^(m-2)`) will share one `powf`, of the smallest exponent,
+    /// times integer powers of the base.
+    pub fn prepare(&mut self, g: &Graph, roots: &[Id]) {
+        for id in g.reachable(roots) {
+            if let Node::Pow([b, e]) = g.node(id) {
+                if g.as_num(*e).is_none() {
+                    let (k, rest) = split_exponent(g, *e);
+                    let entry = self.power_groups.entry((*b, rest)).or_insert(k);
+                    *entry = entry.min(k);
+                }
+            }
+        }
+    }
+
+    fn lower_symbolic_power(&mut self, g: &Graph, b: Id, e: Id) -> Value {
+        let (k, rest) = split_exponent(g, e);
+        let base = self.lower(g, b);
+        let Some(&low) = self.power_groups.get(&(b, rest)) else {
+            let e = self.lower(g, e);
+            return self.push(Op::Powf(base, e));
+        };
+        let rest_v = self.lower(g, rest);
+        let exponent = if low == 0.0 {
+            rest_v
+        } else if low > 0.0 {
+            let c = self.constant(low);
+            self.push(Op::Add(rest_v, c))
+        } else {
+            let c = self.constant(-low);
+            self.push(Op::Sub(rest_v, c))
+        };
+        let lowest = self.push(Op::Powf(base, exponent));
+        match (k - low) as u32 {
+            0 => lowest,
+            n => {
+                let extra = self.powi(base, n);
+                self.push(Op::Mul(lowest, extra))
+            }
+        }
+    }
+
     /// `b^k` for a positive numeric exponent.
     fn lower_power(&mut self, g: &Graph, b: Id, k: f64) -> Value {
         let base = self.lower(g, b);
@@ -505,6 +546,20 @@ fn integer_power(g: &Graph, f: Id) -> Option<(bool, Power)> {
         }
         _ => None,
     }
+}
+
+/// A symbolic exponent as an integer offset and the rest: `m - 2` is `(-2, m)`, `m` is `(0, m)`.
+fn split_exponent(g: &Graph, e: Id) -> (f64, Id) {
+    if let Node::Add(ts) = g.node(e) {
+        if ts.len() == 2 {
+            if let Some(k) = g.as_num(ts[0]) {
+                if k.fract() == 0.0 && k.abs() <= 16.0 {
+                    return (k, ts[1]);
+                }
+            }
+        }
+    }
+    (0.0, e)
 }
 
 /// The factors of a product node after its numeric coefficient.
