@@ -6,6 +6,7 @@ mod support;
 
 use peristome::generated::peristome as k;
 use proptest::prelude::*;
+use proptest::test_runner::TestCaseError;
 use support::surface::{cross, d4, dot, Surface, Wave};
 
 fn wave(c0: f64, c1: f64) -> impl Strategy<Value = Wave> {
@@ -49,12 +50,32 @@ fn position(surf: &Surface, s: f64, theta: f64) -> [f64; 3] {
     [p.x, p.y, p.z]
 }
 
-fn close(got: f64, want: f64, scale: f64, rel: f64) -> bool {
-    (got - want).abs() <= rel * (scale + want.abs())
+/// Compares generated values with finite differences taken at steps h and h/2: the allowed
+/// error is `rel` (relative to the largest magnitude) plus twice the differences' own change
+/// between the two steps, which bounds their truncation error (steep ribs need it).
+fn check_against_differences<const K: usize>(
+    generated: &[f64; K],
+    names: &[&str; K],
+    by_differences: impl Fn(f64) -> [f64; K],
+    rel: f64,
+) -> Result<(), TestCaseError> {
+    let (coarse, fine) = (by_differences(2e-4), by_differences(1e-4));
+    let scale = 1.0 + fine.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    for i in 0..K {
+        let allowed = rel * scale + 2.0 * (coarse[i] - fine[i]).abs();
+        prop_assert!(
+            (generated[i] - fine[i]).abs() <= allowed,
+            "{}: generated {} vs differences {} (allowed {allowed:e})",
+            names[i],
+            generated[i],
+            fine[i]
+        );
+    }
+    Ok(())
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, failure_persistence: None, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 128, failure_persistence: None, ..ProptestConfig::default() })]
 
     #[test]
     fn cartesian_position_matches_frame_components(surf in surfaces(), s in 0.05..3.1f64, theta in -1.3..2.3f64) {
@@ -68,62 +89,52 @@ proptest! {
     #[test]
     fn tangents_metric_and_normal_match_finite_differences(surf in surfaces(), s in 0.05..3.1f64, theta in -1.3..2.3f64) {
         let jets = surf.jets(s);
-        let h = 1e-4;
-        let ps_fd = d4(|u| position(&surf, u, theta), s, h);
-        let pt_fd = d4(|v| position(&surf, s, v), theta, h);
         let t = k::tangents(&jets, s, theta);
+        let m = k::metric(&jets, s, theta);
+        let n = k::normal(&jets, s, theta);
         let ps = surf.cartesian(s, [t.ps_t, t.ps_n, t.ps_b]);
         let pt = surf.cartesian(s, [t.pt_t, t.pt_n, t.pt_b]);
-        let scale = dot(ps_fd, ps_fd).sqrt();
-        for i in 0..3 {
-            prop_assert!(close(ps[i], ps_fd[i], scale, 1e-7), "P_s[{i}]: {} vs {}", ps[i], ps_fd[i]);
-            prop_assert!(close(pt[i], pt_fd[i], scale, 1e-7), "P_theta[{i}]: {} vs {}", pt[i], pt_fd[i]);
-        }
-        let m = k::metric(&jets, s, theta);
-        let (g11, g12, g22) = (dot(ps_fd, ps_fd), dot(ps_fd, pt_fd), dot(pt_fd, pt_fd));
-        prop_assert!(close(m.g11, g11, g11, 1e-7), "G11 {} vs {g11}", m.g11);
-        prop_assert!(close(m.g12, g12, (g11 * g22).sqrt(), 1e-7), "G12 {} vs {g12}", m.g12);
-        prop_assert!(close(m.g22, g22, g22, 1e-7), "G22 {} vs {g22}", m.g22);
-        let c = cross(ps_fd, pt_fd);
-        let area = dot(c, c).sqrt();
-        prop_assert!(close(m.sqrt_det, area, area, 1e-7));
-        let n = k::normal(&jets, s, theta);
         let nc = surf.cartesian(s, [n.n_t, n.n_n, n.n_b]);
-        for i in 0..3 {
-            prop_assert!((nc[i] - c[i] / area).abs() < 1e-7, "n[{i}]: {} vs {}", nc[i], c[i] / area);
-        }
-        // e_z . n is the Cartesian z component; F/N follows SI eq. (10).
-        prop_assert!((n.ez_n - c[2] / area).abs() < 1e-7);
-        let nz: f64 = c[2] / area;
-        let friction = (1.0 - nz * nz).sqrt() / nz.abs();
-        prop_assert!(close(n.friction, friction, 1.0, 1e-6), "F/N {} vs {friction}", n.friction);
+        let generated = [ps[0], ps[1], ps[2], pt[0], pt[1], pt[2], m.g11, m.g12, m.g22, m.sqrt_det, nc[0], nc[1], nc[2], n.friction];
+        let names = ["P_s.x", "P_s.y", "P_s.z", "P_theta.x", "P_theta.y", "P_theta.z", "G11", "G12", "G22", "sqrt det G", "n.x", "n.y", "n.z", "F/N"];
+        // The same quantities from finite differences of the position kernel alone.
+        let by_differences = |h: f64| -> [f64; 14] {
+            let ps = d4(|u| position(&surf, u, theta), s, h);
+            let pt = d4(|v| position(&surf, s, v), theta, h);
+            let c = cross(ps, pt);
+            let area = dot(c, c).sqrt();
+            let nz = c[2] / area;
+            [ps[0], ps[1], ps[2], pt[0], pt[1], pt[2], dot(ps, ps), dot(ps, pt), dot(pt, pt), area,
+             c[0] / area, c[1] / area, nz, (1.0 - nz * nz).sqrt() / nz.abs()]
+        };
+        check_against_differences(&generated, &names, by_differences, 1e-8)?;
     }
 
     #[test]
     fn accelerations_solve_the_euler_lagrange_equations(surf in surfaces(), s in 0.05..3.1f64, theta in -1.3..2.3f64, sd in -1.0..1.0f64, td in -1.0..1.0f64) {
         // d/dt (G q') - (1/2) q'^T dG/dq q' + g dz/dq = 0, with dG/dq and dz/dq by finite
-        // differences of the metric and position kernels: G q'' = (1/2) q'^T G_i q' - (G_s s' + G_theta theta') q' - g z_i.
-        let h = 1e-4;
+        // differences of the metric and position kernels:
+        // G q'' = (1/2) q'^T G_i q' - (G_s s' + G_theta theta') q' - g z_i.
         let metric = |u: f64, v: f64| {
             let m = k::metric(&surf.jets(u), u, v);
             [m.g11, m.g12, m.g22]
         };
-        let gs = d4(|u| metric(u, theta), s, h);
-        let gt = d4(|v| metric(s, v), theta, h);
-        let zs = d4(|u| [position(&surf, u, theta)[2]], s, h)[0];
-        let zt = d4(|v| [position(&surf, s, v)[2]], theta, h)[0];
-        let [g11, g12, g22] = metric(s, theta);
-        let quad = |d: [f64; 3]| d[0] * sd * sd + 2.0 * d[1] * sd * td + d[2] * td * td;
-        let gdot: [f64; 3] = std::array::from_fn(|i| gs[i] * sd + gt[i] * td);
-        let r1 = 0.5 * quad(gs) - (gdot[0] * sd + gdot[1] * td) - surf.g * zs;
-        let r2 = 0.5 * quad(gt) - (gdot[1] * sd + gdot[2] * td) - surf.g * zt;
-        let det = g11 * g22 - g12 * g12;
-        let sdd = (g22 * r1 - g12 * r2) / det;
-        let tdd = (g11 * r2 - g12 * r1) / det;
+        let by_differences = |h: f64| -> [f64; 2] {
+            let gs = d4(|u| metric(u, theta), s, h);
+            let gt = d4(|v| metric(s, v), theta, h);
+            let zs = d4(|u| [position(&surf, u, theta)[2]], s, h)[0];
+            let zt = d4(|v| [position(&surf, s, v)[2]], theta, h)[0];
+            let [g11, g12, g22] = metric(s, theta);
+            let quad = |d: [f64; 3]| d[0] * sd * sd + 2.0 * d[1] * sd * td + d[2] * td * td;
+            let gdot: [f64; 3] = std::array::from_fn(|i| gs[i] * sd + gt[i] * td);
+            let r1 = 0.5 * quad(gs) - (gdot[0] * sd + gdot[1] * td) - surf.g * zs;
+            let r2 = 0.5 * quad(gt) - (gdot[1] * sd + gdot[2] * td) - surf.g * zt;
+            let det = g11 * g22 - g12 * g12;
+            [(g22 * r1 - g12 * r2) / det, (g11 * r2 - g12 * r1) / det]
+        };
         let a = k::accel(&surf.jets(s), s, theta, sd, td);
-        let scale = sdd.abs().max(tdd.abs()) + 1.0;
-        prop_assert!((a.sdd - sdd).abs() < 1e-6 * scale, "s'' {} vs {sdd}", a.sdd);
-        prop_assert!((a.thetadd - tdd).abs() < 1e-6 * scale, "theta'' {} vs {tdd}", a.thetadd);
+        check_against_differences(&[a.sdd, a.thetadd], &["s''", "theta''"], by_differences, 1e-7)?;
+        let [g11, g12, g22] = metric(s, theta);
         let e = k::energy(&surf.jets(s), s, theta, sd, td).e;
         let want = 0.5 * (g11 * sd * sd + 2.0 * g12 * sd * td + g22 * td * td) + surf.g * position(&surf, s, theta)[2];
         prop_assert!((e - want).abs() < 1e-12 * (1.0 + want.abs()));
