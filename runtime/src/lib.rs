@@ -1,5 +1,17 @@
-//! peristome-runtime: integrates generated surface kernels (model configs, splines, dynamics,
-//! capture statistics). It knows nothing of the code generator, only of the kernel trait that
-//! generated code implements.
+//! peristome-runtime: evaluates generated surface kernels on model configs (splines, base
+//! curves, arc length, jets). It knows nothing of the code generator, only of the kernel trait
+//! that generated code implements.
 //!
-//! This crate is the runtime issue's work; it is empty until then.
+//! Integration, seeding and statistics come with the runtime issue.
+
+mod config;
+mod curve;
+mod jets;
+mod kernel;
+mod spline;
+
+pub use config::{BaseCurveConfig, ConfigError, CurveKind, Dynamics, Flaring, ModelConfig, Orientation, Parameters, Ribs, PARAMETER_NAMES};
+pub use curve::{ArcLength, BaseCurve};
+pub use jets::{Surface, SurfaceSetupError, UnknownInput};
+pub use kernel::{Metric, Normal, Position, SurfaceKernels};
+pub use spline::{EndCondition, Spline, SplineError};

@@ -1,0 +1,123 @@
+//! Filling the kernels' inputs from a model config: a plan made once from the input names,
+//! then one pass per s with no allocation.
+
+use crate::config::{ConfigError, ModelConfig, PARAMETER_NAMES};
+use crate::curve::{ArcLength, BaseCurve};
+use crate::spline::Spline;
+
+/// Where one input comes from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Source {
+    /// Base curve x (0) or y (1), derivative `order`.
+    Curve(usize, usize),
+    /// Parameter spline `index` (in `PARAMETER_NAMES` order), derivative `order`, times `scale`.
+    Spline(usize, usize, f64),
+    ArcLength,
+    Constant(f64),
+}
+
+/// An input the config cannot provide.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("the surface model reads `{0}`, which a model config does not provide")]
+pub struct UnknownInput(pub String);
+
+/// The model config made ready for evaluation at any s.
+#[derive(Clone, Debug)]
+pub struct Surface {
+    pub config: ModelConfig,
+    pub curve: BaseCurve,
+    pub splines: [Spline; 7],
+    pub arc_length: ArcLength,
+    plan: Vec<Source>,
+}
+
+/// Cells of the arc-length table: Hermite interpolation error ~ (length / cells)^4.
+const ARC_CELLS: usize = 4096;
+
+impl Surface {
+    /// Prepares `config` for kernels reading `inputs`.
+    pub fn new(config: ModelConfig, file: &str, inputs: &[&str]) -> Result<Surface, SurfaceSetupError> {
+        let splines = config.splines(file)?;
+        let curve = config.base_curve();
+        let knots = &config.parameters.s;
+        let arc_length = ArcLength::new(&curve, knots[0], knots[knots.len() - 1], ARC_CELLS);
+        let plan = inputs
+            .iter()
+            .map(|name| source(&config, name).ok_or_else(|| UnknownInput(name.to_string())))
+            .collect::<Result<Vec<_>, _>>()?;
+        Ok(Surface {
+            config,
+            curve,
+            splines,
+            arc_length,
+            plan,
+        })
+    }
+
+    /// Number of inputs per point.
+    pub fn len(&self) -> usize {
+        self.plan.len()
+    }
+
+    /// True when the kernels read nothing.
+    pub fn is_empty(&self) -> bool {
+        self.plan.is_empty()
+    }
+
+    /// Fills `out` (one slot per input) at `s`.
+    pub fn fill(&self, s: f64, out: &mut [f64]) {
+        let (x, y) = self.curve.jets(s);
+        for (slot, src) in out.iter_mut().zip(&self.plan) {
+            *slot = match *src {
+                Source::Curve(0, k) => x[k],
+                Source::Curve(_, k) => y[k],
+                Source::Spline(i, k, scale) => scale * self.splines[i].jet(s)[k],
+                Source::ArcLength => self.arc_length.value(s),
+                Source::Constant(c) => c,
+            };
+        }
+    }
+}
+
+/// A config that cannot feed the kernels.
+#[derive(Debug, thiserror::Error)]
+pub enum SurfaceSetupError {
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    #[error(transparent)]
+    Input(#[from] UnknownInput),
+}
+
+/// `name` or `name_d<k>`.
+fn split_derivative(name: &str) -> (&str, usize) {
+    if let Some(i) = name.rfind("_d") {
+        if let Ok(k) = name[i + 2..].parse::<usize>() {
+            return (&name[..i], k);
+        }
+    }
+    (name, 0)
+}
+
+fn source(config: &ModelConfig, name: &str) -> Option<Source> {
+    let (base, k) = split_derivative(name);
+    if let Some(c) = match name {
+        "phi" => Some(config.orientation.tilt),
+        "g" => Some(config.dynamics.gravity),
+        "eps" => Some(config.ribs.as_ref().map_or(0.0, |r| r.height)),
+        "omega" => Some(config.ribs.as_ref().map_or(0.0, |r| r.wavenumber)),
+        "m" => Some(config.ribs.as_ref().map_or(1.0, |r| f64::from(r.sharpness))),
+        _ => None,
+    } {
+        return Some(Source::Constant(c));
+    }
+    match base {
+        "x" if k <= 3 => Some(Source::Curve(0, k)),
+        "y" if k <= 3 => Some(Source::Curve(1, k)),
+        "lambda" if k == 0 => Some(Source::ArcLength),
+        _ => {
+            let index = PARAMETER_NAMES.iter().position(|p| *p == base)?;
+            let scale = if base == "f" { config.flaring.scale } else { 1.0 };
+            (k <= 3).then_some(Source::Spline(index, k, scale))
+        }
+    }
+}

@@ -1,0 +1,164 @@
+//! Cubic interpolating splines with value and first to third derivatives, under the three end
+//! conditions a model config may ask for.
+
+use nalgebra::{DMatrix, DVector};
+use serde::Deserialize;
+
+/// How a spline ends at the first and last knots.
+#[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "kebab-case")]
+pub enum EndCondition {
+    /// Zero slope at both ends (the default: both ends lie on the symmetry plane).
+    #[default]
+    Clamped,
+    /// Third derivative continuous across the second and second-to-last knots.
+    NotAKnot,
+    /// Zero second derivative at both ends.
+    Natural,
+}
+
+/// Why a spline cannot be built.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SplineError {
+    #[error("needs at least 2 knots, found {0}")]
+    TooFewKnots(usize),
+    #[error("has {knots} knots but {values} values")]
+    Lengths { knots: usize, values: usize },
+    #[error("knots must increase strictly, but knot {index} ({value}) does not exceed the one before")]
+    NotIncreasing { index: usize, value: f64 },
+    #[error("value {index} is not a finite number")]
+    NotFinite { index: usize },
+}
+
+/// A C2 piecewise cubic through `(knots[i], values[i])`, stored by its second derivatives at
+/// the knots. Outside the knots the end pieces are extended.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Spline {
+    knots: Vec<f64>,
+    values: Vec<f64>,
+    moments: Vec<f64>,
+}
+
+impl Spline {
+    /// Interpolates `values` at `knots` under `end`.
+    pub fn new(knots: &[f64], values: &[f64], end: EndCondition) -> Result<Spline, SplineError> {
+        let n = knots.len();
+        if n < 2 {
+            return Err(SplineError::TooFewKnots(n));
+        }
+        if values.len() != n {
+            return Err(SplineError::Lengths {
+                knots: n,
+                values: values.len(),
+            });
+        }
+        for (i, v) in knots.iter().chain(values).enumerate() {
+            if !v.is_finite() {
+                return Err(SplineError::NotFinite { index: i % n });
+            }
+        }
+        for i in 1..n {
+            if knots[i] <= knots[i - 1] {
+                return Err(SplineError::NotIncreasing {
+                    index: i,
+                    value: knots[i],
+                });
+            }
+        }
+        let moments = moments(knots, values, end);
+        Ok(Spline {
+            knots: knots.to_vec(),
+            values: values.to_vec(),
+            moments,
+        })
+    }
+
+    /// The knots.
+    pub fn knots(&self) -> &[f64] {
+        &self.knots
+    }
+
+    /// Value and derivatives 1 to 3 at `s`.
+    pub fn jet(&self, s: f64) -> [f64; 4] {
+        let n = self.knots.len();
+        let i = match self.knots.partition_point(|&k| k <= s) {
+            0 => 0,
+            p if p >= n => n - 2,
+            p => p - 1,
+        };
+        let (s0, s1) = (self.knots[i], self.knots[i + 1]);
+        let (y0, y1) = (self.values[i], self.values[i + 1]);
+        let (m0, m1) = (self.moments[i], self.moments[i + 1]);
+        let h = s1 - s0;
+        let (a, b) = (s1 - s, s - s0);
+        let c0 = y0 / h - m0 * h / 6.0;
+        let c1 = y1 / h - m1 * h / 6.0;
+        [
+            (m0 * a * a * a + m1 * b * b * b) / (6.0 * h) + c0 * a + c1 * b,
+            (-m0 * a * a + m1 * b * b) / (2.0 * h) - c0 + c1,
+            (m0 * a + m1 * b) / h,
+            (m1 - m0) / h,
+        ]
+    }
+
+    /// The value at `s`.
+    pub fn value(&self, s: f64) -> f64 {
+        self.jet(s)[0]
+    }
+}
+
+/// Second derivatives at the knots, from the continuity of the first derivative and the end
+/// conditions. The system is small (one row per knot): a dense LU solve is plenty.
+fn moments(x: &[f64], y: &[f64], end: EndCondition) -> Vec<f64> {
+    let n = x.len();
+    if n == 2 {
+        // One piece: clamped ends make it a cubic with zero end slopes, else a straight line.
+        let h = x[1] - x[0];
+        let d = (y[1] - y[0]) / h;
+        return match end {
+            EndCondition::Clamped => vec![6.0 * d / h, -6.0 * d / h],
+            _ => vec![0.0, 0.0],
+        };
+    }
+    let h: Vec<f64> = x.windows(2).map(|w| w[1] - w[0]).collect();
+    let slope: Vec<f64> = (0..n - 1).map(|i| (y[i + 1] - y[i]) / h[i]).collect();
+    let mut a = DMatrix::<f64>::zeros(n, n);
+    let mut r = DVector::<f64>::zeros(n);
+    for i in 1..n - 1 {
+        a[(i, i - 1)] = h[i - 1];
+        a[(i, i)] = 2.0 * (h[i - 1] + h[i]);
+        a[(i, i + 1)] = h[i];
+        r[i] = 6.0 * (slope[i] - slope[i - 1]);
+    }
+    match end {
+        EndCondition::Clamped => {
+            a[(0, 0)] = 2.0 * h[0];
+            a[(0, 1)] = h[0];
+            r[0] = 6.0 * slope[0];
+            a[(n - 1, n - 2)] = h[n - 2];
+            a[(n - 1, n - 1)] = 2.0 * h[n - 2];
+            r[n - 1] = -6.0 * slope[n - 2];
+        }
+        EndCondition::Natural => {
+            a[(0, 0)] = 1.0;
+            a[(n - 1, n - 1)] = 1.0;
+        }
+        EndCondition::NotAKnot if n == 3 => {
+            // The unique parabola: equal second derivatives everywhere.
+            a[(0, 0)] = 1.0;
+            a[(0, 1)] = -1.0;
+            a[(n - 1, n - 2)] = -1.0;
+            a[(n - 1, n - 1)] = 1.0;
+        }
+        EndCondition::NotAKnot => {
+            a[(0, 0)] = h[1];
+            a[(0, 1)] = -(h[0] + h[1]);
+            a[(0, 2)] = h[0];
+            a[(n - 1, n - 3)] = h[n - 2];
+            a[(n - 1, n - 2)] = -(h[n - 3] + h[n - 2]);
+            a[(n - 1, n - 1)] = h[n - 3];
+        }
+    }
+    let m = a.lu().solve(&r).expect("spline systems with increasing knots are regular");
+    m.iter().copied().collect()
+}
