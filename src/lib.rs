@@ -4,4 +4,6 @@
 //! runtime (`peristome-runtime`): it includes the kernels generated from `models/*.model`.
 
 pub mod generated;
+pub mod kernels;
 pub mod models;
+pub mod presets;

@@ -65,3 +65,77 @@ fn codegen_reports_bad_models_with_position_and_exit_code() {
         .contains("cannot read model file no/such.model"));
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn probe_prints_consistent_json_for_the_default_config() {
+    let out = peristome()
+        .args([
+            "probe",
+            "--s",
+            "1.2",
+            "--theta",
+            "-0.5",
+            "--sdot",
+            "0.1",
+            "--thetadot",
+            "0.2",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let f = |k: &str| v[k].as_f64().unwrap_or_else(|| panic!("{k} missing"));
+    let det = f("g11") * f("g22") - f("g12") * f("g12");
+    assert!((f("sqrt_det_g").powi(2) - det).abs() < 1e-12 * det.max(1.0));
+    let n: Vec<f64> = v["normal"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    assert!((n.iter().map(|x| x * x).sum::<f64>() - 1.0).abs() < 1e-12);
+    let kinetic = 0.5 * (f("g11") * 0.01 + 2.0 * f("g12") * 0.02 + f("g22") * 0.04);
+    let z = v["p_cartesian"][2].as_f64().unwrap();
+    assert!(
+        (f("energy") - (kinetic + z)).abs() < 1e-12,
+        "E = T + g z with g = 1"
+    );
+    assert!(f("theta1") < f("theta") && f("theta") < f("theta2"));
+}
+
+#[test]
+fn probe_rejects_points_off_the_surface_and_bad_configs() {
+    let out = peristome()
+        .args(["probe", "--s", "5", "--theta", "0"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8(out.stderr)
+        .unwrap()
+        .contains("outside the surface"));
+    let dir = std::env::temp_dir().join(format!("peristome-probe-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad.toml");
+    let text = std::fs::read_to_string("presets/example.toml")
+        .unwrap()
+        .replace("tilt = 0.5", "tilt = 0.5\nspin = 1");
+    std::fs::write(&bad, text).unwrap();
+    let out = peristome()
+        .arg("probe")
+        .arg(&bad)
+        .args(["--s", "1", "--theta", "0"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        err.contains("bad.toml") && err.contains("spin") && err.contains("line 13"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -99,6 +99,16 @@ pub fn emit(g: &Graph, module: &Module) -> Result<Emitted, EmitError> {
         .iter()
         .map(|&s| g.symbol(s).ident.as_str())
         .collect();
+    let count = Literal::usize_unsuffixed(used_inputs.len());
+    let from_fields = used_inputs
+        .iter()
+        .enumerate()
+        .map(|(i, &s)| {
+            let name = ident(&g.symbol(s).ident)?;
+            let i = Literal::usize_unsuffixed(i);
+            Ok(quote!(#name: v[#i],))
+        })
+        .collect::<Result<Vec<_>, EmitError>>()?;
     let file = quote! {
         /// Values of the symbols the kernels read (variables passed as arguments excluded).
         #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -107,6 +117,14 @@ pub fn emit(g: &Graph, module: &Module) -> Result<Emitted, EmitError> {
 
         /// The fields of the inputs struct, in declaration order.
         pub const INPUT_FIELDS: &[&str] = &[#(#field_names),*];
+
+        impl #input_type {
+            /// The inputs from values in [`INPUT_FIELDS`] order.
+            #[inline]
+            pub fn from_fields(v: &[f64; #count]) -> #input_type {
+                #input_type { #(#from_fields)* }
+            }
+        }
 
         #(#kernels)*
     };

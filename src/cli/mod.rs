@@ -3,6 +3,7 @@
 use clap::{Parser, Subcommand};
 
 mod codegen;
+mod probe;
 
 /// Mechanics of prey capture on the peristome of Nepenthes pitcher plants.
 #[derive(Debug, Parser)]
@@ -22,11 +23,20 @@ pub enum Command {
     ///   peristome codegen my.model --bindings    # every definition, for models that are not surfaces
     #[command(verbatim_doc_comment)]
     Codegen(codegen::Args),
+    /// Print P, G_ij, the normal, F/N, the accelerations and the energy at one point.
+    ///
+    /// Examples:
+    ///   peristome probe --s 1.2 --theta 0.5                    # the embedded example config
+    ///   peristome probe presets/example.toml --s 1.2 --theta 0.5 --sdot 0.1 --thetadot -0.2
+    ///   peristome probe --s 0.3 --theta -1.0 --json
+    #[command(verbatim_doc_comment)]
+    Probe(probe::Args),
 }
 
 /// Runs one command.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Codegen(args) => codegen::run(&args),
+        Command::Probe(args) => probe::run(&args),
     }
 }

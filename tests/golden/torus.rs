@@ -16,6 +16,18 @@ pub struct Jets {
 }
 /// The fields of the inputs struct, in declaration order.
 pub const INPUT_FIELDS: &[&str] = &["a", "r", "phi", "g"];
+impl Jets {
+    /// The inputs from values in [`INPUT_FIELDS`] order.
+    #[inline]
+    pub fn from_fields(v: &[f64; 4]) -> Jets {
+        Jets {
+            a: v[0],
+            r: v[1],
+            phi: v[2],
+            g: v[3],
+        }
+    }
+}
 /// Outputs of [`position`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Position {
