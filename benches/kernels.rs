@@ -1,8 +1,10 @@
-//! Criterion bench of the generated peristome kernels given their jets: one acceleration
-//! evaluation (the integrator's inner call), the metric and the normal.
+//! Criterion bench of the generated peristome kernels given their jets (one acceleration
+//! evaluation is the integrator's inner call; the metric; the normal), and of filling the jets
+//! themselves from a model config (splines, base curve, arc length).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use peristome::generated::peristome as k;
+use peristome_runtime::{ModelConfig, Surface};
 
 fn jets() -> k::Jets {
     // A point of an ellipse base curve with mild flare, tilt and ribs (values, not a fit).
@@ -57,6 +59,21 @@ fn kernels(c: &mut Criterion) {
     });
     c.bench_function("normal", |b| {
         b.iter(|| k::normal(black_box(&j), black_box(1.1), black_box(0.4)))
+    });
+
+    let (file, text) = peristome::presets::DEFAULT;
+    let config = ModelConfig::parse(text, file).expect("preset parses");
+    let surface = Surface::new(config, file, k::INPUT_FIELDS).expect("preset feeds the model");
+    let mut jets = vec![0.0; surface.len()];
+    c.bench_function("jets", |b| {
+        b.iter(|| surface.fill(black_box(1.1), black_box(&mut jets)))
+    });
+    c.bench_function("jets_then_accel", |b| {
+        b.iter(|| {
+            surface.fill(black_box(1.1), &mut jets);
+            let j = k::Jets::from_fields(jets.as_slice().try_into().expect("sized"));
+            k::accel(&j, 1.1, black_box(0.4), 0.2, -0.3)
+        })
     });
 }
 

@@ -138,7 +138,10 @@ fn default_t_max() -> f64 {
 #[derive(Debug, thiserror::Error)]
 pub enum ConfigError {
     #[error("{file}: cannot read: {reason}")]
-    Read { file: String, reason: std::io::Error },
+    Read {
+        file: String,
+        reason: std::io::Error,
+    },
     /// toml's message gives the line, the column and the key.
     #[error("{file}: {message}")]
     Syntax { file: String, message: String },
@@ -183,13 +186,23 @@ impl ModelConfig {
     /// The seven parameter splines, in [`PARAMETER_NAMES`] order.
     pub fn splines(&self, file: &str) -> Result<[Spline; 7], ConfigError> {
         let p = &self.parameters;
-        let tables = [&p.h2, &p.r0, &p.f, &p.varphi, &p.theta_rot, &p.theta1, &p.theta2];
+        let tables = [
+            &p.h2,
+            &p.r0,
+            &p.f,
+            &p.varphi,
+            &p.theta_rot,
+            &p.theta1,
+            &p.theta2,
+        ];
         let mut out = Vec::with_capacity(7);
         for (key, values) in PARAMETER_NAMES.iter().zip(tables) {
-            let spline = Spline::new(&p.s, values, p.end_condition).map_err(|reason| ConfigError::Table {
-                file: file.to_string(),
-                key,
-                reason,
+            let spline = Spline::new(&p.s, values, p.end_condition).map_err(|reason| {
+                ConfigError::Table {
+                    file: file.to_string(),
+                    key,
+                    reason,
+                }
             })?;
             out.push(spline);
         }

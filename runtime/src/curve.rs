@@ -14,7 +14,10 @@ impl BaseCurve {
         match *self {
             BaseCurve::Ellipse { a, b } => {
                 let (sn, cs) = s.sin_cos();
-                ([a * sn, a * cs, -a * sn, -a * cs], [-b * cs, b * sn, b * cs, -b * sn])
+                (
+                    [a * sn, a * cs, -a * sn, -a * cs],
+                    [-b * cs, b * sn, b * cs, -b * sn],
+                )
             }
         }
     }

@@ -29,6 +29,7 @@ pub struct Surface {
     pub splines: [Spline; 7],
     pub arc_length: ArcLength,
     plan: Vec<Source>,
+    uses_spline: [bool; 7],
 }
 
 /// Cells of the arc-length table: Hermite interpolation error ~ (length / cells)^4.
@@ -36,7 +37,11 @@ const ARC_CELLS: usize = 4096;
 
 impl Surface {
     /// Prepares `config` for kernels reading `inputs`.
-    pub fn new(config: ModelConfig, file: &str, inputs: &[&str]) -> Result<Surface, SurfaceSetupError> {
+    pub fn new(
+        config: ModelConfig,
+        file: &str,
+        inputs: &[&str],
+    ) -> Result<Surface, SurfaceSetupError> {
         let splines = config.splines(file)?;
         let curve = config.base_curve();
         let knots = &config.parameters.s;
@@ -45,12 +50,19 @@ impl Surface {
             .iter()
             .map(|name| source(&config, name).ok_or_else(|| UnknownInput(name.to_string())))
             .collect::<Result<Vec<_>, _>>()?;
+        let mut uses_spline = [false; 7];
+        for src in &plan {
+            if let Source::Spline(i, _, _) = src {
+                uses_spline[*i] = true;
+            }
+        }
         Ok(Surface {
             config,
             curve,
             splines,
             arc_length,
             plan,
+            uses_spline,
         })
     }
 
@@ -64,14 +76,20 @@ impl Surface {
         self.plan.is_empty()
     }
 
-    /// Fills `out` (one slot per input) at `s`.
+    /// Fills `out` (one slot per input) at `s`; each spline is evaluated once.
     pub fn fill(&self, s: f64, out: &mut [f64]) {
         let (x, y) = self.curve.jets(s);
+        let mut splines = [[0.0; 4]; 7];
+        for (i, jet) in splines.iter_mut().enumerate() {
+            if self.uses_spline[i] {
+                *jet = self.splines[i].jet(s);
+            }
+        }
         for (slot, src) in out.iter_mut().zip(&self.plan) {
             *slot = match *src {
                 Source::Curve(0, k) => x[k],
                 Source::Curve(_, k) => y[k],
-                Source::Spline(i, k, scale) => scale * self.splines[i].jet(s)[k],
+                Source::Spline(i, k, scale) => scale * splines[i][k],
                 Source::ArcLength => self.arc_length.value(s),
                 Source::Constant(c) => c,
             };
@@ -116,7 +134,11 @@ fn source(config: &ModelConfig, name: &str) -> Option<Source> {
         "lambda" if k == 0 => Some(Source::ArcLength),
         _ => {
             let index = PARAMETER_NAMES.iter().position(|p| *p == base)?;
-            let scale = if base == "f" { config.flaring.scale } else { 1.0 };
+            let scale = if base == "f" {
+                config.flaring.scale
+            } else {
+                1.0
+            };
             (k <= 3).then_some(Source::Spline(index, k, scale))
         }
     }

@@ -10,7 +10,10 @@ mod jets;
 mod kernel;
 mod spline;
 
-pub use config::{BaseCurveConfig, ConfigError, CurveKind, Dynamics, Flaring, ModelConfig, Orientation, Parameters, Ribs, PARAMETER_NAMES};
+pub use config::{
+    BaseCurveConfig, ConfigError, CurveKind, Dynamics, Flaring, ModelConfig, Orientation,
+    Parameters, Ribs, PARAMETER_NAMES,
+};
 pub use curve::{ArcLength, BaseCurve};
 pub use jets::{Surface, SurfaceSetupError, UnknownInput};
 pub use kernel::{Metric, Normal, Position, SurfaceKernels};

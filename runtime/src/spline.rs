@@ -24,7 +24,9 @@ pub enum SplineError {
     TooFewKnots(usize),
     #[error("has {knots} knots but {values} values")]
     Lengths { knots: usize, values: usize },
-    #[error("knots must increase strictly, but knot {index} ({value}) does not exceed the one before")]
+    #[error(
+        "knots must increase strictly, but knot {index} ({value}) does not exceed the one before"
+    )]
     NotIncreasing { index: usize, value: f64 },
     #[error("value {index} is not a finite number")]
     NotFinite { index: usize },
@@ -159,6 +161,9 @@ fn moments(x: &[f64], y: &[f64], end: EndCondition) -> Vec<f64> {
             a[(n - 1, n - 1)] = h[n - 3];
         }
     }
-    let m = a.lu().solve(&r).expect("spline systems with increasing knots are regular");
+    let m = a
+        .lu()
+        .solve(&r)
+        .expect("spline systems with increasing knots are regular");
     m.iter().copied().collect()
 }

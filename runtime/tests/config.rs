@@ -18,7 +18,9 @@ fn example_preset_parses_with_defaults() {
 #[test]
 fn unknown_keys_name_the_key_and_line() {
     let bad = EXAMPLE.replace("tilt = 0.5", "tilt = 0.5\ntlit = 0.4");
-    let e = ModelConfig::parse(&bad, "bad.toml").unwrap_err().to_string();
+    let e = ModelConfig::parse(&bad, "bad.toml")
+        .unwrap_err()
+        .to_string();
     assert!(e.starts_with("bad.toml: "), "{e}");
     assert!(e.contains("tlit") && e.contains("line 13"), "{e}");
 }
@@ -26,15 +28,26 @@ fn unknown_keys_name_the_key_and_line() {
 #[test]
 fn wrong_types_and_missing_tables_are_errors() {
     let bad = EXAMPLE.replace("a = 1.0", "a = \"one\"");
-    let e = ModelConfig::parse(&bad, "bad.toml").unwrap_err().to_string();
-    assert!(e.contains("line 8, column 5") && e.contains("expected f64"), "{e}");
+    let e = ModelConfig::parse(&bad, "bad.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("line 8, column 5") && e.contains("expected f64"),
+        "{e}"
+    );
     let missing = EXAMPLE.replace("[parameters]", "[params]");
-    assert!(matches!(ModelConfig::parse(&missing, "m.toml"), Err(ConfigError::Syntax { .. })));
+    assert!(matches!(
+        ModelConfig::parse(&missing, "m.toml"),
+        Err(ConfigError::Syntax { .. })
+    ));
 }
 
 #[test]
 fn tables_of_different_lengths_name_the_key() {
-    let bad = EXAMPLE.replace("r0     = [0.10, 0.11, 0.12, 0.14, 0.16]", "r0 = [0.10, 0.11]");
+    let bad = EXAMPLE.replace(
+        "r0     = [0.10, 0.11, 0.12, 0.14, 0.16]",
+        "r0 = [0.10, 0.11]",
+    );
     let c = ModelConfig::parse(&bad, "bad.toml").unwrap();
     let e = c.splines("bad.toml").unwrap_err().to_string();
     assert_eq!(e, "bad.toml: [parameters] r0: has 5 knots but 2 values");

@@ -3,7 +3,11 @@
 use peristome_runtime::{ArcLength, BaseCurve, EndCondition, Spline, SplineError};
 use proptest::prelude::*;
 
-const ENDS: [EndCondition; 3] = [EndCondition::Clamped, EndCondition::NotAKnot, EndCondition::Natural];
+const ENDS: [EndCondition; 3] = [
+    EndCondition::Clamped,
+    EndCondition::NotAKnot,
+    EndCondition::Natural,
+];
 
 fn knots_and_values() -> impl Strategy<Value = (Vec<f64>, Vec<f64>)> {
     (2usize..9).prop_flat_map(|n| {
@@ -74,14 +78,23 @@ fn not_a_knot_reproduces_a_cubic() {
 
 #[test]
 fn bad_tables_are_errors() {
-    assert_eq!(Spline::new(&[0.0], &[1.0], EndCondition::Clamped), Err(SplineError::TooFewKnots(1)));
+    assert_eq!(
+        Spline::new(&[0.0], &[1.0], EndCondition::Clamped),
+        Err(SplineError::TooFewKnots(1))
+    );
     assert_eq!(
         Spline::new(&[0.0, 1.0], &[1.0], EndCondition::Clamped),
-        Err(SplineError::Lengths { knots: 2, values: 1 })
+        Err(SplineError::Lengths {
+            knots: 2,
+            values: 1
+        })
     );
     assert_eq!(
         Spline::new(&[0.0, 1.0, 1.0], &[1.0, 2.0, 3.0], EndCondition::Natural),
-        Err(SplineError::NotIncreasing { index: 2, value: 1.0 })
+        Err(SplineError::NotIncreasing {
+            index: 2,
+            value: 1.0
+        })
     );
     assert_eq!(
         Spline::new(&[0.0, 1.0], &[f64::NAN, 2.0], EndCondition::Natural),
@@ -94,7 +107,11 @@ fn arc_length_of_a_circle_is_radius_times_angle() {
     let circle = BaseCurve::Ellipse { a: 1.7, b: 1.7 };
     let lambda = ArcLength::new(&circle, 0.0, std::f64::consts::PI, 512);
     for s in [0.0, 0.3, 1.234, 2.9, std::f64::consts::PI] {
-        assert!((lambda.value(s) - 1.7 * s).abs() < 1e-13, "{}", lambda.value(s));
+        assert!(
+            (lambda.value(s) - 1.7 * s).abs() < 1e-13,
+            "{}",
+            lambda.value(s)
+        );
     }
 }
 
