@@ -48,13 +48,11 @@ fn module_name(path: &Path) -> Result<String, String> {
         .file_stem()
         .and_then(|s| s.to_str())
         .ok_or_else(|| format!("{}: file name is not UTF-8", path.display()))?;
+    // syn rejects keywords (`type`, `fn`) and `_`, which cannot name a module.
     let ok = stem
         .chars()
-        .next()
-        .is_some_and(|c| c.is_ascii_lowercase() || c == '_')
-        && stem
-            .chars()
-            .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_');
+        .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_')
+        && syn::parse_str::<syn::Ident>(stem).is_ok();
     if ok {
         Ok(stem.to_string())
     } else {

@@ -6,16 +6,34 @@ use std::collections::BTreeMap;
 use crate::graph::Graph;
 use crate::node::{Func, Id, Node};
 
+/// The terms of a sum, nested sums flattened.
+fn flat_terms(g: &Graph, terms: &[Id]) -> Vec<Id> {
+    let mut flat = Vec::with_capacity(terms.len());
+    for &t in terms {
+        match g.node(t) {
+            Node::Add(children) => flat.extend_from_slice(children),
+            _ => flat.push(t),
+        }
+    }
+    flat
+}
+
+/// The factors of a product, nested products flattened.
+fn flat_factors(g: &Graph, factors: &[Id]) -> Vec<Id> {
+    let mut flat = Vec::with_capacity(factors.len());
+    for &f in factors {
+        match g.node(f) {
+            Node::Mul(children) => flat.extend_from_slice(children),
+            _ => flat.push(f),
+        }
+    }
+    flat
+}
+
 impl Graph {
     /// The sum of `terms` in canonical form.
     pub fn add(&mut self, terms: &[Id]) -> Id {
-        let mut flat = Vec::with_capacity(terms.len());
-        for &t in terms {
-            match self.node(t) {
-                Node::Add(children) => flat.extend_from_slice(children),
-                _ => flat.push(t),
-            }
-        }
+        let flat = flat_terms(self, terms);
         let mut constant = 0.0;
         let mut coefficients: BTreeMap<Id, f64> = BTreeMap::new();
         for t in flat {
@@ -25,30 +43,21 @@ impl Graph {
                 Some(b) => *coefficients.entry(b).or_insert(0.0) += c,
             }
         }
+        if !constant.is_finite() || coefficients.values().any(|c| !c.is_finite()) {
+            // Folding overflowed: keep the terms as they are, so that evaluation and the
+            // emitted code meet the same infinity.
+            return self.unfolded(false, flat_terms(self, terms));
+        }
         while self.pythagoras(&mut coefficients, &mut constant) {}
         let mut children = Vec::with_capacity(coefficients.len() + 1);
         for (base, c) in coefficients {
-            if c == 0.0 {
-                continue;
-            }
-            match self.try_num(c) {
-                Some(_) => children.push(self.scaled(c, base)),
-                // An overflowing coefficient: keep the product unfolded (it evaluates to inf).
-                None => {
-                    let half = self.num(c / 2.0);
-                    let two = self.num(2.0);
-                    let coefficient = self.intern(Node::Mul(vec![half, two].into_boxed_slice()));
-                    children
-                        .push(self.intern(Node::Mul(vec![coefficient, base].into_boxed_slice())));
-                }
+            if c != 0.0 {
+                children.push(self.scaled(c, base));
             }
         }
         children.sort();
         if constant != 0.0 {
-            match self.try_num(constant) {
-                Some(c) => children.insert(0, c),
-                None => return self.intern_add_unfolded(children, constant),
-            }
+            children.insert(0, self.num(constant));
         }
         match children.len() {
             0 => self.num(0.0),
@@ -57,14 +66,17 @@ impl Graph {
         }
     }
 
-    fn intern_add_unfolded(&mut self, mut children: Vec<Id>, constant: f64) -> Id {
-        // A constant that overflowed to infinity: keep the sum symbolic as `big * 2` so the
-        // evaluator and the emitted code produce the same infinity.
-        let half = self.num(constant / 2.0);
-        let two = self.num(2.0);
-        let c = self.intern(Node::Mul(vec![two, half].into_boxed_slice()));
-        children.insert(0, c);
-        self.intern(Node::Add(children.into_boxed_slice()))
+    /// A sum (`product = false`) or product of `items` exactly as given (sorted): the
+    /// representation of folds that would overflow.
+    fn unfolded(&mut self, product: bool, mut items: Vec<Id>) -> Id {
+        items.sort();
+        match (items.len(), product) {
+            (0, false) => self.num(0.0),
+            (0, true) => self.num(1.0),
+            (1, _) => items[0],
+            (_, false) => self.intern(Node::Add(items.into_boxed_slice())),
+            (_, true) => self.intern(Node::Mul(items.into_boxed_slice())),
+        }
     }
 
     /// `c * base` for a base that carries no numeric coefficient of its own.
@@ -184,6 +196,9 @@ impl Graph {
                     }
                 }
             }
+            if !coefficient.is_finite() {
+                return self.unfolded(true, flat_factors(self, factors));
+            }
             if coefficient == 0.0 {
                 return self.num(0.0);
             }
@@ -206,21 +221,23 @@ impl Graph {
                 out.push(p);
             }
             if again {
-                if let Some(c) = self.try_num(coefficient) {
-                    out.push(c);
-                }
+                out.push(self.num(coefficient));
                 pending = out;
                 continue;
             }
             out.retain(|&f| self.as_num(f) != Some(1.0));
             out.sort();
             if coefficient != 1.0 {
-                let Some(c) = self.try_num(coefficient) else {
-                    // Overflow: keep the factors unfolded rather than fold to infinity.
-                    let mut fs: Vec<Id> = factors.to_vec();
-                    fs.sort();
-                    return self.intern(Node::Mul(fs.into_boxed_slice()));
-                };
+                // A number times one sum is spread over its terms, as in `-(m - 1) = 1 - m`,
+                // so that exponents and quotients cancel.
+                if let [single] = out[..] {
+                    if let Node::Add(terms) = self.node(single).clone() {
+                        let c = self.num(coefficient);
+                        let spread: Vec<Id> = terms.iter().map(|&t| self.mul(&[c, t])).collect();
+                        return self.add(&spread);
+                    }
+                }
+                let c = self.num(coefficient);
                 if out.is_empty() {
                     return c;
                 }

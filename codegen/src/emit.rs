@@ -46,6 +46,8 @@ pub struct Emitted {
 pub enum EmitError {
     #[error("`{0}` is not a valid Rust identifier")]
     BadIdent(String),
+    #[error("two outputs of kernel `{kernel}` are both named `{name}`")]
+    Duplicate { kernel: String, name: String },
     #[error("generated code does not parse ({0}); this is a bug in the emitter")]
     Unparsable(String),
 }
@@ -100,6 +102,11 @@ pub fn emit(g: &Graph, module: &Module) -> Result<Emitted, EmitError> {
         .map(|&s| g.symbol(s).ident.as_str())
         .collect();
     let count = Literal::usize_unsuffixed(used_inputs.len());
+    let v_name = if used_inputs.is_empty() {
+        format_ident!("_v")
+    } else {
+        format_ident!("v")
+    };
     let from_fields = used_inputs
         .iter()
         .enumerate()
@@ -121,7 +128,7 @@ pub fn emit(g: &Graph, module: &Module) -> Result<Emitted, EmitError> {
         impl #input_type {
             /// The inputs from values in [`INPUT_FIELDS`] order.
             #[inline]
-            pub fn from_fields(v: &[f64; #count]) -> #input_type {
+            pub fn from_fields(#v_name: &[f64; #count]) -> #input_type {
                 #input_type { #(#from_fields)* }
             }
         }
@@ -141,6 +148,15 @@ fn emit_kernel(
     input_type: &Ident,
     needs: &[SymId],
 ) -> Result<(TokenStream, OpCount), EmitError> {
+    let mut seen = std::collections::BTreeSet::new();
+    for (name, _) in &k.outputs {
+        if !seen.insert(name) {
+            return Err(EmitError::Duplicate {
+                kernel: k.name.clone(),
+                name: name.clone(),
+            });
+        }
+    }
     let mut program = Program::new();
     let roots: Vec<Id> = k.outputs.iter().map(|(_, id)| *id).collect();
     program.prepare(g, &roots);
@@ -163,6 +179,14 @@ fn emit_kernel(
         let name = |v: Value, names: &[Option<TokenStream>]| {
             names[v.0 as usize].clone().expect("operands come first")
         };
+        // A method receiver or a negated constant needs a typed literal (`2.0_f64.ln()`).
+        let typed = |v: Value, names: &[Option<TokenStream>]| match program.op(v) {
+            Op::Const(c) => {
+                let lit = Literal::f64_suffixed(c.get());
+                quote!(#lit)
+            }
+            _ => name(v, names),
+        };
         let rhs = match program.op(v) {
             Op::Input(s) => {
                 let id = ident(&g.symbol(s).ident)?;
@@ -182,11 +206,11 @@ fn emit_kernel(
             Op::Mul(a, b) => binary(&names, a, b, quote!(*)),
             Op::Div(a, b) => binary(&names, a, b, quote!(/)),
             Op::Neg(a) => {
-                let a = name(a, &names);
+                let a = typed(a, &names);
                 quote!(-#a)
             }
             Op::Powi(a, n) => {
-                let a = name(a, &names);
+                let a = typed(a, &names);
                 match n {
                     2 => quote!(#a * #a),
                     3 => quote!(#a * #a * #a),
@@ -202,20 +226,20 @@ fn emit_kernel(
                 }
             }
             Op::Sqrt(a) => {
-                let a = name(a, &names);
+                let a = typed(a, &names);
                 quote!(#a.sqrt())
             }
             Op::Powf(a, b) => {
-                let (a, b) = (name(a, &names), name(b, &names));
+                let (a, b) = (typed(a, &names), name(b, &names));
                 quote!(#a.powf(#b))
             }
             Op::Call(f, a) => {
-                let a = name(a, &names);
+                let a = typed(a, &names);
                 let m = method(f);
                 quote!(#a.#m())
             }
             Op::Call2(f, a, b) => {
-                let (a, b) = (name(a, &names), name(b, &names));
+                let (a, b) = (typed(a, &names), name(b, &names));
                 let m = method(f);
                 quote!(#a.#m(#b))
             }
@@ -263,6 +287,7 @@ fn emit_kernel(
     let tokens = quote! {
         #[doc = #struct_doc]
         #[derive(Clone, Copy, Debug, Default, PartialEq)]
+        #[allow(non_snake_case)]
         pub struct #out_type { #(#fields)* }
 
         #[doc = #needs_doc]

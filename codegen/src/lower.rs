@@ -246,7 +246,11 @@ impl Program {
                     None => (1.0, &fs[..]),
                 };
                 let (k, v) = self.lower_product(g, rest);
-                (c * k, Some(v))
+                if (c * k).is_finite() {
+                    (c * k, Some(v))
+                } else {
+                    (c, Some(self.scale(k, Some(v))))
+                }
             }
             Node::Add(ts) => {
                 let ts = ts.to_vec();
@@ -270,10 +274,15 @@ impl Program {
                 .count()
                 + usize::from(content.abs() != 1.0)
         };
+        let divides = |content: f64| {
+            parts
+                .iter()
+                .all(|(c, _)| (c / content).is_finite() && c / content != 0.0)
+        };
         let mut content = 1.0;
         for (c, _) in &parts {
             let candidate = c.abs();
-            if candidate != 0.0 && muls(candidate) < muls(content) {
+            if candidate != 0.0 && divides(candidate) && muls(candidate) < muls(content) {
                 content = candidate;
             }
         }
@@ -321,8 +330,12 @@ impl Program {
             } else if let Node::Add(ts) = g.node(f) {
                 let ts = ts.to_vec();
                 let (k, v) = self.lower_sum(g, &ts);
-                coefficient *= k;
-                num.push(v);
+                if (coefficient * k).is_finite() {
+                    coefficient *= k;
+                    num.push(v);
+                } else {
+                    num.push(self.scale(k, Some(v)));
+                }
             } else {
                 num.push(self.lower(g, f));
             }

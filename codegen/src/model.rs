@@ -77,6 +77,7 @@ impl Model {
     pub fn variables(&self) -> Vec<SymId> {
         self.bindings
             .iter()
+            .filter(|b| b.kind == BindingKind::Declaration)
             .filter_map(|b| self.variable(&b.name))
             .collect()
     }

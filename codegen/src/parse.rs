@@ -117,6 +117,11 @@ fn reserved(name: &str) -> Option<String> {
         name.strip_prefix(prefix)
             .is_some_and(|rest| !rest.is_empty() && rest.bytes().all(|b| b.is_ascii_digit()))
     };
+    if name.starts_with('_') {
+        return Some(format!(
+            "`{name}`: names starting with `_` are reserved for generated code"
+        ));
+    }
     if name == "inp" || digits_after("v") {
         return Some(format!(
             "`{name}` is reserved for generated code; choose another name"

@@ -59,6 +59,37 @@ impl Simplifier {
         n
     }
 
+    /// `id` rebuilt through the canonical constructors from its children mapped by `f`.
+    fn rebuild(
+        &mut self,
+        g: &mut Graph,
+        id: Id,
+        f: fn(&mut Simplifier, &mut Graph, Id) -> Id,
+    ) -> Id {
+        let node = g.node(id).clone();
+        let mut map =
+            |g: &mut Graph, ids: &[Id]| -> Vec<Id> { ids.iter().map(|&c| f(self, g, c)).collect() };
+        match &node {
+            Node::Num(_) | Node::Sym(_) => id,
+            Node::Add(ts) => {
+                let ts = map(g, ts);
+                g.add(&ts)
+            }
+            Node::Mul(fs) => {
+                let fs = map(g, fs);
+                g.mul(&fs)
+            }
+            Node::Pow(be) => {
+                let be = map(g, be);
+                g.pow(be[0], be[1])
+            }
+            Node::Call(func, args) => {
+                let args = map(g, args);
+                g.call(*func, &args)
+            }
+        }
+    }
+
     /// Adds `id` to the context: later costs treat it, and its subexpressions, as computed.
     pub fn commit(&mut self, g: &Graph, id: Id) {
         self.context.lower(g, id);
@@ -69,26 +100,7 @@ impl Simplifier {
         if let Some(&s) = self.simplified.get(&id) {
             return s;
         }
-        let node = g.node(id).clone();
-        let rebuilt = match &node {
-            Node::Num(_) | Node::Sym(_) => id,
-            Node::Add(ts) => {
-                let ts: Vec<Id> = ts.iter().map(|&t| self.simplify(g, t)).collect();
-                g.add(&ts)
-            }
-            Node::Mul(fs) => {
-                let fs: Vec<Id> = fs.iter().map(|&f| self.simplify(g, f)).collect();
-                g.mul(&fs)
-            }
-            Node::Pow([b, e]) => {
-                let (b, e) = (self.simplify(g, *b), self.simplify(g, *e));
-                g.pow(b, e)
-            }
-            Node::Call(f, args) => {
-                let args: Vec<Id> = args.iter().map(|&a| self.simplify(g, a)).collect();
-                g.call(*f, &args)
-            }
-        };
+        let rebuilt = self.rebuild(g, id, Simplifier::simplify);
         let mut candidates = vec![rebuilt];
         if let Some(expanded) = expand_one_level(g, rebuilt) {
             candidates.push(expanded);
@@ -120,26 +132,7 @@ impl Simplifier {
         if let Some(&f) = self.factored.get(&id) {
             return f;
         }
-        let node = g.node(id).clone();
-        let rebuilt = match &node {
-            Node::Num(_) | Node::Sym(_) => id,
-            Node::Add(ts) => {
-                let ts: Vec<Id> = ts.iter().map(|&t| self.factor(g, t)).collect();
-                g.add(&ts)
-            }
-            Node::Mul(fs) => {
-                let fs: Vec<Id> = fs.iter().map(|&f| self.factor(g, f)).collect();
-                g.mul(&fs)
-            }
-            Node::Pow([b, e]) => {
-                let (b, e) = (self.factor(g, *b), self.factor(g, *e));
-                g.pow(b, e)
-            }
-            Node::Call(f, args) => {
-                let args: Vec<Id> = args.iter().map(|&a| self.factor(g, a)).collect();
-                g.call(*f, &args)
-            }
-        };
+        let rebuilt = self.rebuild(g, id, Simplifier::factor);
         let mut best = rebuilt;
         if let Node::Add(ts) = g.node(rebuilt).clone() {
             let f = factor_sum(g, ts.to_vec());
@@ -194,6 +187,17 @@ pub fn expand_one_level(g: &mut Graph, id: Id) -> Option<Id> {
 /// recursively inside and outside the group): `a x + a y + b = a (x + y) + b`. A square counts
 /// as containing its base.
 pub fn factor_sum(g: &mut Graph, terms: Vec<Id>) -> Id {
+    factor_sum_within(g, terms, MAX_FACTOR_DEPTH)
+}
+
+/// Deepest nesting of common factors taken out (a guard: each level removes one factor from
+/// each grouped term, so real sums stop long before).
+const MAX_FACTOR_DEPTH: usize = 48;
+
+fn factor_sum_within(g: &mut Graph, terms: Vec<Id>, depth: usize) -> Id {
+    if depth == 0 {
+        return g.add(&terms);
+    }
     let mut counts: std::collections::BTreeMap<Id, usize> = std::collections::BTreeMap::new();
     let keys = |g: &Graph, t: Id| -> Vec<Id> {
         let mut ks = Vec::new();
@@ -227,12 +231,13 @@ pub fn factor_sum(g: &mut Graph, terms: Vec<Id>) -> Id {
     let (with, without): (Vec<Id>, Vec<Id>) = terms.iter().partition(|&&t| keys(g, t).contains(&f));
     let inv = g.pown(f, -1.0);
     let quotients: Vec<Id> = with.iter().map(|&t| g.mul(&[t, inv])).collect();
-    let inner = factor_sum(g, quotients);
+
+    let inner = factor_sum_within(g, quotients, depth - 1);
     let grouped = g.mul(&[f, inner]);
     if without.is_empty() {
         return grouped;
     }
-    let rest = factor_sum(g, without);
+    let rest = factor_sum_within(g, without, depth - 1);
     g.add(&[grouped, rest])
 }
 

@@ -117,7 +117,12 @@ fn field(text: &str, name: &str) -> f64 {
         + key.len();
     let rest = &text[start..];
     let end = rest.find([',', ' ', '}']).unwrap_or(rest.len());
-    rest[..end].parse().unwrap()
+    match &rest[..end] {
+        "NaN" => f64::NAN,
+        "inf" => f64::INFINITY,
+        "-inf" => f64::NEG_INFINITY,
+        v => v.parse().unwrap(),
+    }
 }
 
 #[test]
@@ -181,4 +186,70 @@ fn integer_powers_become_products() {
         code.starts_with("// pow\n// Do not edit by hand."),
         "{code}"
     );
+}
+
+/// Constants that do not fold (their value is not finite) and folds that would overflow: the
+/// generator must not panic, the emitted code must compile, and it must agree with the
+/// interpreter (NaN where the interpreter gives NaN).
+#[test]
+fn unfoldable_and_overflowing_constants_compile_and_agree() {
+    let exprs = [
+        "ln(0.0) + x",
+        "asin(2.0) * x",
+        "exp(1000.0) - x",
+        "sqrt(-2.0) + x",
+        "powf(10.0, 400.0) * x",
+        "1e308 * x + 1e308 * x",
+        "1e308 + 1e308 + x",
+        "1e300 * (1e300 * x + 1e300 * x * x)",
+        "1e-300 * x + 1e-300 * y + 1e300 * x * y",
+        "1e200 * 1e200 * powf(2.0, x) * powf(2.0, -x)",
+    ];
+    let mut src = String::from("let x = variable();\nlet y = variable();\n");
+    for (i, e) in exprs.iter().enumerate() {
+        src.push_str(&format!("let e{i} = {e};\n"));
+    }
+    let m = Model::parse(&src, "constants").expect("parses without panicking");
+    let (x, y) = (m.variable("x").unwrap(), m.variable("y").unwrap());
+    let outputs: Vec<_> = (0..exprs.len())
+        .map(|i| (format!("e{i}"), m.scalar(&format!("e{i}")).unwrap()))
+        .collect();
+    let module = Module {
+        header: "constants".into(),
+        input_type: "Inputs".into(),
+        kernels: vec![Kernel {
+            name: "all".into(),
+            output_type: "All".into(),
+            doc: "constants".into(),
+            args: vec![x, y],
+            outputs: outputs.clone(),
+        }],
+    };
+    let code = emit(&m.graph, &module).expect("emits").code;
+    let dir = std::env::temp_dir().join(format!("peristome-const-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let main = format!(
+        "{code}\nfn main() {{ println!(\"{{:?}}\", all(&Inputs::default(), 0.5, 0.25)); }}\n"
+    );
+    std::fs::write(dir.join("main.rs"), main).unwrap();
+    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
+    let status = Command::new(rustc)
+        .args(["--edition", "2021", "-o"])
+        .arg(dir.join("bin"))
+        .arg(dir.join("main.rs"))
+        .status()
+        .unwrap();
+    assert!(status.success(), "emitted code did not compile:\n{code}");
+    let out = String::from_utf8(Command::new(dir.join("bin")).output().unwrap().stdout).unwrap();
+    let mut env = Env::new(&m.graph);
+    env.set(x, 0.5).set(y, 0.25);
+    for (name, id) in &outputs {
+        let want = m.graph.eval(*id, &env);
+        let got = field(&out, name);
+        let same = (got.is_nan() && want.is_nan())
+            || got == want
+            || (got - want).abs() <= 1e-12 * want.abs();
+        assert!(same, "{name}: compiled {got} vs interpreter {want}");
+    }
+    std::fs::remove_dir_all(&dir).ok();
 }

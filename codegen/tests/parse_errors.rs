@@ -42,6 +42,7 @@ fn error_table() {
         ("let x = variable();\nlet y = 1.0 + variable();", 2, 15, "declares a symbol"),
         ("let sin = parameter();", 1, 5, "built-in name"),
         ("let v3 = parameter();", 1, 5, "reserved for generated code"),
+        ("let _s = variable();", 1, 5, "names starting with `_` are reserved"),
         ("let r0_d1 = parameter();", 1, 5, "derivatives of declared functions"),
         ("let x = variable();\nlet y = 2u8 * x;", 2, 9, "unsupported literal suffix"),
         ("let x = variable();\nlet y = 1e999 * x;", 2, 9, "not a finite f64"),
@@ -65,6 +66,16 @@ fn error_table() {
     for &(src, line, column, fragment) in cases {
         check(src, line, column, fragment);
     }
+}
+
+#[test]
+fn an_alias_of_a_variable_is_not_a_second_variable() {
+    let m = Model::parse(
+        "let s = variable();\nlet u = s;\nlet y = u * 2.0;",
+        "alias.model",
+    )
+    .unwrap();
+    assert_eq!(m.variables().len(), 1);
 }
 
 #[test]

@@ -43,6 +43,9 @@ same! {
     constant_function: "cos(0)" => "1",
     pi_constant: "sin(PI / 2)" => "1",
     std_path_constant: "std::f64::consts::PI" => "PI",
+    // Regressions from review: symbolic exponents must cancel for factoring to terminate.
+    symbolic_exponent_cancels: "y.powf(a - 1) / y.powf(a - 1)" => "1",
+    number_spreads_over_sum: "-(a - 1)" => "1 - a",
 }
 
 // Derivatives.
@@ -85,6 +88,20 @@ same! {
     d_linear: "diff(3 * x + 2 * y + 7, x)" => "3",
     d_mixed_partials_commute: "diff(diff(sin(x * y) * u, x), y)" => "diff(diff(sin(x * y) * u, y), x)",
     d_quotient: "diff(u / w, x)" => "diff(u, x) / w - u * diff(w, x) / w.powi(2)",
+}
+
+#[test]
+fn factoring_symbolic_powers_terminates() {
+    let (mut m, ids) = common::parse_all(&[
+        "x * y.powf(a - 1) + a * y.powf(a - 1)",
+        "y.powf(a - 1) * (x + a)",
+    ]);
+    let terms = match m.graph.node(ids[0]).clone() {
+        peristome_codegen::Node::Add(ts) => ts.to_vec(),
+        other => panic!("not a sum: {other:?}"),
+    };
+    let factored = peristome_codegen::factor_sum(&mut m.graph, terms);
+    assert_eq!(factored, ids[1], "{}", m.graph.show(factored));
 }
 
 // Simplification by op count, printed.

@@ -30,6 +30,7 @@ impl Jets {
 }
 /// Outputs of [`position`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_snake_case)]
 pub struct Position {
     pub p_t: f64,
     pub p_n: f64,
@@ -82,6 +83,7 @@ pub fn position(inp: &Jets, s: f64, theta: f64) -> Position {
 }
 /// Outputs of [`tangents`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_snake_case)]
 pub struct Tangents {
     pub ps_t: f64,
     pub ps_n: f64,
@@ -120,6 +122,7 @@ pub fn tangents(inp: &Jets, _s: f64, theta: f64) -> Tangents {
 }
 /// Outputs of [`metric`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_snake_case)]
 pub struct Metric {
     pub g11: f64,
     pub g12: f64,
@@ -156,6 +159,7 @@ pub fn metric(inp: &Jets, _s: f64, theta: f64) -> Metric {
 }
 /// Outputs of [`normal`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_snake_case)]
 pub struct Normal {
     pub n_t: f64,
     pub n_n: f64,
@@ -217,6 +221,7 @@ pub fn normal(inp: &Jets, s: f64, theta: f64) -> Normal {
 }
 /// Outputs of [`accel`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_snake_case)]
 pub struct Accel {
     pub sdd: f64,
     pub thetadd: f64,
@@ -225,7 +230,7 @@ pub struct Accel {
 pub const ACCEL_INPUTS: &[&str] = &["a", "r", "phi", "g"];
 /// Accelerations (s'', theta'') of a point mass on the frictionless surface.
 ///
-/// Cost: 31 ops: 4 add, 14 mul, 2 div, 2 neg, 3 pow, 3 cos, 3 sin.
+/// Cost: 30 ops: 4 add, 14 mul, 2 div, 1 neg, 3 pow, 3 cos, 3 sin.
 #[inline]
 #[allow(
     clippy::approx_constant,
@@ -261,14 +266,14 @@ pub fn accel(inp: &Jets, s: f64, theta: f64, sdot: f64, thetadot: f64) -> Accel 
     let v24 = v2 * v23;
     let v25 = v24 - v22;
     let v26 = inp.g * v25;
-    let v27 = v26 - v19;
+    let v27 = v19 - v26;
     let v28 = inp.r * inp.r;
     let v29 = v27 / v28;
-    let v30 = -v29;
-    Accel { sdd: v17, thetadd: v30 }
+    Accel { sdd: v17, thetadd: v29 }
 }
 /// Outputs of [`energy`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_snake_case)]
 pub struct Energy {
     pub e: f64,
 }
@@ -276,7 +281,7 @@ pub struct Energy {
 pub const ENERGY_INPUTS: &[&str] = &["a", "r", "phi", "g"];
 /// Energy E = (1/2) q'^T G q' + g P_z (conserved along trajectories).
 ///
-/// Cost: 21 ops: 5 add, 9 mul, 0 div, 0 neg, 2 pow, 3 cos, 2 sin.
+/// Cost: 22 ops: 5 add, 10 mul, 0 div, 0 neg, 2 pow, 3 cos, 2 sin.
 #[inline]
 #[allow(
     clippy::approx_constant,
@@ -292,19 +297,20 @@ pub fn energy(inp: &Jets, s: f64, theta: f64, sdot: f64, thetadot: f64) -> Energ
     let v4 = v3 * v3;
     let v5 = inp.r * thetadot;
     let v6 = v5 * v5;
-    let v7 = v4 + v6;
-    let v8 = s.cos();
-    let v9 = inp.phi.sin();
-    let v10 = v8 * v9;
-    let v11 = v1 - inp.a;
-    let v12 = v10 * v11;
-    let v13 = inp.phi.cos();
-    let v14 = theta.sin();
-    let v15 = inp.r * v13;
-    let v16 = v14 * v15;
-    let v17 = v12 + v16;
-    let v18 = inp.g * v17;
-    let v19 = v7 * 0.5;
-    let v20 = v18 + v19;
-    Energy { e: v20 }
+    let v7 = s.cos();
+    let v8 = inp.phi.sin();
+    let v9 = v7 * v8;
+    let v10 = v1 - inp.a;
+    let v11 = v9 * v10;
+    let v12 = inp.phi.cos();
+    let v13 = theta.sin();
+    let v14 = inp.r * v12;
+    let v15 = v13 * v14;
+    let v16 = v11 + v15;
+    let v17 = inp.g * v16;
+    let v18 = v4 * 0.5;
+    let v19 = v6 * 0.5;
+    let v20 = v17 + v18;
+    let v21 = v19 + v20;
+    Energy { e: v21 }
 }
