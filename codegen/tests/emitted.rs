@@ -68,8 +68,7 @@ fn emitted_code_agrees_with_interpreter() {
         emitted.code
     );
     std::fs::write(dir.join("main.rs"), main).unwrap();
-    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
-    let status = Command::new(rustc)
+    let status = Command::new(rustc())
         .args(["--edition", "2021", "-O", "-o"])
         .arg(dir.join("bin"))
         .arg(dir.join("main.rs"))
@@ -106,6 +105,20 @@ fn emitted_code_agrees_with_interpreter() {
         }
     }
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The compiler: `$RUSTC`, else the `rustc` beside the `cargo` running the tests, else PATH's.
+fn rustc() -> std::path::PathBuf {
+    if let Some(r) = std::env::var_os("RUSTC") {
+        return r.into();
+    }
+    if let Some(cargo) = std::env::var_os("CARGO") {
+        let sibling = std::path::Path::new(&cargo).with_file_name("rustc");
+        if sibling.exists() {
+            return sibling;
+        }
+    }
+    "rustc".into()
 }
 
 /// The value of `name: value` in a `Debug`-printed struct.
@@ -232,8 +245,7 @@ fn unfoldable_and_overflowing_constants_compile_and_agree() {
         "{code}\nfn main() {{ println!(\"{{:?}}\", all(&Inputs::default(), 0.5, 0.25)); }}\n"
     );
     std::fs::write(dir.join("main.rs"), main).unwrap();
-    let rustc = std::env::var("RUSTC").unwrap_or_else(|_| "rustc".into());
-    let status = Command::new(rustc)
+    let status = Command::new(rustc())
         .args(["--edition", "2021", "-o"])
         .arg(dir.join("bin"))
         .arg(dir.join("main.rs"))
