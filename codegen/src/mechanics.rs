@@ -144,14 +144,14 @@ impl Surface {
         let abs = g.call1(crate::Func::Abs, ez_cross);
         let friction = g.div(tangential, abs);
 
-        // Christoffel terms of the first kind from derivatives of the metric.
-        let half = g.num(0.5);
         // e_z is constant, so dP_z/dq_i = P_i . e_z: reuses the tangents.
         let pz = cartesian[2];
         let pz_u = g.dot(p_u, axes[2]);
         let pz_u = s(g, pz_u);
         let pz_v = g.dot(p_v, axes[2]);
         let pz_v = s(g, pz_v);
+        // Christoffel terms of the first kind from derivatives of the metric.
+        let half = g.num(0.5);
         let mut d = |g: &mut crate::Graph, x: Id, w: SymId| {
             let dx = g.diff(x, w);
             s(g, dx)
