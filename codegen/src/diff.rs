@@ -70,7 +70,9 @@ impl Graph {
             return self.num(1.0);
         }
         match self.symbol(sym).kind.clone() {
-            SymbolKind::Variable | SymbolKind::Parameter => self.num(0.0),
+            SymbolKind::Variable | SymbolKind::Parameter | SymbolKind::IntegerParameter => {
+                self.num(0.0)
+            }
             SymbolKind::Jet {
                 function,
                 of,

@@ -233,6 +233,10 @@ fn emit_kernel(
                 let (a, b) = (typed(a, &names), name(b, &names));
                 quote!(#a.powf(#b))
             }
+            Op::PowiDyn(a, b) => {
+                let (a, b) = (typed(a, &names), name(b, &names));
+                quote!(#a.powi(#b as i32))
+            }
             Op::Call(f, a) => {
                 let a = typed(a, &names);
                 let m = method(f);

@@ -127,6 +127,22 @@ impl Graph {
         self.plain_symbol(name, SymbolKind::Parameter)
     }
 
+    /// Declares a runtime parameter whose values are whole numbers.
+    pub fn integer_parameter(&mut self, name: &str) -> SymId {
+        self.plain_symbol(name, SymbolKind::IntegerParameter)
+    }
+
+    /// True when `id` is a whole number for every value of its symbols: built from integer
+    /// constants and integer parameters by sums and products.
+    pub fn is_integer_valued(&self, id: Id) -> bool {
+        match self.node(id) {
+            Node::Num(n) => n.get().fract() == 0.0,
+            Node::Sym(s) => self.symbol(*s).kind == SymbolKind::IntegerParameter,
+            Node::Add(cs) | Node::Mul(cs) => cs.iter().all(|&c| self.is_integer_valued(c)),
+            _ => false,
+        }
+    }
+
     /// Declares a function of the variable `of` and returns its value symbol (jet order 0).
     pub fn function(&mut self, name: &str, of: SymId) -> SymId {
         self.jet(name, of, 0)

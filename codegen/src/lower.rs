@@ -24,6 +24,8 @@ pub enum Op {
     Powi(Value, u32),
     Sqrt(Value),
     Powf(Value, Value),
+    /// `x^e` for an exponent that is a whole number at run time, emitted as `powi(e as i32)`.
+    PowiDyn(Value, Value),
     Call(Func, Value),
     Call2(Func, Value, Value),
 }
@@ -425,8 +427,8 @@ impl Program {
         let (k, rest) = split_exponent(g, e);
         let base = self.lower(g, b);
         let Some(&low) = self.power_groups.get(&(b, rest)) else {
-            let e = self.lower(g, e);
-            return self.push(Op::Powf(base, e));
+            let ev = self.lower(g, e);
+            return self.symbolic_pow(g, base, ev, e);
         };
         let rest_v = self.lower(g, rest);
         let exponent = if low == 0.0 {
@@ -438,13 +440,22 @@ impl Program {
             let c = self.constant(-low);
             self.push(Op::Sub(rest_v, c))
         };
-        let lowest = self.push(Op::Powf(base, exponent));
+        let lowest = self.symbolic_pow(g, base, exponent, rest);
         match (k - low) as u32 {
             0 => lowest,
             n => {
                 let extra = self.powi(base, n);
                 self.push(Op::Mul(lowest, extra))
             }
+        }
+    }
+
+    /// `base^exponent`, as `powi` when `whole` (the exponent's symbolic part) is integer-valued.
+    fn symbolic_pow(&mut self, g: &Graph, base: Value, exponent: Value, whole: Id) -> Value {
+        if g.is_integer_valued(whole) {
+            self.push(Op::PowiDyn(base, exponent))
+        } else {
+            self.push(Op::Powf(base, exponent))
         }
     }
 
@@ -502,7 +513,7 @@ impl Program {
                     c.pows += 1;
                     c.power_muls += powi_muls(n);
                 }
-                Op::Sqrt(_) | Op::Powf(..) => c.pows += 1,
+                Op::Sqrt(_) | Op::Powf(..) | Op::PowiDyn(..) => c.pows += 1,
                 Op::Call(f, _) | Op::Call2(f, ..) => *c.calls.entry(f.name()).or_insert(0) += 1,
             }
         }
@@ -606,7 +617,12 @@ pub fn powi_muls(n: u32) -> usize {
 pub fn operands(op: Op) -> Vec<Value> {
     match op {
         Op::Input(_) | Op::Const(_) => vec![],
-        Op::Add(a, b) | Op::Sub(a, b) | Op::Mul(a, b) | Op::Div(a, b) | Op::Powf(a, b) => {
+        Op::Add(a, b)
+        | Op::Sub(a, b)
+        | Op::Mul(a, b)
+        | Op::Div(a, b)
+        | Op::Powf(a, b)
+        | Op::PowiDyn(a, b) => {
             vec![a, b]
         }
         Op::Call2(_, a, b) => vec![a, b],

@@ -5,6 +5,7 @@
 //! ```text
 //! let s = variable();                 // an independent variable
 //! let g = parameter();                // a runtime constant
+//! let m = integer_parameter();        // a runtime constant that is a whole number
 //! let r0 = function(s);               // a declared function of s; diff gives r0', r0'', ...
 //! let lambda = integral(s, alpha);    // a symbol with lambda' = alpha
 //! let [T, N, B] = frame(s, [[0.0, k, 0.0], [-k, 0.0, 0.0], [0.0, 0.0, 0.0]]);
@@ -76,9 +77,10 @@ fn end_of(src: &str, message: String) -> Located {
     }
 }
 
-const DECLARATIONS: [&str; 7] = [
+const DECLARATIONS: [&str; 8] = [
     "variable",
     "parameter",
+    "integer_parameter",
     "function",
     "integral",
     "frame",
@@ -325,6 +327,11 @@ impl Builder {
             "variable" => {
                 arity(0)?;
                 let s = self.g().variable(name);
+                Value::Scalar(self.g().sym(s))
+            }
+            "integer_parameter" => {
+                arity(0)?;
+                let s = self.g().integer_parameter(name);
                 Value::Scalar(self.g().sym(s))
             }
             "parameter" => {

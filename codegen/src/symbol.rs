@@ -9,6 +9,9 @@ pub enum SymbolKind {
     Variable,
     /// A runtime constant: its derivative with respect to every variable is zero.
     Parameter,
+    /// A runtime constant that is always a whole number (such as a rib sharpness): powers with
+    /// it in the exponent are emitted as `powi`.
+    IntegerParameter,
     /// The `order`-th derivative of the declared function `function` of the variable `of`.
     /// Differentiating it in `of` gives the next entry of the same jet.
     Jet {

@@ -265,3 +265,31 @@ fn unfoldable_and_overflowing_constants_compile_and_agree() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn powers_of_integer_parameters_use_powi_and_share_one_call() {
+    let src = "let x = variable();\nlet a = parameter();\nlet m = integer_parameter();\nlet p = x.powf(m) + x.powf(m - 1.0) + x.powf(m - 2.0) + x.powf(a);";
+    let m = Model::parse(src, "powi").unwrap();
+    let module = Module {
+        header: "powi".into(),
+        input_type: "In".into(),
+        kernels: vec![Kernel {
+            name: "k".into(),
+            output_type: "K".into(),
+            doc: "powers".into(),
+            args: vec![m.variable("x").unwrap()],
+            outputs: vec![("p".into(), m.scalar("p").unwrap())],
+        }],
+    };
+    let code = emit(&m.graph, &module).unwrap().code;
+    assert_eq!(
+        code.matches(" as i32)").count(),
+        1,
+        "one powi for m, m-1, m-2:\n{code}"
+    );
+    assert_eq!(
+        code.matches(".powf(").count(),
+        1,
+        "one powf for the real exponent:\n{code}"
+    );
+}
