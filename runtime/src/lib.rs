@@ -8,6 +8,7 @@ mod config;
 mod curve;
 mod jets;
 mod kernel;
+mod seeding;
 mod spline;
 
 pub use config::{
@@ -17,4 +18,5 @@ pub use config::{
 pub use curve::{ArcLength, BaseCurve};
 pub use jets::{Surface, SurfaceSetupError, UnknownInput};
 pub use kernel::{Metric, Normal, Position, SurfaceKernels};
+pub use seeding::{read_seeds_csv, seed_surface, Seed, SeedingError, DEFAULT_SEED_LIMIT};
 pub use spline::{EndCondition, Spline, SplineError};

@@ -1,0 +1,163 @@
+//! Seed points spread evenly over the surface (SI section 2A): along each cross-section theta
+//! advances by delta / sqrt(G22); the next cross-section is delta / sqrt(G11) further in s,
+//! measured at the last seed. Ribbed surfaces are seeded only in the valleys. Seeds can also be
+//! read from a CSV of (s, theta).
+
+use crate::jets::Surface;
+use crate::kernel::SurfaceKernels;
+
+/// A starting point on the surface.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Seed {
+    pub s: f64,
+    pub theta: f64,
+}
+
+/// Why seeding failed.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SeedingError {
+    #[error("the seed spacing delta must be a positive number, got {0}")]
+    BadDelta(f64),
+    #[error("delta = {delta} would place more than {limit} seeds; choose a larger delta")]
+    TooMany { delta: f64, limit: usize },
+    #[error("the metric is degenerate at s = {s}, theta = {theta} ({which} = {value}): the surface folds or collapses there")]
+    Degenerate {
+        s: f64,
+        theta: f64,
+        which: &'static str,
+        value: f64,
+    },
+    #[error("{file}:{line}: {reason}")]
+    Csv {
+        file: String,
+        line: usize,
+        reason: String,
+    },
+}
+
+/// The most seeds a run may place unless the caller asks for more.
+pub const DEFAULT_SEED_LIMIT: usize = 2_000_000;
+
+/// Seeds the surface with spacing `delta` (at most `limit` seeds).
+pub fn seed_surface(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    delta: f64,
+    limit: usize,
+) -> Result<Vec<Seed>, SeedingError> {
+    if !(delta > 0.0 && delta.is_finite()) {
+        return Err(SeedingError::BadDelta(delta));
+    }
+    let knots = &surface.config.parameters.s;
+    let (s1, sn) = (knots[0], knots[knots.len() - 1]);
+    let mut jets = vec![0.0; surface.len()];
+    let mut seeds = Vec::new();
+    // Seeds one cross-section and returns the step in s to the next.
+    let mut cross_section = |s: f64, seeds: &mut Vec<Seed>| -> Result<f64, SeedingError> {
+        surface.fill(s, &mut jets);
+        let (t1, t2) = (surface.splines[5].value(s), surface.splines[6].value(s));
+        let mut theta = t1;
+        while theta <= t2 {
+            seeds.push(Seed { s, theta });
+            if seeds.len() > limit {
+                return Err(SeedingError::TooMany { delta, limit });
+            }
+            let g22 = kernels.metric(&jets, s, theta).g22;
+            theta += delta / positive_root(g22, s, theta, "G22")?;
+        }
+        // The step to the next cross-section, from G11 at this one's last seed.
+        let last = seeds.last().map_or(t1, |seed| seed.theta);
+        let g11 = kernels.metric(&jets, s, last).g11;
+        Ok(delta / positive_root(g11, s, last, "G11")?)
+    };
+    match &surface.config.ribs {
+        Some(ribs) if ribs.height != 0.0 && ribs.wavenumber > 0.0 => {
+            // Valleys: omega lambda(s) = (2n + 1) pi / 2, with lambda(s1) = 0.
+            let half_period = std::f64::consts::PI / ribs.wavenumber;
+            let mut target = 0.5 * half_period;
+            while let Some(s) = invert_arc_length(surface, target, s1, sn) {
+                cross_section(s, &mut seeds)?;
+                target += half_period;
+            }
+        }
+        _ => {
+            let mut s = s1;
+            while s <= sn {
+                s += cross_section(s, &mut seeds)?;
+            }
+        }
+    }
+    Ok(seeds)
+}
+
+fn positive_root(g: f64, s: f64, theta: f64, which: &'static str) -> Result<f64, SeedingError> {
+    if g > 0.0 && g.is_finite() {
+        Ok(g.sqrt())
+    } else {
+        Err(SeedingError::Degenerate {
+            s,
+            theta,
+            which,
+            value: g,
+        })
+    }
+}
+
+/// The s in [s1, sn] with lambda(s) = target, by bisection (lambda increases), or `None` past
+/// the end.
+fn invert_arc_length(surface: &Surface, target: f64, s1: f64, sn: f64) -> Option<f64> {
+    if target > surface.arc_length.value(sn) {
+        return None;
+    }
+    let (mut lo, mut hi) = (s1, sn);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if surface.arc_length.value(mid) < target {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+        if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(1.0) {
+            break;
+        }
+    }
+    Some(0.5 * (lo + hi))
+}
+
+/// Reads seeds from CSV text: one `s,theta` pair per line; an optional header line and blank
+/// lines or `#` comments are skipped.
+pub fn read_seeds_csv(text: &str, file: &str) -> Result<Vec<Seed>, SeedingError> {
+    let mut seeds = Vec::new();
+    for (i, raw) in text.lines().enumerate() {
+        let line = raw.trim();
+        if line.is_empty()
+            || line.starts_with('#')
+            || (i == 0 && line.to_ascii_lowercase().starts_with('s'))
+        {
+            continue;
+        }
+        let bad = |reason: String| SeedingError::Csv {
+            file: file.to_string(),
+            line: i + 1,
+            reason,
+        };
+        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        if fields.len() != 2 {
+            return Err(bad(format!(
+                "expected two fields `s,theta`, found {}",
+                fields.len()
+            )));
+        }
+        let parse = |name: &str, v: &str| {
+            v.parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| bad(format!("{name} `{v}` is not a finite number")))
+        };
+        seeds.push(Seed {
+            s: parse("s", fields[0])?,
+            theta: parse("theta", fields[1])?,
+        });
+    }
+    Ok(seeds)
+}

@@ -1,0 +1,164 @@
+//! Seeding (SI 2A) on a torus, whose metric is known: G11 = (R - r cos theta)^2, G22 = r^2.
+
+use peristome_runtime::{
+    read_seeds_csv, seed_surface, Metric, ModelConfig, Normal, Position, SeedingError, Surface,
+    SurfaceKernels,
+};
+
+/// A hand-written torus kernel: the base curve is a circle of radius R = |(x, y)|, the tube
+/// radius is r0; no tilt, flare or rotation.
+struct Torus;
+
+impl Torus {
+    fn parts(jets: &[f64], theta: f64) -> (f64, f64, f64) {
+        let (r, x, y) = (jets[0], jets[1], jets[2]);
+        let big = x.hypot(y);
+        (big, r, big - r * theta.cos())
+    }
+}
+
+impl SurfaceKernels for Torus {
+    fn inputs(&self) -> &'static [&'static str] {
+        &["r0", "x", "y"]
+    }
+    fn position(&self, jets: &[f64], s: f64, theta: f64) -> Position {
+        let (_, r, d) = Torus::parts(jets, theta);
+        Position {
+            frame: [
+                0.0,
+                r * theta.cos() - d - r * theta.cos(),
+                r * (theta.sin() - 1.0),
+            ],
+            cartesian: [d * s.sin(), -d * s.cos(), r * (theta.sin() - 1.0)],
+        }
+    }
+    fn metric(&self, jets: &[f64], _s: f64, theta: f64) -> Metric {
+        let (_, r, d) = Torus::parts(jets, theta);
+        Metric {
+            g11: d * d,
+            g12: 0.0,
+            g22: r * r,
+            sqrt_det: d * r,
+        }
+    }
+    fn normal(&self, _jets: &[f64], _s: f64, theta: f64) -> Normal {
+        let nz = -theta.sin();
+        Normal {
+            n: [0.0, -theta.cos(), nz],
+            ez_n: nz,
+            friction: (1.0 - nz * nz).sqrt() / nz.abs(),
+        }
+    }
+    fn accel(&self, jets: &[f64], _s: f64, theta: f64, sd: f64, td: f64) -> [f64; 2] {
+        let (_, r, d) = Torus::parts(jets, theta);
+        [
+            -2.0 * r * theta.sin() * td * sd / d,
+            (d * theta.sin() * sd * sd - theta.cos()) / r,
+        ]
+    }
+    fn energy(&self, jets: &[f64], _s: f64, theta: f64, sd: f64, td: f64) -> f64 {
+        let (_, r, d) = Torus::parts(jets, theta);
+        0.5 * (d * d * sd * sd + r * r * td * td) + r * (theta.sin() - 1.0)
+    }
+}
+
+fn config(big: f64, r: f64, ribs: &str) -> ModelConfig {
+    let text = format!(
+        "name = \"torus\"\n[base_curve]\nkind = \"ellipse\"\na = {big}\nb = {big}\n[parameters]\n\
+         s = [0.0, 1.5, 3.141592653589793]\nh2 = [0.0, 0.0, 0.0]\nr0 = [{r}, {r}, {r}]\n\
+         f = [0.0, 0.0, 0.0]\nvarphi = [0.0, 0.0, 0.0]\nTheta = [0.0, 0.0, 0.0]\n\
+         theta1 = [-1.0, -1.0, -1.0]\ntheta2 = [2.0, 2.0, 2.0]\n{ribs}"
+    );
+    ModelConfig::parse(&text, "torus.toml").unwrap()
+}
+
+#[test]
+fn spacing_follows_the_metric() {
+    let (big, r, delta) = (1.3, 0.2, 0.01);
+    let surface = Surface::new(config(big, r, ""), "torus.toml", Torus.inputs()).unwrap();
+    let seeds = seed_surface(&surface, &Torus, delta, 1_000_000).unwrap();
+    // Group by cross-section: theta starts at theta1, steps by delta / r, and stops at the
+    // last value at or below theta2; the next section is delta / (R - r cos(theta_last)) on.
+    let mut sections: Vec<Vec<f64>> = Vec::new();
+    let mut s_values: Vec<f64> = Vec::new();
+    for seed in &seeds {
+        if s_values.last() != Some(&seed.s) {
+            s_values.push(seed.s);
+            sections.push(Vec::new());
+        }
+        sections.last_mut().unwrap().push(seed.theta);
+    }
+    assert_eq!(s_values[0], 0.0);
+    for (k, thetas) in sections.iter().enumerate() {
+        assert!((thetas[0] + 1.0).abs() < 1e-14);
+        for w in thetas.windows(2) {
+            assert!((w[1] - w[0] - delta / r).abs() < 1e-12);
+        }
+        let last = *thetas.last().unwrap();
+        assert!(last <= 2.0 + 1e-14 && last + delta / r > 2.0 - 1e-14);
+        let next = s_values[k] + delta / (big - r * last.cos());
+        match s_values.get(k + 1) {
+            Some(&s) => assert!((s - next).abs() < 1e-15),
+            None => assert!(next > std::f64::consts::PI),
+        }
+    }
+    assert!(sections.len() > 100);
+}
+
+#[test]
+fn ribbed_surfaces_are_seeded_in_the_valleys_only() {
+    let (big, omega) = (1.3, 20.0);
+    let ribs = format!("[ribs]\nheight = 0.01\nwavenumber = {omega}\nsharpness = 4\n");
+    let surface = Surface::new(config(big, 0.2, &ribs), "torus.toml", Torus.inputs()).unwrap();
+    let seeds = seed_surface(&surface, &Torus, 0.02, 1_000_000).unwrap();
+    let mut sections: Vec<f64> = seeds.iter().map(|p| p.s).collect();
+    sections.dedup();
+    // lambda = R s on a circle: valleys at s = (2n + 1) pi / (2 omega R).
+    let count = (omega * big * std::f64::consts::PI / std::f64::consts::PI + 0.5).floor() as usize;
+    assert_eq!(sections.len(), count);
+    for (n, s) in sections.iter().enumerate() {
+        let want = (2 * n + 1) as f64 * std::f64::consts::PI / (2.0 * omega * big);
+        assert!((s - want).abs() < 1e-10, "section {n}: {s} vs {want}");
+        assert!((omega * surface.arc_length.value(*s)).cos().abs() < 1e-9);
+    }
+}
+
+#[test]
+fn bad_spacing_and_degenerate_surfaces_are_errors() {
+    let surface = Surface::new(config(1.3, 0.2, ""), "torus.toml", Torus.inputs()).unwrap();
+    for delta in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        assert!(matches!(
+            seed_surface(&surface, &Torus, delta, 10),
+            Err(SeedingError::BadDelta(_))
+        ));
+    }
+    assert_eq!(
+        seed_surface(&surface, &Torus, 0.001, 1000),
+        Err(SeedingError::TooMany {
+            delta: 0.001,
+            limit: 1000
+        })
+    );
+    let flat = Surface::new(config(1.3, 0.0, ""), "torus.toml", Torus.inputs()).unwrap();
+    let e = seed_surface(&flat, &Torus, 0.01, 1000).unwrap_err();
+    assert!(
+        matches!(e, SeedingError::Degenerate { which: "G22", .. }),
+        "{e}"
+    );
+}
+
+#[test]
+fn seeds_read_from_csv_with_line_numbers_in_errors() {
+    let seeds =
+        read_seeds_csv("s,theta\n0.1, 0.2\n\n# a comment\n0.3,-0.4\n", "seeds.csv").unwrap();
+    assert_eq!(seeds.len(), 2);
+    assert_eq!((seeds[1].s, seeds[1].theta), (0.3, -0.4));
+    let e = read_seeds_csv("s,theta\n0.1,0.2\n0.3\n", "seeds.csv")
+        .unwrap_err()
+        .to_string();
+    assert_eq!(e, "seeds.csv:3: expected two fields `s,theta`, found 1");
+    let e = read_seeds_csv("0.1,abc\n", "seeds.csv")
+        .unwrap_err()
+        .to_string();
+    assert_eq!(e, "seeds.csv:1: theta `abc` is not a finite number");
+}

@@ -1,0 +1,34 @@
+//! Seeding the example preset with the generated peristome kernels.
+
+use peristome::kernels::Peristome;
+use peristome_runtime::{seed_surface, ModelConfig, Surface, SurfaceKernels};
+
+#[test]
+fn seeds_of_the_example_lie_on_the_surface_a_distance_delta_apart() {
+    let (file, text) = peristome::presets::DEFAULT;
+    let config = ModelConfig::parse(text, file).unwrap();
+    let surface = Surface::new(config, file, Peristome.inputs()).unwrap();
+    let delta = 0.02;
+    let seeds = seed_surface(&surface, &Peristome, delta, 1_000_000).unwrap();
+    assert!(seeds.len() > 500, "{} seeds", seeds.len());
+    let mut jets = vec![0.0; surface.len()];
+    for w in seeds.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        surface.fill(a.s, &mut jets);
+        let (t1, t2) = (surface.splines[5].value(a.s), surface.splines[6].value(a.s));
+        assert!(a.theta >= t1 - 1e-12 && a.theta <= t2 + 1e-12);
+        if a.s == b.s {
+            // Neighbours on a cross-section: the arc between them is delta to first order.
+            let p = |t: f64| Peristome.position(&jets, a.s, t).cartesian;
+            let (pa, pb) = (p(a.theta), p(b.theta));
+            let chord =
+                ((pa[0] - pb[0]).powi(2) + (pa[1] - pb[1]).powi(2) + (pa[2] - pb[2]).powi(2))
+                    .sqrt();
+            assert!(
+                (chord - delta).abs() < 0.05 * delta,
+                "chord {chord} at s = {}",
+                a.s
+            );
+        }
+    }
+}
