@@ -4,6 +4,7 @@
 //!
 //! Integration, seeding and statistics come with the runtime issue.
 
+mod area;
 mod config;
 mod curve;
 mod jets;
@@ -11,6 +12,7 @@ mod kernel;
 mod seeding;
 mod spline;
 
+pub use area::{area, stable_area, Estimate};
 pub use config::{
     BaseCurveConfig, ConfigError, CurveKind, Dynamics, Flaring, ModelConfig, Orientation,
     Parameters, Ribs, PARAMETER_NAMES,

@@ -1,0 +1,3 @@
+//! Helpers shared by the runtime tests.
+
+pub mod torus;
