@@ -32,3 +32,23 @@ fn seeds_of_the_example_lie_on_the_surface_a_distance_delta_apart() {
         }
     }
 }
+
+#[test]
+fn measures_of_the_example_bound_every_width() {
+    let (file, text) = peristome::presets::DEFAULT;
+    let config = ModelConfig::parse(text, file).unwrap();
+    let surface = Surface::new(config, file, Peristome.inputs()).unwrap();
+    let m = peristome_runtime::measures(&surface, &Peristome, 65);
+    let mut jets = vec![0.0; surface.len()];
+    for i in 0..=500 {
+        let s = std::f64::consts::PI * i as f64 / 500.0;
+        let w = peristome_runtime::width(&surface, &Peristome, s, &mut jets);
+        assert!(
+            w >= m.min_width - 1e-12 && w <= m.max_width + 1e-12,
+            "W({s}) = {w}, {m:?}"
+        );
+    }
+    // y(s) = -1.5 cos(s): L = 3.
+    assert!((m.length - 3.0).abs() < 1e-14);
+    assert!(m.flaring > 1.0 && m.tilt == 0.5);
+}

@@ -9,6 +9,7 @@ mod config;
 mod curve;
 mod jets;
 mod kernel;
+mod measures;
 mod seeding;
 mod spline;
 
@@ -20,5 +21,6 @@ pub use config::{
 pub use curve::{ArcLength, BaseCurve};
 pub use jets::{Surface, SurfaceSetupError, UnknownInput};
 pub use kernel::{Metric, Normal, Position, SurfaceKernels};
+pub use measures::{measures, width, Measures};
 pub use seeding::{read_seeds_csv, seed_surface, Seed, SeedingError, DEFAULT_SEED_LIMIT};
 pub use spline::{EndCondition, Spline, SplineError};

@@ -34,3 +34,18 @@ fn stable_area_of_a_torus_strip_within_its_error_estimate() {
     );
     assert!((est.value - want).abs() < 1e-2 * want);
 }
+
+#[test]
+fn measures_of_a_torus_strip() {
+    // Every cross-section is the same arc: W = |P(theta1) - P(theta2)| = 2 r sin((b - a) / 2);
+    // L = y(pi) - y(0) = 2 R.
+    let (big, r) = (1.3, 0.2);
+    let surface = Surface::new(config(big, r, ""), "torus.toml", Torus.inputs()).unwrap();
+    let m = peristome_runtime::measures(&surface, &Torus, 33);
+    let chord = 2.0 * r * (1.5f64).sin();
+    assert!((m.length - 2.0 * big).abs() < 1e-14);
+    assert!((m.min_width - chord).abs() < 1e-12 && (m.max_width - chord).abs() < 1e-12);
+    assert!((m.flaring - 1.0).abs() < 1e-12);
+    assert!((m.relative_width - chord / (2.0 * big)).abs() < 1e-12);
+    assert_eq!(m.rib_height, 0.0);
+}
