@@ -6,25 +6,15 @@ use std::collections::BTreeMap;
 use crate::graph::Graph;
 use crate::node::{Func, Id, Node};
 
-/// The terms of a sum, nested sums flattened.
-fn flat_terms(g: &Graph, terms: &[Id]) -> Vec<Id> {
-    let mut flat = Vec::with_capacity(terms.len());
-    for &t in terms {
-        match g.node(t) {
-            Node::Add(children) => flat.extend_from_slice(children),
+/// The children of a sum (`product = false`) or product, nested ones of the same kind flattened.
+fn flatten(g: &Graph, items: &[Id], product: bool) -> Vec<Id> {
+    let mut flat = Vec::with_capacity(items.len());
+    for &t in items {
+        match (g.node(t), product) {
+            (Node::Add(children), false) | (Node::Mul(children), true) => {
+                flat.extend_from_slice(children)
+            }
             _ => flat.push(t),
-        }
-    }
-    flat
-}
-
-/// The factors of a product, nested products flattened.
-fn flat_factors(g: &Graph, factors: &[Id]) -> Vec<Id> {
-    let mut flat = Vec::with_capacity(factors.len());
-    for &f in factors {
-        match g.node(f) {
-            Node::Mul(children) => flat.extend_from_slice(children),
-            _ => flat.push(f),
         }
     }
     flat
@@ -33,7 +23,7 @@ fn flat_factors(g: &Graph, factors: &[Id]) -> Vec<Id> {
 impl Graph {
     /// The sum of `terms` in canonical form.
     pub fn add(&mut self, terms: &[Id]) -> Id {
-        let flat = flat_terms(self, terms);
+        let flat = flatten(self, terms, false);
         let mut constant = 0.0;
         let mut coefficients: BTreeMap<Id, f64> = BTreeMap::new();
         for t in flat {
@@ -46,7 +36,7 @@ impl Graph {
         if !constant.is_finite() || coefficients.values().any(|c| !c.is_finite()) {
             // Folding overflowed: keep the terms as they are, so that evaluation and the
             // emitted code meet the same infinity.
-            return self.unfolded(false, flat_terms(self, terms));
+            return self.unfolded(false, flatten(self, terms, false));
         }
         while self.pythagoras(&mut coefficients, &mut constant) {}
         let mut children = Vec::with_capacity(coefficients.len() + 1);
@@ -197,7 +187,7 @@ impl Graph {
                 }
             }
             if !coefficient.is_finite() {
-                return self.unfolded(true, flat_factors(self, factors));
+                return self.unfolded(true, flatten(self, factors, true));
             }
             if coefficient == 0.0 {
                 return self.num(0.0);

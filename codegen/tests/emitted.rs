@@ -61,20 +61,11 @@ fn emitted_code_agrees_with_interpreter() {
     let exprs = random_exprs(CASES);
     let (m, module) = module(&exprs);
     let emitted = emit(&m.graph, &module).expect("emits");
-    let dir = std::env::temp_dir().join(format!("peristome-emit-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
     let main = format!(
         "{}\nfn main() {{\n let v: Vec<f64> = std::env::args().skip(1).map(|a| a.parse().unwrap()).collect();\n let out = all(&Inputs {{ a: v[2] }}, v[0], v[1]);\n println!(\"{{:?}}\", out);\n}}\n",
         emitted.code
     );
-    std::fs::write(dir.join("main.rs"), main).unwrap();
-    let status = Command::new(rustc())
-        .args(["--edition", "2021", "-O", "-o"])
-        .arg(dir.join("bin"))
-        .arg(dir.join("main.rs"))
-        .status()
-        .expect("rustc runs");
-    assert!(status.success(), "emitted code did not compile");
+    let (dir, bin) = compile("emit", &main);
     let names: Vec<String> = module.kernels[0]
         .outputs
         .iter()
@@ -86,7 +77,7 @@ fn emitted_code_agrees_with_interpreter() {
         .map(|(_, id)| *id)
         .collect();
     for p in POINTS {
-        let out = Command::new(dir.join("bin"))
+        let out = Command::new(&bin)
             .args(p.iter().map(|v| format!("{v:?}")))
             .output()
             .expect("runs");
@@ -105,6 +96,41 @@ fn emitted_code_agrees_with_interpreter() {
         }
     }
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A module with one kernel `k` of the variable `x`, emitting the named scalars of `m`.
+fn kernel_of(m: &Model, header: &str, names: &[&str]) -> Module {
+    Module {
+        header: header.into(),
+        input_type: "In".into(),
+        kernels: vec![Kernel {
+            name: "k".into(),
+            output_type: "K".into(),
+            doc: header.into(),
+            args: vec![m.variable("x").unwrap()],
+            outputs: names
+                .iter()
+                .map(|n| (n.to_string(), m.scalar(n).unwrap()))
+                .collect(),
+        }],
+    }
+}
+
+/// Compiles `source` (a program with `main`) with rustc in a fresh directory and returns the
+/// directory and the binary.
+fn compile(tag: &str, source: &str) -> (std::path::PathBuf, std::path::PathBuf) {
+    let dir = std::env::temp_dir().join(format!("peristome-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("main.rs"), source).unwrap();
+    let status = Command::new(rustc())
+        .args(["--edition", "2021", "-O", "-o"])
+        .arg(dir.join("bin"))
+        .arg(dir.join("main.rs"))
+        .status()
+        .expect("rustc runs");
+    assert!(status.success(), "emitted code did not compile:\n{source}");
+    let bin = dir.join("bin");
+    (dir, bin)
 }
 
 /// The compiler: `$RUSTC`, else the `rustc` beside the `cargo` running the tests, else PATH's.
@@ -152,20 +178,7 @@ fn emission_is_deterministic() {
 fn common_subexpressions_are_computed_once() {
     let src = "let x = variable();\nlet a = parameter();\nlet s = sin(x * a);\nlet p = s * s + 1.0;\nlet q = s * x;";
     let m = Model::parse(src, "cse").unwrap();
-    let module = Module {
-        header: "cse".into(),
-        input_type: "In".into(),
-        kernels: vec![Kernel {
-            name: "k".into(),
-            output_type: "K".into(),
-            doc: "two outputs sharing sin(x a)".into(),
-            args: vec![m.variable("x").unwrap()],
-            outputs: vec![
-                ("p".into(), m.scalar("p").unwrap()),
-                ("q".into(), m.scalar("q").unwrap()),
-            ],
-        }],
-    };
+    let module = kernel_of(&m, "cse", &["p", "q"]);
     let e = emit(&m.graph, &module).unwrap();
     assert_eq!(e.code.matches(".sin()").count(), 1, "{}", e.code);
     // x*a, sin, s^2 (1 pow), +1, s*x
@@ -181,17 +194,7 @@ fn common_subexpressions_are_computed_once() {
 fn integer_powers_become_products() {
     let src = "let x = variable();\nlet p = x.powi(3) + x.powi(4) + x.powi(-2) + sqrt(x).powi(3);";
     let m = Model::parse(src, "pow").unwrap();
-    let module = Module {
-        header: "pow".into(),
-        input_type: "In".into(),
-        kernels: vec![Kernel {
-            name: "k".into(),
-            output_type: "K".into(),
-            doc: "powers".into(),
-            args: vec![m.variable("x").unwrap()],
-            outputs: vec![("p".into(), m.scalar("p").unwrap())],
-        }],
-    };
+    let module = kernel_of(&m, "pow", &["p"]);
     let code = emit(&m.graph, &module).unwrap().code;
     assert!(!code.contains("powi") && !code.contains("powf"), "{code}");
     assert!(code.contains(".sqrt()"), "{code}");
@@ -239,20 +242,11 @@ fn unfoldable_and_overflowing_constants_compile_and_agree() {
         }],
     };
     let code = emit(&m.graph, &module).expect("emits").code;
-    let dir = std::env::temp_dir().join(format!("peristome-const-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
     let main = format!(
         "{code}\nfn main() {{ println!(\"{{:?}}\", all(&Inputs::default(), 0.5, 0.25)); }}\n"
     );
-    std::fs::write(dir.join("main.rs"), main).unwrap();
-    let status = Command::new(rustc())
-        .args(["--edition", "2021", "-o"])
-        .arg(dir.join("bin"))
-        .arg(dir.join("main.rs"))
-        .status()
-        .unwrap();
-    assert!(status.success(), "emitted code did not compile:\n{code}");
-    let out = String::from_utf8(Command::new(dir.join("bin")).output().unwrap().stdout).unwrap();
+    let (dir, bin) = compile("const", &main);
+    let out = String::from_utf8(Command::new(&bin).output().unwrap().stdout).unwrap();
     let mut env = Env::new(&m.graph);
     env.set(x, 0.5).set(y, 0.25);
     for (name, id) in &outputs {
@@ -270,17 +264,7 @@ fn unfoldable_and_overflowing_constants_compile_and_agree() {
 fn powers_of_integer_parameters_use_powi_and_share_one_call() {
     let src = "let x = variable();\nlet a = parameter();\nlet m = integer_parameter();\nlet p = x.powf(m) + x.powf(m - 1.0) + x.powf(m - 2.0) + x.powf(a);";
     let m = Model::parse(src, "powi").unwrap();
-    let module = Module {
-        header: "powi".into(),
-        input_type: "In".into(),
-        kernels: vec![Kernel {
-            name: "k".into(),
-            output_type: "K".into(),
-            doc: "powers".into(),
-            args: vec![m.variable("x").unwrap()],
-            outputs: vec![("p".into(), m.scalar("p").unwrap())],
-        }],
-    };
+    let module = kernel_of(&m, "powi", &["p"]);
     let code = emit(&m.graph, &module).unwrap().code;
     assert_eq!(
         code.matches(" as i32)").count(),

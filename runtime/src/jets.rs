@@ -3,7 +3,7 @@
 
 use crate::config::{ConfigError, ModelConfig, PARAMETER_NAMES};
 use crate::curve::{ArcLength, BaseCurve};
-use crate::spline::Spline;
+use crate::spline::{interval, Spline};
 
 /// Where one input comes from.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -79,10 +79,12 @@ impl Surface {
     /// Fills `out` (one slot per input) at `s`; each spline is evaluated once.
     pub fn fill(&self, s: f64, out: &mut [f64]) {
         let (x, y) = self.curve.jets(s);
+        // The seven splines share their knots: one search finds the piece for all.
+        let piece = interval(&self.config.parameters.s, s);
         let mut splines = [[0.0; 4]; 7];
         for (i, jet) in splines.iter_mut().enumerate() {
             if self.uses_spline[i] {
-                *jet = self.splines[i].jet(s);
+                *jet = self.splines[i].jet_in(piece, s);
             }
         }
         for (slot, src) in out.iter_mut().zip(&self.plan) {

@@ -82,12 +82,11 @@ impl Spline {
 
     /// Value and derivatives 1 to 3 at `s`.
     pub fn jet(&self, s: f64) -> [f64; 4] {
-        let n = self.knots.len();
-        let i = match self.knots.partition_point(|&k| k <= s) {
-            0 => 0,
-            p if p >= n => n - 2,
-            p => p - 1,
-        };
+        self.jet_in(interval(&self.knots, s), s)
+    }
+
+    /// [`Spline::jet`] on a known piece (`interval(knots, s)`), for splines sharing their knots.
+    pub fn jet_in(&self, i: usize, s: f64) -> [f64; 4] {
         let (s0, s1) = (self.knots[i], self.knots[i + 1]);
         let (y0, y1) = (self.values[i], self.values[i + 1]);
         let (m0, m1) = (self.moments[i], self.moments[i + 1]);
@@ -106,6 +105,16 @@ impl Spline {
     /// The value at `s`.
     pub fn value(&self, s: f64) -> f64 {
         self.jet(s)[0]
+    }
+}
+
+/// The piece of `knots` that holds `s` (the end pieces extend beyond the knots).
+pub fn interval(knots: &[f64], s: f64) -> usize {
+    let n = knots.len();
+    match knots.partition_point(|&k| k <= s) {
+        0 => 0,
+        p if p >= n => n - 2,
+        p => p - 1,
     }
 }
 
