@@ -20,7 +20,6 @@ const MAX_EXPANDED_TERMS: usize = 96;
 pub struct Simplifier {
     simplified: HashMap<Id, Id>,
     factored: HashMap<Id, Id>,
-    cost: HashMap<Id, f64>,
     context: Program,
 }
 
@@ -28,26 +27,6 @@ impl Simplifier {
     /// Fresh memo tables.
     pub fn new() -> Simplifier {
         Simplifier::default()
-    }
-
-    /// Operations to evaluate `id` as a tree (shared subtrees counted each time they occur),
-    /// counted like `sympy.count_ops`.
-    pub fn tree_cost(&mut self, g: &Graph, id: Id) -> f64 {
-        if let Some(&c) = self.cost.get(&id) {
-            return c;
-        }
-        let node = g.node(id);
-        let own = match node {
-            Node::Num(_) | Node::Sym(_) => 0.0,
-            // `-x` costs a negation where `2 x` costs a product: both are one operation.
-            Node::Add(ts) => (ts.len() - 1) as f64,
-            Node::Mul(fs) => (fs.len() - 1) as f64,
-            Node::Pow(_) | Node::Call(..) => 1.0,
-        };
-        let children: Vec<Id> = node.children().to_vec();
-        let total = own + children.iter().map(|&c| self.tree_cost(g, c)).sum::<f64>();
-        self.cost.insert(id, total);
-        total
     }
 
     /// Operations that computing `id` adds to the context program.
