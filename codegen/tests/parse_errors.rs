@@ -151,3 +151,15 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn duplicate_output_names_are_an_error_not_bad_code() {
+    let src = "let s = variable();\nlet t = variable();\nlet [T, N, B] = frame(s, [[0.0, 1.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 0.0, 0.0]]);\nlet P = s * T;\nlet P_T = t;";
+    let e = peristome_codegen::bindings_module(src, "dup.model")
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        e,
+        "dup.model: two outputs of kernel `bindings` are both named `P_T`"
+    );
+}
