@@ -39,6 +39,10 @@ impl Graph {
             return self.unfolded(false, flatten(self, terms, false));
         }
         while self.pythagoras(&mut coefficients, &mut constant) {}
+        if !constant.is_finite() || coefficients.values().any(|c| !c.is_finite()) {
+            // The identity's sums can overflow too.
+            return self.unfolded(false, flatten(self, terms, false));
+        }
         let mut children = Vec::with_capacity(coefficients.len() + 1);
         for (base, c) in coefficients {
             if c != 0.0 {
