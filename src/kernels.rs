@@ -1,7 +1,7 @@
 //! The runtime's kernel trait implemented by the generated models: the only place where
 //! generated code and the runtime meet.
 
-use peristome_runtime::{Metric, Normal, Position, SurfaceKernels};
+use peristome_runtime::{Metric, Normal, Position, SurfaceKernels, Tangents};
 
 use crate::generated;
 
@@ -31,6 +31,14 @@ macro_rules! surface_kernels {
                 Position {
                     frame: [p.p_t, p.p_n, p.p_b],
                     cartesian: [p.x, p.y, p.z],
+                }
+            }
+
+            fn tangents(&self, jets: &[f64], s: f64, theta: f64) -> Tangents {
+                let t = generated::$module::tangents(&Self::jets(jets), s, theta);
+                Tangents {
+                    ps: [t.ps_t, t.ps_n, t.ps_b],
+                    pt: [t.pt_t, t.pt_n, t.pt_b],
                 }
             }
 

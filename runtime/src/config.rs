@@ -105,9 +105,18 @@ pub struct Dynamics {
     /// Relative tolerance of the integrator.
     #[serde(default = "default_rtol")]
     pub rtol: f64,
+    /// Absolute tolerance of the integrator.
+    #[serde(default = "default_atol")]
+    pub atol: f64,
     /// Time after which a trajectory counts as retained.
     #[serde(default = "default_t_max")]
     pub t_max: f64,
+    /// Reflections at the symmetry plane after which a trajectory counts as retained.
+    #[serde(default = "default_max_reflections")]
+    pub max_reflections: u32,
+    /// Accepted integrator steps after which a trajectory counts as failed.
+    #[serde(default = "default_max_steps")]
+    pub max_steps: u32,
 }
 
 impl Default for Dynamics {
@@ -116,13 +125,25 @@ impl Default for Dynamics {
             gravity: 1.0,
             friction: default_friction(),
             rtol: default_rtol(),
+            atol: default_atol(),
             t_max: default_t_max(),
+            max_reflections: default_max_reflections(),
+            max_steps: default_max_steps(),
         }
     }
 }
 
 fn one() -> f64 {
     1.0
+}
+fn default_atol() -> f64 {
+    1e-12
+}
+fn default_max_reflections() -> u32 {
+    1000
+}
+fn default_max_steps() -> u32 {
+    1_000_000
 }
 fn default_friction() -> f64 {
     0.5

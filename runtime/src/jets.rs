@@ -28,6 +28,7 @@ pub struct Surface {
     pub curve: BaseCurve,
     pub splines: [Spline; 7],
     pub arc_length: ArcLength,
+    names: Vec<String>,
     plan: Vec<Source>,
     uses_spline: [bool; 7],
 }
@@ -61,9 +62,33 @@ impl Surface {
             curve,
             splines,
             arc_length,
+            names: inputs.iter().map(|name| name.to_string()).collect(),
             plan,
             uses_spline,
         })
+    }
+
+    /// The distal end s1 (first knot).
+    pub fn s1(&self) -> f64 {
+        self.config.parameters.s[0]
+    }
+
+    /// The proximal end sn (last knot).
+    pub fn sn(&self) -> f64 {
+        let knots = &self.config.parameters.s;
+        knots[knots.len() - 1]
+    }
+
+    /// The same surface without ribs (eps = 0), for the smooth area that A_in is measured on.
+    pub fn without_ribs(&self) -> Surface {
+        let mut smooth = self.clone();
+        smooth.config.ribs = None;
+        smooth.plan = self
+            .names
+            .iter()
+            .map(|name| source(&smooth.config, name).expect("the names were accepted before"))
+            .collect();
+        smooth
     }
 
     /// Number of inputs per point.

@@ -8,6 +8,13 @@ pub struct Position {
     pub cartesian: [f64; 3],
 }
 
+/// The tangent vectors P_s and P_theta (frame components).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tangents {
+    pub ps: [f64; 3],
+    pub pt: [f64; 3],
+}
+
 /// The metric G_ij and the area element sqrt(det G).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Metric {
@@ -32,6 +39,7 @@ pub trait SurfaceKernels: Sync {
     /// (`r0`, `r0_d1`, `x_d3`), the arc length `lambda`, and constants (`phi`, `eps`, `g`).
     fn inputs(&self) -> &'static [&'static str];
     fn position(&self, jets: &[f64], s: f64, theta: f64) -> Position;
+    fn tangents(&self, jets: &[f64], s: f64, theta: f64) -> Tangents;
     fn metric(&self, jets: &[f64], s: f64, theta: f64) -> Metric;
     fn normal(&self, jets: &[f64], s: f64, theta: f64) -> Normal;
     /// (s'', theta'') of a point mass on the frictionless surface.

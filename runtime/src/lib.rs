@@ -2,25 +2,41 @@
 //! curves, arc length, jets). It knows nothing of the code generator, only of the kernel trait
 //! that generated code implements.
 //!
-//! Integration, seeding and statistics come with the runtime issue.
+//! Trajectories of a point mass with boundary events and reflections, seeding, capture
+//! statistics, areas and surface measures.
 
 mod area;
+mod boundary;
+mod capture;
 mod config;
+mod crossing;
+mod dop853;
+mod dop853_tableau;
 mod curve;
 mod jets;
 mod kernel;
 mod measures;
+mod reflection;
 mod seeding;
 mod spline;
+mod trajectory;
 
 pub use area::{area, stable_area, Estimate};
+pub use boundary::{Boundary, State};
+pub use capture::{capture, guarded, run_trajectories, summarise, Capture, Counts, AREA_PANELS};
 pub use config::{
     BaseCurveConfig, ConfigError, CurveKind, Dynamics, Flaring, ModelConfig, Orientation,
     Parameters, Ribs, PARAMETER_NAMES,
 };
+pub use crossing::{first_crossing, StepEnds};
 pub use curve::{ArcLength, BaseCurve};
+pub use dop853::{Dop853, Step};
 pub use jets::{Surface, SurfaceSetupError, UnknownInput};
-pub use kernel::{Metric, Normal, Position, SurfaceKernels};
+pub use kernel::{Metric, Normal, Position, SurfaceKernels, Tangents};
 pub use measures::{measures, width, Measures};
+pub use reflection::reflect;
 pub use seeding::{read_seeds_csv, seed_surface, Seed, SeedingError, DEFAULT_SEED_LIMIT};
 pub use spline::{EndCondition, Spline, SplineError};
+pub use trajectory::{
+    check_inputs, run_from, run_trajectory, Ending, Outcome, Settings, TooManyInputs, Trajectory, MAX_INPUTS,
+};

@@ -1,7 +1,7 @@
 //! A hand-written torus kernel and its model config, for runtime tests that need a surface with
 //! a known metric: G11 = (R - r cos theta)^2, G12 = 0, G22 = r^2.
 
-use peristome_runtime::{Metric, ModelConfig, Normal, Position, SurfaceKernels};
+use peristome_runtime::{Metric, ModelConfig, Normal, Position, SurfaceKernels, Tangents};
 
 /// A hand-written torus kernel: the base curve is a circle of radius R = |(x, y)|, the tube
 /// radius is r0; no tilt, flare or rotation.
@@ -28,6 +28,13 @@ impl SurfaceKernels for Torus {
                 r * (theta.sin() - 1.0),
             ],
             cartesian: [d * s.sin(), -d * s.cos(), r * (theta.sin() - 1.0)],
+        }
+    }
+    fn tangents(&self, jets: &[f64], _s: f64, theta: f64) -> Tangents {
+        let (_, r, d) = Torus::parts(jets, theta);
+        Tangents {
+            ps: [d, 0.0, 0.0],
+            pt: [0.0, -r * theta.sin(), r * theta.cos()],
         }
     }
     fn metric(&self, jets: &[f64], _s: f64, theta: f64) -> Metric {
@@ -58,6 +65,28 @@ impl SurfaceKernels for Torus {
         let (_, r, d) = Torus::parts(jets, theta);
         0.5 * (d * d * sd * sd + r * r * td * td) + r * (theta.sin() - 1.0)
     }
+}
+
+/// A torus config with knots `knots` and constant edges theta1, theta2; `extra` is appended.
+pub fn config_with(big: f64, r: f64, knots: &[f64], edges: (f64, f64), extra: &str) -> ModelConfig {
+    let list = |v: f64| {
+        let items: Vec<String> = knots.iter().map(|_| format!("{v:?}")).collect();
+        format!("[{}]", items.join(", "))
+    };
+    let s: Vec<String> = knots.iter().map(|k| format!("{k:?}")).collect();
+    let text = format!(
+        "name = \"torus\"\n[base_curve]\nkind = \"ellipse\"\na = {big:?}\nb = {big:?}\n[parameters]\n\
+         s = [{}]\nh2 = {}\nr0 = {}\nf = {}\nvarphi = {}\nTheta = {}\ntheta1 = {}\ntheta2 = {}\n{extra}",
+        s.join(", "),
+        list(0.0),
+        list(r),
+        list(0.0),
+        list(0.0),
+        list(0.0),
+        list(edges.0),
+        list(edges.1),
+    );
+    ModelConfig::parse(&text, "torus.toml").unwrap()
 }
 
 pub fn config(big: f64, r: f64, ribs: &str) -> ModelConfig {

@@ -1,0 +1,364 @@
+//! One trajectory of a point mass released at rest on the frictionless surface: DOP853 steps,
+//! boundary crossings located on each step's dense
+//! output, reflections at the ends, and an ending that says why it stopped.
+
+use crate::boundary::{Boundary, State};
+use crate::config::Dynamics;
+use crate::crossing::{first_crossing, StepEnds};
+use crate::dop853::{Dop853, Step};
+use crate::jets::Surface;
+use crate::kernel::SurfaceKernels;
+use crate::reflection::reflect;
+use crate::seeding::Seed;
+
+/// The most kernel inputs a model may read (the jets live on the stack in the step loop).
+pub const MAX_INPUTS: usize = 96;
+
+/// Integration settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    pub rtol: f64,
+    pub atol: f64,
+    /// A trajectory still on the surface at t_max is retained.
+    pub t_max: f64,
+    /// A trajectory reflected more often than this is retained.
+    pub max_reflections: u32,
+    /// A trajectory needing more accepted steps than this fails.
+    pub max_steps: u32,
+}
+
+impl Settings {
+    /// The settings of a model config's `[dynamics]` table.
+    pub fn from_dynamics(dynamics: &Dynamics) -> Settings {
+        Settings {
+            rtol: dynamics.rtol,
+            atol: dynamics.atol,
+            t_max: dynamics.t_max,
+            max_reflections: dynamics.max_reflections,
+            max_steps: dynamics.max_steps,
+        }
+    }
+}
+
+/// The four outcomes of SI 2C.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Outcome {
+    In,
+    Out,
+    Retained,
+    Failed,
+}
+
+impl Outcome {
+    pub const ALL: [Outcome; 4] = [
+        Outcome::In,
+        Outcome::Out,
+        Outcome::Retained,
+        Outcome::Failed,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Outcome::In => "in",
+            Outcome::Out => "out",
+            Outcome::Retained => "retained",
+            Outcome::Failed => "failed",
+        }
+    }
+}
+
+/// Why a trajectory stopped.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Ending {
+    /// Reached theta = theta1(s).
+    FellIn,
+    /// Reached theta = theta2(s).
+    FellOut,
+    /// Still on the surface at t_max.
+    TimeLimit,
+    /// Reflected more than `max_reflections` times.
+    ReflectionLimit,
+    /// Drifted through an end it had just been reflected from (or started on): the surface is
+    /// not mirror-symmetric about the plane there.
+    LeftThroughPlane,
+    /// More than `max_steps` accepted steps.
+    StepLimit,
+    /// The step size fell below what f64 resolves at this t.
+    StepUnderflow,
+    /// The state or its derivative stopped being finite.
+    NonFinite,
+    /// A panic inside the trajectory (caught by the batch runner).
+    Panic(String),
+}
+
+impl Ending {
+    pub fn outcome(&self) -> Outcome {
+        match self {
+            Ending::FellIn => Outcome::In,
+            Ending::FellOut => Outcome::Out,
+            Ending::TimeLimit | Ending::ReflectionLimit => Outcome::Retained,
+            _ => Outcome::Failed,
+        }
+    }
+
+    /// A short human-readable reason.
+    pub fn reason(&self) -> String {
+        match self {
+            Ending::FellIn => "reached the inside edge theta1".into(),
+            Ending::FellOut => "reached the outside edge theta2".into(),
+            Ending::TimeLimit => "still on the surface at t_max".into(),
+            Ending::ReflectionLimit => "too many reflections at the symmetry plane".into(),
+            Ending::StepLimit => "too many integrator steps".into(),
+            Ending::LeftThroughPlane => {
+                "left through the symmetry plane: the surface is not symmetric there".into()
+            }
+            Ending::StepUnderflow => "step size underflow".into(),
+            Ending::NonFinite => "non-finite state".into(),
+            Ending::Panic(msg) => format!("panic: {msg}"),
+        }
+    }
+}
+
+/// What happened to one seed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Trajectory {
+    pub seed: Seed,
+    pub ending: Ending,
+    /// The time of the ending.
+    pub time: f64,
+    /// The state at the ending.
+    pub end: State,
+    /// The end point in Cartesian coordinates.
+    pub end_point: [f64; 3],
+    /// The energy at release and at the ending.
+    pub energy_start: f64,
+    pub energy_end: f64,
+    pub reflections: u32,
+    pub accepted_steps: u32,
+    pub rejected_steps: u32,
+    pub rhs_evaluations: u64,
+}
+
+impl Trajectory {
+    pub fn outcome(&self) -> Outcome {
+        self.ending.outcome()
+    }
+}
+
+/// The right-hand side y' = (s', theta', s'', theta'').
+fn point_mass(surface: &Surface, kernels: &dyn SurfaceKernels, y: &State) -> State {
+    let mut jets = [0.0; MAX_INPUTS];
+    let jets = &mut jets[..surface.len()];
+    surface.fill(y[0], jets);
+    let [sdd, thetadd] = kernels.accel(jets, y[0], y[1], y[2], y[3]);
+    [y[2], y[3], sdd, thetadd]
+}
+
+/// A model whose kernels read more inputs than the step loop holds.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("the surface model reads {0} inputs; the integrator holds at most {MAX_INPUTS}")]
+pub struct TooManyInputs(pub usize);
+
+/// Checks that `surface` fits the integrator's step loop.
+pub fn check_inputs(surface: &Surface) -> Result<(), TooManyInputs> {
+    if surface.len() > MAX_INPUTS {
+        return Err(TooManyInputs(surface.len()));
+    }
+    Ok(())
+}
+
+/// Fills the jets at s and calls `f` with them.
+fn with_jets<R>(surface: &Surface, s: f64, f: impl FnOnce(&[f64]) -> R) -> R {
+    let mut jets = [0.0; MAX_INPUTS];
+    let jets = &mut jets[..surface.len()];
+    surface.fill(s, jets);
+    f(jets)
+}
+
+fn energy(surface: &Surface, kernels: &dyn SurfaceKernels, y: &State) -> f64 {
+    with_jets(surface, y[0], |jets| {
+        kernels.energy(jets, y[0], y[1], y[2], y[3])
+    })
+}
+
+/// Integrates the mass released at rest at `seed` until it leaves the surface or a limit is
+/// reached. `surface` must pass [`check_inputs`].
+pub fn run_trajectory(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    seed: Seed,
+    settings: &Settings,
+) -> Trajectory {
+    run_from(surface, kernels, [seed.s, seed.theta, 0.0, 0.0], settings)
+}
+
+/// [`run_trajectory`] from any state (s, theta, s', theta').
+pub fn run_from(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    y0: State,
+    settings: &Settings,
+) -> Trajectory {
+    let seed = Seed {
+        s: y0[0],
+        theta: y0[1],
+    };
+    assert!(
+        surface.len() <= MAX_INPUTS,
+        "check_inputs must accept the surface before integration"
+    );
+    let mut rhs = |y: &State| point_mass(surface, kernels, y);
+    let mut run = Run {
+        surface,
+        kernels,
+        seed,
+        energy_start: energy(surface, kernels, &y0),
+        reflections: 0,
+        accepted: 0,
+        rejected: 0,
+    };
+    let mut solver = Dop853::new(
+        &mut rhs,
+        0.0,
+        y0,
+        settings.t_max,
+        settings.rtol,
+        settings.atol,
+    );
+    // A reflecting end is armed once the mass has been strictly inside it at a step end, so a
+    // seed on the plane, or a mass just reflected there, does not trigger it again at once.
+    let mut armed = Boundary::ALL.map(|b| !b.reflects() || b.gap(surface, &y0).0 > 0.0);
+    // A start on the plane moving outward is reflected before the first step.
+    let mut y0 = y0;
+    for boundary in [Boundary::Distal, Boundary::Proximal] {
+        let (gap, rate) = boundary.gap(surface, &y0);
+        if gap <= 0.0 && rate < 0.0 {
+            y0 = with_jets(surface, y0[0], |jets| reflect(surface, kernels, jets, &y0));
+            run.reflections += 1;
+        }
+    }
+    if run.reflections > 0 {
+        solver.restart(&mut rhs, 0.0, y0);
+    }
+    // How far past a disarmed end the mass may drift before the surface is judged asymmetric.
+    let plane_slack = 1e-9 * (surface.sn() - surface.s1());
+    loop {
+        let (t0, y_start) = (solver.t(), *solver.y());
+        if t0 >= settings.t_max {
+            return run.finish(&solver, Ending::TimeLimit, t0, y_start);
+        }
+        if run.accepted >= settings.max_steps {
+            return run.finish(&solver, Ending::StepLimit, t0, y_start);
+        }
+        let h = solver.h();
+        if !(h > 4.0 * f64::EPSILON * t0.abs().max(1.0)) {
+            return run.finish(&solver, Ending::StepUnderflow, t0, y_start);
+        }
+        if t0 + h > settings.t_max {
+            solver.set_h(settings.t_max - t0);
+        }
+        match solver.step(&mut rhs) {
+            Step::Accepted => run.accepted += 1,
+            Step::Rejected => {
+                run.rejected += 1;
+                continue;
+            }
+            Step::NonFinite => return run.finish(&solver, Ending::NonFinite, t0, y_start),
+        }
+        let (t1, y_end) = (solver.t(), *solver.y());
+        // The earliest crossing of an armed boundary inside the step.
+        let mut first: Option<(f64, Boundary)> = None;
+        for (i, boundary) in Boundary::ALL.into_iter().enumerate() {
+            if !armed[i] {
+                continue;
+            }
+            let (g0, rate0) = boundary.gap(surface, &y_start);
+            let (g1, rate1) = boundary.gap(surface, &y_end);
+            let ends = StepEnds {
+                t0,
+                t1,
+                g0,
+                rate0,
+                g1,
+                rate1,
+            };
+            let hit = first_crossing(&ends, |t| {
+                boundary.gap(surface, &solver.interpolate(&mut rhs, t)).0
+            });
+            if let Some(t) = hit {
+                if first.is_none_or(|(earliest, _)| t < earliest) {
+                    first = Some((t, boundary));
+                }
+            }
+        }
+        let Some((te, boundary)) = first else {
+            for (i, boundary) in Boundary::ALL.into_iter().enumerate() {
+                let gap = boundary.gap(surface, &y_end).0;
+                if !armed[i] && gap < -plane_slack {
+                    return run.finish(&solver, Ending::LeftThroughPlane, t1, y_end);
+                }
+                armed[i] = armed[i] || gap > 0.0;
+            }
+            continue;
+        };
+        let mut ye = solver.interpolate(&mut rhs, te);
+        match boundary {
+            Boundary::Inside => return run.finish(&solver, Ending::FellIn, te, ye),
+            Boundary::Outside => return run.finish(&solver, Ending::FellOut, te, ye),
+            Boundary::Distal | Boundary::Proximal => {
+                run.reflections += 1;
+                if run.reflections > settings.max_reflections {
+                    return run.finish(&solver, Ending::ReflectionLimit, te, ye);
+                }
+                ye[0] = if boundary == Boundary::Distal {
+                    surface.s1()
+                } else {
+                    surface.sn()
+                };
+                ye = with_jets(surface, ye[0], |jets| reflect(surface, kernels, jets, &ye));
+                solver.restart(&mut rhs, te, ye);
+                let index = Boundary::ALL.iter().position(|b| *b == boundary);
+                armed[index.expect("ALL lists every boundary")] = false;
+            }
+        }
+    }
+}
+
+/// Counters kept while a trajectory runs.
+struct Run<'a> {
+    surface: &'a Surface,
+    kernels: &'a dyn SurfaceKernels,
+    seed: Seed,
+    energy_start: f64,
+    reflections: u32,
+    accepted: u32,
+    rejected: u32,
+}
+
+impl Run<'_> {
+    fn finish(self, solver: &Dop853, ending: Ending, time: f64, end: State) -> Trajectory {
+        let (end_point, energy_end) = if end.iter().all(|v| v.is_finite()) {
+            with_jets(self.surface, end[0], |jets| {
+                (
+                    self.kernels.position(jets, end[0], end[1]).cartesian,
+                    self.kernels.energy(jets, end[0], end[1], end[2], end[3]),
+                )
+            })
+        } else {
+            ([f64::NAN; 3], f64::NAN)
+        };
+        Trajectory {
+            seed: self.seed,
+            ending,
+            time,
+            end,
+            end_point,
+            energy_start: self.energy_start,
+            energy_end,
+            reflections: self.reflections,
+            accepted_steps: self.accepted,
+            rejected_steps: self.rejected,
+            rhs_evaluations: solver.evaluations(),
+        }
+    }
+}
