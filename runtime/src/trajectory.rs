@@ -78,9 +78,6 @@ pub enum Ending {
     TimeLimit,
     /// Reflected more than `max_reflections` times.
     ReflectionLimit,
-    /// Drifted through an end it had just been reflected from (or started on): the surface is
-    /// not mirror-symmetric about the plane there.
-    LeftThroughPlane,
     /// More than `max_steps` accepted steps.
     StepLimit,
     /// The step size fell below what f64 resolves at this t.
@@ -109,9 +106,6 @@ impl Ending {
             Ending::TimeLimit => "still on the surface at t_max".into(),
             Ending::ReflectionLimit => "too many reflections at the symmetry plane".into(),
             Ending::StepLimit => "too many integrator steps".into(),
-            Ending::LeftThroughPlane => {
-                "left through the symmetry plane: the surface is not symmetric there".into()
-            }
             Ending::StepUnderflow => "step size underflow".into(),
             Ending::NonFinite => "non-finite state".into(),
             Ending::Panic(msg) => format!("panic: {msg}"),
@@ -240,7 +234,7 @@ pub fn run_from(
     if run.reflections > 0 {
         solver.restart(&mut rhs, 0.0, y0);
     }
-    // How far past a disarmed end the mass may drift before the surface is judged asymmetric.
+    // How far past a disarmed end the mass may drift before it is mirrored back.
     let plane_slack = 1e-9 * (surface.sn() - surface.s1());
     loop {
         let (t0, y_start) = (solver.t(), *solver.y());
@@ -295,7 +289,21 @@ pub fn run_from(
             for (i, boundary) in Boundary::ALL.into_iter().enumerate() {
                 let gap = boundary.gap(surface, &y_end).0;
                 if !armed[i] && gap < -plane_slack {
-                    return run.finish(&solver, Ending::LeftThroughPlane, t1, y_end);
+                    // Drifted through an end it sat on (an unstable equilibrium on the plane
+                    // amplifies rounding): continue from the mirror image, as the other half of
+                    // the surface would.
+                    run.reflections += 1;
+                    if run.reflections > settings.max_reflections {
+                        return run.finish(&solver, Ending::ReflectionLimit, t1, y_end);
+                    }
+                    let plane = if boundary == Boundary::Distal {
+                        surface.s1()
+                    } else {
+                        surface.sn()
+                    };
+                    let mirrored = [2.0 * plane - y_end[0], y_end[1], -y_end[2], y_end[3]];
+                    solver.restart(&mut rhs, t1, mirrored);
+                    break;
                 }
                 armed[i] = armed[i] || gap > 0.0;
             }
