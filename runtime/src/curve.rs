@@ -35,6 +35,7 @@ impl BaseCurve {
 pub struct ArcLength {
     start: f64,
     step: f64,
+    inverse_step: f64,
     values: Vec<f64>,
     speeds: Vec<f64>,
 }
@@ -75,6 +76,7 @@ impl ArcLength {
         ArcLength {
             start,
             step,
+            inverse_step: 1.0 / step,
             values,
             speeds,
         }
@@ -83,7 +85,7 @@ impl ArcLength {
     /// lambda(s) (the end cells are extended beyond the table).
     pub fn value(&self, s: f64) -> f64 {
         let cells = self.values.len() - 1;
-        let u = (s - self.start) / self.step;
+        let u = (s - self.start) * self.inverse_step;
         let i = (u.floor().max(0.0) as usize).min(cells - 1);
         let t = u - i as f64;
         let (p0, p1) = (self.values[i], self.values[i + 1]);

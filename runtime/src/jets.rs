@@ -103,6 +103,22 @@ impl Surface {
 
     /// Fills `out` (one slot per input) at `s`; each spline is evaluated once.
     pub fn fill(&self, s: f64, out: &mut [f64]) {
+        self.fill_constants(out);
+        self.fill_varying(s, out);
+    }
+
+    /// Fills only the inputs that do not depend on s (tilt, rib constants, gravity).
+    pub fn fill_constants(&self, out: &mut [f64]) {
+        for (slot, src) in out.iter_mut().zip(&self.plan) {
+            if let Source::Constant(c) = *src {
+                *slot = c;
+            }
+        }
+    }
+
+    /// Fills only the inputs that depend on s; the constant slots of `out` are left as they
+    /// are (see [`Surface::fill_constants`]).
+    pub fn fill_varying(&self, s: f64, out: &mut [f64]) {
         let (x, y) = self.curve.jets(s);
         // The seven splines share their knots: one search finds the piece for all.
         let piece = interval(&self.config.parameters.s, s);
@@ -113,13 +129,13 @@ impl Surface {
             }
         }
         for (slot, src) in out.iter_mut().zip(&self.plan) {
-            *slot = match *src {
-                Source::Curve(0, k) => x[k],
-                Source::Curve(_, k) => y[k],
-                Source::Spline(i, k, scale) => scale * splines[i][k],
-                Source::ArcLength => self.arc_length.value(s),
-                Source::Constant(c) => c,
-            };
+            match *src {
+                Source::Curve(0, k) => *slot = x[k],
+                Source::Curve(_, k) => *slot = y[k],
+                Source::Spline(i, k, scale) => *slot = scale * splines[i][k],
+                Source::ArcLength => *slot = self.arc_length.value(s),
+                Source::Constant(_) => {}
+            }
         }
     }
 }

@@ -39,6 +39,9 @@ pub struct Spline {
     knots: Vec<f64>,
     values: Vec<f64>,
     moments: Vec<f64>,
+    /// Per piece i, the cubic c0 + c1 u + c2 u^2 + c3 u^3 in u = s - knots[i] (no divisions
+    /// when evaluated).
+    pieces: Vec<[f64; 4]>,
 }
 
 impl Spline {
@@ -68,10 +71,23 @@ impl Spline {
             }
         }
         let moments = moments(knots, values, end);
+        let pieces = (0..n - 1)
+            .map(|i| {
+                let h = knots[i + 1] - knots[i];
+                let (y0, y1, m0, m1) = (values[i], values[i + 1], moments[i], moments[i + 1]);
+                [
+                    y0,
+                    (y1 - y0) / h - h * (2.0 * m0 + m1) / 6.0,
+                    0.5 * m0,
+                    (m1 - m0) / (6.0 * h),
+                ]
+            })
+            .collect();
         Ok(Spline {
             knots: knots.to_vec(),
             values: values.to_vec(),
             moments,
+            pieces,
         })
     }
 
@@ -87,18 +103,13 @@ impl Spline {
 
     /// [`Spline::jet`] on a known piece (`interval(knots, s)`), for splines sharing their knots.
     pub fn jet_in(&self, i: usize, s: f64) -> [f64; 4] {
-        let (s0, s1) = (self.knots[i], self.knots[i + 1]);
-        let (y0, y1) = (self.values[i], self.values[i + 1]);
-        let (m0, m1) = (self.moments[i], self.moments[i + 1]);
-        let h = s1 - s0;
-        let (a, b) = (s1 - s, s - s0);
-        let c0 = y0 / h - m0 * h / 6.0;
-        let c1 = y1 / h - m1 * h / 6.0;
+        let [c0, c1, c2, c3] = self.pieces[i];
+        let u = s - self.knots[i];
         [
-            (m0 * a * a * a + m1 * b * b * b) / (6.0 * h) + c0 * a + c1 * b,
-            (-m0 * a * a + m1 * b * b) / (2.0 * h) - c0 + c1,
-            (m0 * a + m1 * b) / h,
-            (m1 - m0) / h,
+            c0 + u * (c1 + u * (c2 + u * c3)),
+            c1 + u * (2.0 * c2 + 3.0 * c3 * u),
+            2.0 * c2 + 6.0 * c3 * u,
+            6.0 * c3,
         ]
     }
 

@@ -139,11 +139,14 @@ impl Trajectory {
     }
 }
 
-/// The right-hand side y' = (s', theta', s'', theta'').
-fn point_mass(surface: &Surface, kernels: &dyn SurfaceKernels, y: &State) -> State {
-    let mut jets = [0.0; MAX_INPUTS];
-    let jets = &mut jets[..surface.len()];
-    surface.fill(y[0], jets);
+/// The right-hand side y' = (s', theta', s'', theta''); `jets` holds the constant inputs.
+fn point_mass(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    jets: &mut [f64],
+    y: &State,
+) -> State {
+    surface.fill_varying(y[0], jets);
     let [sdd, thetadd] = kernels.accel(jets, y[0], y[1], y[2], y[3]);
     [y[2], y[3], sdd, thetadd]
 }
@@ -201,7 +204,10 @@ pub fn run_from(
         surface.len() <= MAX_INPUTS,
         "check_inputs must accept the surface before integration"
     );
-    let mut rhs = |y: &State| point_mass(surface, kernels, y);
+    let mut jet_buffer = [0.0; MAX_INPUTS];
+    let jets = &mut jet_buffer[..surface.len()];
+    surface.fill_constants(jets);
+    let mut rhs = |y: &State| point_mass(surface, kernels, jets, y);
     let mut run = Run {
         surface,
         kernels,
