@@ -14,7 +14,10 @@ fn example() -> (Surface, Settings) {
     let (file, text) = peristome::presets::DEFAULT;
     let config = ModelConfig::parse(text, file).unwrap();
     let settings = Settings::from_dynamics(&config.dynamics);
-    (Surface::new(config, file, Peristome.inputs()).unwrap(), settings)
+    (
+        Surface::new(config, file, Peristome.inputs()).unwrap(),
+        settings,
+    )
 }
 
 fn percentile(sorted: &[f64], p: f64) -> f64 {

@@ -13,7 +13,10 @@ fn example(extra: &str) -> (Surface, Settings) {
     let (file, text) = peristome::presets::DEFAULT;
     let config = ModelConfig::parse(&format!("{text}\n{extra}"), file).unwrap();
     let settings = Settings::from_dynamics(&config.dynamics);
-    (Surface::new(config, file, Peristome.inputs()).unwrap(), settings)
+    (
+        Surface::new(config, file, Peristome.inputs()).unwrap(),
+        settings,
+    )
 }
 
 /// Relative energy drift on the scale of the larger of |E| and the kinetic energy at the end.
@@ -78,7 +81,10 @@ fn tilted_torus(knots: &[f64]) -> (Surface, Settings) {
     );
     let config = ModelConfig::parse(&text, "tilted-torus.toml").unwrap();
     let settings = Settings::from_dynamics(&config.dynamics);
-    (Surface::new(config, "tilted-torus.toml", Peristome.inputs()).unwrap(), settings)
+    (
+        Surface::new(config, "tilted-torus.toml", Peristome.inputs()).unwrap(),
+        settings,
+    )
 }
 
 #[test]
@@ -92,7 +98,12 @@ fn seeds_on_the_symmetry_plane_stay_on_it() {
     for s in [0.0, PI] {
         for theta in [-1.0, 0.0, 1.0, 2.0] {
             let t = run_trajectory(&surface, &Peristome, Seed { s, theta }, &settings);
-            assert_ne!(t.outcome(), Outcome::Failed, "({s}, {theta}): {:?}", t.ending);
+            assert_ne!(
+                t.outcome(),
+                Outcome::Failed,
+                "({s}, {theta}): {:?}",
+                t.ending
+            );
             assert!(drift(&surface, &t) < 1e-8, "({s}, {theta}): {t:?}");
             if t.time < 10.0 {
                 assert!(
@@ -122,12 +133,25 @@ fn the_half_surface_with_reflections_matches_the_whole_ring() {
         let a = run_trajectory(&half, &Peristome, *seed, &settings);
         let b = run_trajectory(&whole, &Peristome, *seed, &settings);
         assert_eq!(a.outcome(), b.outcome(), "{seed:?}: {a:?} {b:?}");
-        assert!((a.time - b.time).abs() < 1e-6 * a.time.max(1.0), "{seed:?}: {} vs {}", a.time, b.time);
-        assert!((a.end[0] - b.end[0].abs()).abs() < 1e-6, "{seed:?}: s {} vs {}", a.end[0], b.end[0]);
+        assert!(
+            (a.time - b.time).abs() < 1e-6 * a.time.max(1.0),
+            "{seed:?}: {} vs {}",
+            a.time,
+            b.time
+        );
+        assert!(
+            (a.end[0] - b.end[0].abs()).abs() < 1e-6,
+            "{seed:?}: s {} vs {}",
+            a.end[0],
+            b.end[0]
+        );
         assert!((a.end[1] - b.end[1]).abs() < 1e-6, "{seed:?}");
         if a.reflections > b.reflections {
             reflected += 1;
         }
     }
-    assert!(reflected >= 5, "only {reflected} trajectories reached the front midline");
+    assert!(
+        reflected >= 5,
+        "only {reflected} trajectories reached the front midline"
+    );
 }

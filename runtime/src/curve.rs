@@ -86,7 +86,8 @@ impl ArcLength {
     pub fn value(&self, s: f64) -> f64 {
         let cells = self.values.len() - 1;
         let u = (s - self.start) * self.inverse_step;
-        let i = (u.floor().max(0.0) as usize).min(cells - 1);
+        // `as usize` truncates towards zero and saturates negative values at 0.
+        let i = (u as usize).min(cells - 1);
         let t = u - i as f64;
         let (p0, p1) = (self.values[i], self.values[i + 1]);
         let (m0, m1) = (self.speeds[i] * self.step, self.speeds[i + 1] * self.step);

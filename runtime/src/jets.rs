@@ -30,7 +30,7 @@ pub struct Surface {
     pub arc_length: ArcLength,
     names: Vec<String>,
     plan: Vec<Source>,
-    uses_spline: [bool; 7],
+    varying: Varying,
 }
 
 /// Cells of the arc-length table: Hermite interpolation error ~ (length / cells)^4.
@@ -51,12 +51,7 @@ impl Surface {
             .iter()
             .map(|name| source(&config, name).ok_or_else(|| UnknownInput(name.to_string())))
             .collect::<Result<Vec<_>, _>>()?;
-        let mut uses_spline = [false; 7];
-        for src in &plan {
-            if let Source::Spline(i, _, _) = src {
-                uses_spline[*i] = true;
-            }
-        }
+        let varying = Varying::of(&plan);
         Ok(Surface {
             config,
             curve,
@@ -64,7 +59,7 @@ impl Surface {
             arc_length,
             names: inputs.iter().map(|name| name.to_string()).collect(),
             plan,
-            uses_spline,
+            varying,
         })
     }
 
@@ -88,6 +83,7 @@ impl Surface {
             .iter()
             .map(|name| source(&smooth.config, name).expect("the names were accepted before"))
             .collect();
+        smooth.varying = Varying::of(&smooth.plan);
         smooth
     }
 
@@ -120,23 +116,61 @@ impl Surface {
     /// are (see [`Surface::fill_constants`]).
     pub fn fill_varying(&self, s: f64, out: &mut [f64]) {
         let (x, y) = self.curve.jets(s);
+        let curve = [x, y];
+        for &(slot, which, k) in &self.varying.curve {
+            out[slot] = curve[which][k];
+        }
         // The seven splines share their knots: one search finds the piece for all.
         let piece = interval(&self.config.parameters.s, s);
-        let mut splines = [[0.0; 4]; 7];
-        for (i, jet) in splines.iter_mut().enumerate() {
-            if self.uses_spline[i] {
-                *jet = self.splines[i].jet_in(piece, s);
+        for &(index, first) in &self.varying.splines {
+            let jet = self.splines[index].jet_in(piece, s);
+            for &(slot, k, scale) in &self.varying.spline_slots[first.0..first.1] {
+                out[slot] = scale * jet[k];
             }
         }
-        for (slot, src) in out.iter_mut().zip(&self.plan) {
+        for &slot in &self.varying.arc_length {
+            out[slot] = self.arc_length.value(s);
+        }
+    }
+}
+
+/// The s-dependent part of the plan, grouped by source so that filling does not branch.
+#[derive(Clone, Debug, Default)]
+struct Varying {
+    /// (slot, 0 for x or 1 for y, derivative order).
+    curve: Vec<(usize, usize, usize)>,
+    /// (spline index, range of `spline_slots`) for each spline that is read.
+    splines: Vec<(usize, (usize, usize))>,
+    /// (slot, derivative order, scale).
+    spline_slots: Vec<(usize, usize, f64)>,
+    arc_length: Vec<usize>,
+}
+
+impl Varying {
+    fn of(plan: &[Source]) -> Varying {
+        let mut varying = Varying::default();
+        for (slot, src) in plan.iter().enumerate() {
             match *src {
-                Source::Curve(0, k) => *slot = x[k],
-                Source::Curve(_, k) => *slot = y[k],
-                Source::Spline(i, k, scale) => *slot = scale * splines[i][k],
-                Source::ArcLength => *slot = self.arc_length.value(s),
-                Source::Constant(_) => {}
+                Source::Curve(which, k) => varying.curve.push((slot, which, k)),
+                Source::ArcLength => varying.arc_length.push(slot),
+                Source::Spline(..) | Source::Constant(_) => {}
             }
         }
+        for index in 0..7 {
+            let start = varying.spline_slots.len();
+            for (slot, src) in plan.iter().enumerate() {
+                if let Source::Spline(i, k, scale) = *src {
+                    if i == index {
+                        varying.spline_slots.push((slot, k, scale));
+                    }
+                }
+            }
+            let end = varying.spline_slots.len();
+            if end > start {
+                varying.splines.push((index, (start, end)));
+            }
+        }
+        varying
     }
 }
 

@@ -10,9 +10,9 @@ mod boundary;
 mod capture;
 mod config;
 mod crossing;
+mod curve;
 mod dop853;
 mod dop853_tableau;
-mod curve;
 mod jets;
 mod kernel;
 mod measures;
@@ -38,5 +38,6 @@ pub use reflection::reflect;
 pub use seeding::{read_seeds_csv, seed_surface, Seed, SeedingError, DEFAULT_SEED_LIMIT};
 pub use spline::{EndCondition, Spline, SplineError};
 pub use trajectory::{
-    check_inputs, run_from, run_trajectory, Ending, Outcome, Settings, TooManyInputs, Trajectory, MAX_INPUTS,
+    check_inputs, run_from, run_trajectory, Ending, Outcome, Settings, TooManyInputs, Trajectory,
+    MAX_INPUTS,
 };

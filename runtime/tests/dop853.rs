@@ -13,7 +13,10 @@ fn exact(t: f64) -> State {
 }
 
 fn max_error(a: &State, b: &State) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
 }
 
 #[test]
@@ -42,7 +45,10 @@ fn adaptive_steps_and_dense_output_match_the_exact_solution() {
     }
     let end = max_error(solver.y(), &exact(10.0));
     assert!(end < 1e-8, "error at t = 10: {end:e}");
-    assert!(worst_dense < 1e-8, "worst dense-output error {worst_dense:e}");
+    assert!(
+        worst_dense < 1e-8,
+        "worst dense-output error {worst_dense:e}"
+    );
     assert!(steps > 10 && steps < 400, "{steps} steps");
 }
 
@@ -63,7 +69,10 @@ fn fixed_step_error(n: usize) -> f64 {
 fn the_method_is_of_eighth_order() {
     let (coarse, fine) = (fixed_step_error(4), fixed_step_error(8));
     let order = (coarse / fine).log2();
-    assert!(order > 7.5 && order < 9.0, "observed order {order} ({coarse:e} -> {fine:e})");
+    assert!(
+        order > 7.5 && order < 9.0,
+        "observed order {order} ({coarse:e} -> {fine:e})"
+    );
 }
 
 #[test]

@@ -7,8 +7,8 @@ mod support;
 use std::f64::consts::PI;
 
 use peristome_runtime::{
-    capture, run_from, run_trajectories, run_trajectory, Ending, Metric, Normal, Outcome,
-    Position, Seed, Settings, State, Surface, SurfaceKernels, Tangents, Trajectory,
+    capture, run_from, run_trajectories, run_trajectory, Ending, Metric, Normal, Outcome, Position,
+    Seed, Settings, State, Surface, SurfaceKernels, Tangents, Trajectory,
 };
 use support::torus::{config_with, Torus};
 
@@ -50,7 +50,15 @@ fn a_mass_at_rest_swings_down_the_tube_like_a_pendulum() {
     // the mass reaches theta1 = -1 at t = integral of dtheta / sqrt((2g/r)(sin theta0 - sin theta)).
     let (surface, settings) = half_ring((-1.0, 2.0));
     for theta0 in [0.3, 1.0, 1.5] {
-        let t = run_trajectory(&surface, &Torus, Seed { s: 1.0, theta: theta0 }, &settings);
+        let t = run_trajectory(
+            &surface,
+            &Torus,
+            Seed {
+                s: 1.0,
+                theta: theta0,
+            },
+            &settings,
+        );
         assert_eq!(t.ending, Ending::FellIn, "theta0 = {theta0}");
         // theta = theta0 - u^2 removes the inverse square root at the release point.
         let upper = (theta0 + 1.0).sqrt();
@@ -110,9 +118,17 @@ fn energy_is_conserved_through_reflections() {
         assert_ne!(t.outcome(), Outcome::Failed, "{y0:?}: {:?}", t.ending);
         reflected += t.reflections;
         worst = worst.max(drift(&t));
-        assert!(drift(&t) < 1e-8, "{y0:?}: drift {} after {} reflections", drift(&t), t.reflections);
+        assert!(
+            drift(&t) < 1e-8,
+            "{y0:?}: drift {} after {} reflections",
+            drift(&t),
+            t.reflections
+        );
     }
-    assert!(reflected > 40, "the test should exercise reflections, saw {reflected}");
+    assert!(
+        reflected > 40,
+        "the test should exercise reflections, saw {reflected}"
+    );
     eprintln!("worst relative energy drift {worst:.2e} over {reflected} reflections");
 }
 
@@ -138,8 +154,18 @@ fn reflecting_at_the_ends_is_the_same_as_running_on_the_whole_ring() {
         let b = run_from(&full, &Torus, y0, &settings);
         assert_eq!(b.reflections, 0, "the full ring is long enough");
         assert_eq!(a.outcome(), b.outcome(), "{y0:?}");
-        assert!((a.time - b.time).abs() < 1e-6, "{y0:?}: {} vs {}", a.time, b.time);
-        assert!((a.end[0] - fold(b.end[0])).abs() < 1e-6, "{y0:?}: s {} vs {}", a.end[0], b.end[0]);
+        assert!(
+            (a.time - b.time).abs() < 1e-6,
+            "{y0:?}: {} vs {}",
+            a.time,
+            b.time
+        );
+        assert!(
+            (a.end[0] - fold(b.end[0])).abs() < 1e-6,
+            "{y0:?}: s {} vs {}",
+            a.end[0],
+            b.end[0]
+        );
         assert!((a.end[1] - b.end[1]).abs() < 1e-6, "{y0:?}");
         assert!((a.end[3] - b.end[3]).abs() < 1e-6, "{y0:?}");
         if a.reflections > 0 {
@@ -165,7 +191,11 @@ fn a_start_on_the_plane_is_not_reflected_again_and_again() {
         // Moving out through the plane: reflected once at the start.
         let t = run_from(&surface, &Torus, [s, 1.2, -inward, 0.0], &settings);
         assert!(t.reflections >= 1, "s = {s}");
-        assert!(t.end[0] >= 0.0 && t.end[0] <= PI, "s = {s}: ended at {}", t.end[0]);
+        assert!(
+            t.end[0] >= 0.0 && t.end[0] <= PI,
+            "s = {s}: ended at {}",
+            t.end[0]
+        );
     }
 }
 
@@ -174,7 +204,15 @@ fn a_pendulum_between_the_edges_is_retained_at_t_max() {
     // Released at theta = -1, it swings to -pi + 1 ~ -2.14 and back, never reaching -2.5 or 2.
     let (surface, mut settings) = half_ring((-2.5, 2.0));
     settings.t_max = 50.0;
-    let t = run_trajectory(&surface, &Torus, Seed { s: 1.0, theta: -1.0 }, &settings);
+    let t = run_trajectory(
+        &surface,
+        &Torus,
+        Seed {
+            s: 1.0,
+            theta: -1.0,
+        },
+        &settings,
+    );
     assert_eq!(t.ending, Ending::TimeLimit);
     assert_eq!(t.outcome(), Outcome::Retained);
     assert_eq!(t.time, 50.0);
@@ -199,7 +237,10 @@ fn a_crossing_out_and_back_inside_one_step_is_caught() {
     let edge = -2.2;
     let theta0 = -PI - edge + 0.001;
     let (surface, mut settings) = half_ring((edge, 2.0));
-    let seed = Seed { s: 1.0, theta: theta0 };
+    let seed = Seed {
+        s: 1.0,
+        theta: theta0,
+    };
     let tight = run_trajectory(&surface, &Torus, seed, &settings);
     assert_eq!(tight.ending, Ending::FellIn);
     // With a loose tolerance the steps are longer than the excursion, so one step starts and
@@ -209,7 +250,12 @@ fn a_crossing_out_and_back_inside_one_step_is_caught() {
     let loose = run_trajectory(&surface, &Torus, seed, &settings);
     assert_eq!(loose.ending, Ending::FellIn, "{loose:?}");
     // Loose steps place the crossing less precisely, but well before a second swing.
-    assert!((loose.time - tight.time).abs() < 0.05, "{} vs {}", loose.time, tight.time);
+    assert!(
+        (loose.time - tight.time).abs() < 0.05,
+        "{} vs {}",
+        loose.time,
+        tight.time
+    );
 }
 
 /// A torus kernel whose acceleration turns to NaN or panics past a given theta.
@@ -249,16 +295,19 @@ impl SurfaceKernels for Broken {
 #[test]
 fn failures_are_recorded_with_their_reason_and_do_not_stop_the_batch() {
     let (surface, settings) = half_ring((-1.0, 2.0));
-    let seeds = [
-        Seed { s: 1.0, theta: 1.0 },
-        Seed { s: 1.0, theta: 0.8 },
-    ];
-    let nan = Broken { at: 0.9, panics: false };
+    let seeds = [Seed { s: 1.0, theta: 1.0 }, Seed { s: 1.0, theta: 0.8 }];
+    let nan = Broken {
+        at: 0.9,
+        panics: false,
+    };
     let runs = run_trajectories(&surface, &nan, &seeds, &settings).unwrap();
     assert_eq!(runs[0].ending, Ending::NonFinite);
     assert_eq!(runs[0].outcome(), Outcome::Failed);
     assert!(runs[0].ending.reason().contains("non-finite"));
-    let panics = Broken { at: 0.9, panics: true };
+    let panics = Broken {
+        at: 0.9,
+        panics: true,
+    };
     let runs = run_trajectories(&surface, &panics, &seeds, &settings).unwrap();
     assert!(
         matches!(&runs[0].ending, Ending::Panic(m) if m.contains("blew up")),
@@ -266,7 +315,9 @@ fn failures_are_recorded_with_their_reason_and_do_not_stop_the_batch() {
         runs[0].ending
     );
     for runs in [&runs] {
-        assert!(runs[1..].iter().all(|r| r.outcome() == Outcome::Failed || r.outcome() == Outcome::In));
+        assert!(runs[1..]
+            .iter()
+            .all(|r| r.outcome() == Outcome::Failed || r.outcome() == Outcome::In));
     }
 }
 
@@ -275,7 +326,10 @@ fn results_do_not_depend_on_the_thread_count() {
     let (surface, settings) = half_ring((-1.2, 2.0));
     let seeds: Vec<Seed> = random_states(24, 3)
         .iter()
-        .map(|y| Seed { s: y[0], theta: y[1] })
+        .map(|y| Seed {
+            s: y[0],
+            theta: y[1],
+        })
         .collect();
     let run = |threads: usize| {
         rayon::ThreadPoolBuilder::new()
@@ -296,4 +350,3 @@ fn results_do_not_depend_on_the_thread_count() {
     let fraction = one.counts.fell_in as f64 / seeds.len() as f64;
     assert!((one.area_in.value - fraction * area).abs() < 1e-10 * area);
 }
-

@@ -2,7 +2,9 @@
 
 use clap::{Parser, Subcommand};
 
+mod capture;
 mod codegen;
+mod input;
 mod probe;
 
 /// Mechanics of prey capture on the peristome of Nepenthes pitcher plants.
@@ -15,6 +17,15 @@ pub struct Cli {
 
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// Release a point mass at rest at every seed and report where it goes (in, out, retained,
+    /// failed), with the surface area A and the capture area A_in.
+    ///
+    /// Examples:
+    ///   peristome capture                              # the embedded example, delta = 0.05
+    ///   peristome capture presets/example.toml --delta 0.02 --out results/
+    ///   peristome capture my.toml --seeds seeds.csv --json
+    #[command(verbatim_doc_comment)]
+    Capture(capture::Args),
     /// Print the Rust that a model file turns into, with op counts (no build needed).
     ///
     /// Examples:
@@ -36,6 +47,7 @@ pub enum Command {
 /// Runs one command.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
+        Command::Capture(args) => capture::run(&args),
         Command::Codegen(args) => codegen::run(&args),
         Command::Probe(args) => probe::run(&args),
     }

@@ -4,8 +4,10 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 use peristome::kernels::Peristome;
-use peristome_runtime::{ModelConfig, Surface, SurfaceKernels};
+use peristome_runtime::{Surface, SurfaceKernels};
 use serde::Serialize;
+
+use super::input::load_config;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -55,13 +57,7 @@ struct Probe {
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
-    let (file, config) = match &args.config {
-        Some(path) => (path.display().to_string(), ModelConfig::load(path)?),
-        None => {
-            let (file, text) = peristome::presets::DEFAULT;
-            (file.to_string(), ModelConfig::parse(text, file)?)
-        }
-    };
+    let (file, config) = load_config(args.config.as_deref())?;
     let kernels = Peristome;
     let surface = Surface::new(config, &file, kernels.inputs())
         .with_context(|| format!("cannot use {file} with the peristome model"))?;
