@@ -1,5 +1,5 @@
 //! Criterion benches of the dynamics on the example preset at rtol 1e-10: one trajectory (the
-//! seed with the median cost among a fixed set, with the spread of the set printed), and the
+//! seed with the median work among a fixed set, with the spread of the set printed), and the
 //! whole surface seeded at delta = 0.05 run in parallel.
 
 use std::time::Instant;
@@ -62,7 +62,10 @@ fn trajectories(c: &mut Criterion) {
         percentile(&evaluations, 0.9),
         evaluations[evaluations.len() - 1],
     );
-    let median = costs[costs.len() / 2].1;
+    // The seed with the median number of RHS evaluations (deterministic, unlike timings).
+    let mut by_work = costs.clone();
+    by_work.sort_by_key(|c| c.2);
+    let median = by_work[by_work.len() / 2].1;
     c.bench_function("trajectory (median seed of the example)", |b| {
         b.iter(|| run_trajectory(&surface, &Peristome, black_box(median), &settings))
     });

@@ -5,8 +5,8 @@ use std::f64::consts::PI;
 
 use peristome::kernels::Peristome;
 use peristome_runtime::{
-    run_trajectory, seed_surface, Ending, ModelConfig, Outcome, Seed, Settings, Surface,
-    SurfaceKernels, Trajectory,
+    run_trajectory, seed_surface, ModelConfig, Outcome, Seed, Settings, Surface, SurfaceKernels,
+    Trajectory,
 };
 
 fn example(extra: &str) -> (Surface, Settings) {

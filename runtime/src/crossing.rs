@@ -57,7 +57,7 @@ impl StepEnds {
 /// The first time in the step where g falls below zero, or None. `g` evaluates the gap on the
 /// dense output. The start must be on the surface (g0 >= 0).
 pub fn first_crossing(ends: &StepEnds, mut g: impl FnMut(f64) -> f64) -> Option<f64> {
-    if !(ends.g0 >= 0.0) {
+    if ends.g0.is_nan() || ends.g0 < 0.0 {
         return None;
     }
     if ends.g1 >= 0.0 && !ends.may_dip() {

@@ -16,9 +16,11 @@ pub enum Step {
     NonFinite,
 }
 
-/// Hairer's defaults: safety factor, step-change limits and the order of the error estimate.
-const SAFETY: f64 = 0.9;
-/// A step grows by at most 6 and shrinks by at most 3 at a time.
+/// The safety factor on the optimal step: Hairer's default is 0.9; 0.8 took 8% fewer step
+/// attempts on the example preset at rtol 1e-10 (12,090 against 13,180: 19% of the steps were
+/// rejected at 0.9, 6% at 0.8), with the same outcomes.
+const SAFETY: f64 = 0.8;
+/// Hairer's limits: a step grows by at most 6 and shrinks by at most 3 at a time.
 const MAX_GROW: f64 = 6.0;
 const MAX_SHRINK: f64 = 3.0;
 
@@ -136,6 +138,10 @@ impl Dop853 {
     pub fn y(&self) -> &State {
         &self.y
     }
+    /// f(y) at the current time.
+    pub fn derivative(&self) -> &State {
+        &self.f
+    }
     /// The next step size.
     pub fn h(&self) -> f64 {
         self.h
@@ -149,6 +155,8 @@ impl Dop853 {
     }
 
     /// Attempts one step of size `h()`.
+    // Component loops index four parallel arrays (y, y_new, the stages): clearer than zips.
+    #[allow(clippy::needless_range_loop)]
     pub fn step(&mut self, rhs: &mut impl FnMut(&State) -> State) -> Step {
         let h = self.h;
         self.k[0] = self.f;

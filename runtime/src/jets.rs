@@ -208,6 +208,10 @@ fn source(config: &ModelConfig, name: &str) -> Option<Source> {
     match base {
         "x" if k <= 3 => Some(Source::Curve(0, k)),
         "y" if k <= 3 => Some(Source::Curve(1, k)),
+        // Without ribs lambda only appears multiplied by eps = 0: skip the table lookup.
+        "lambda" if k == 0 && config.ribs.as_ref().is_none_or(|r| r.height == 0.0) => {
+            Some(Source::Constant(0.0))
+        }
         "lambda" if k == 0 => Some(Source::ArcLength),
         _ => {
             let index = PARAMETER_NAMES.iter().position(|p| *p == base)?;

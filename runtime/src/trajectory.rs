@@ -240,6 +240,8 @@ pub fn run_from(
     if run.reflections > 0 {
         solver.restart(&mut rhs, 0.0, y0);
     }
+    let knots = &surface.config.parameters.s;
+    let interior_knots = &knots[1..knots.len() - 1];
     // How far past a disarmed end the mass may drift before it is mirrored back.
     let plane_slack = 1e-9 * (surface.sn() - surface.s1());
     loop {
@@ -251,13 +253,26 @@ pub fn run_from(
             return run.finish(&solver, Ending::StepLimit, t0, y_start);
         }
         let h = solver.h();
-        if !(h > 4.0 * f64::EPSILON * t0.abs().max(1.0)) {
+        if h.is_nan() || h <= 4.0 * f64::EPSILON * t0.abs().max(1.0) {
             return run.finish(&solver, Ending::StepUnderflow, t0, y_start);
         }
         if t0 + h > settings.t_max {
             solver.set_h(settings.t_max - t0);
         }
+        // The parameter splines' second derivatives, which the equations of motion read, kink
+        // at the knots: a step that ends near a knot keeps the kink out of the next steps'
+        // interiors, where it would make the error estimate reject them.
+        let proposed = solver.h();
+        let to_knot = time_to_knot(interior_knots, &y_start, solver.derivative(), proposed);
+        if let Some(tau) = to_knot {
+            solver.set_h(tau);
+        }
         match solver.step(&mut rhs) {
+            Step::Accepted if to_knot.is_some() => {
+                run.accepted += 1;
+                // Resume the step size the controller wanted before the shortened step.
+                solver.set_h(solver.h().max(proposed));
+            }
             Step::Accepted => run.accepted += 1,
             Step::Rejected => {
                 run.rejected += 1;
@@ -336,6 +351,38 @@ pub fn run_from(
             }
         }
     }
+}
+
+/// The time within `h` at which s, predicted to second order from the state and its
+/// derivative, first reaches an interior knot (not one it starts on), or None.
+fn time_to_knot(knots: &[f64], y: &State, f: &State, h: f64) -> Option<f64> {
+    let (s, v, a) = (y[0], y[2], f[2]);
+    let mut first: Option<f64> = None;
+    for &k in knots {
+        let d = k - s;
+        if d.abs() <= 1e-12 * (1.0 + k.abs()) {
+            continue;
+        }
+        // The smallest tau in (0, h] with v tau + a tau^2 / 2 = d.
+        let candidates = if a.abs() > 1e-300 {
+            let disc = v * v + 2.0 * a * d;
+            if disc < 0.0 {
+                continue;
+            }
+            let root = disc.sqrt();
+            [(-v + root) / a, (-v - root) / a]
+        } else if v != 0.0 {
+            [d / v, f64::NAN]
+        } else {
+            continue;
+        };
+        for tau in candidates {
+            if tau > 0.0 && tau <= h && first.is_none_or(|t| tau < t) {
+                first = Some(tau);
+            }
+        }
+    }
+    first
 }
 
 /// Counters kept while a trajectory runs.

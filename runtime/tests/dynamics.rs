@@ -4,7 +4,7 @@
 
 mod support;
 
-use std::f64::consts::PI;
+use std::f64::consts::{FRAC_PI_2, PI};
 
 use peristome_runtime::{
     capture, run_from, run_trajectories, run_trajectory, Ending, Metric, Normal, Outcome, Position,
@@ -223,7 +223,7 @@ fn a_pendulum_between_the_edges_is_retained_at_t_max() {
 fn too_many_reflections_count_as_retained() {
     let (surface, mut settings) = half_ring((-2.5, 2.0));
     settings.max_reflections = 3;
-    let t = run_from(&surface, &Torus, [1.0, -1.5708, 0.3, 0.0], &settings);
+    let t = run_from(&surface, &Torus, [1.0, -FRAC_PI_2, 0.3, 0.0], &settings);
     assert_eq!(t.ending, Ending::ReflectionLimit);
     assert_eq!(t.outcome(), Outcome::Retained);
     assert_eq!(t.reflections, 4);
@@ -295,7 +295,9 @@ impl SurfaceKernels for Broken {
 #[test]
 fn failures_are_recorded_with_their_reason_and_do_not_stop_the_batch() {
     let (surface, settings) = half_ring((-1.0, 2.0));
-    let seeds = [Seed { s: 1.0, theta: 1.0 }, Seed { s: 1.0, theta: 0.8 }];
+    // The first seed slides down into the broken region; the second slides up and off the
+    // outside edge without touching it.
+    let seeds = [Seed { s: 1.0, theta: 1.0 }, Seed { s: 1.0, theta: 1.9 }];
     let nan = Broken {
         at: 0.9,
         panics: false,
@@ -304,6 +306,7 @@ fn failures_are_recorded_with_their_reason_and_do_not_stop_the_batch() {
     assert_eq!(runs[0].ending, Ending::NonFinite);
     assert_eq!(runs[0].outcome(), Outcome::Failed);
     assert!(runs[0].ending.reason().contains("non-finite"));
+    assert_eq!(runs[1].ending, Ending::FellOut);
     let panics = Broken {
         at: 0.9,
         panics: true,
@@ -314,11 +317,8 @@ fn failures_are_recorded_with_their_reason_and_do_not_stop_the_batch() {
         "{:?}",
         runs[0].ending
     );
-    for runs in [&runs] {
-        assert!(runs[1..]
-            .iter()
-            .all(|r| r.outcome() == Outcome::Failed || r.outcome() == Outcome::In));
-    }
+    assert_eq!(runs[0].outcome(), Outcome::Failed);
+    assert_eq!(runs[1].ending, Ending::FellOut);
 }
 
 #[test]
