@@ -6,6 +6,7 @@ use std::path::Path;
 use serde::Deserialize;
 
 use crate::curve::BaseCurve;
+use crate::quintic::{Parity, QuinticSpline};
 use crate::spline::{EndCondition, Spline, SplineError};
 
 /// A model config as written.
@@ -29,10 +30,17 @@ pub struct ModelConfig {
 #[serde(deny_unknown_fields)]
 pub struct BaseCurveConfig {
     pub kind: CurveKind,
-    /// Semi-axis along x.
-    pub a: f64,
-    /// Semi-axis along y.
-    pub b: f64,
+    /// Ellipse: the semi-axis along x.
+    pub a: Option<f64>,
+    /// Ellipse: the semi-axis along y.
+    pub b: Option<f64>,
+    /// Points: the curve parameter at each point (its first and last values are the ends s1
+    /// and sn, as for the parameter knots).
+    pub s: Option<Vec<f64>>,
+    /// Points: x at each point (0 at both ends, which lie on the symmetry plane).
+    pub x: Option<Vec<f64>>,
+    /// Points: y at each point.
+    pub y: Option<Vec<f64>>,
 }
 
 /// The shape of the base curve.
@@ -41,6 +49,8 @@ pub struct BaseCurveConfig {
 pub enum CurveKind {
     /// x = a sin(s), y = -b cos(s).
     Ellipse,
+    /// A quintic spline (four continuous derivatives) through the points (s, x, y).
+    Points,
 }
 
 /// `[orientation]`.
@@ -166,6 +176,12 @@ pub enum ConfigError {
     /// toml's message gives the line, the column and the key.
     #[error("{file}: {message}")]
     Syntax { file: String, message: String },
+    #[error("{file}: [base_curve] {key}: {reason}")]
+    BaseCurve {
+        file: String,
+        key: &'static str,
+        reason: String,
+    },
     #[error("{file}: [parameters] {key}: {reason}")]
     Table {
         file: String,
@@ -176,6 +192,15 @@ pub enum ConfigError {
 
 /// The parameter splines of a config, in the order `h2 r0 f varphi Theta theta1 theta2`.
 pub const PARAMETER_NAMES: [&str; 7] = ["h2", "r0", "f", "varphi", "Theta", "theta1", "theta2"];
+
+impl CurveKind {
+    pub fn name(self) -> &'static str {
+        match self {
+            CurveKind::Ellipse => "ellipse",
+            CurveKind::Points => "points",
+        }
+    }
+}
 
 impl ModelConfig {
     /// Parses config text; `file` names it in messages.
@@ -196,11 +221,68 @@ impl ModelConfig {
         ModelConfig::parse(&text, &file)
     }
 
-    /// The base curve.
-    pub fn base_curve(&self) -> BaseCurve {
-        let BaseCurveConfig { kind, a, b } = self.base_curve;
-        match kind {
-            CurveKind::Ellipse => BaseCurve::Ellipse { a, b },
+    /// The base curve; `file` names the config in errors.
+    pub fn base_curve(&self, file: &str) -> Result<BaseCurve, ConfigError> {
+        let c = &self.base_curve;
+        let error = |key: &'static str, reason: String| ConfigError::BaseCurve {
+            file: file.to_string(),
+            key,
+            reason,
+        };
+        let absent = |key: &'static str, present: bool| {
+            if present {
+                Err(error(
+                    key,
+                    format!("does not belong to kind = \"{}\"", c.kind.name()),
+                ))
+            } else {
+                Ok(())
+            }
+        };
+        match c.kind {
+            CurveKind::Ellipse => {
+                absent("s", c.s.is_some())?;
+                absent("x", c.x.is_some())?;
+                absent("y", c.y.is_some())?;
+                let a =
+                    c.a.ok_or_else(|| error("a", "missing: the semi-axis along x".into()))?;
+                let b =
+                    c.b.ok_or_else(|| error("b", "missing: the semi-axis along y".into()))?;
+                for (key, v) in [("a", a), ("b", b)] {
+                    if !(v.is_finite() && v > 0.0) {
+                        return Err(error(key, format!("must be a positive number, got {v}")));
+                    }
+                }
+                Ok(BaseCurve::Ellipse { a, b })
+            }
+            CurveKind::Points => {
+                absent("a", c.a.is_some())?;
+                absent("b", c.b.is_some())?;
+                let table = |key: &'static str, v: &Option<Vec<f64>>| {
+                    v.clone()
+                        .ok_or_else(|| error(key, "missing: one value per point".into()))
+                };
+                let (s, x, y) = (table("s", &c.s)?, table("x", &c.x)?, table("y", &c.y)?);
+                let spline = |key: &'static str, values: &[f64], parity| {
+                    QuinticSpline::new(&s, values, parity).map_err(|e| error(key, e.to_string()))
+                };
+                let x = spline("x", &x, Parity::Odd)?;
+                let y = spline("y", &y, Parity::Even)?;
+                let knots = &self.parameters.s;
+                let (first, last) = (knots[0], knots[knots.len() - 1]);
+                if s[0] != first || s[s.len() - 1] != last {
+                    return Err(error(
+                        "s",
+                        format!(
+                            "must run from the first to the last parameter knot ({first} to \
+                             {last}), got {} to {}",
+                            s[0],
+                            s[s.len() - 1]
+                        ),
+                    ));
+                }
+                Ok(BaseCurve::Points(Box::new((x, y))))
+            }
         }
     }
 

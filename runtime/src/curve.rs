@@ -1,11 +1,15 @@
 //! Base curves (x(s), y(s)) with jets to the third derivative, and their arc length lambda(s)
 //! measured from the first knot.
 
+use crate::quintic::QuinticSpline;
+
 /// A plane base curve.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Debug, PartialEq)]
 pub enum BaseCurve {
     /// x = a sin s, y = -b cos s.
     Ellipse { a: f64, b: f64 },
+    /// Quintic splines x(s), y(s) through user points.
+    Points(Box<(QuinticSpline, QuinticSpline)>),
 }
 
 impl BaseCurve {
@@ -19,6 +23,7 @@ impl BaseCurve {
                     [-b * cs, b * sn, b * cs, -b * sn],
                 )
             }
+            BaseCurve::Points(ref xy) => (xy.0.jet(s), xy.1.jet(s)),
         }
     }
 

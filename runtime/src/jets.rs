@@ -44,7 +44,7 @@ impl Surface {
         inputs: &[&str],
     ) -> Result<Surface, SurfaceSetupError> {
         let splines = config.splines(file)?;
-        let curve = config.base_curve();
+        let curve = config.base_curve(file)?;
         let knots = &config.parameters.s;
         let arc_length = ArcLength::new(&curve, knots[0], knots[knots.len() - 1], ARC_CELLS);
         let plan = inputs

@@ -30,6 +30,10 @@ pub enum SplineError {
     NotIncreasing { index: usize, value: f64 },
     #[error("value {index} is not a finite number")]
     NotFinite { index: usize },
+    #[error("a curve through points needs at least 3 of them, found {0}")]
+    TooFewPoints(usize),
+    #[error("the interpolation equations are singular")]
+    Singular,
 }
 
 /// A C2 piecewise cubic through `(knots[i], values[i])`, stored by its second derivatives at
