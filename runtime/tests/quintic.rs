@@ -128,9 +128,8 @@ fn config_errors_name_the_key() {
             "[base_curve] a: does not belong to kind = \"points\"",
         ),
         (
-            format!(
-                "kind = \"points\"\ns = [0.0, 1.0, 3.0]\nx = [0.0, 1.0, 0.0]\ny = [-1.0, 0.0, 1.0]"
-            ),
+            "kind = \"points\"\ns = [0.0, 1.0, 3.0]\nx = [0.0, 1.0, 0.0]\ny = [-1.0, 0.0, 1.0]"
+                .to_string(),
             "[base_curve] s: must run from the first to the last parameter knot",
         ),
         (
