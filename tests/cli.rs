@@ -139,3 +139,87 @@ fn probe_rejects_points_off_the_surface_and_bad_configs() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn capture_writes_a_csv_row_per_seed_and_a_summary_that_adds_up() {
+    let dir = std::env::temp_dir().join(format!("peristome-capture-{}", std::process::id()));
+    let out = peristome()
+        .args(["capture", "--delta", "0.1", "--json", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let count = |key: &str| summary[key].as_u64().unwrap();
+    let seeds = count("seeds");
+    assert!(seeds > 100, "{summary}");
+    assert_eq!(
+        count("fell_in") + count("fell_out") + count("retained") + count("failed"),
+        seeds
+    );
+    let percent: f64 = [
+        "percent_in",
+        "percent_out",
+        "percent_retained",
+        "percent_failed",
+    ]
+    .iter()
+    .map(|k| summary[k].as_f64().unwrap())
+    .sum();
+    assert!((percent - 100.0).abs() < 1e-9);
+    let (area, area_in) = (
+        summary["area"].as_f64().unwrap(),
+        summary["area_in"].as_f64().unwrap(),
+    );
+    assert!(area > 0.0 && area_in > 0.0 && area_in <= area);
+    let on_disk: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("capture.json")).unwrap()).unwrap();
+    assert_eq!(on_disk["fell_in"], summary["fell_in"]);
+    let csv = std::fs::read_to_string(dir.join("capture.csv")).unwrap();
+    let rows: Vec<&str> = csv.lines().skip(1).collect();
+    assert_eq!(rows.len() as u64, seeds);
+    let fell_in = rows
+        .iter()
+        .filter(|r| r.split(',').nth(2) == Some("in"))
+        .count();
+    assert_eq!(fell_in as u64, count("fell_in"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn capture_reads_seeds_from_a_csv_and_names_a_bad_line() {
+    let dir = std::env::temp_dir().join(format!("peristome-seeds-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let good = dir.join("seeds.csv");
+    std::fs::write(&good, "s,theta\n0.5,0.0\n1.0,1.0\n").unwrap();
+    let out = peristome()
+        .arg("capture")
+        .arg("--seeds")
+        .arg(&good)
+        .arg("--json")
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(summary["seeds"], 2);
+    let bad = dir.join("bad.csv");
+    std::fs::write(&bad, "s,theta\n0.5,0.0\n1.0;1.0\n").unwrap();
+    let out = peristome()
+        .arg("capture")
+        .arg("--seeds")
+        .arg(&bad)
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("bad.csv:3"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -125,8 +125,13 @@ fn invert_arc_length(surface: &Surface, target: f64, s1: f64, sn: f64) -> Option
 }
 
 /// Reads seeds from CSV text: one `s,theta` pair per line; an optional header line and blank
-/// lines or `#` comments are skipped.
-pub fn read_seeds_csv(text: &str, file: &str) -> Result<Vec<Seed>, SeedingError> {
+/// lines or `#` comments are skipped. Each seed must lie on `surface`: s1 <= s <= sn and
+/// theta1(s) <= theta <= theta2(s).
+pub fn read_seeds_csv(
+    surface: &Surface,
+    text: &str,
+    file: &str,
+) -> Result<Vec<Seed>, SeedingError> {
     let mut seeds = Vec::new();
     for (i, raw) in text.lines().enumerate() {
         let line = raw.trim();
@@ -154,10 +159,29 @@ pub fn read_seeds_csv(text: &str, file: &str) -> Result<Vec<Seed>, SeedingError>
                 .filter(|x| x.is_finite())
                 .ok_or_else(|| bad(format!("{name} `{v}` is not a finite number")))
         };
-        seeds.push(Seed {
+        let seed = Seed {
             s: parse("s", fields[0])?,
             theta: parse("theta", fields[1])?,
-        });
+        };
+        let (s1, sn) = (surface.s1(), surface.sn());
+        if !(s1..=sn).contains(&seed.s) {
+            return Err(bad(format!(
+                "s = {} is off the surface, which runs from s1 = {s1} to sn = {sn}",
+                seed.s
+            )));
+        }
+        let (t1, t2) = (
+            surface.splines[5].value(seed.s),
+            surface.splines[6].value(seed.s),
+        );
+        if !(t1..=t2).contains(&seed.theta) {
+            return Err(bad(format!(
+                "theta = {} is off the surface, which at s = {} runs from theta1 = {t1} to \
+                 theta2 = {t2}",
+                seed.theta, seed.s
+            )));
+        }
+        seeds.push(seed);
     }
     Ok(seeds)
 }

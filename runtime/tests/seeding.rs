@@ -82,16 +82,24 @@ fn bad_spacing_and_degenerate_surfaces_are_errors() {
 
 #[test]
 fn seeds_read_from_csv_with_line_numbers_in_errors() {
-    let seeds =
-        read_seeds_csv("s,theta\n0.1, 0.2\n\n# a comment\n0.3,-0.4\n", "seeds.csv").unwrap();
+    let surface = Surface::new(config(1.3, 0.2, ""), "torus.toml", Torus.inputs()).unwrap();
+    let read = |text: &str| read_seeds_csv(&surface, text, "seeds.csv");
+    let seeds = read("s,theta\n0.1, 0.2\n\n# a comment\n0.3,-0.4\n").unwrap();
     assert_eq!(seeds.len(), 2);
     assert_eq!((seeds[1].s, seeds[1].theta), (0.3, -0.4));
-    let e = read_seeds_csv("s,theta\n0.1,0.2\n0.3\n", "seeds.csv")
-        .unwrap_err()
-        .to_string();
+    let e = read("s,theta\n0.1,0.2\n0.3\n").unwrap_err().to_string();
     assert_eq!(e, "seeds.csv:3: expected two fields `s,theta`, found 1");
-    let e = read_seeds_csv("0.1,abc\n", "seeds.csv")
-        .unwrap_err()
-        .to_string();
+    let e = read("0.1,abc\n").unwrap_err().to_string();
     assert_eq!(e, "seeds.csv:1: theta `abc` is not a finite number");
+    // The torus config runs s over [0, pi] and theta over [-1, 2].
+    let e = read("s,theta\n0.1,0.2\n3.5,0.0\n").unwrap_err().to_string();
+    assert!(
+        e.starts_with("seeds.csv:3: s = 3.5 is off the surface"),
+        "{e}"
+    );
+    let e = read("0.1,2.5\n").unwrap_err().to_string();
+    assert!(
+        e.starts_with("seeds.csv:1: theta = 2.5 is off the surface"),
+        "{e}"
+    );
 }

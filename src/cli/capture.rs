@@ -70,7 +70,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         Some(path) => {
             let text = std::fs::read_to_string(path)
                 .with_context(|| format!("cannot read {}", path.display()))?;
-            read_seeds_csv(&text, &path.display().to_string())?
+            read_seeds_csv(&surface, &text, &path.display().to_string())?
         }
         None => seed_surface(&surface, &kernels, args.delta, DEFAULT_SEED_LIMIT)?,
     };
