@@ -68,6 +68,18 @@ fn kernels(c: &mut Criterion) {
     c.bench_function("jets", |b| {
         b.iter(|| surface.fill(black_box(1.1), black_box(&mut jets)))
     });
+    surface.fill(1.1, &mut jets);
+    c.bench_function("jets_varying", |b| {
+        b.iter(|| surface.fill_varying(black_box(1.1), black_box(&mut jets)))
+    });
+    let ss: Vec<f64> = (0..64).map(|i| 0.05 * i as f64).collect();
+    c.bench_function("jets_varying_64_points", |b| {
+        b.iter(|| {
+            for s in &ss {
+                surface.fill_varying(black_box(*s), black_box(&mut jets));
+            }
+        })
+    });
     c.bench_function("jets_then_accel", |b| {
         b.iter(|| {
             surface.fill(black_box(1.1), &mut jets);
