@@ -5,5 +5,7 @@
 
 pub mod generated;
 pub mod kernels;
+pub mod mesh;
 pub mod models;
+pub mod plot;
 pub mod presets;

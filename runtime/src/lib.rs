@@ -40,6 +40,6 @@ pub use reflection::reflect;
 pub use seeding::{read_seeds_csv, seed_surface, Seed, SeedingError, DEFAULT_SEED_LIMIT};
 pub use spline::{EndCondition, Spline, SplineError};
 pub use trajectory::{
-    check_inputs, run_from, run_trajectory, Ending, Outcome, Settings, TooManyInputs, Trajectory,
-    MAX_INPUTS,
+    check_inputs, run_from, run_recorded, run_trajectory, Ending, Outcome, Settings, TooManyInputs,
+    Trajectory, MAX_INPUTS,
 };

@@ -196,6 +196,32 @@ pub fn run_from(
     y0: State,
     settings: &Settings,
 ) -> Trajectory {
+    integrate(surface, kernels, y0, settings, None)
+}
+
+/// [`run_from`], also returning the path sampled every `dt` on the dense output (with the
+/// start, every reflection and the end), for plots and CSV output.
+pub fn run_recorded(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    y0: State,
+    settings: &Settings,
+    dt: f64,
+) -> (Trajectory, Vec<(f64, State)>) {
+    let mut path = vec![(0.0, y0)];
+    let dt = if dt > 0.0 { dt } else { settings.t_max };
+    let trajectory = integrate(surface, kernels, y0, settings, Some((dt, &mut path)));
+    path.push((trajectory.time, trajectory.end));
+    (trajectory, path)
+}
+
+fn integrate(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    y0: State,
+    settings: &Settings,
+    mut record: Option<(f64, &mut Vec<(f64, State)>)>,
+) -> Trajectory {
     let seed = Seed {
         s: y0[0],
         theta: y0[1],
@@ -306,6 +332,15 @@ pub fn run_from(
                 }
             }
         }
+        if let Some((dt, path)) = record.as_mut() {
+            // Samples at multiples of dt inside the step, up to the crossing if there is one.
+            let until = first.map_or(t1, |(t, _)| t);
+            let mut k = (t0 / *dt).floor() + 1.0;
+            while k * *dt < until {
+                path.push((k * *dt, solver.interpolate(&mut rhs, k * *dt)));
+                k += 1.0;
+            }
+        }
         let Some((te, boundary)) = first else {
             for (i, boundary) in Boundary::ALL.into_iter().enumerate() {
                 let gap = boundary.gap(surface, &y_end).0;
@@ -344,6 +379,9 @@ pub fn run_from(
                 } else {
                     surface.sn()
                 };
+                if let Some((_, path)) = record.as_mut() {
+                    path.push((te, ye));
+                }
                 ye = with_jets(surface, ye[0], |jets| reflect(surface, kernels, jets, &ye));
                 solver.restart(&mut rhs, te, ye);
                 let index = Boundary::ALL.iter().position(|b| *b == boundary);

@@ -350,3 +350,32 @@ fn results_do_not_depend_on_the_thread_count() {
     let fraction = one.counts.fell_in as f64 / seeds.len() as f64;
     assert!((one.area_in.value - fraction * area).abs() < 1e-10 * area);
 }
+
+#[test]
+fn a_recorded_path_is_sampled_evenly_and_keeps_the_energy() {
+    let (surface, settings) = half_ring((-2.5, 2.0));
+    let y0 = [1.0, -1.2, 0.5, 0.1];
+    let (t, path) = peristome_runtime::run_recorded(&surface, &Torus, y0, &settings, 0.05);
+    // Recording evaluates the dense output of every step, and changes nothing else.
+    let plain = run_from(&surface, &Torus, y0, &settings);
+    assert!(t.rhs_evaluations > plain.rhs_evaluations);
+    assert_eq!(
+        Trajectory {
+            rhs_evaluations: plain.rhs_evaluations,
+            ..t.clone()
+        },
+        plain
+    );
+    assert_eq!(path[0], (0.0, y0));
+    assert_eq!(*path.last().unwrap(), (t.time, t.end));
+    for w in path.windows(2) {
+        assert!(w[1].0 >= w[0].0 && w[1].0 - w[0].0 <= 0.05 + 1e-12, "{:?}", (w[0].0, w[1].0));
+    }
+    assert!(path.len() as f64 >= t.time / 0.05);
+    for (_, y) in &path {
+        let jets = [TUBE, 0.0, -BIG];
+        let e = Torus.energy(&jets, y[0], y[1], y[2], y[3]);
+        assert!((e - t.energy_start).abs() < 1e-8, "energy {e} vs {}", t.energy_start);
+        assert!(y[0] >= -1e-9 && y[0] <= PI + 1e-9, "s = {} left the half-ring", y[0]);
+    }
+}
