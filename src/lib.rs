@@ -9,3 +9,4 @@ pub mod mesh;
 pub mod models;
 pub mod plot;
 pub mod presets;
+pub mod verify;

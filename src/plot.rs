@@ -78,7 +78,7 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
         lo = lo.min(v);
         hi = hi.max(v);
     }
-    if !(lo < hi) {
+    if lo.is_nan() || hi.is_nan() || lo >= hi {
         let mid = if lo.is_finite() { lo } else { 0.0 };
         return (mid - 1.0, mid + 1.0);
     }

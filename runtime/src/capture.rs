@@ -85,10 +85,25 @@ pub fn run_trajectories(
     seeds: &[Seed],
     settings: &Settings,
 ) -> Result<Vec<Trajectory>, TooManyInputs> {
+    run_trajectories_with(surface, kernels, seeds, settings, &|| {})
+}
+
+/// [`run_trajectories`], calling `done` after each trajectory (for progress bars).
+pub fn run_trajectories_with(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    seeds: &[Seed],
+    settings: &Settings,
+    done: &(dyn Fn() + Sync),
+) -> Result<Vec<Trajectory>, TooManyInputs> {
     check_inputs(surface)?;
     Ok(seeds
         .par_iter()
-        .map(|&seed| guarded(surface, kernels, seed, settings))
+        .map(|&seed| {
+            let t = guarded(surface, kernels, seed, settings);
+            done();
+            t
+        })
         .collect())
 }
 

@@ -24,7 +24,10 @@ mod trajectory;
 
 pub use area::{area, stable_area, Estimate};
 pub use boundary::{Boundary, State};
-pub use capture::{capture, guarded, run_trajectories, summarise, Capture, Counts, AREA_PANELS};
+pub use capture::{
+    capture, guarded, run_trajectories, run_trajectories_with, summarise, Capture, Counts,
+    AREA_PANELS,
+};
 pub use config::{
     BaseCurveConfig, ConfigError, CurveKind, Dynamics, Flaring, ModelConfig, Orientation,
     Parameters, Ribs, PARAMETER_NAMES,

@@ -369,13 +369,25 @@ fn a_recorded_path_is_sampled_evenly_and_keeps_the_energy() {
     assert_eq!(path[0], (0.0, y0));
     assert_eq!(*path.last().unwrap(), (t.time, t.end));
     for w in path.windows(2) {
-        assert!(w[1].0 >= w[0].0 && w[1].0 - w[0].0 <= 0.05 + 1e-12, "{:?}", (w[0].0, w[1].0));
+        assert!(
+            w[1].0 >= w[0].0 && w[1].0 - w[0].0 <= 0.05 + 1e-12,
+            "{:?}",
+            (w[0].0, w[1].0)
+        );
     }
     assert!(path.len() as f64 >= t.time / 0.05);
     for (_, y) in &path {
         let jets = [TUBE, 0.0, -BIG];
         let e = Torus.energy(&jets, y[0], y[1], y[2], y[3]);
-        assert!((e - t.energy_start).abs() < 1e-8, "energy {e} vs {}", t.energy_start);
-        assert!(y[0] >= -1e-9 && y[0] <= PI + 1e-9, "s = {} left the half-ring", y[0]);
+        assert!(
+            (e - t.energy_start).abs() < 1e-8,
+            "energy {e} vs {}",
+            t.energy_start
+        );
+        assert!(
+            y[0] >= -1e-9 && y[0] <= PI + 1e-9,
+            "s = {} left the half-ring",
+            y[0]
+        );
     }
 }

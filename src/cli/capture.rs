@@ -7,13 +7,14 @@ use std::time::Instant;
 
 use anyhow::Context;
 use peristome::kernels::Peristome;
+use peristome::plot::{category_map, Category, Labels, OUTCOME_COLOURS};
 use peristome_runtime::{
-    read_seeds_csv, run_trajectories, seed_surface, summarise, Capture, Outcome, Seed, Settings,
-    Surface, SurfaceKernels, DEFAULT_SEED_LIMIT,
+    read_seeds_csv, run_trajectories_with, seed_surface, summarise, Capture, Outcome, Seed,
+    SurfaceKernels, DEFAULT_SEED_LIMIT,
 };
 use serde::Serialize;
 
-use super::input::{load_config, write_atomically};
+use super::input::{load, out_dir, progress, write_atomically};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -25,7 +26,8 @@ pub struct Args {
     /// Read the seeds from a CSV of (s, theta) instead of spreading them.
     #[arg(long)]
     pub seeds: Option<PathBuf>,
-    /// Write capture.csv (one row per seed) and capture.json (the summary) into this folder.
+    /// Write capture.csv (one row per seed), capture.json (the summary) and maps of the
+    /// outcomes (PNG and SVG) into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Print the summary as JSON on stdout.
@@ -38,6 +40,7 @@ pub struct Args {
 struct Summary {
     config: String,
     name: String,
+    model_hash: String,
     version: &'static str,
     seeds: usize,
     delta: Option<f64>,
@@ -60,12 +63,11 @@ struct Summary {
     rhs_evaluations: u64,
 }
 
-pub fn run(args: &Args) -> anyhow::Result<()> {
-    let (file, config) = load_config(args.config.as_deref())?;
+pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
+    let loaded = load(args.config.as_deref())?;
+    let file = loaded.file.clone();
     let kernels = Peristome;
-    let settings = Settings::from_dynamics(&config.dynamics);
-    let surface = Surface::new(config, &file, kernels.inputs())
-        .with_context(|| format!("cannot use {file} with the peristome model"))?;
+    let (surface, settings) = loaded.surface()?;
     let seeds: Vec<Seed> = match &args.seeds {
         Some(path) => {
             let text = std::fs::read_to_string(path)
@@ -75,12 +77,16 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         None => seed_surface(&surface, &kernels, args.delta, DEFAULT_SEED_LIMIT)?,
     };
     let start = Instant::now();
-    let trajectories = run_trajectories(&surface, &kernels, &seeds, &settings)?;
+    let bar = progress(seeds.len() as u64, "trajectories", quiet);
+    let trajectories =
+        run_trajectories_with(&surface, &kernels, &seeds, &settings, &|| bar.inc(1))?;
+    bar.finish_and_clear();
     let seconds = start.elapsed().as_secs_f64();
     let capture = summarise(&surface, &kernels, trajectories);
     let summary = Summary {
         config: file,
         name: surface.config.name.clone(),
+        model_hash: loaded.model_hash(),
         version: env!("CARGO_PKG_VERSION"),
         seeds: seeds.len(),
         delta: args.seeds.is_none().then_some(args.delta),
@@ -103,7 +109,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         rhs_evaluations: capture.trajectories.iter().map(|t| t.rhs_evaluations).sum(),
     };
     if let Some(dir) = &args.out {
-        write_outputs(dir, &capture, &summary)?;
+        write_outputs(&out_dir(dir)?, &surface, &capture, &summary)?;
     }
     if args.json {
         println!("{}", serde_json::to_string_pretty(&summary)?);
@@ -113,8 +119,12 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn write_outputs(dir: &Path, capture: &Capture, summary: &Summary) -> anyhow::Result<()> {
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+fn write_outputs(
+    dir: &Path,
+    surface: &peristome_runtime::Surface,
+    capture: &Capture,
+    summary: &Summary,
+) -> anyhow::Result<()> {
     let mut csv =
         String::from("s,theta,outcome,reason,time,s_end,theta_end,x_end,y_end,z_end,reflections\n");
     for t in &capture.trajectories {
@@ -138,6 +148,56 @@ fn write_outputs(dir: &Path, capture: &Capture, summary: &Summary) -> anyhow::Re
     write_atomically(&dir.join("capture.csv"), csv.as_bytes())?;
     let json = serde_json::to_string_pretty(summary)?;
     write_atomically(&dir.join("capture.json"), json.as_bytes())?;
+    // Maps of where each seed goes: on (s, theta), and seen from above with both halves.
+    let kernels = Peristome;
+    let mut jets = vec![0.0; surface.len()];
+    let mut on_surface: [Vec<(f64, f64)>; 4] = Default::default();
+    let mut top: [Vec<(f64, f64)>; 4] = Default::default();
+    for t in &capture.trajectories {
+        let k = Outcome::ALL
+            .iter()
+            .position(|o| *o == t.outcome())
+            .unwrap_or(3);
+        on_surface[k].push((t.seed.s, t.seed.theta));
+        surface.fill(t.seed.s, &mut jets);
+        let [x, y, _] = kernels.position(&jets, t.seed.s, t.seed.theta).cartesian;
+        top[k].push((x, y));
+        top[k].push((-x, y));
+    }
+    let categories = |points: [Vec<(f64, f64)>; 4]| -> Vec<Category<'static>> {
+        points
+            .into_iter()
+            .zip(Outcome::ALL)
+            .zip(OUTCOME_COLOURS)
+            .map(|((points, o), colour)| Category {
+                name: o.name(),
+                colour,
+                points,
+            })
+            .collect()
+    };
+    let title = format!(
+        "where seeds of {} go (percent in {:.1})",
+        summary.name, summary.percent_in
+    );
+    category_map(
+        &dir.join("capture-s-theta"),
+        &Labels {
+            title: &title,
+            x: "s",
+            y: "theta (rad)",
+        },
+        &categories(on_surface),
+    )?;
+    category_map(
+        &dir.join("capture-top"),
+        &Labels {
+            title: &title,
+            x: "x",
+            y: "y",
+        },
+        &categories(top),
+    )?;
     Ok(())
 }
 

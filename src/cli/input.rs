@@ -1,21 +1,94 @@
-//! What the commands share: loading a model config (a file or the embedded default) and writing
-//! an output whole or not at all.
+//! What the commands share: loading a model config (a file or the embedded default), the
+//! surface it makes with the peristome kernels, progress bars, a hash that identifies the model
+//! and config, and writing an output whole or not at all.
 
-use std::io::Write;
-use std::path::Path;
+use std::io::{IsTerminal, Write};
+use std::path::{Path, PathBuf};
 
 use anyhow::Context;
-use peristome_runtime::ModelConfig;
+use indicatif::{ProgressBar, ProgressStyle};
+use peristome::kernels::Peristome;
+use peristome_runtime::{ModelConfig, Settings, Surface, SurfaceKernels};
 
-/// The config at `path`, or the embedded default preset; with the name to report it by.
-pub fn load_config(path: Option<&Path>) -> anyhow::Result<(String, ModelConfig)> {
-    Ok(match path {
-        Some(path) => (path.display().to_string(), ModelConfig::load(path)?),
+/// A model config as loaded: the name it goes by, its text and the parsed config.
+pub struct Loaded {
+    pub file: String,
+    pub text: String,
+    pub config: ModelConfig,
+}
+
+/// The config at `path`, or the embedded default preset.
+pub fn load(path: Option<&Path>) -> anyhow::Result<Loaded> {
+    let (file, text) = match path {
+        Some(path) => (
+            path.display().to_string(),
+            std::fs::read_to_string(path)
+                .with_context(|| format!("cannot read the model config {}", path.display()))?,
+        ),
         None => {
             let (file, text) = peristome::presets::DEFAULT;
-            (file.to_string(), ModelConfig::parse(text, file)?)
+            (file.to_string(), text.to_string())
         }
-    })
+    };
+    let config = ModelConfig::parse(&text, &file)?;
+    Ok(Loaded { file, text, config })
+}
+
+/// The config at `path` (or the default), with the name to report it by.
+pub fn load_config(path: Option<&Path>) -> anyhow::Result<(String, ModelConfig)> {
+    let loaded = load(path)?;
+    Ok((loaded.file, loaded.config))
+}
+
+impl Loaded {
+    /// The surface of this config for the peristome kernels, and its integration settings.
+    pub fn surface(&self) -> anyhow::Result<(Surface, Settings)> {
+        let settings = Settings::from_dynamics(&self.config.dynamics);
+        let surface = Surface::new(self.config.clone(), &self.file, Peristome.inputs())
+            .with_context(|| format!("cannot use {} with the peristome model", self.file))?;
+        Ok((surface, settings))
+    }
+
+    /// A hash of the surface model file and the config text (FNV-1a, 64 bits), to tell which
+    /// model produced an output.
+    pub fn model_hash(&self) -> String {
+        let model = peristome::models::EMBEDDED[0].source;
+        format!(
+            "{:016x}",
+            fnv1a(&[model.as_bytes(), b"\0", self.text.as_bytes()])
+        )
+    }
+}
+
+// Hand-written: a stable, documented 64-bit hash in a few lines (std's hasher may change).
+fn fnv1a(parts: &[&[u8]]) -> u64 {
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for byte in parts.iter().flat_map(|p| p.iter()) {
+        hash ^= u64::from(*byte);
+        hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    hash
+}
+
+/// A progress bar on stderr, hidden when stderr is not a terminal or `quiet` is set.
+pub fn progress(len: u64, what: &str, quiet: bool) -> ProgressBar {
+    if quiet || !std::io::stderr().is_terminal() {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(len);
+    bar.set_style(
+        ProgressStyle::with_template("{msg} [{bar:40}] {pos}/{len} ({eta} left)")
+            .expect("a valid template")
+            .progress_chars("=> "),
+    );
+    bar.set_message(what.to_string());
+    bar
+}
+
+/// The output folder, created if needed.
+pub fn out_dir(dir: &Path) -> anyhow::Result<PathBuf> {
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
+    Ok(dir.to_path_buf())
 }
 
 /// Writes `bytes` to a temporary file beside `path`, syncs it and renames it over `path`, so a

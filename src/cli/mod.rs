@@ -6,6 +6,11 @@ mod capture;
 mod codegen;
 mod input;
 mod probe;
+mod stability;
+mod surface;
+mod sweep;
+mod trajectory;
+mod verify;
 
 /// Mechanics of prey capture on the peristome of Nepenthes pitcher plants.
 #[derive(Debug, Parser)]
@@ -13,6 +18,9 @@ mod probe;
 pub struct Cli {
     #[command(subcommand)]
     pub command: Command,
+    /// No progress bars (they are hidden anyway when stderr is not a terminal).
+    #[arg(long, short, global = true)]
+    pub quiet: bool,
 }
 
 #[derive(Debug, Subcommand)]
@@ -26,6 +34,44 @@ pub enum Command {
     ///   peristome capture my.toml --seeds seeds.csv --json
     #[command(verbatim_doc_comment)]
     Capture(capture::Args),
+    /// Surface measures (L, W1, W2, phi, H and ratios), area and stable fraction, and meshes of
+    /// both halves (OBJ, PLY, VTK) with per-vertex F/N, stability and capture outcome.
+    ///
+    /// Examples:
+    ///   peristome surface
+    ///   peristome surface presets/example.toml --mu 0.3 --out mesh/
+    ///   peristome surface --capture --grid 61 21 --out mesh/   # outcome of every vertex too
+    #[command(verbatim_doc_comment)]
+    Surface(surface::Args),
+    /// Dry-friction stability: F/N on (s, theta) and on the surface, and the stable fraction.
+    ///
+    /// Examples:
+    ///   peristome stability --mu 0.5
+    ///   peristome stability presets/example.toml --mu 0.3 --out maps/
+    #[command(verbatim_doc_comment)]
+    Stability(stability::Args),
+    /// One trajectory as CSV and plots.
+    ///
+    /// Examples:
+    ///   peristome trajectory --s 1.2 --theta 0.5
+    ///   peristome trajectory --s 0.4 --theta 1.0 --sdot 0.3 --out traj/
+    #[command(verbatim_doc_comment)]
+    Trajectory(trajectory::Args),
+    /// Step one parameter and rerun capture and stability at each value.
+    ///
+    /// Examples:
+    ///   peristome sweep --param flaring --from 0 --to 2 --steps 11 --out flaring/
+    ///   peristome sweep --param ribs --from 0 --to 0.02 --steps 5 --sharpness 40
+    ///   peristome sweep --param mu --from 0.1 --to 1 --steps 10
+    #[command(verbatim_doc_comment)]
+    Sweep(sweep::Args),
+    /// Re-check the generated kernels against finite differences at random points.
+    ///
+    /// Examples:
+    ///   peristome verify
+    ///   peristome verify my.toml --points 1000
+    #[command(verbatim_doc_comment)]
+    Verify(verify::Args),
     /// Print the Rust that a model file turns into, with op counts (no build needed).
     ///
     /// Examples:
@@ -47,7 +93,12 @@ pub enum Command {
 /// Runs one command.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
-        Command::Capture(args) => capture::run(&args),
+        Command::Capture(args) => capture::run(&args, cli.quiet),
+        Command::Surface(args) => surface::run(&args, cli.quiet),
+        Command::Stability(args) => stability::run(&args),
+        Command::Trajectory(args) => trajectory::run(&args),
+        Command::Sweep(args) => sweep::run(&args, cli.quiet),
+        Command::Verify(args) => verify::run(&args),
         Command::Codegen(args) => codegen::run(&args),
         Command::Probe(args) => probe::run(&args),
     }

@@ -1,0 +1,158 @@
+//! `peristome stability`: the dry-friction map (SI 2B). A point is stable at rest where
+//! F/N = sqrt(1 - (e_z.n)^2) / |e_z.n| < mu; the stable fraction is area-weighted.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use peristome::kernels::Peristome;
+use peristome::plot::{value_map, Labels};
+use peristome_runtime::{area, stable_area, SurfaceKernels, AREA_PANELS};
+use serde::Serialize;
+
+use super::input::{load, out_dir, write_atomically};
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Model config (TOML); default: the embedded presets/example.toml.
+    pub config: Option<PathBuf>,
+    /// Dry-friction coefficient; default: the config's `friction`.
+    #[arg(long)]
+    pub mu: Option<f64>,
+    /// Grid points along s and around theta for the map.
+    #[arg(long, num_args = 2, value_names = ["N_S", "N_THETA"], default_values_t = [121, 41])]
+    pub grid: Vec<usize>,
+    /// Write stability.csv and the maps (PNG and SVG) into this folder.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, Serialize)]
+struct Report {
+    config: String,
+    model_hash: String,
+    mu: f64,
+    area: f64,
+    stable_area: f64,
+    stable_area_error: f64,
+    stable_fraction: f64,
+    grid_points: usize,
+    grid_stable: usize,
+    files: Vec<String>,
+}
+
+pub fn run(args: &Args) -> anyhow::Result<()> {
+    let loaded = load(args.config.as_deref())?;
+    let (surface, _) = loaded.surface()?;
+    let mu = args.mu.unwrap_or(surface.config.dynamics.friction);
+    anyhow::ensure!(
+        mu >= 0.0 && mu.is_finite(),
+        "--mu must be a non-negative number, got {mu}"
+    );
+    let (n_s, n_theta) = (args.grid[0], args.grid[1]);
+    anyhow::ensure!(
+        (2..=2000).contains(&n_s) && (2..=2000).contains(&n_theta),
+        "--grid wants two numbers between 2 and 2000, got {n_s} {n_theta}"
+    );
+    let kernels = Peristome;
+    let a = area(&surface, &kernels, AREA_PANELS);
+    let stable = stable_area(&surface, &kernels, mu, AREA_PANELS);
+    let (s1, sn) = (surface.s1(), surface.sn());
+    let mut jets = vec![0.0; surface.len()];
+    // (s, theta, x, y, z, F/N)
+    let mut grid = Vec::with_capacity(n_s * n_theta);
+    for i in 0..n_s {
+        let s = s1 + (sn - s1) * i as f64 / (n_s - 1) as f64;
+        surface.fill(s, &mut jets);
+        let (t1, t2) = (surface.splines[5].value(s), surface.splines[6].value(s));
+        for j in 0..n_theta {
+            let theta = t1 + (t2 - t1) * j as f64 / (n_theta - 1) as f64;
+            let p = kernels.position(&jets, s, theta).cartesian;
+            let f = kernels.normal(&jets, s, theta).friction;
+            grid.push((s, theta, p, f));
+        }
+    }
+    let grid_stable = grid.iter().filter(|g| g.3 < mu).count();
+    let mut files = Vec::new();
+    if let Some(dir) = &args.out {
+        let dir = out_dir(dir)?;
+        let mut csv = String::from("s,theta,x,y,z,friction_ratio,stable\n");
+        for (s, theta, [x, y, z], f) in &grid {
+            writeln!(
+                csv,
+                "{s:?},{theta:?},{x:?},{y:?},{z:?},{f:?},{}",
+                u8::from(*f < mu)
+            )?;
+        }
+        let path = dir.join("stability.csv");
+        write_atomically(&path, csv.as_bytes())?;
+        files.push(path.display().to_string());
+        let bounds = (0.0, 2.0 * mu.max(0.05));
+        let title = format!("F/N on the surface; stable below mu = {mu}");
+        let on_grid: Vec<(f64, f64, f64)> = grid.iter().map(|g| (g.0, g.1, g.3)).collect();
+        let labels = Labels {
+            title: &title,
+            x: "s",
+            y: "theta (rad)",
+        };
+        files.extend(
+            value_map(
+                &dir.join("stability-s-theta"),
+                &labels,
+                "F/N",
+                &on_grid,
+                bounds,
+            )?
+            .map(|p| p.display().to_string()),
+        );
+        // Seen from above, both halves.
+        let top: Vec<(f64, f64, f64)> = grid
+            .iter()
+            .flat_map(|(_, _, [x, y, _], f)| [(*x, *y, *f), (-*x, *y, *f)])
+            .collect();
+        let labels = Labels {
+            title: &title,
+            x: "x",
+            y: "y",
+        };
+        files.extend(
+            value_map(&dir.join("stability-top"), &labels, "F/N", &top, bounds)?
+                .map(|p| p.display().to_string()),
+        );
+    }
+    let report = Report {
+        config: loaded.file.clone(),
+        model_hash: loaded.model_hash(),
+        mu,
+        area: a.value,
+        stable_area: stable.value,
+        stable_area_error: stable.error,
+        stable_fraction: stable.value / a.value,
+        grid_points: grid.len(),
+        grid_stable,
+        files,
+    };
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        println!("{}, model {}", report.config, report.model_hash);
+        println!("  area A                 {:.9}", report.area);
+        println!(
+            "  stable at mu = {:<7} {:.9} (+- {:.1e}), {:.2} % of A",
+            report.mu,
+            report.stable_area,
+            report.stable_area_error,
+            100.0 * report.stable_fraction
+        );
+        println!(
+            "  grid                   {} of {} points stable",
+            report.grid_stable, report.grid_points
+        );
+        for f in &report.files {
+            println!("  wrote                  {f}");
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,153 @@
+//! `peristome surface`: the surface measures (SI 1C), the area A (SI eq. 17) and the stable
+//! fraction at mu, and meshes of both halves as OBJ, PLY and legacy VTK with per-vertex fields.
+
+use std::path::PathBuf;
+
+use peristome::kernels::Peristome;
+use peristome::mesh::{outcome_code, Mesh};
+use peristome_runtime::{
+    area, measures, run_trajectories_with, stable_area, Measures, Seed, AREA_PANELS,
+};
+use rayon::prelude::*;
+use serde::Serialize;
+
+use super::input::{load, out_dir, progress, write_atomically};
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Model config (TOML); default: the embedded presets/example.toml.
+    pub config: Option<PathBuf>,
+    /// Dry-friction coefficient for the stable set; default: the config's `friction`.
+    #[arg(long)]
+    pub mu: Option<f64>,
+    /// Mesh vertices along s and around theta, per half.
+    #[arg(long, num_args = 2, value_names = ["N_S", "N_THETA"], default_values_t = [121, 41])]
+    pub grid: Vec<usize>,
+    /// Also run a trajectory from every vertex and add its outcome to the meshes.
+    #[arg(long)]
+    pub capture: bool,
+    /// Write surface.obj, surface.ply and surface.vtk into this folder.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, Serialize)]
+struct Report {
+    config: String,
+    name: String,
+    model_hash: String,
+    measures: Measures,
+    area: f64,
+    area_error: f64,
+    mu: f64,
+    stable_area: f64,
+    stable_fraction: f64,
+    vertices: usize,
+    triangles: usize,
+    files: Vec<String>,
+}
+
+pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
+    let loaded = load(args.config.as_deref())?;
+    let (surface, settings) = loaded.surface()?;
+    let mu = args.mu.unwrap_or(surface.config.dynamics.friction);
+    anyhow::ensure!(
+        mu >= 0.0 && mu.is_finite(),
+        "--mu must be a non-negative number, got {mu}"
+    );
+    let (n_s, n_theta) = (args.grid[0], args.grid[1]);
+    anyhow::ensure!(
+        (2..=2000).contains(&n_s) && (2..=2000).contains(&n_theta),
+        "--grid wants two numbers between 2 and 2000, got {n_s} {n_theta}"
+    );
+    let kernels = Peristome;
+    let m = measures(&surface, &kernels, 257);
+    let a = area(&surface, &kernels, AREA_PANELS);
+    let stable = stable_area(&surface, &kernels, mu, AREA_PANELS);
+    let mut mesh = Mesh::new(&surface, &kernels, n_s, n_theta, mu);
+    if args.capture {
+        let seeds: Vec<Seed> = mesh.coordinates[..mesh.points.len() / 2]
+            .par_iter()
+            .map(|&(s, theta)| Seed { s, theta })
+            .collect();
+        let bar = progress(seeds.len() as u64, "trajectories", quiet);
+        let runs = run_trajectories_with(&surface, &kernels, &seeds, &settings, &|| bar.inc(1))?;
+        bar.finish_and_clear();
+        let codes: Vec<f64> = runs.iter().map(|t| outcome_code(t.outcome())).collect();
+        mesh.add_half_field("outcome", &codes);
+    }
+    let mut files = Vec::new();
+    if let Some(dir) = &args.out {
+        let dir = out_dir(dir)?;
+        let (colour_by, lo, hi) = if args.capture {
+            ("outcome", 0.0, 1.0)
+        } else {
+            ("stable", 0.0, 1.0)
+        };
+        for (name, text) in [
+            ("surface.obj", mesh.to_obj(colour_by, lo, hi)),
+            ("surface.ply", mesh.to_ply()),
+            ("surface.vtk", mesh.to_vtk()),
+        ] {
+            let path = dir.join(name);
+            write_atomically(&path, text.as_bytes())?;
+            files.push(path.display().to_string());
+        }
+    }
+    let report = Report {
+        config: loaded.file.clone(),
+        name: surface.config.name.clone(),
+        model_hash: loaded.model_hash(),
+        measures: m,
+        area: a.value,
+        area_error: a.error,
+        mu,
+        stable_area: stable.value,
+        stable_fraction: stable.value / a.value,
+        vertices: mesh.points.len(),
+        triangles: mesh.triangles.len(),
+        files,
+    };
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        print_report(&report);
+    }
+    Ok(())
+}
+
+fn print_report(r: &Report) {
+    let m = &r.measures;
+    println!("{} ({}), model {}", r.config, r.name, r.model_hash);
+    println!("  length L            {:.6}", m.length);
+    println!(
+        "  widths W1, W2       {:.6} (s = {:.4}), {:.6} (s = {:.4})",
+        m.min_width, m.s_min_width, m.max_width, m.s_max_width
+    );
+    println!("  tilt phi            {:.6} rad", m.tilt);
+    println!("  rib height H        {:.6}", m.rib_height);
+    println!(
+        "  W2/L, W2/W1, H/W1   {:.4}, {:.4}, {:.4}",
+        m.relative_width, m.flaring, m.rib_prominence
+    );
+    println!(
+        "  area A              {:.9} (+- {:.1e})",
+        r.area, r.area_error
+    );
+    println!(
+        "  stable at mu = {}  {:.9} ({:.2} % of A)",
+        r.mu,
+        r.stable_area,
+        100.0 * r.stable_fraction
+    );
+    println!(
+        "  mesh                {} vertices, {} triangles (both halves)",
+        r.vertices, r.triangles
+    );
+    for f in &r.files {
+        println!("  wrote               {f}");
+    }
+}

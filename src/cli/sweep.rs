@@ -1,0 +1,240 @@
+//! `peristome sweep`: the study loop behind the reference's figures. One parameter (the flaring
+//! scale beta, the rib height eps, or the friction coefficient mu) steps from A to B; each step
+//! gives the measures, A, A_in, the capture fractions and the stable fraction.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use peristome::kernels::Peristome;
+use peristome::plot::{line_plot, Labels};
+use peristome_runtime::{
+    measures, run_trajectories, seed_surface, stable_area, summarise, Outcome, Ribs, Surface,
+    SurfaceKernels, AREA_PANELS, DEFAULT_SEED_LIMIT,
+};
+use serde::Serialize;
+
+use super::input::{load, out_dir, progress, write_atomically};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum Param {
+    /// The flaring scale beta (f -> beta f).
+    Flaring,
+    /// The rib height eps (seeds in the valleys).
+    Ribs,
+    /// The dry-friction coefficient mu (stability only; the dynamics are frictionless).
+    Mu,
+}
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Model config (TOML); default: the embedded presets/example.toml.
+    pub config: Option<PathBuf>,
+    /// The parameter to step.
+    #[arg(long, value_enum)]
+    pub param: Param,
+    #[arg(long, allow_hyphen_values = true)]
+    pub from: f64,
+    #[arg(long, allow_hyphen_values = true)]
+    pub to: f64,
+    /// Number of values, both ends included.
+    #[arg(long, default_value_t = 11)]
+    pub steps: usize,
+    /// Seed spacing.
+    #[arg(long, default_value_t = 0.05)]
+    pub delta: f64,
+    /// Friction coefficient for the stable fraction; default: the config's `friction`.
+    #[arg(long)]
+    pub mu: Option<f64>,
+    /// Rib wavenumber when the config has no [ribs] (for --param ribs).
+    #[arg(long, default_value_t = 40.0)]
+    pub wavenumber: f64,
+    /// Rib sharpness m when the config has no [ribs]: 1 sinusoidal, 4 ridges, 40 teeth.
+    #[arg(long, default_value_t = 4)]
+    pub sharpness: u32,
+    /// Write sweep.csv, sweep.json and a plot into this folder.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// One step of a sweep.
+#[derive(Clone, Debug, Serialize)]
+pub struct Row {
+    pub value: f64,
+    pub flaring_w2_w1: f64,
+    pub relative_width_w2_l: f64,
+    pub area: f64,
+    pub area_in: f64,
+    pub seeds: usize,
+    pub percent_in: f64,
+    pub percent_out: f64,
+    pub percent_retained: f64,
+    pub percent_failed: f64,
+    pub mu: f64,
+    pub stable_fraction: f64,
+}
+
+pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
+    let loaded = load(args.config.as_deref())?;
+    anyhow::ensure!(
+        (1..=1000).contains(&args.steps),
+        "--steps must be between 1 and 1000"
+    );
+    anyhow::ensure!(
+        args.from.is_finite() && args.to.is_finite(),
+        "--from and --to must be numbers"
+    );
+    let values: Vec<f64> = (0..args.steps)
+        .map(|i| {
+            if args.steps == 1 {
+                args.from
+            } else {
+                args.from + (args.to - args.from) * i as f64 / (args.steps - 1) as f64
+            }
+        })
+        .collect();
+    let kernels = Peristome;
+    let bar = progress(values.len() as u64, "sweep", quiet);
+    let mut rows = Vec::with_capacity(values.len());
+    let mut capture_cache = None;
+    for &value in &values {
+        let mut config = loaded.config.clone();
+        let mut mu = args.mu.unwrap_or(config.dynamics.friction);
+        match args.param {
+            Param::Flaring => config.flaring.scale = value,
+            Param::Ribs => {
+                anyhow::ensure!(
+                    value >= 0.0,
+                    "rib heights must be non-negative, got {value}"
+                );
+                let (wavenumber, sharpness) = config
+                    .ribs
+                    .as_ref()
+                    .map_or((args.wavenumber, args.sharpness), |r| {
+                        (r.wavenumber, r.sharpness)
+                    });
+                config.ribs = Some(Ribs {
+                    height: value,
+                    wavenumber,
+                    sharpness,
+                });
+            }
+            Param::Mu => {
+                anyhow::ensure!(value >= 0.0, "mu must be non-negative, got {value}");
+                mu = value;
+            }
+        }
+        let settings = peristome_runtime::Settings::from_dynamics(&config.dynamics);
+        let surface = Surface::new(config, &loaded.file, kernels.inputs())?;
+        let m = measures(&surface, &kernels, 129);
+        // Friction does not enter the dynamics: a mu sweep runs the trajectories once.
+        let capture = match (&capture_cache, args.param) {
+            (Some(c), Param::Mu) => Clone::clone(c),
+            _ => {
+                let seeds = seed_surface(&surface, &kernels, args.delta, DEFAULT_SEED_LIMIT)?;
+                let runs = run_trajectories(&surface, &kernels, &seeds, &settings)?;
+                summarise(&surface, &kernels, runs)
+            }
+        };
+        let stable = stable_area(&surface, &kernels, mu, AREA_PANELS);
+        let counts = capture.counts;
+        rows.push(Row {
+            value,
+            flaring_w2_w1: m.flaring,
+            relative_width_w2_l: m.relative_width,
+            area: capture.area.value,
+            area_in: capture.area_in.value,
+            seeds: counts.total(),
+            percent_in: counts.percent(Outcome::In),
+            percent_out: counts.percent(Outcome::Out),
+            percent_retained: counts.percent(Outcome::Retained),
+            percent_failed: counts.percent(Outcome::Failed),
+            mu,
+            stable_fraction: stable.value / capture.area.value,
+        });
+        if args.param == Param::Mu {
+            capture_cache = Some(capture);
+        }
+        bar.inc(1);
+    }
+    bar.finish_and_clear();
+    let name = match args.param {
+        Param::Flaring => "flaring scale beta",
+        Param::Ribs => "rib height eps",
+        Param::Mu => "friction coefficient mu",
+    };
+    if let Some(dir) = &args.out {
+        let dir = out_dir(dir)?;
+        let mut csv = String::from("value,w2_w1,w2_l,area,area_in,seeds,percent_in,percent_out,percent_retained,percent_failed,mu,stable_fraction\n");
+        for r in &rows {
+            writeln!(
+                csv,
+                "{:?},{:?},{:?},{:?},{:?},{},{:?},{:?},{:?},{:?},{:?},{:?}",
+                r.value,
+                r.flaring_w2_w1,
+                r.relative_width_w2_l,
+                r.area,
+                r.area_in,
+                r.seeds,
+                r.percent_in,
+                r.percent_out,
+                r.percent_retained,
+                r.percent_failed,
+                r.mu,
+                r.stable_fraction
+            )?;
+        }
+        write_atomically(&dir.join("sweep.csv"), csv.as_bytes())?;
+        write_atomically(
+            &dir.join("sweep.json"),
+            serde_json::to_string_pretty(&rows)?.as_bytes(),
+        )?;
+        let series = |f: fn(&Row) -> f64| rows.iter().map(|r| (r.value, f(r))).collect::<Vec<_>>();
+        let title = format!("capture and stability against the {name}");
+        let labels = Labels {
+            title: &title,
+            x: name,
+            y: "percent of seeds / of area",
+        };
+        line_plot(
+            &dir.join("sweep"),
+            &labels,
+            &[
+                ("fall in (% of seeds)", series(|r| r.percent_in)),
+                ("fall out (% of seeds)", series(|r| r.percent_out)),
+                (
+                    "stable at rest (% of area)",
+                    series(|r| 100.0 * r.stable_fraction),
+                ),
+            ],
+        )?;
+    }
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&rows)?);
+    } else {
+        println!(
+            "{}: {name} from {} to {} in {} steps",
+            loaded.file, args.from, args.to, args.steps
+        );
+        println!(
+            "  {:>10} {:>8} {:>10} {:>10} {:>7} {:>7} {:>7} {:>8}",
+            "value", "W2/W1", "A", "A_in", "in %", "out %", "ret %", "stable %"
+        );
+        for r in &rows {
+            println!(
+                "  {:>10.4} {:>8.4} {:>10.6} {:>10.6} {:>7.2} {:>7.2} {:>7.2} {:>8.2}",
+                r.value,
+                r.flaring_w2_w1,
+                r.area,
+                r.area_in,
+                r.percent_in,
+                r.percent_out,
+                r.percent_retained,
+                100.0 * r.stable_fraction
+            );
+        }
+    }
+    Ok(())
+}

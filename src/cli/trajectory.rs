@@ -1,0 +1,199 @@
+//! `peristome trajectory`: one trajectory from rest (or a given velocity), sampled evenly on the
+//! integrator's dense output, as CSV and plots on (s, theta) and seen from above.
+
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+use peristome::kernels::Peristome;
+use peristome::plot::{line_plot, Labels};
+use peristome_runtime::{check_inputs, run_recorded, SurfaceKernels};
+use serde::Serialize;
+
+use super::input::{load, out_dir, write_atomically};
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Model config (TOML); default: the embedded presets/example.toml.
+    pub config: Option<PathBuf>,
+    /// Start position along the rim.
+    #[arg(long, allow_hyphen_values = true)]
+    pub s: f64,
+    /// Start position around the cross-section.
+    #[arg(long, allow_hyphen_values = true)]
+    pub theta: f64,
+    /// Start velocity ds/dt.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub sdot: f64,
+    /// Start velocity dtheta/dt.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub thetadot: f64,
+    /// Time between samples.
+    #[arg(long, default_value_t = 0.01)]
+    pub dt: f64,
+    /// Write trajectory.csv and the plots into this folder.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Debug, Serialize)]
+struct Report {
+    config: String,
+    outcome: &'static str,
+    reason: String,
+    time: f64,
+    end: [f64; 4],
+    end_point: [f64; 3],
+    reflections: u32,
+    energy_start: f64,
+    energy_end: f64,
+    accepted_steps: u32,
+    rejected_steps: u32,
+    rhs_evaluations: u64,
+    samples: usize,
+    files: Vec<String>,
+}
+
+pub fn run(args: &Args) -> anyhow::Result<()> {
+    let loaded = load(args.config.as_deref())?;
+    let (surface, settings) = loaded.surface()?;
+    check_inputs(&surface)?;
+    let (s1, sn) = (surface.s1(), surface.sn());
+    anyhow::ensure!(
+        (s1..=sn).contains(&args.s),
+        "--s {} is outside the surface: it runs from s1 = {s1} to sn = {sn}",
+        args.s
+    );
+    let (t1, t2) = (
+        surface.splines[5].value(args.s),
+        surface.splines[6].value(args.s),
+    );
+    anyhow::ensure!(
+        (t1..=t2).contains(&args.theta),
+        "--theta {} is outside the surface: at s = {} it runs from theta1 = {t1} to theta2 = {t2}",
+        args.theta,
+        args.s
+    );
+    anyhow::ensure!(
+        args.dt > 0.0 && args.dt.is_finite(),
+        "--dt must be positive, got {}",
+        args.dt
+    );
+    let kernels = Peristome;
+    let y0 = [args.s, args.theta, args.sdot, args.thetadot];
+    let (t, path) = run_recorded(&surface, &kernels, y0, &settings, args.dt);
+    let mut files = Vec::new();
+    if let Some(dir) = &args.out {
+        let dir = out_dir(dir)?;
+        let mut jets = vec![0.0; surface.len()];
+        let mut csv = String::from("t,s,theta,sdot,thetadot,x,y,z,energy\n");
+        let mut top = Vec::with_capacity(path.len());
+        for (time, [s, theta, sd, td]) in &path {
+            surface.fill(*s, &mut jets);
+            let [x, y, z] = kernels.position(&jets, *s, *theta).cartesian;
+            let e = kernels.energy(&jets, *s, *theta, *sd, *td);
+            writeln!(
+                csv,
+                "{time:?},{s:?},{theta:?},{sd:?},{td:?},{x:?},{y:?},{z:?},{e:?}"
+            )?;
+            top.push((x, y));
+        }
+        let file = dir.join("trajectory.csv");
+        write_atomically(&file, csv.as_bytes())?;
+        files.push(file.display().to_string());
+        // The edges theta1(s), theta2(s) frame the path on (s, theta).
+        let edges = |k: usize| -> Vec<(f64, f64)> {
+            (0..=200)
+                .map(|i| {
+                    let s = s1 + (sn - s1) * i as f64 / 200.0;
+                    (s, surface.splines[k].value(s))
+                })
+                .collect()
+        };
+        let on_surface: Vec<(f64, f64)> = path.iter().map(|(_, y)| (y[0], y[1])).collect();
+        let title = format!(
+            "trajectory from (s, theta) = ({}, {}): {}",
+            args.s,
+            args.theta,
+            t.outcome().name()
+        );
+        let labels = Labels {
+            title: &title,
+            x: "s",
+            y: "theta (rad)",
+        };
+        let series = [
+            ("path", on_surface),
+            ("theta1 (inside edge)", edges(5)),
+            ("theta2 (outside edge)", edges(6)),
+        ];
+        files.extend(
+            line_plot(&dir.join("trajectory-s-theta"), &labels, &series)?
+                .map(|p| p.display().to_string()),
+        );
+        let labels = Labels {
+            title: &title,
+            x: "x",
+            y: "y",
+        };
+        files.extend(
+            line_plot(
+                &dir.join("trajectory-top"),
+                &labels,
+                &[("path seen from above", top)],
+            )?
+            .map(|p| p.display().to_string()),
+        );
+    }
+    let report = Report {
+        config: loaded.file.clone(),
+        outcome: t.outcome().name(),
+        reason: t.ending.reason(),
+        time: t.time,
+        end: t.end,
+        end_point: t.end_point,
+        reflections: t.reflections,
+        energy_start: t.energy_start,
+        energy_end: t.energy_end,
+        accepted_steps: t.accepted_steps,
+        rejected_steps: t.rejected_steps,
+        rhs_evaluations: t.rhs_evaluations,
+        samples: path.len(),
+        files,
+    };
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&report)?);
+    } else {
+        println!(
+            "{} from (s, theta) = ({}, {})",
+            report.config, args.s, args.theta
+        );
+        println!(
+            "  outcome        {} ({}) at t = {:.6}",
+            report.outcome, report.reason, report.time
+        );
+        println!(
+            "  end (s, theta) ({:.6}, {:.6}), point ({:.6}, {:.6}, {:.6})",
+            report.end[0],
+            report.end[1],
+            report.end_point[0],
+            report.end_point[1],
+            report.end_point[2]
+        );
+        println!("  reflections    {}", report.reflections);
+        println!(
+            "  energy         {:.12} -> {:.12}",
+            report.energy_start, report.energy_end
+        );
+        println!(
+            "  steps          {} accepted, {} rejected, {} RHS evaluations",
+            report.accepted_steps, report.rejected_steps, report.rhs_evaluations
+        );
+        for f in &report.files {
+            println!("  wrote          {f}");
+        }
+    }
+    Ok(())
+}
