@@ -223,3 +223,255 @@ fn capture_reads_seeds_from_a_csv_and_names_a_bad_line() {
     assert!(err.contains("bad.csv:3"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+fn scratch(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("peristome-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+fn json_of(out: &std::process::Output) -> serde_json::Value {
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("stdout is JSON")
+}
+
+/// Decodes a PNG and checks it is a picture with more than one colour.
+fn check_png(path: &std::path::Path) {
+    let image = image::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let rgb = image.to_rgb8();
+    assert!(rgb.width() >= 400 && rgb.height() >= 300);
+    let first = *rgb.get_pixel(0, 0);
+    assert!(
+        rgb.pixels().any(|p| *p != first),
+        "{} is blank",
+        path.display()
+    );
+}
+
+#[test]
+fn surface_meshes_have_both_halves_and_their_fields() {
+    let dir = scratch("surface");
+    let out = peristome()
+        .args([
+            "surface",
+            "--grid",
+            "11",
+            "7",
+            "--capture",
+            "--json",
+            "--out",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    let report = json_of(&out);
+    let (vertices, triangles) = (2 * 11 * 7, 4 * 10 * 6);
+    assert_eq!(report["vertices"], vertices);
+    assert_eq!(report["triangles"], triangles);
+    let m = &report["measures"];
+    assert!((m["length"].as_f64().unwrap() - 3.0).abs() < 1e-12, "{m}");
+    assert!(m["max_width"].as_f64().unwrap() >= m["min_width"].as_f64().unwrap());
+    let fraction = report["stable_fraction"].as_f64().unwrap();
+    assert!((0.0..=1.0).contains(&fraction));
+    // OBJ: vertex and face lines.
+    let obj = std::fs::read_to_string(dir.join("surface.obj")).unwrap();
+    assert_eq!(
+        obj.lines().filter(|l| l.starts_with("v ")).count(),
+        vertices
+    );
+    assert_eq!(
+        obj.lines().filter(|l| l.starts_with("f ")).count(),
+        triangles
+    );
+    // PLY: the header's counts and properties, then that many rows.
+    let ply = std::fs::read_to_string(dir.join("surface.ply")).unwrap();
+    assert!(ply.contains(&format!("element vertex {vertices}")));
+    assert!(ply.contains(&format!("element face {triangles}")));
+    for field in ["friction_ratio", "stable", "outcome"] {
+        assert!(ply.contains(&format!("property double {field}")), "{field}");
+    }
+    let body: Vec<&str> = ply.split("end_header\n").nth(1).unwrap().lines().collect();
+    assert_eq!(body.len(), vertices + triangles);
+    assert_eq!(body[0].split_whitespace().count(), 6);
+    // VTK: points, polygons and three scalar fields.
+    let vtk = std::fs::read_to_string(dir.join("surface.vtk")).unwrap();
+    assert!(vtk.contains(&format!("POINTS {vertices} double")));
+    assert!(vtk.contains(&format!("POLYGONS {triangles} {}", 4 * triangles)));
+    assert_eq!(vtk.matches("SCALARS").count(), 3);
+    // The two halves mirror each other across x = 0.
+    let points: Vec<Vec<f64>> = obj
+        .lines()
+        .filter(|l| l.starts_with("v "))
+        .map(|l| {
+            l.split_whitespace()
+                .skip(1)
+                .take(3)
+                .map(|v| v.parse().unwrap())
+                .collect()
+        })
+        .collect();
+    let half = vertices / 2;
+    for k in 0..half {
+        assert_eq!(points[k][0], -points[half + k][0]);
+        assert_eq!(points[k][1..], points[half + k][1..]);
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn stability_maps_decode_and_the_fraction_grows_with_mu() {
+    let dir = scratch("stability");
+    let low = json_of(
+        &peristome()
+            .args(["stability", "--mu", "0.2", "--json"])
+            .output()
+            .unwrap(),
+    );
+    let high = json_of(
+        &peristome()
+            .args([
+                "stability",
+                "--mu",
+                "1.0",
+                "--grid",
+                "31",
+                "11",
+                "--json",
+                "--out",
+            ])
+            .arg(&dir)
+            .output()
+            .unwrap(),
+    );
+    let (a, b) = (
+        low["stable_fraction"].as_f64().unwrap(),
+        high["stable_fraction"].as_f64().unwrap(),
+    );
+    assert!(0.0 <= a && a < b && b <= 1.0, "{a} {b}");
+    let csv = std::fs::read_to_string(dir.join("stability.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 31 * 11);
+    let stable = csv.lines().skip(1).filter(|l| l.ends_with(",1")).count();
+    assert_eq!(stable as u64, high["grid_stable"].as_u64().unwrap());
+    check_png(&dir.join("stability-s-theta.png"));
+    check_png(&dir.join("stability-top.png"));
+    assert!(std::fs::read_to_string(dir.join("stability-top.svg"))
+        .unwrap()
+        .contains("<svg"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_trajectory_keeps_its_energy_and_ends_on_an_edge() {
+    let dir = scratch("trajectory");
+    let out = peristome()
+        .args([
+            "trajectory",
+            "--s",
+            "1.2",
+            "--theta",
+            "0.5",
+            "--json",
+            "--out",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    let report = json_of(&out);
+    assert_eq!(report["outcome"], "in");
+    let (e0, e1) = (
+        report["energy_start"].as_f64().unwrap(),
+        report["energy_end"].as_f64().unwrap(),
+    );
+    assert!((e0 - e1).abs() < 1e-8 * e0.abs());
+    let csv = std::fs::read_to_string(dir.join("trajectory.csv")).unwrap();
+    let rows: Vec<Vec<f64>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len() as u64, report["samples"].as_u64().unwrap());
+    for r in &rows {
+        assert!((r[8] - e0).abs() < 1e-8, "energy {} at t = {}", r[8], r[0]);
+    }
+    assert_eq!(rows.last().unwrap()[0], report["time"].as_f64().unwrap());
+    check_png(&dir.join("trajectory-s-theta.png"));
+    // Off the surface is an error that says where the surface is.
+    let out = peristome()
+        .args(["trajectory", "--s", "1.2", "--theta", "3.0"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(String::from_utf8(out.stderr)
+        .unwrap()
+        .contains("--theta 3 is outside the surface"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn verify_passes_on_the_generated_kernels_and_fails_at_an_impossible_tolerance() {
+    let out = peristome()
+        .args(["verify", "--points", "50", "--json"])
+        .output()
+        .unwrap();
+    let worst = json_of(&out);
+    let kernels: Vec<&str> = worst
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| w["kernel"].as_str().unwrap())
+        .collect();
+    assert_eq!(kernels, ["tangents", "metric", "normal", "accel", "energy"]);
+    let out = peristome()
+        .args(["verify", "--points", "50", "--tolerance", "1e-20"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(String::from_utf8(out.stderr)
+        .unwrap()
+        .contains("disagree with finite differences"));
+}
+
+#[test]
+fn a_mu_sweep_runs_the_dynamics_once_and_the_stable_share_rises() {
+    let dir = scratch("sweep");
+    let out = peristome()
+        .args([
+            "sweep", "--param", "mu", "--from", "0.1", "--to", "0.9", "--steps", "3", "--delta",
+            "0.15", "--json", "--out",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    let rows = json_of(&out);
+    let rows = rows.as_array().unwrap();
+    assert_eq!(rows.len(), 3);
+    let stable: Vec<f64> = rows
+        .iter()
+        .map(|r| r["stable_fraction"].as_f64().unwrap())
+        .collect();
+    assert!(stable[0] < stable[1] && stable[1] < stable[2], "{stable:?}");
+    for r in rows {
+        assert_eq!(
+            r["percent_in"], rows[0]["percent_in"],
+            "friction does not enter the dynamics"
+        );
+        let total: f64 = [
+            "percent_in",
+            "percent_out",
+            "percent_retained",
+            "percent_failed",
+        ]
+        .iter()
+        .map(|k| r[k].as_f64().unwrap())
+        .sum();
+        assert!((total - 100.0).abs() < 1e-9);
+    }
+    let csv = std::fs::read_to_string(dir.join("sweep.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 4);
+    check_png(&dir.join("sweep.png"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
