@@ -2,6 +2,8 @@
 //! the dry-friction stable part of it, by Gauss-Legendre quadrature in s and theta with an error
 //! estimate from doubling the panels.
 
+use std::f64::consts::PI;
+
 use crate::jets::Surface;
 use crate::kernel::SurfaceKernels;
 
@@ -47,20 +49,45 @@ fn integrate(a: f64, b: f64, panels: usize, mut f: impl FnMut(f64) -> f64) -> f6
     0.5 * h * total
 }
 
-/// The integral of `weight(position) sqrt(det G)` over the surface, `panels` panels each way.
+/// Panels along s: `panels`, times a factor on a ribbed surface so that 16 panels already give
+/// two per half-period of the ribs (8 nodes each). Doubling `panels` doubles them, so the
+/// error estimate sees the ribs too.
+fn s_panels(surface: &Surface, panels: usize) -> usize {
+    match &surface.config.ribs {
+        Some(r) if r.height != 0.0 && r.wavenumber > 0.0 => {
+            let half_periods = r.wavenumber * surface.arc_length.value(surface.sn()) / PI;
+            panels * ((2.0 * half_periods / 16.0).ceil() as usize).max(1)
+        }
+        _ => panels,
+    }
+}
+
+/// The integral of `weight(position) sqrt(det G)` over the surface, `panels` panels around
+/// theta and [`s_panels`] along s.
 fn surface_integral(
     surface: &Surface,
     kernels: &dyn SurfaceKernels,
     panels: usize,
     weight: &dyn Fn(&[f64], f64, f64) -> f64,
 ) -> f64 {
+    integral_on(surface, kernels, s_panels(surface, panels), panels, weight)
+}
+
+/// The integral of `weight sqrt(det G)` with `along_s` panels in s and `around` in theta.
+fn integral_on(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    along_s: usize,
+    around: usize,
+    weight: &dyn Fn(&[f64], f64, f64) -> f64,
+) -> f64 {
     let knots = &surface.config.parameters.s;
     let (s1, sn) = (knots[0], knots[knots.len() - 1]);
     let mut jets = vec![0.0; surface.len()];
-    integrate(s1, sn, panels, |s| {
+    integrate(s1, sn, along_s, |s| {
         surface.fill(s, &mut jets);
         let (t1, t2) = (surface.splines[5].value(s), surface.splines[6].value(s));
-        integrate(t1, t2, panels, |t| {
+        integrate(t1, t2, around, |t| {
             weight(&jets, s, t) * kernels.metric(&jets, s, t).sqrt_det
         })
     })
@@ -81,6 +108,30 @@ pub fn area(surface: &Surface, kernels: &dyn SurfaceKernels, panels: usize) -> E
         |p| surface_integral(surface, kernels, p, &|_, _, _| 1.0),
         panels,
     )
+}
+
+/// The area A, with the panels along s doubled (from [`s_panels`] of 16) until the change is
+/// within `relative` of A or they pass `max_panels` times the rib factor. The cross-section is
+/// smooth in theta: each estimate compares 16 panels around it with 32.
+pub fn area_converged(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    relative: f64,
+    max_panels: usize,
+) -> Estimate {
+    let one = |_: &[f64], _: f64, _: f64| 1.0;
+    let (start, limit) = (s_panels(surface, 16), s_panels(surface, max_panels));
+    let mut along = start;
+    let mut coarse = integral_on(surface, kernels, along, 16, &one);
+    loop {
+        let fine = integral_on(surface, kernels, 2 * along, 32, &one);
+        let error = (fine - coarse).abs();
+        if error <= relative * fine.abs() || 2 * along >= limit {
+            return Estimate { value: fine, error };
+        }
+        along *= 2;
+        coarse = integral_on(surface, kernels, along, 16, &one);
+    }
 }
 
 /// The area where a point at rest is held by dry friction, F/N < mu (SI eq. 10). The

@@ -6,7 +6,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use rayon::prelude::*;
 
-use crate::area::{area, Estimate};
+use crate::area::{area_converged, Estimate};
 use crate::jets::Surface;
 use crate::kernel::SurfaceKernels;
 use crate::seeding::Seed;
@@ -14,8 +14,12 @@ use crate::trajectory::{
     check_inputs, run_trajectory, Ending, Outcome, Settings, TooManyInputs, Trajectory,
 };
 
-/// Gauss-Legendre panels per direction for A.
+/// Gauss-Legendre panels per direction for the stable area (its integrand jumps, so it
+/// converges slowly whatever the panels).
 pub const AREA_PANELS: usize = 16;
+
+/// The most panels per direction [`area_converged`] may use.
+pub const AREA_MAX_PANELS: usize = 256;
 
 /// How many seeds ended each way.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -157,7 +161,7 @@ pub fn summarise(
     trajectories: Vec<Trajectory>,
 ) -> Capture {
     let counts = Counts::of(&trajectories);
-    let area = area(&surface.without_ribs(), kernels, AREA_PANELS);
+    let area = area_converged(&surface.without_ribs(), kernels, 1e-9, AREA_MAX_PANELS);
     let fraction = counts.percent(Outcome::In) / 100.0;
     Capture {
         trajectories,

@@ -12,7 +12,9 @@ use crate::dop853_tableau::{A, B, BH, D, ER};
 pub enum Step {
     Accepted,
     Rejected,
-    /// The error estimate or the new state is not finite.
+    /// The error estimate or the new state was not finite too often: a trial step that strays
+    /// where the right-hand side is not finite is retried 10 times shorter, up to
+    /// [`NON_FINITE_RETRIES`] times over the whole integration.
     NonFinite,
 }
 
@@ -20,6 +22,10 @@ pub enum Step {
 /// attempts on the example preset at rtol 1e-10 (12,090 against 13,180: 19% of the steps were
 /// rejected at 0.9, 6% at 0.8), with the same outcomes.
 const SAFETY: f64 = 0.8;
+/// How often, over one integration, a step with a non-finite result is retried 10 times shorter
+/// (a wild trial step needs a few; a solution running into a non-finite region, ever more).
+pub const NON_FINITE_RETRIES: u32 = 50;
+
 /// Hairer's limits: a step grows by at most 6 and shrinks by at most 3 at a time.
 const MAX_GROW: f64 = 6.0;
 const MAX_SHRINK: f64 = 3.0;
@@ -44,6 +50,7 @@ pub struct Dop853 {
     dense_ready: bool,
     last_rejected: bool,
     evaluations: u64,
+    non_finite_retries: u32,
 }
 
 fn axpy(y: &State, h: f64, coefficients: &[f64], k: &[State]) -> State {
@@ -84,6 +91,7 @@ impl Dop853 {
             dense_ready: false,
             last_rejected: false,
             evaluations: 1,
+            non_finite_retries: 0,
         };
         solver.h = solver.initial_step(rhs);
         solver
@@ -149,6 +157,10 @@ impl Dop853 {
     pub fn set_h(&mut self, h: f64) {
         self.h = h;
     }
+    /// Trial steps retried because their result was not finite.
+    pub fn non_finite_retries(&self) -> u32 {
+        self.non_finite_retries
+    }
     /// Right-hand-side evaluations so far.
     pub fn evaluations(&self) -> u64 {
         self.evaluations
@@ -184,7 +196,13 @@ impl Dop853 {
         }
         let err = h.abs() * err * (1.0 / (4.0 * deno)).sqrt();
         if !err.is_finite() || !y_new.iter().all(|v| v.is_finite()) {
-            return Step::NonFinite;
+            self.non_finite_retries += 1;
+            if self.non_finite_retries > NON_FINITE_RETRIES {
+                return Step::NonFinite;
+            }
+            self.h = h / 10.0;
+            self.last_rejected = true;
+            return Step::Rejected;
         }
         let fac11 = err.powf(0.125);
         if err <= 1.0 {

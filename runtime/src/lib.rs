@@ -22,11 +22,11 @@ mod seeding;
 mod spline;
 mod trajectory;
 
-pub use area::{area, stable_area, Estimate};
+pub use area::{area, area_converged, stable_area, Estimate};
 pub use boundary::{Boundary, State};
 pub use capture::{
     capture, guarded, run_trajectories, run_trajectories_with, summarise, Capture, Counts,
-    AREA_PANELS,
+    AREA_MAX_PANELS, AREA_PANELS,
 };
 pub use config::{
     BaseCurveConfig, ConfigError, CurveKind, Dynamics, Flaring, ModelConfig, Orientation,
@@ -34,7 +34,7 @@ pub use config::{
 };
 pub use crossing::{first_crossing, StepEnds};
 pub use curve::{ArcLength, BaseCurve};
-pub use dop853::{Dop853, Step};
+pub use dop853::{Dop853, Step, NON_FINITE_RETRIES};
 pub use jets::{Surface, SurfaceSetupError, UnknownInput};
 pub use kernel::{Metric, Normal, Position, SurfaceKernels, Tangents};
 pub use measures::{measures, width, Measures};

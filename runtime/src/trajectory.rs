@@ -82,7 +82,8 @@ pub enum Ending {
     StepLimit,
     /// The step size fell below what f64 resolves at this t.
     StepUnderflow,
-    /// The state or its derivative stopped being finite.
+    /// The state or its derivative stopped being finite (or steps shrank to nothing against a
+    /// region where they are not).
     NonFinite,
     /// A panic inside the trajectory (caught by the batch runner).
     Panic(String),
@@ -280,7 +281,14 @@ fn integrate(
         }
         let h = solver.h();
         if h.is_nan() || h <= 4.0 * f64::EPSILON * t0.abs().max(1.0) {
-            return run.finish(&solver, Ending::StepUnderflow, t0, y_start);
+            // Steps shrunk by non-finite trials mean the solution runs into a region where
+            // the right-hand side is not finite.
+            let ending = if solver.non_finite_retries() > 0 {
+                Ending::NonFinite
+            } else {
+                Ending::StepUnderflow
+            };
+            return run.finish(&solver, ending, t0, y_start);
         }
         if t0 + h > settings.t_max {
             solver.set_h(settings.t_max - t0);

@@ -89,3 +89,31 @@ fn a_non_finite_right_hand_side_is_reported() {
     assert_eq!(last, Step::NonFinite);
     assert!(solver.t() < 1.1, "y0 = cos t falls below 0.5 at t = 1.047");
 }
+
+#[test]
+fn a_trial_step_that_strays_into_nan_is_retried_shorter() {
+    // Finite only near the solution (|y| < 3): a first step of 50 time units strays out of it,
+    // and must be retried shorter rather than end the integration.
+    let mut f = |y: &State| {
+        if y.iter().any(|v| v.abs() > 3.0) {
+            [f64::NAN; 4]
+        } else {
+            rhs(y)
+        }
+    };
+    let mut solver = Dop853::new(&mut f, 0.0, exact(0.0), 100.0, 1e-10, 1e-12);
+    solver.set_h(50.0);
+    let mut rejected = 0;
+    while solver.t() < 1.0 {
+        if solver.t() + solver.h() > 1.0 {
+            solver.set_h(1.0 - solver.t());
+        }
+        match solver.step(&mut f) {
+            Step::Accepted => {}
+            Step::Rejected => rejected += 1,
+            Step::NonFinite => panic!("gave up at t = {}", solver.t()),
+        }
+    }
+    assert!(rejected >= 1);
+    assert!(max_error(solver.y(), &exact(1.0)) < 1e-8);
+}

@@ -18,7 +18,8 @@ use super::input::{load, out_dir, progress, write_atomically};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Model config (TOML); default: the embedded presets/example.toml.
+    /// Model config (TOML) or a preset name (example, cylindrical, flared, ribbed, toothed,
+    /// steep, raised); default: the embedded presets/example.toml.
     pub config: Option<PathBuf>,
     /// Seed spacing on the surface (SI 2A).
     #[arg(long, default_value_t = 0.05, conflicts_with = "seeds")]

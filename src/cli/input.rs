@@ -20,6 +20,14 @@ pub struct Loaded {
 /// The config at `path`, or the embedded default preset.
 pub fn load(path: Option<&Path>) -> anyhow::Result<Loaded> {
     let (file, text) = match path {
+        // A bare preset name (`flared`) that is not a file picks the embedded preset.
+        Some(name)
+            if !name.exists() && peristome::presets::by_name(&name.to_string_lossy()).is_some() =>
+        {
+            let (file, text) =
+                peristome::presets::by_name(&name.to_string_lossy()).expect("checked");
+            (file.to_string(), text.to_string())
+        }
         Some(path) => (
             path.display().to_string(),
             std::fs::read_to_string(path)

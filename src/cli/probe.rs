@@ -11,7 +11,8 @@ use super::input::load_config;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Model config (TOML); default: the embedded presets/example.toml.
+    /// Model config (TOML) or a preset name (example, cylindrical, flared, ribbed, toothed,
+    /// steep, raised); default: the embedded presets/example.toml.
     pub config: Option<PathBuf>,
     /// Position along the rim, between the first and last knots.
     #[arg(long, allow_hyphen_values = true)]

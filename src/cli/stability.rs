@@ -6,14 +6,17 @@ use std::path::PathBuf;
 
 use peristome::kernels::Peristome;
 use peristome::plot::{value_map, Labels};
-use peristome_runtime::{area, stable_area, SurfaceKernels, AREA_PANELS};
+use peristome_runtime::{
+    area_converged, stable_area, SurfaceKernels, AREA_MAX_PANELS, AREA_PANELS,
+};
 use serde::Serialize;
 
 use super::input::{load, out_dir, write_atomically};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Model config (TOML); default: the embedded presets/example.toml.
+    /// Model config (TOML) or a preset name (example, cylindrical, flared, ribbed, toothed,
+    /// steep, raised); default: the embedded presets/example.toml.
     pub config: Option<PathBuf>,
     /// Dry-friction coefficient; default: the config's `friction`.
     #[arg(long)]
@@ -57,7 +60,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         "--grid wants two numbers between 2 and 2000, got {n_s} {n_theta}"
     );
     let kernels = Peristome;
-    let a = area(&surface, &kernels, AREA_PANELS);
+    let a = area_converged(&surface, &kernels, 1e-9, AREA_MAX_PANELS);
     let stable = stable_area(&surface, &kernels, mu, AREA_PANELS);
     let (s1, sn) = (surface.s1(), surface.sn());
     let mut jets = vec![0.0; surface.len()];

@@ -6,7 +6,8 @@ use std::path::PathBuf;
 use peristome::kernels::Peristome;
 use peristome::mesh::{outcome_code, Mesh};
 use peristome_runtime::{
-    area, measures, run_trajectories_with, stable_area, Measures, Seed, AREA_PANELS,
+    area_converged, measures, run_trajectories_with, stable_area, Measures, Seed, AREA_MAX_PANELS,
+    AREA_PANELS,
 };
 use rayon::prelude::*;
 use serde::Serialize;
@@ -15,7 +16,8 @@ use super::input::{load, out_dir, progress, write_atomically};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Model config (TOML); default: the embedded presets/example.toml.
+    /// Model config (TOML) or a preset name (example, cylindrical, flared, ribbed, toothed,
+    /// steep, raised); default: the embedded presets/example.toml.
     pub config: Option<PathBuf>,
     /// Dry-friction coefficient for the stable set; default: the config's `friction`.
     #[arg(long)]
@@ -65,7 +67,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     );
     let kernels = Peristome;
     let m = measures(&surface, &kernels, 257);
-    let a = area(&surface, &kernels, AREA_PANELS);
+    let a = area_converged(&surface, &kernels, 1e-9, AREA_MAX_PANELS);
     let stable = stable_area(&surface, &kernels, mu, AREA_PANELS);
     let mut mesh = Mesh::new(&surface, &kernels, n_s, n_theta, mu);
     if args.capture {

@@ -27,7 +27,8 @@ pub enum Param {
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Model config (TOML); default: the embedded presets/example.toml.
+    /// Model config (TOML) or a preset name (example, cylindrical, flared, ribbed, toothed,
+    /// steep, raised); default: the embedded presets/example.toml.
     pub config: Option<PathBuf>,
     /// The parameter to step.
     #[arg(long, value_enum)]

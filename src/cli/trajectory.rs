@@ -13,7 +13,8 @@ use super::input::{load, out_dir, write_atomically};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Model config (TOML); default: the embedded presets/example.toml.
+    /// Model config (TOML) or a preset name (example, cylindrical, flared, ribbed, toothed,
+    /// steep, raised); default: the embedded presets/example.toml.
     pub config: Option<PathBuf>,
     /// Start position along the rim.
     #[arg(long, allow_hyphen_values = true)]

@@ -10,7 +10,8 @@ use super::input::load;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Model config (TOML); default: the embedded presets/example.toml.
+    /// Model config (TOML) or a preset name (example, cylindrical, flared, ribbed, toothed,
+    /// steep, raised); default: the embedded presets/example.toml.
     pub config: Option<PathBuf>,
     /// Random points to check.
     #[arg(long, default_value_t = 200)]
