@@ -42,9 +42,10 @@ pub const ALL: &[(&str, &str, &str)] = &[
     ),
 ];
 
-/// The embedded preset called `name`, as (path, text).
+/// The embedded preset called `name` (or with that path, `presets/<name>.toml`), as (path,
+/// text).
 pub fn by_name(name: &str) -> Option<(&'static str, &'static str)> {
     ALL.iter()
-        .find(|(n, _, _)| *n == name)
+        .find(|(n, path, _)| *n == name || *path == name)
         .map(|(_, path, text)| (*path, *text))
 }

@@ -89,26 +89,49 @@ pub fn run_trajectories(
     seeds: &[Seed],
     settings: &Settings,
 ) -> Result<Vec<Trajectory>, TooManyInputs> {
-    run_trajectories_with(surface, kernels, seeds, settings, &|| {})
+    run_trajectories_with(surface, kernels, seeds, settings, &|| {}, &|| false)
 }
 
-/// [`run_trajectories`], calling `done` after each trajectory (for progress bars).
+/// [`run_trajectories`], calling `done` after each trajectory (for progress bars). Once
+/// `stop()` is true, the seeds not yet started end as [`Ending::Interrupted`] at once.
 pub fn run_trajectories_with(
     surface: &Surface,
     kernels: &dyn SurfaceKernels,
     seeds: &[Seed],
     settings: &Settings,
     done: &(dyn Fn() + Sync),
+    stop: &(dyn Fn() -> bool + Sync),
 ) -> Result<Vec<Trajectory>, TooManyInputs> {
     check_inputs(surface)?;
     Ok(seeds
         .par_iter()
         .map(|&seed| {
-            let t = guarded(surface, kernels, seed, settings);
+            let t = if stop() {
+                not_run(seed, Ending::Interrupted)
+            } else {
+                guarded(surface, kernels, seed, settings)
+            };
             done();
             t
         })
         .collect())
+}
+
+/// A trajectory that did not run.
+fn not_run(seed: Seed, ending: Ending) -> Trajectory {
+    Trajectory {
+        seed,
+        ending,
+        time: f64::NAN,
+        end: [seed.s, seed.theta, f64::NAN, f64::NAN],
+        end_point: [f64::NAN; 3],
+        energy_start: f64::NAN,
+        energy_end: f64::NAN,
+        reflections: 0,
+        accepted_steps: 0,
+        rejected_steps: 0,
+        rhs_evaluations: 0,
+    }
 }
 
 /// One trajectory; a panic inside it becomes a failed trajectory instead of ending the batch.
@@ -127,19 +150,7 @@ pub fn guarded(
             .map(|s| s.to_string())
             .or_else(|| payload.downcast_ref::<String>().cloned())
             .unwrap_or_else(|| "unknown panic".into());
-        Trajectory {
-            seed,
-            ending: Ending::Panic(message),
-            time: f64::NAN,
-            end: [seed.s, seed.theta, f64::NAN, f64::NAN],
-            end_point: [f64::NAN; 3],
-            energy_start: f64::NAN,
-            energy_end: f64::NAN,
-            reflections: 0,
-            accepted_steps: 0,
-            rejected_steps: 0,
-            rhs_evaluations: 0,
-        }
+        not_run(seed, Ending::Panic(message))
     })
 }
 

@@ -87,6 +87,8 @@ pub enum Ending {
     NonFinite,
     /// A panic inside the trajectory (caught by the batch runner).
     Panic(String),
+    /// Not run: the batch was interrupted first.
+    Interrupted,
 }
 
 impl Ending {
@@ -110,6 +112,7 @@ impl Ending {
             Ending::StepUnderflow => "step size underflow".into(),
             Ending::NonFinite => "non-finite state".into(),
             Ending::Panic(msg) => format!("panic: {msg}"),
+            Ending::Interrupted => "not run: interrupted".into(),
         }
     }
 }

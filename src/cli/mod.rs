@@ -5,6 +5,7 @@ use clap::{Parser, Subcommand};
 mod capture;
 mod codegen;
 mod input;
+mod merge;
 mod probe;
 mod stability;
 mod surface;
@@ -43,6 +44,13 @@ pub enum Command {
     ///   peristome surface --capture --grid 61 21 --out mesh/   # outcome of every vertex too
     #[command(verbatim_doc_comment)]
     Surface(surface::Args),
+    /// Join the folders of `capture --shard K/N` runs into the result of one whole run.
+    ///
+    /// Examples:
+    ///   peristome capture --shard 1/3 --out s1 && peristome capture --shard 2/3 --out s2 \
+    ///     && peristome capture --shard 3/3 --out s3 && peristome merge s1 s2 s3 --out all
+    #[command(verbatim_doc_comment)]
+    Merge(merge::Args),
     /// Dry-friction stability: F/N on (s, theta) and on the surface, and the stable fraction.
     ///
     /// Examples:
@@ -92,9 +100,11 @@ pub enum Command {
 
 /// Runs one command.
 pub fn run(cli: Cli) -> anyhow::Result<()> {
+    input::catch_interrupts();
     match cli.command {
         Command::Capture(args) => capture::run(&args, cli.quiet),
         Command::Surface(args) => surface::run(&args, cli.quiet),
+        Command::Merge(args) => merge::run(&args),
         Command::Stability(args) => stability::run(&args),
         Command::Trajectory(args) => trajectory::run(&args),
         Command::Sweep(args) => sweep::run(&args, cli.quiet),

@@ -12,7 +12,7 @@ use peristome_runtime::{
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::input::{load, out_dir, progress, write_atomically};
+use super::input::{interrupted, load, out_dir, progress, write_atomically};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -76,8 +76,16 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
             .map(|&(s, theta)| Seed { s, theta })
             .collect();
         let bar = progress(seeds.len() as u64, "trajectories", quiet);
-        let runs = run_trajectories_with(&surface, &kernels, &seeds, &settings, &|| bar.inc(1))?;
+        let runs = run_trajectories_with(
+            &surface,
+            &kernels,
+            &seeds,
+            &settings,
+            &|| bar.inc(1),
+            &interrupted,
+        )?;
         bar.finish_and_clear();
+        anyhow::ensure!(!interrupted(), "interrupted by Ctrl-C: nothing written");
         let codes: Vec<f64> = runs.iter().map(|t| outcome_code(t.outcome())).collect();
         mesh.add_half_field("outcome", &codes);
     }
