@@ -11,9 +11,9 @@ use peristome_runtime::{
     measures, run_trajectories, seed_surface, stable_area, summarise, Outcome, Ribs, Surface,
     SurfaceKernels, AREA_PANELS, DEFAULT_SEED_LIMIT,
 };
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
-use super::input::{load, out_dir, progress, write_atomically};
+use super::input::{interrupted, load, out_dir, progress, write_atomically};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Param {
@@ -58,10 +58,30 @@ pub struct Args {
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,
+    /// Continue the run whose checkpoint is in --out (after a kill or Ctrl-C); the result is
+    /// the same as an uninterrupted run.
+    #[arg(long, requires = "out")]
+    pub resume: bool,
+}
+
+/// The file in --out where finished steps are appended (and synced) as they finish.
+const CHECKPOINT: &str = "sweep.checkpoint.jsonl";
+
+/// What identifies a sweep: a checkpoint resumes only the run it came from.
+#[derive(Debug, PartialEq, Serialize, Deserialize)]
+struct Identity {
+    model_hash: String,
+    version: String,
+    param: String,
+    values: Vec<f64>,
+    delta: f64,
+    mu: Option<f64>,
+    wavenumber: f64,
+    sharpness: u32,
 }
 
 /// One step of a sweep.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Row {
     pub value: f64,
     pub flaring_w2_w1: f64,
@@ -97,10 +117,40 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         })
         .collect();
     let kernels = Peristome;
+    let identity = Identity {
+        model_hash: loaded.model_hash(),
+        version: env!("CARGO_PKG_VERSION").to_string(),
+        param: format!("{:?}", args.param),
+        values: values.clone(),
+        delta: args.delta,
+        mu: args.mu,
+        wavenumber: args.wavenumber,
+        sharpness: args.sharpness,
+    };
+    let mut checkpoint = match &args.out {
+        Some(dir) => Some(Checkpoint::open(
+            &out_dir(dir)?.join(CHECKPOINT),
+            &identity,
+            args.resume,
+        )?),
+        None => None,
+    };
+    let mut rows: Vec<Row> = checkpoint
+        .as_ref()
+        .map_or_else(Vec::new, |c| c.rows.clone());
     let bar = progress(values.len() as u64, "sweep", quiet);
-    let mut rows = Vec::with_capacity(values.len());
+    bar.inc(rows.len() as u64);
     let mut capture_cache = None;
-    for &value in &values {
+    for &value in &values[rows.len()..] {
+        if interrupted() {
+            bar.finish_and_clear();
+            anyhow::bail!(
+                "interrupted after {} of {} steps; the finished ones are kept: run again with \
+                 --resume to continue",
+                rows.len(),
+                values.len()
+            );
+        }
         let mut config = loaded.config.clone();
         let mut mu = args.mu.unwrap_or(config.dynamics.friction);
         match args.param {
@@ -158,6 +208,9 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         if args.param == Param::Mu {
             capture_cache = Some(capture);
         }
+        if let Some(c) = checkpoint.as_mut() {
+            c.append(rows.last().expect("just pushed"))?;
+        }
         bar.inc(1);
     }
     bar.finish_and_clear();
@@ -211,6 +264,8 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
                 ),
             ],
         )?;
+        // Everything is in sweep.csv and sweep.json now.
+        let _ = std::fs::remove_file(dir.join(CHECKPOINT));
     }
     if args.json {
         println!("{}", serde_json::to_string_pretty(&rows)?);
@@ -238,4 +293,79 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         }
     }
     Ok(())
+}
+
+/// Finished steps, appended one JSON line each and synced, after a first line that identifies
+/// the run.
+struct Checkpoint {
+    file: std::fs::File,
+    rows: Vec<Row>,
+}
+
+impl Checkpoint {
+    fn open(
+        path: &std::path::Path,
+        identity: &Identity,
+        resume: bool,
+    ) -> anyhow::Result<Checkpoint> {
+        use std::io::Write;
+        let shown = path.display();
+        if !resume {
+            anyhow::ensure!(
+                !path.exists(),
+                "{shown} holds the finished steps of an earlier run: continue it with --resume, \
+                 or remove the file to start again"
+            );
+            let mut file = std::fs::File::create(path)?;
+            writeln!(file, "{}", serde_json::to_string(identity)?)?;
+            file.sync_all()?;
+            return Ok(Checkpoint {
+                file,
+                rows: Vec::new(),
+            });
+        }
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| anyhow::anyhow!("--resume: cannot read {shown}: {e}"))?;
+        let mut lines = text.lines();
+        let first: Identity = serde_json::from_str(lines.next().unwrap_or(""))
+            .map_err(|e| anyhow::anyhow!("{shown}:1: not a sweep checkpoint: {e}"))?;
+        anyhow::ensure!(
+            first == *identity,
+            "{shown} is the checkpoint of another sweep (model, parameter, values or settings \
+             differ): it cannot be resumed with these arguments"
+        );
+        let mut rows = Vec::new();
+        // A line cut short by a kill is the step that did not finish: dropped.
+        let complete = text.ends_with('\n');
+        let lines: Vec<&str> = lines.collect();
+        for (i, line) in lines.iter().enumerate() {
+            match serde_json::from_str::<Row>(line) {
+                Ok(row) => rows.push(row),
+                Err(_) if i + 1 == lines.len() && !complete => break,
+                Err(e) => anyhow::bail!("{shown}:{}: not a sweep step: {e}", i + 2),
+            }
+        }
+        for (row, value) in rows.iter().zip(&identity.values) {
+            anyhow::ensure!(
+                row.value.to_bits() == value.to_bits(),
+                "{shown}: steps out of order"
+            );
+        }
+        // Rewrite without a cut-off last line, then append from there.
+        let mut kept = serde_json::to_string(identity)? + "\n";
+        for row in &rows {
+            kept.push_str(&(serde_json::to_string(row)? + "\n"));
+        }
+        std::fs::write(path, kept)?;
+        let file = std::fs::OpenOptions::new().append(true).open(path)?;
+        file.sync_all()?;
+        Ok(Checkpoint { file, rows })
+    }
+
+    fn append(&mut self, row: &Row) -> anyhow::Result<()> {
+        use std::io::Write;
+        writeln!(self.file, "{}", serde_json::to_string(row)?)?;
+        self.file.sync_all()?;
+        Ok(())
+    }
 }
