@@ -184,9 +184,15 @@ fn capture_writes_a_csv_row_per_seed_and_a_summary_that_adds_up() {
     assert_eq!(rows.len() as u64, seeds);
     let fell_in = rows
         .iter()
-        .filter(|r| r.split(',').nth(2) == Some("in"))
+        .filter(|r| r.split(',').nth(3) == Some("in"))
         .count();
     assert_eq!(fell_in as u64, count("fell_in"));
+    // Rows in seed order, numbered from 0.
+    for (i, row) in rows.iter().enumerate() {
+        assert_eq!(row.split(',').next(), Some(i.to_string().as_str()));
+    }
+    check_png(&dir.join("capture-s-theta.png"));
+    check_png(&dir.join("capture-top.png"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
 

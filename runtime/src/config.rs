@@ -182,6 +182,15 @@ pub enum ConfigError {
         key: &'static str,
         reason: String,
     },
+    /// A value that parses but cannot be used, at `line`:`column` of the file.
+    #[error("{file}:{line}:{column}: {key}: {message}")]
+    Invalid {
+        file: String,
+        line: usize,
+        column: usize,
+        key: String,
+        message: String,
+    },
     #[error("{file}: [parameters] {key}: {reason}")]
     Table {
         file: String,
@@ -203,12 +212,23 @@ impl CurveKind {
 }
 
 impl ModelConfig {
-    /// Parses config text; `file` names it in messages.
+    /// Parses and validates config text; `file` names it in messages. Warnings are dropped:
+    /// see [`ModelConfig::parse_with_warnings`].
     pub fn parse(text: &str, file: &str) -> Result<ModelConfig, ConfigError> {
-        toml::from_str(text).map_err(|e| ConfigError::Syntax {
+        Self::parse_with_warnings(text, file).map(|(config, _)| config)
+    }
+
+    /// Parses and validates config text, with the warnings of a usable but doubtful config.
+    pub fn parse_with_warnings(
+        text: &str,
+        file: &str,
+    ) -> Result<(ModelConfig, Vec<String>), ConfigError> {
+        let config: ModelConfig = toml::from_str(text).map_err(|e| ConfigError::Syntax {
             file: file.to_string(),
             message: e.to_string().trim_end().to_string(),
-        })
+        })?;
+        let warnings = crate::validate::validate(&config, text, file)?;
+        Ok((config, warnings))
     }
 
     /// Reads and parses a config file.

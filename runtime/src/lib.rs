@@ -21,6 +21,7 @@ mod reflection;
 mod seeding;
 mod spline;
 mod trajectory;
+mod validate;
 
 pub use area::{area, area_converged, stable_area, Estimate};
 pub use boundary::{Boundary, State};
@@ -46,3 +47,4 @@ pub use trajectory::{
     check_inputs, run_from, run_recorded, run_trajectory, Ending, Outcome, Settings, TooManyInputs,
     Trajectory, MAX_INPUTS,
 };
+pub use validate::{check_metric, DegenerateSurface};

@@ -43,17 +43,6 @@ fn wrong_types_and_missing_tables_are_errors() {
 }
 
 #[test]
-fn tables_of_different_lengths_name_the_key() {
-    let bad = EXAMPLE.replace(
-        "r0     = [0.10, 0.11, 0.12, 0.14, 0.16]",
-        "r0 = [0.10, 0.11]",
-    );
-    let c = ModelConfig::parse(&bad, "bad.toml").unwrap();
-    let e = c.splines("bad.toml").unwrap_err().to_string();
-    assert_eq!(e, "bad.toml: [parameters] r0: has 5 knots but 2 values");
-}
-
-#[test]
 fn inputs_are_filled_from_the_config() {
     let c = ModelConfig::parse(EXAMPLE, "presets/example.toml").unwrap();
     let names = ["x_d1", "r0", "f_d1", "lambda", "phi", "eps", "g"];

@@ -121,32 +121,32 @@ fn config_errors_name_the_key() {
     let cases = [
         (
             format!("kind = \"points\"\ns = {s:?}\ny = {y:?}"),
-            "[base_curve] x: missing",
+            "base_curve.x: missing",
         ),
         (
             format!("{good}\na = 1.0"),
-            "[base_curve] a: does not belong to kind = \"points\"",
+            "base_curve.a: does not belong to kind = \"points\"",
         ),
         (
             "kind = \"points\"\ns = [0.0, 1.0, 3.0]\nx = [0.0, 1.0, 0.0]\ny = [-1.0, 0.0, 1.0]"
                 .to_string(),
-            "[base_curve] s: must run from the first to the last parameter knot",
+            "base_curve.s: must run from the first to the last parameter knot",
         ),
         (
             format!("kind = \"points\"\ns = {s:?}\nx = [0.0, 1.0]\ny = {y:?}"),
-            "[base_curve] x: has 7 knots but 2 values",
+            "base_curve.x: has 7 knots but 2 values",
         ),
         (
             "kind = \"ellipse\"\na = 1.0".to_string(),
-            "[base_curve] b: missing",
+            "base_curve.b: missing",
         ),
         (
             "kind = \"ellipse\"\na = 1.0\nb = -2.0".to_string(),
-            "[base_curve] b: must be a positive number",
+            "base_curve.b: must be a positive number",
         ),
         (
             format!("kind = \"ellipse\"\na = 1.0\nb = 1.0\nx = {x:?}"),
-            "[base_curve] x: does not belong",
+            "base_curve.x: does not belong",
         ),
         (
             "kind = \"spiral\"\na = 1.0\nb = 1.0".to_string(),
@@ -155,7 +155,11 @@ fn config_errors_name_the_key() {
     ];
     for (text, expected) in cases {
         let err = config(&text).expect_err(&text);
-        assert!(err.contains("points.toml"), "{err}");
+        // file:line:column, or toml's own message with its line.
+        let located = err
+            .strip_prefix("points.toml:")
+            .is_some_and(|rest| rest.starts_with(|c: char| c.is_ascii_digit()));
+        assert!(located || err.contains("line"), "{err}");
         assert!(
             err.contains(expected),
             "{text}\n gave: {err}\n expected: {expected}"

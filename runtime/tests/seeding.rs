@@ -72,7 +72,11 @@ fn bad_spacing_and_degenerate_surfaces_are_errors() {
             limit: 1000
         })
     );
-    let flat = Surface::new(config(1.3, 0.0, ""), "torus.toml", Torus.inputs()).unwrap();
+    // A zero tube radius is refused when the config is read; built directly, the collapsed
+    // surface is still caught by seeding.
+    let mut collapsed = config(1.3, 0.2, "");
+    collapsed.parameters.r0 = vec![0.0; 3];
+    let flat = Surface::new(collapsed, "torus.toml", Torus.inputs()).unwrap();
     let e = seed_surface(&flat, &Torus, 0.01, 1000).unwrap_err();
     assert!(
         matches!(e, SeedingError::Degenerate { which: "G22", .. }),

@@ -9,7 +9,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
 use peristome::kernels::Peristome;
-use peristome_runtime::{ModelConfig, Settings, Surface, SurfaceKernels};
+use peristome_runtime::{check_metric, ModelConfig, Settings, Surface, SurfaceKernels};
 
 /// A model config as loaded: the name it goes by, its text and the parsed config.
 pub struct Loaded {
@@ -39,7 +39,10 @@ pub fn load(path: Option<&Path>) -> anyhow::Result<Loaded> {
             (file.to_string(), text.to_string())
         }
     };
-    let config = ModelConfig::parse(&text, &file)?;
+    let (config, warnings) = ModelConfig::parse_with_warnings(&text, &file)?;
+    for warning in warnings {
+        eprintln!("warning: {warning}");
+    }
     Ok(Loaded { file, text, config })
 }
 
@@ -55,6 +58,7 @@ impl Loaded {
         let settings = Settings::from_dynamics(&self.config.dynamics);
         let surface = Surface::new(self.config.clone(), &self.file, Peristome.inputs())
             .with_context(|| format!("cannot use {} with the peristome model", self.file))?;
+        check_metric(&surface, &Peristome).with_context(|| self.file.clone())?;
         Ok((surface, settings))
     }
 

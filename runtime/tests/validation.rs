@@ -1,0 +1,211 @@
+//! Every kind of bad model config is an error that names the file, the line and column of the
+//! key, the key and what was expected; doubtful ones give warnings. None panics.
+
+mod support;
+
+use peristome_runtime::{check_metric, ModelConfig, Surface, SurfaceKernels};
+use support::torus::{config_with, Torus};
+
+const EXAMPLE: &str = include_str!("../../presets/example.toml");
+
+/// The 1-based line of the first line of `text` that starts with `prefix`.
+fn line_of(text: &str, prefix: &str) -> usize {
+    text.lines()
+        .position(|l| l.trim_start().starts_with(prefix))
+        .expect(prefix)
+        + 1
+}
+
+fn error_of(text: &str) -> String {
+    ModelConfig::parse(text, "bad.toml")
+        .expect_err("must be rejected")
+        .to_string()
+}
+
+/// (what to replace, by what, the key, the start of its line, a piece of the message)
+const CASES: &[(&str, &str, &str, &str, &str)] = &[
+    ("r0     = [0.10, 0.11, 0.12, 0.14, 0.16]", "r0     = [0.10, 0.11]", "parameters.r0", "r0 ", "has 5 knots but 2 values"),
+    (
+        "s      = [0.0, 0.7853981633974483, 1.5707963267948966, 2.356194490192345, 3.141592653589793]",
+        "s      = [0.0]\nh2x = 0",
+        "",
+        "",
+        "",
+    ),
+    (
+        "s      = [0.0, 0.7853981633974483, 1.5707963267948966, 2.356194490192345, 3.141592653589793]",
+        "s      = [0.0, 1.5707963267948966, 0.7853981633974483, 2.356194490192345, 3.141592653589793]",
+        "parameters.s",
+        "s ",
+        "knots must increase strictly",
+    ),
+    ("r0     = [0.10, 0.11, 0.12, 0.14, 0.16]", "r0     = [0.10, nan, 0.12, 0.14, 0.16]", "parameters.r0", "r0 ", "value 1 is not a finite number"),
+    ("r0     = [0.10, 0.11, 0.12, 0.14, 0.16]", "r0     = [0.10, 0.11, -0.12, 0.14, 0.16]", "parameters.r0", "r0 ", "must stay positive"),
+    // All knots positive, but the spline dips below zero between them.
+    ("r0     = [0.10, 0.11, 0.12, 0.14, 0.16]", "r0     = [0.3, 0.3, 0.3, 0.001, 0.0011]", "parameters.r0", "r0 ", "its spline is -"),
+    ("theta2 = [2.3, 2.4, 2.6, 2.5, 2.4]", "theta2 = [2.3, 2.4, -1.5, 2.5, 2.4]", "parameters.theta1", "theta1 ", "must stay below the outside edge"),
+    ("tilt = 0.5 ", "tilt = 1.7 ", "orientation.tilt", "tilt", "must lie in [0, pi/2]"),
+    ("tilt = 0.5 ", "tilt = inf ", "orientation.tilt", "tilt", "must be a finite number"),
+    ("[flaring]\nscale = 1.0", "[flaring]\nscale = nan", "flaring.scale", "scale", "must be a finite number"),
+    ("b = 1.5", "b = 0.0", "base_curve.b", "b ", "must be a positive number"),
+];
+
+#[test]
+fn each_bad_value_names_its_key_and_position() {
+    for (from, to, key, line_start, message) in CASES {
+        assert!(EXAMPLE.contains(from), "the example has `{from}`");
+        let bad = EXAMPLE.replacen(from, to, 1);
+        let e = error_of(&bad);
+        if key.is_empty() {
+            // Serde's own errors (here: too few knots come with an unknown key) still name
+            // the file and a line.
+            assert!(e.starts_with("bad.toml: ") && e.contains("line"), "{e}");
+            continue;
+        }
+        let line = line_of(&bad, line_start);
+        let expected = format!("bad.toml:{line}:");
+        assert!(
+            e.starts_with(&expected),
+            "{to}: `{e}` should start with {expected}"
+        );
+        assert!(
+            e.contains(&format!(" {key}: ")),
+            "{to}: `{e}` should name {key}"
+        );
+        assert!(e.contains(message), "{to}: `{e}` should say `{message}`");
+    }
+}
+
+fn with_ribs(ribs: &str) -> String {
+    format!("{EXAMPLE}\n[ribs]\n{ribs}\n")
+}
+
+#[test]
+fn rib_errors_name_their_key() {
+    for (ribs, key, message) in [
+        (
+            "height = -0.01\nwavenumber = 40.0\nsharpness = 4",
+            "ribs.height",
+            "must not be negative",
+        ),
+        (
+            "height = 0.01\nwavenumber = -40.0\nsharpness = 4",
+            "ribs.wavenumber",
+            "must not be negative",
+        ),
+        (
+            "height = 0.01\nwavenumber = 40.0\nsharpness = 0",
+            "ribs.sharpness",
+            "at least 1",
+        ),
+    ] {
+        let text = with_ribs(ribs);
+        let e = error_of(&text);
+        let field = key.split('.').nth(1).unwrap();
+        let line = line_of(&text, field);
+        assert!(e.starts_with(&format!("bad.toml:{line}:")), "{e}");
+        assert!(e.contains(key) && e.contains(message), "{e}");
+    }
+    // A fractional sharpness is a type error from the parser, with its line.
+    let e = error_of(&with_ribs(
+        "height = 0.01\nwavenumber = 40.0\nsharpness = 2.5",
+    ));
+    assert!(e.contains("sharpness") && e.contains("line"), "{e}");
+}
+
+#[test]
+fn dynamics_errors_name_their_key() {
+    for (setting, key) in [
+        ("rtol = 0.0", "dynamics.rtol"),
+        ("rtol = 0.5", "dynamics.rtol"),
+        ("atol = -1.0", "dynamics.atol"),
+        ("t_max = 0.0", "dynamics.t_max"),
+        ("gravity = nan", "dynamics.gravity"),
+        ("friction = -0.1", "dynamics.friction"),
+        ("max_steps = 0", "dynamics.max_steps"),
+    ] {
+        let text = format!("{EXAMPLE}\n[dynamics]\n{setting}\n");
+        let e = error_of(&text);
+        let line = line_of(&text, setting.split(' ').next().unwrap());
+        assert!(
+            e.starts_with(&format!("bad.toml:{line}:")) && e.contains(key),
+            "{setting}: {e}"
+        );
+    }
+}
+
+#[test]
+fn a_stalling_base_curve_is_an_error_and_ends_off_the_plane_a_warning() {
+    let points = |x: &str, y: &str| {
+        EXAMPLE.replace(
+            "kind = \"ellipse\"\na = 1.0\nb = 1.5",
+            &format!("kind = \"points\"\ns = [0.0, 1.5707963267948966, 3.141592653589793]\nx = {x}\ny = {y}"),
+        )
+    };
+    let e = error_of(&points("[0.0, 0.0, 0.0]", "[1.0, 1.0, 1.0]"));
+    assert!(e.contains("base_curve.kind") && e.contains("stalls"), "{e}");
+    let (_, warnings) =
+        ModelConfig::parse_with_warnings(&points("[0.0, 1.0, 0.2]", "[-1.0, 0.0, 1.0]"), "w.toml")
+            .unwrap();
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert!(
+        warnings[0].contains("sn") && warnings[0].contains("symmetry plane"),
+        "{warnings:?}"
+    );
+    let (_, none) = ModelConfig::parse_with_warnings(EXAMPLE, "ok.toml").unwrap();
+    assert!(none.is_empty(), "{none:?}");
+}
+
+#[test]
+fn a_surface_that_folds_is_caught_before_integration() {
+    // A torus whose tube is wider than its ring: det G = (R - r cos theta)^2 r^2 vanishes.
+    let folded = config_with(1.0, 1.5, &[0.0, 1.5, std::f64::consts::PI], (-1.0, 1.0), "");
+    let surface = Surface::new(folded, "fold.toml", Torus.inputs()).unwrap();
+    let e = check_metric(&surface, &Torus).unwrap_err().to_string();
+    assert!(
+        e.contains("turns over around the cross-section") && e.contains("theta"),
+        "{e}"
+    );
+    let fine = config_with(3.0, 1.0, &[0.0, 1.5, std::f64::consts::PI], (-1.0, 2.0), "");
+    let surface = Surface::new(fine, "ok.toml", Torus.inputs()).unwrap();
+    assert!(check_metric(&surface, &Torus).is_ok());
+}
+
+#[test]
+fn random_edits_of_a_config_never_panic() {
+    // Replace one number of the example by a value from a hostile list, many times over.
+    let hostile = [
+        "0", "-0.0", "1e308", "-1e308", "nan", "inf", "-inf", "1e-320", "3.5", "-2",
+    ];
+    let numbers: Vec<(usize, usize)> = {
+        let bytes = EXAMPLE.as_bytes();
+        let mut spans = Vec::new();
+        let mut i = 0;
+        while i < bytes.len() {
+            if bytes[i].is_ascii_digit() && (i == 0 || !bytes[i - 1].is_ascii_alphanumeric()) {
+                let start = i;
+                while i < bytes.len() && (bytes[i].is_ascii_digit() || bytes[i] == b'.') {
+                    i += 1;
+                }
+                spans.push((start, i));
+            }
+            i += 1;
+        }
+        spans
+    };
+    let mut tried = 0;
+    for (k, (start, end)) in numbers.iter().enumerate() {
+        for value in hostile.iter().skip(k % 3).step_by(2) {
+            let text = format!("{}{value}{}", &EXAMPLE[..*start], &EXAMPLE[*end..]);
+            let result = std::panic::catch_unwind(|| {
+                if let Ok(config) = ModelConfig::parse(&text, "edit.toml") {
+                    let _ = Surface::new(config, "edit.toml", Torus.inputs())
+                        .map(|s| check_metric(&s, &Torus));
+                }
+            });
+            assert!(result.is_ok(), "panicked on:\n{text}");
+            tried += 1;
+        }
+    }
+    assert!(tried > 200, "{tried}");
+}
