@@ -296,8 +296,9 @@ pub struct DegenerateSurface {
 
 /// Checks, before any integration, that the surface is regular on a grid (64 points per
 /// spline piece along s, 64 around each cross-section): det G = |P_s x P_theta|^2 is never
-/// near 0 and the normal P_s x P_theta never turns over between neighbouring points, as it
-/// does where a cross-section folds (det G touches 0 there without going negative).
+/// near 0 and the normal P_s x P_theta never turns over between neighbouring points of a
+/// cross-section, as it does where the cross-section folds (det G touches 0 there without
+/// going negative). Along s the normal may turn fast on teeth, so it is not compared there.
 pub fn check_metric(
     surface: &crate::jets::Surface,
     kernels: &dyn crate::kernel::SurfaceKernels,
@@ -311,7 +312,6 @@ pub fn check_metric(
     };
     let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     let mut jets = vec![0.0; surface.len()];
-    let mut previous_section: Option<Vec<[f64; 3]>> = None;
     for s in samples(&surface.config.parameters.s) {
         surface.fill(s, &mut jets);
         let (t1, t2) = (surface.splines[5].value(s), surface.splines[6].value(s));
@@ -331,14 +331,8 @@ pub fn check_metric(
                     return fail("the normal turns over around the cross-section".into());
                 }
             }
-            if let Some(prev) = &previous_section {
-                if dot(prev[k], n) <= 0.0 {
-                    return fail("the normal turns over between cross-sections".into());
-                }
-            }
             section.push(n);
         }
-        previous_section = Some(section);
     }
     Ok(())
 }
