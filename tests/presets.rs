@@ -3,8 +3,8 @@
 
 use peristome::kernels::Peristome;
 use peristome_runtime::{
-    area_converged, measures, run_trajectories, seed_surface, ModelConfig, Outcome, Settings,
-    Surface, SurfaceKernels, AREA_MAX_PANELS,
+    area_converged, check_metric, measures, run_trajectories, seed_surface, ModelConfig, Outcome,
+    Settings, Surface, SurfaceKernels, AREA_MAX_PANELS,
 };
 
 /// The ranges of a preset's `# measures: W2/L a..b, W2/W1 a..b, ...` line.
@@ -57,6 +57,7 @@ fn every_preset_runs_without_failures() {
         let config = ModelConfig::parse(text, path).unwrap();
         let settings = Settings::from_dynamics(&config.dynamics);
         let surface = Surface::new(config, path, Peristome.inputs()).unwrap();
+        check_metric(&surface, &Peristome).unwrap_or_else(|e| panic!("{name}: {e}"));
         let seeds = seed_surface(&surface, &Peristome, 0.2, 100_000).unwrap();
         assert!(seeds.len() > 10, "{name}: {} seeds", seeds.len());
         let runs = run_trajectories(&surface, &Peristome, &seeds, &settings).unwrap();
