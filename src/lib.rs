@@ -9,4 +9,5 @@ pub mod mesh;
 pub mod models;
 pub mod plot;
 pub mod presets;
+pub mod prey;
 pub mod verify;
