@@ -190,6 +190,8 @@ struct ValueMap<'a> {
     value_name: &'a str,
     points: &'a [(f64, f64, f64)],
     bounds: (f64, f64),
+    /// A path drawn over the map (for instance an optimum), with its name.
+    path: Option<(&'a str, &'a [(f64, f64)])>,
 }
 
 impl Figure for ValueMap<'_> {
@@ -213,6 +215,20 @@ impl Figure for ValueMap<'_> {
                 Circle::new((x, y), 3, ramp(t).filled())
             }))
             .map_err(failed)?;
+        if let Some((name, path)) = self.path {
+            chart
+                .draw_series(LineSeries::new(path.iter().copied(), BLACK.stroke_width(3)))
+                .map_err(failed)?
+                .label(name)
+                .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLACK.stroke_width(3)));
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK)
+                .label_font(("sans-serif", 16))
+                .draw()
+                .map_err(failed)?;
+        }
         let mut scale = ChartBuilder::on(&bar)
             .margin_top(60)
             .margin_bottom(64)
@@ -258,6 +274,28 @@ pub fn value_map(
             value_name,
             points,
             bounds,
+            path: None,
+        },
+    )
+}
+
+/// [`value_map`] with a named path drawn over it.
+pub fn value_map_with_path(
+    stem: &Path,
+    labels: &Labels,
+    value_name: &str,
+    points: &[(f64, f64, f64)],
+    bounds: (f64, f64),
+    path: (&str, &[(f64, f64)]),
+) -> anyhow::Result<[PathBuf; 2]> {
+    render(
+        stem,
+        &ValueMap {
+            labels,
+            value_name,
+            points,
+            bounds,
+            path: Some(path),
         },
     )
 }

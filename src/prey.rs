@@ -100,7 +100,12 @@ impl Prey {
         if a.abs() < 1e-300 {
             return -c / b;
         }
-        let disc = b * b - 4.0 * a * c;
+        let mut disc = b * b - 4.0 * a * c;
+        // A double root (the slip angle just touches alpha, as at alpha = pi/4, rho = rho*)
+        // may come out a rounding error below zero.
+        if disc < 0.0 && disc > -1e-12 {
+            disc = 0.0;
+        }
         if disc < 0.0 {
             return f64::INFINITY;
         }

@@ -481,3 +481,32 @@ fn a_mu_sweep_runs_the_dynamics_once_and_the_stable_share_rises() {
     check_png(&dir.join("sweep.png"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn prey_prints_the_headline_figures_and_draws_the_panels() {
+    let dir = scratch("prey");
+    let out = peristome()
+        .args(["prey", "--json", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    let r = json_of(&out);
+    let value = |k: &str| r[k].as_f64().unwrap();
+    // alpha = pi/4 at the optimal size rho* = sqrt(1 - 1/sqrt(2)), gain 3 - 2 sqrt(2).
+    assert!((value("rho") - (1.0 - 1.0 / 2f64.sqrt()).sqrt()).abs() < 1e-12);
+    assert!((value("gain") - (3.0 - 2.0 * 2f64.sqrt())).abs() < 1e-12);
+    assert!((value("theta_c") - value("theta_c_direct")).abs() < 1e-8);
+    for panel in ["prey-theta-c", "prey-efficiency", "prey-gain"] {
+        check_png(&dir.join(format!("{panel}.png")));
+        assert!(dir.join(format!("{panel}.csv")).exists());
+    }
+    let out = peristome()
+        .args(["prey", "--alpha", "0.8", "--rho", "5"])
+        .output()
+        .unwrap();
+    assert!(!out.status.success());
+    assert!(String::from_utf8(out.stderr)
+        .unwrap()
+        .contains("rho tan(alpha) <= 1"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}

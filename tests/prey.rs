@@ -154,10 +154,7 @@ fn the_optimal_size_and_the_gain() {
         let at_star = theta_c_direct(&Prey::new(alpha, rho_star(alpha)).unwrap(), mu);
         let point_mass = mu.atan();
         let tiny = theta_c_direct(&Prey::new(alpha, 1e-9).unwrap(), mu);
-        assert!(
-            (tiny - point_mass).abs() < 1e-12,
-            "alpha {alpha}: {tiny}"
-        );
+        assert!((tiny - point_mass).abs() < 1e-12, "alpha {alpha}: {tiny}");
         assert!(
             ((1.0 - at_star / point_mass) - gain(alpha)).abs() < 1e-6,
             "alpha {alpha}: {} vs {}",

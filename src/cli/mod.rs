@@ -6,6 +6,7 @@ mod capture;
 mod codegen;
 mod input;
 mod merge;
+mod prey;
 mod probe;
 mod stability;
 mod surface;
@@ -73,6 +74,15 @@ pub enum Command {
     ///   peristome sweep --param mu --from 0.1 --to 1 --steps 10
     #[command(verbatim_doc_comment)]
     Sweep(sweep::Args),
+    /// The finite-sized prey model: critical inclination, tumbling and wedging thresholds,
+    /// optimal size and gain, with the direct equilibrium solve beside the closed forms.
+    ///
+    /// Examples:
+    ///   peristome prey                                   # alpha = pi/4 at the optimal size
+    ///   peristome prey --alpha 0.6 --rho 0.8 --mu 0.3 --json
+    ///   peristome prey --out prey/                       # the Fig. S7 panels and their data
+    #[command(verbatim_doc_comment)]
+    Prey(prey::Args),
     /// Re-check the generated kernels against finite differences at random points.
     ///
     /// Examples:
@@ -109,6 +119,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Trajectory(args) => trajectory::run(&args),
         Command::Sweep(args) => sweep::run(&args, cli.quiet),
         Command::Verify(args) => verify::run(&args),
+        Command::Prey(args) => prey::run(&args),
         Command::Codegen(args) => codegen::run(&args),
         Command::Probe(args) => probe::run(&args),
     }
