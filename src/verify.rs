@@ -4,7 +4,7 @@
 //! equations built from central differences of the metric and the height, and the energy
 //! against its definition. For a user who has just edited a model file.
 
-use peristome_runtime::{Surface, SurfaceKernels};
+use peristome_runtime::{Lcg, Surface, SurfaceKernels};
 use serde::Serialize;
 
 /// The worst relative error of one kernel and where it occurred.
@@ -14,18 +14,6 @@ pub struct Worst {
     pub relative_error: f64,
     pub s: f64,
     pub theta: f64,
-}
-
-/// Deterministic pseudo-random numbers in [0, 1) (a 64-bit LCG): reproducible checks.
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
 }
 
 type V3 = [f64; 3];
@@ -100,10 +88,10 @@ pub fn verify(
     let h = 1e-5;
     for _ in 0..points {
         // Interior points, so that s +- h stays on the surface.
-        let s = s1 + (sn - s1) * (0.02 + 0.96 * rng.next());
+        let s = s1 + (sn - s1) * (0.02 + 0.96 * rng.next_f64());
         let (t1, t2) = (surface.splines[5].value(s), surface.splines[6].value(s));
-        let theta = t1 + (t2 - t1) * rng.next();
-        let (sd, td) = (2.0 * rng.next() - 1.0, 2.0 * rng.next() - 1.0);
+        let theta = t1 + (t2 - t1) * rng.next_f64();
+        let (sd, td) = (2.0 * rng.next_f64() - 1.0, 2.0 * rng.next_f64() - 1.0);
         let j0 = at(s);
         let (jp, jm) = (at(s + h), at(s - h));
         let pos = |j: &[f64], s: f64, t: f64| kernels.position(j, s, t).cartesian;

@@ -6,20 +6,7 @@
 
 use std::path::Path;
 
-/// Deterministic pseudo-random numbers (a 64-bit LCG).
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> u64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        self.0 >> 17
-    }
-    fn below(&mut self, n: usize) -> usize {
-        (self.next() % n.max(1) as u64) as usize
-    }
-}
+use peristome_runtime::Lcg;
 
 const TOKENS: &[&str] = &[
     "=",
@@ -67,7 +54,7 @@ fn mutate(text: &str, rng: &mut Lcg) -> String {
             }
             2 if !bytes.is_empty() => {
                 let i = at.min(bytes.len() - 1);
-                bytes[i] = (rng.next() & 0x7f) as u8;
+                bytes[i] = (rng.next_u64() & 0x7f) as u8;
             }
             3 if !bytes.is_empty() => {
                 let start = rng.below(bytes.len());

@@ -5,23 +5,21 @@
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
 
 use peristome::prey::{equilibrium_exists, gain, rho_star, theta_c_direct, Prey};
+use peristome_runtime::Lcg;
 
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
+/// Random cases from a generator.
+trait Case {
     /// A random prey in the domain and a friction coefficient over six decades.
+    fn case(&mut self) -> (Prey, f64);
+}
+
+impl Case for Lcg {
     fn case(&mut self) -> (Prey, f64) {
-        let alpha = 0.02 + 1.5 * self.next();
-        let rho = (0.01 + 0.99 * self.next()) / alpha.tan();
+        let alpha = 0.02 + 1.5 * self.next_f64();
+        let rho = (0.01 + 0.99 * self.next_f64()) / alpha.tan();
         (
             Prey::new(alpha, rho).unwrap(),
-            10f64.powf(-3.0 + 4.0 * self.next()),
+            10f64.powf(-3.0 + 4.0 * self.next_f64()),
         )
     }
 }

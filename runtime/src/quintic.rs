@@ -53,25 +53,7 @@ impl QuinticSpline {
         if n < 3 {
             return Err(SplineError::TooFewPoints(n));
         }
-        if values.len() != n {
-            return Err(SplineError::Lengths {
-                knots: n,
-                values: values.len(),
-            });
-        }
-        for (i, v) in knots.iter().chain(values).enumerate() {
-            if !v.is_finite() {
-                return Err(SplineError::NotFinite { index: i % n });
-            }
-        }
-        for i in 1..n {
-            if knots[i] <= knots[i - 1] {
-                return Err(SplineError::NotIncreasing {
-                    index: i,
-                    value: knots[i],
-                });
-            }
-        }
+        crate::spline::check_table(knots, values)?;
         let pieces = n - 1;
         let h: Vec<f64> = knots.windows(2).map(|w| w[1] - w[0]).collect();
         let unknowns = 6 * pieces;

@@ -55,25 +55,7 @@ impl Spline {
         if n < 2 {
             return Err(SplineError::TooFewKnots(n));
         }
-        if values.len() != n {
-            return Err(SplineError::Lengths {
-                knots: n,
-                values: values.len(),
-            });
-        }
-        for (i, v) in knots.iter().chain(values).enumerate() {
-            if !v.is_finite() {
-                return Err(SplineError::NotFinite { index: i % n });
-            }
-        }
-        for i in 1..n {
-            if knots[i] <= knots[i - 1] {
-                return Err(SplineError::NotIncreasing {
-                    index: i,
-                    value: knots[i],
-                });
-            }
-        }
+        check_table(knots, values)?;
         let moments = moments(knots, values, end);
         let pieces = (0..n - 1)
             .map(|i| {
@@ -121,6 +103,31 @@ impl Spline {
     pub fn value(&self, s: f64) -> f64 {
         self.jet(s)[0]
     }
+}
+
+/// Checks an interpolation table: one value per knot, all finite, knots strictly increasing.
+pub fn check_table(knots: &[f64], values: &[f64]) -> Result<(), SplineError> {
+    let n = knots.len();
+    if values.len() != n {
+        return Err(SplineError::Lengths {
+            knots: n,
+            values: values.len(),
+        });
+    }
+    for (i, v) in knots.iter().chain(values).enumerate() {
+        if !v.is_finite() {
+            return Err(SplineError::NotFinite { index: i % n });
+        }
+    }
+    for i in 1..n {
+        if knots[i] <= knots[i - 1] {
+            return Err(SplineError::NotIncreasing {
+                index: i,
+                value: knots[i],
+            });
+        }
+    }
+    Ok(())
 }
 
 /// The piece of `knots` that holds `s` (the end pieces extend beyond the knots).

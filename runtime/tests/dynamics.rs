@@ -7,8 +7,8 @@ mod support;
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use peristome_runtime::{
-    capture, run_from, run_trajectories, run_trajectory, Ending, Metric, Normal, Outcome, Position,
-    Seed, Settings, State, Surface, SurfaceKernels, Tangents, Trajectory,
+    capture, run_from, run_trajectories, run_trajectory, Ending, Lcg, Metric, Normal, Outcome,
+    Position, Seed, Settings, State, Surface, SurfaceKernels, Tangents, Trajectory,
 };
 use support::torus::{config_with, Torus};
 
@@ -81,28 +81,16 @@ fn a_mass_at_rest_swings_down_the_tube_like_a_pendulum() {
     }
 }
 
-/// Deterministic pseudo-random numbers in [0, 1) (a 64-bit LCG), so the tests are reproducible.
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6_364_136_223_846_793_005)
-            .wrapping_add(1_442_695_040_888_963_407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
 /// Random states near the bottom of the tube (theta = -pi/2), moving round the ring.
 fn random_states(count: usize, seed: u64) -> Vec<State> {
     let mut rng = Lcg(seed);
     (0..count)
         .map(|_| {
             [
-                0.05 + 3.0 * rng.next(),
-                -2.2 + 1.3 * rng.next(),
-                1.2 * rng.next() - 0.6,
-                0.6 * rng.next() - 0.3,
+                0.05 + 3.0 * rng.next_f64(),
+                -2.2 + 1.3 * rng.next_f64(),
+                1.2 * rng.next_f64() - 0.6,
+                0.6 * rng.next_f64() - 0.3,
             ]
         })
         .collect()
