@@ -3,6 +3,7 @@
 //! The root crate joins the build-time generator (`peristome-codegen`, run by `build.rs`) and the
 //! runtime (`peristome-runtime`): it includes the kernels generated from `models/*.model`.
 
+pub mod energy;
 pub mod generated;
 pub mod kernels;
 pub mod mesh;

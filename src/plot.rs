@@ -349,3 +349,106 @@ pub fn line_plot(
 ) -> anyhow::Result<[PathBuf; 2]> {
     render(stem, &LinePlot { labels, series })
 }
+
+/// One panel of a [`panel_grid`].
+pub struct Panel<'a> {
+    pub title: String,
+    pub series: Vec<(String, Vec<(f64, f64)>)>,
+    pub x: &'a str,
+    pub y: &'a str,
+}
+
+struct PanelGrid<'a> {
+    title: &'a str,
+    rows: usize,
+    columns: usize,
+    panels: &'a [Panel<'a>],
+}
+
+impl Figure for PanelGrid<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> anyhow::Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        root.fill(&WHITE).map_err(failed)?;
+        let body = root
+            .titled(self.title, ("sans-serif", 26))
+            .map_err(failed)?;
+        let areas = body.split_evenly((self.rows, self.columns));
+        for (area, panel) in areas.iter().zip(self.panels) {
+            let all = || panel.series.iter().flat_map(|s| s.1.iter());
+            let x = range(all().map(|p| p.0));
+            let y = range(all().map(|p| p.1));
+            let mut chart = ChartBuilder::on(area)
+                .caption(&panel.title, ("sans-serif", 16))
+                .margin(8)
+                .x_label_area_size(32)
+                .y_label_area_size(48)
+                .build_cartesian_2d(x.0..x.1, y.0..y.1)
+                .map_err(failed)?;
+            chart
+                .configure_mesh()
+                .x_desc(panel.x)
+                .y_desc(panel.y)
+                .label_style(("sans-serif", 11))
+                .axis_desc_style(("sans-serif", 13))
+                .x_labels(5)
+                .y_labels(5)
+                .draw()
+                .map_err(failed)?;
+            for (i, (name, points)) in panel.series.iter().enumerate() {
+                let colour = Palette99::pick(i).to_rgba();
+                chart
+                    .draw_series(LineSeries::new(
+                        points.iter().copied(),
+                        colour.stroke_width(2),
+                    ))
+                    .map_err(failed)?
+                    .label(name.as_str())
+                    .legend(move |(x, y)| {
+                        PathElement::new([(x, y), (x + 14, y)], colour.stroke_width(2))
+                    });
+            }
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .label_font(("sans-serif", 10))
+                .draw()
+                .map_err(failed)?;
+        }
+        Ok(())
+    }
+}
+
+/// A rows x columns grid of line-plot panels under one title (1500 x 1200 pixels).
+pub fn panel_grid(
+    stem: &Path,
+    title: &str,
+    (rows, columns): (usize, usize),
+    panels: &[Panel],
+) -> anyhow::Result<[PathBuf; 2]> {
+    register_font();
+    let figure = PanelGrid {
+        title,
+        rows,
+        columns,
+        panels,
+    };
+    let png = stem.with_extension("png");
+    let svg = stem.with_extension("svg");
+    let size = (1500, 1200);
+    {
+        let root = BitMapBackend::new(&png, size).into_drawing_area();
+        figure.draw(&root)?;
+        root.present()
+            .map_err(|e| anyhow!("cannot write {}: {e}", png.display()))?;
+    }
+    {
+        let root = SVGBackend::new(&svg, size).into_drawing_area();
+        figure.draw(&root)?;
+        root.present()
+            .map_err(|e| anyhow!("cannot write {}: {e}", svg.display()))?;
+    }
+    Ok([png, svg])
+}

@@ -4,6 +4,7 @@ use clap::{Parser, Subcommand};
 
 mod capture;
 mod codegen;
+mod energy;
 mod input;
 mod merge;
 mod prey;
@@ -45,6 +46,15 @@ pub enum Command {
     ///   peristome surface --capture --grid 61 21 --out mesh/   # outcome of every vertex too
     #[command(verbatim_doc_comment)]
     Surface(surface::Args),
+    /// Energetics of flaring: dE = c_g A_in^beta_g - A^beta_c against W2/W1 for the 3 x 3
+    /// exponent grid of the reference's Fig. S5, from a flaring study.
+    ///
+    /// Examples:
+    ///   peristome energy --to 2 --steps 11 --out energy/
+    ///   peristome sweep --param flaring --from 0 --to 2 --steps 21 --out flaring/ \
+    ///     && peristome energy --sweep flaring/ --out energy/
+    #[command(verbatim_doc_comment)]
+    Energy(energy::Args),
     /// Join the folders of `capture --shard K/N` runs into the result of one whole run.
     ///
     /// Examples:
@@ -115,6 +125,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Capture(args) => capture::run(&args, cli.quiet),
         Command::Surface(args) => surface::run(&args, cli.quiet),
         Command::Merge(args) => merge::run(&args),
+        Command::Energy(args) => energy::run(&args, cli.quiet),
         Command::Stability(args) => stability::run(&args),
         Command::Trajectory(args) => trajectory::run(&args),
         Command::Sweep(args) => sweep::run(&args, cli.quiet),

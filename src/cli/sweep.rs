@@ -8,12 +8,12 @@ use std::path::PathBuf;
 use peristome::kernels::Peristome;
 use peristome::plot::{line_plot, Labels};
 use peristome_runtime::{
-    measures, run_trajectories, seed_surface, stable_area, summarise, Outcome, Ribs, Surface,
-    SurfaceKernels, AREA_PANELS, DEFAULT_SEED_LIMIT,
+    area, check_metric, measures, run_trajectories, seed_surface, stable_area, summarise, Capture,
+    Outcome, Ribs, Surface, SurfaceKernels, AREA_PANELS, DEFAULT_SEED_LIMIT,
 };
 use serde::{Deserialize, Serialize};
 
-use super::input::{interrupted, load, out_dir, progress, write_atomically};
+use super::input::{interrupted, load, out_dir, progress, write_atomically, Loaded};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Param {
@@ -62,6 +62,87 @@ pub struct Args {
     /// the same as an uninterrupted run.
     #[arg(long, requires = "out")]
     pub resume: bool,
+}
+
+/// What a sweep step needs besides the value.
+pub struct Spec {
+    pub param: Param,
+    pub delta: f64,
+    pub mu: Option<f64>,
+    pub wavenumber: f64,
+    pub sharpness: u32,
+}
+
+/// One step of a sweep: the config with `value` set, its measures, capture and stability. A mu
+/// sweep reuses the capture in `cache` (friction does not enter the dynamics).
+pub fn compute_step(
+    loaded: &Loaded,
+    spec: &Spec,
+    value: f64,
+    cache: &mut Option<Capture>,
+) -> anyhow::Result<Row> {
+    let kernels = Peristome;
+    let mut config = loaded.config.clone();
+    let mut mu = spec.mu.unwrap_or(config.dynamics.friction);
+    match spec.param {
+        Param::Flaring => config.flaring.scale = value,
+        Param::Ribs => {
+            anyhow::ensure!(
+                value >= 0.0,
+                "rib heights must be non-negative, got {value}"
+            );
+            let (wavenumber, sharpness) = config
+                .ribs
+                .as_ref()
+                .map_or((spec.wavenumber, spec.sharpness), |r| {
+                    (r.wavenumber, r.sharpness)
+                });
+            config.ribs = Some(Ribs {
+                height: value,
+                wavenumber,
+                sharpness,
+            });
+        }
+        Param::Mu => {
+            anyhow::ensure!(value >= 0.0, "mu must be non-negative, got {value}");
+            mu = value;
+        }
+    }
+    let settings = peristome_runtime::Settings::from_dynamics(&config.dynamics);
+    let surface = Surface::new(config, &loaded.file, kernels.inputs())?;
+    check_metric(&surface, &kernels)
+        .map_err(|e| anyhow::anyhow!("{} at {value}: {e}", loaded.file))?;
+    let m = measures(&surface, &kernels, 129);
+    let capture = match (cache.as_ref(), spec.param) {
+        (Some(c), Param::Mu) => c.clone(),
+        _ => {
+            let seeds = seed_surface(&surface, &kernels, spec.delta, DEFAULT_SEED_LIMIT)?;
+            let runs = run_trajectories(&surface, &kernels, &seeds, &settings)?;
+            summarise(&surface, &kernels, runs)
+        }
+    };
+    // The stable share of the surface itself (ribbed if it has ribs), at equal panels.
+    let stable = stable_area(&surface, &kernels, mu, AREA_PANELS);
+    let whole = area(&surface, &kernels, AREA_PANELS);
+    let counts = capture.counts;
+    let row = Row {
+        value,
+        flaring_w2_w1: m.flaring,
+        relative_width_w2_l: m.relative_width,
+        area: capture.area.value,
+        area_in: capture.area_in.value,
+        seeds: counts.total(),
+        percent_in: counts.percent(Outcome::In),
+        percent_out: counts.percent(Outcome::Out),
+        percent_retained: counts.percent(Outcome::Retained),
+        percent_failed: counts.percent(Outcome::Failed),
+        mu,
+        stable_fraction: stable.value / whole.value,
+    };
+    if spec.param == Param::Mu {
+        *cache = Some(capture);
+    }
+    Ok(row)
 }
 
 /// The file in --out where finished steps are appended (and synced) as they finish.
@@ -116,7 +197,6 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
             }
         })
         .collect();
-    let kernels = Peristome;
     let identity = Identity {
         model_hash: loaded.model_hash(),
         version: env!("CARGO_PKG_VERSION").to_string(),
@@ -140,6 +220,13 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         .map_or_else(Vec::new, |c| c.rows.clone());
     let bar = progress(values.len() as u64, "sweep", quiet);
     bar.inc(rows.len() as u64);
+    let spec = Spec {
+        param: args.param,
+        delta: args.delta,
+        mu: args.mu,
+        wavenumber: args.wavenumber,
+        sharpness: args.sharpness,
+    };
     let mut capture_cache = None;
     for &value in &values[rows.len()..] {
         if interrupted() {
@@ -151,63 +238,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
                 values.len()
             );
         }
-        let mut config = loaded.config.clone();
-        let mut mu = args.mu.unwrap_or(config.dynamics.friction);
-        match args.param {
-            Param::Flaring => config.flaring.scale = value,
-            Param::Ribs => {
-                anyhow::ensure!(
-                    value >= 0.0,
-                    "rib heights must be non-negative, got {value}"
-                );
-                let (wavenumber, sharpness) = config
-                    .ribs
-                    .as_ref()
-                    .map_or((args.wavenumber, args.sharpness), |r| {
-                        (r.wavenumber, r.sharpness)
-                    });
-                config.ribs = Some(Ribs {
-                    height: value,
-                    wavenumber,
-                    sharpness,
-                });
-            }
-            Param::Mu => {
-                anyhow::ensure!(value >= 0.0, "mu must be non-negative, got {value}");
-                mu = value;
-            }
-        }
-        let settings = peristome_runtime::Settings::from_dynamics(&config.dynamics);
-        let surface = Surface::new(config, &loaded.file, kernels.inputs())?;
-        let m = measures(&surface, &kernels, 129);
-        // Friction does not enter the dynamics: a mu sweep runs the trajectories once.
-        let capture = match (&capture_cache, args.param) {
-            (Some(c), Param::Mu) => Clone::clone(c),
-            _ => {
-                let seeds = seed_surface(&surface, &kernels, args.delta, DEFAULT_SEED_LIMIT)?;
-                let runs = run_trajectories(&surface, &kernels, &seeds, &settings)?;
-                summarise(&surface, &kernels, runs)
-            }
-        };
-        let stable = stable_area(&surface, &kernels, mu, AREA_PANELS);
-        let counts = capture.counts;
-        rows.push(Row {
-            value,
-            flaring_w2_w1: m.flaring,
-            relative_width_w2_l: m.relative_width,
-            area: capture.area.value,
-            area_in: capture.area_in.value,
-            seeds: counts.total(),
-            percent_in: counts.percent(Outcome::In),
-            percent_out: counts.percent(Outcome::Out),
-            percent_retained: counts.percent(Outcome::Retained),
-            percent_failed: counts.percent(Outcome::Failed),
-            mu,
-            stable_fraction: stable.value / capture.area.value,
-        });
-        if args.param == Param::Mu {
-            capture_cache = Some(capture);
-        }
+        rows.push(compute_step(&loaded, &spec, value, &mut capture_cache)?);
         if let Some(c) = checkpoint.as_mut() {
             c.append(rows.last().expect("just pushed"))?;
         }

@@ -1,0 +1,57 @@
+//! The energetics helpers: dE's formula and the shape classifier, and the energy command's
+//! outputs (9 panels x 6 gains, a figure that decodes).
+
+use peristome::energy::{net_energy, Shape, BETAS, GAINS};
+
+#[test]
+fn net_energy_is_the_reference_formula() {
+    // dE = c_g A_in^beta_g - c_c A^beta_c, by hand at one point.
+    let de = net_energy(0.8, 2.0, 1.5, 2.5, 1.0, 0.2);
+    assert!((de - (1.5 * 0.8f64.powf(2.5) - 2.0f64.powf(0.2))).abs() < 1e-15);
+    assert_eq!(net_energy(1.0, 1.0, 1.0, 1.0, 1.0, 1.0), 0.0);
+}
+
+#[test]
+fn shapes_are_classified() {
+    assert_eq!(Shape::of(&[1.0, 2.0, 3.0]), Shape::Rises);
+    assert_eq!(Shape::of(&[3.0, 2.0, 2.0, 1.0]), Shape::Falls);
+    assert_eq!(Shape::of(&[1.0, 3.0, 2.0]), Shape::InteriorMaximum);
+    assert_eq!(Shape::of(&[3.0, 1.0, 2.0]), Shape::InteriorMinimum);
+    assert_eq!(Shape::of(&[1.0, 3.0, 2.0, 4.0]), Shape::Mixed);
+    assert_eq!(Shape::of(&[2.0, 2.0]), Shape::Flat);
+    // A concave function of x has an interior maximum; x^2.5 - x rises after a dip.
+    let xs: Vec<f64> = (0..=20).map(|i| 0.2 + 0.1 * i as f64).collect();
+    let concave: Vec<f64> = xs.iter().map(|x| 2.0 * x - x * x).collect();
+    assert_eq!(Shape::of(&concave), Shape::InteriorMaximum);
+    let dip: Vec<f64> = xs.iter().map(|x| x.powf(2.5) - x).collect();
+    assert_eq!(Shape::of(&dip), Shape::InteriorMinimum);
+}
+
+#[test]
+fn the_energy_command_writes_every_panel_and_gain() {
+    let dir = std::env::temp_dir().join(format!("peristome-energy-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = assert_cmd::Command::cargo_bin("peristome")
+        .unwrap()
+        .args([
+            "energy", "--to", "1.5", "--steps", "3", "--delta", "0.15", "--json", "--out",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let verdicts: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(
+        verdicts.as_array().unwrap().len(),
+        BETAS.len() * BETAS.len() * GAINS.len()
+    );
+    let csv = std::fs::read_to_string(dir.join("energy.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 9 * 6 * 3);
+    let image = image::open(dir.join("energy.png")).unwrap().to_rgb8();
+    assert!(image.width() >= 1000);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
