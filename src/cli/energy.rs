@@ -50,6 +50,7 @@ struct Verdict {
 }
 
 pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
+    let start = std::time::Instant::now();
     let rows: Vec<Row> = match &args.sweep {
         Some(dir) => {
             let path = dir.join("sweep.json");
@@ -145,10 +146,11 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         println!("{}", serde_json::to_string_pretty(&verdicts)?);
     } else {
         println!(
-            "dE against W2/W1 over {} flaring steps (W2/W1 from {:.3} to {:.3})",
+            "dE against W2/W1 over {} flaring steps (W2/W1 from {:.3} to {:.3}), {:.2} s",
             rows.len(),
             rows[0].flaring_w2_w1,
-            rows[rows.len() - 1].flaring_w2_w1
+            rows[rows.len() - 1].flaring_w2_w1,
+            start.elapsed().as_secs_f64()
         );
         for chunk in verdicts.chunks(GAINS.len()) {
             let shapes: Vec<String> = chunk
