@@ -115,3 +115,35 @@ fn a_killed_sweep_resumes_to_the_result_of_a_clean_run() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn ctrl_c_stops_a_capture_cleanly_and_writes_nothing() {
+    let dir = std::env::temp_dir().join(format!("peristome-interrupt-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    // Tens of thousands of seeds: long enough to interrupt.
+    let child = Command::new(binary())
+        .args(["capture", "--delta", "0.008", "--out"])
+        .arg(&dir)
+        .stdout(Stdio::null())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(Duration::from_millis(1500));
+    let sent = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(sent.success());
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(
+        !out.status.success(),
+        "an interrupted run must not report success: {err}"
+    );
+    assert!(
+        err.contains("interrupted by Ctrl-C: nothing written"),
+        "{err}"
+    );
+    assert!(!dir.join("capture.csv").exists() && !dir.join("capture.json").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
