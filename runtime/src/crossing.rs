@@ -29,54 +29,123 @@ impl StepEnds {
             + (t3 - t2) * h * self.rate1
     }
 
-    /// True when the Hermite model has an interior minimum that comes within half of the
-    /// smaller end value of zero: g may leave and re-enter the surface inside the step.
-    fn may_dip(&self) -> bool {
+    /// The stationary points of the Hermite model in (0, 1), NaN where there is none. The roots
+    /// of H' are taken in the cancellation-free form, so a model that is nearly a parabola
+    /// (its cubic coefficient rounding noise) keeps its minimum.
+    fn stationary_points(&self) -> [f64; 2] {
         let h = self.t1 - self.t0;
         // H'(tau) = a tau^2 + b tau + c.
         let a = 6.0 * self.g0 + 3.0 * h * self.rate0 - 6.0 * self.g1 + 3.0 * h * self.rate1;
         let b = -6.0 * self.g0 - 4.0 * h * self.rate0 + 6.0 * self.g1 - 2.0 * h * self.rate1;
         let c = h * self.rate0;
-        let floor = 0.5 * self.g0.min(self.g1);
-        let mut stationary = [f64::NAN; 2];
-        if a.abs() > 1e-300 {
-            let disc = b * b - 4.0 * a * c;
-            if disc >= 0.0 {
-                let root = disc.sqrt();
-                stationary = [(-b - root) / (2.0 * a), (-b + root) / (2.0 * a)];
+        let disc = b * b - 4.0 * a * c;
+        let mut points = [f64::NAN; 2];
+        if disc >= 0.0 {
+            let q = -0.5 * (b + b.signum() * disc.sqrt());
+            if q != 0.0 {
+                points = [c / q, if a != 0.0 { q / a } else { f64::NAN }];
+            } else if a != 0.0 {
+                points = [0.0, f64::NAN];
             }
-        } else if b.abs() > 1e-300 {
-            stationary[0] = -c / b;
         }
-        stationary
+        points.map(|tau| {
+            if tau > 0.0 && tau < 1.0 {
+                tau
+            } else {
+                f64::NAN
+            }
+        })
+    }
+
+    /// True when the Hermite model has an interior minimum that comes within half of the
+    /// smaller end value of zero: g may leave and re-enter the surface inside the step.
+    fn may_dip(&self) -> bool {
+        let floor = 0.5 * self.g0.min(self.g1);
+        self.stationary_points()
             .iter()
-            .any(|&tau| tau > 0.0 && tau < 1.0 && self.hermite(tau) < floor)
+            .any(|&tau| !tau.is_nan() && self.hermite(tau) < floor)
     }
 }
 
 /// The first time in the step where g falls below zero, or None. `g` evaluates the gap on the
-/// dense output. The start must be on the surface (g0 >= 0).
+/// dense output. A start already off the surface (g0 < 0) crosses at t0.
 pub fn first_crossing(ends: &StepEnds, mut g: impl FnMut(f64) -> f64) -> Option<f64> {
-    if ends.g0.is_nan() || ends.g0 < 0.0 {
+    if ends.g0.is_nan() {
         return None;
+    }
+    if ends.g0 < 0.0 {
+        return Some(ends.t0);
     }
     if ends.g1 >= 0.0 && !ends.may_dip() {
         return None;
     }
-    // Scan for the first sub-interval that starts on the surface and ends off it.
     let (t0, t1) = (ends.t0, ends.t1);
-    let mut a = (t0, ends.g0);
-    for k in 1..=SAMPLES {
-        let t = if k == SAMPLES {
-            t1
-        } else {
-            t0 + (t1 - t0) * k as f64 / SAMPLES as f64
-        };
-        let gt = if k == SAMPLES { ends.g1 } else { g(t) };
+    // Sample at k / SAMPLES and at the Hermite model's stationary points, in order (fixed
+    // arrays: the step loop does not allocate).
+    let mut taus = [f64::NAN; SAMPLES + 1];
+    for (k, tau) in taus.iter_mut().enumerate().take(SAMPLES - 1) {
+        *tau = (k + 1) as f64 / SAMPLES as f64;
+    }
+    let [p, q] = ends.stationary_points();
+    taus[SAMPLES - 1] = p;
+    taus[SAMPLES] = q;
+    taus.sort_unstable_by(|a, b| a.total_cmp(b));
+    let mut samples = [(t0, ends.g0); SAMPLES + 2];
+    let mut count = 1;
+    for tau in taus.into_iter().filter(|t| !t.is_nan()).chain([1.0]) {
+        let t = if tau == 1.0 { t1 } else { t0 + (t1 - t0) * tau };
+        let gt = if tau == 1.0 { ends.g1 } else { g(t) };
         if gt < 0.0 {
-            return Some(root_in(a, (t, gt), &mut g));
+            return Some(root_in(samples[count - 1], (t, gt), &mut g));
         }
-        a = (t, gt);
+        samples[count] = (t, gt);
+        count += 1;
+    }
+    // Every sample is on the surface: a dip narrower than the sample spacing can still hide
+    // around a sample that is a local minimum well below the ends; search it by golden section.
+    let samples = &samples[..count];
+    let floor = 0.5 * ends.g0.min(ends.g1);
+    for i in 1..count - 1 {
+        let (before, here, after) = (samples[i - 1], samples[i], samples[i + 1]);
+        if here.1 > before.1 || here.1 > after.1 || here.1 >= floor {
+            continue;
+        }
+        if let Some(t) = dip_below_zero(before, after.0, &mut g) {
+            return Some(t);
+        }
+    }
+    None
+}
+
+/// Golden-section search for a point below zero of g on (a.0, b), whose left end a is on the
+/// surface; the first crossing before that point, if one is found.
+fn dip_below_zero(a: (f64, f64), b: f64, g: &mut impl FnMut(f64) -> f64) -> Option<f64> {
+    let r = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut lo, mut hi) = (a.0, b);
+    let (mut x1, mut x2) = (hi - r * (hi - lo), lo + r * (hi - lo));
+    let (mut f1, mut f2) = (g(x1), g(x2));
+    for _ in 0..100 {
+        for (x, f) in [(x1, f1), (x2, f2)] {
+            if f < 0.0 {
+                return Some(root_in(a, (x, f), g));
+            }
+        }
+        if f1 <= f2 {
+            hi = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = hi - r * (hi - lo);
+            f1 = g(x1);
+        } else {
+            lo = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = lo + r * (hi - lo);
+            f2 = g(x2);
+        }
+        if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(lo.abs()).max(1e-300) {
+            break;
+        }
     }
     None
 }

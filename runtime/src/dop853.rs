@@ -214,6 +214,16 @@ impl Dop853 {
             self.last_rejected = false;
             let f_new = rhs(&y_new);
             self.evaluations += 1;
+            if !f_new.iter().all(|v| v.is_finite()) {
+                // The step lands where the right-hand side is not finite: retry shorter.
+                self.non_finite_retries += 1;
+                if self.non_finite_retries > NON_FINITE_RETRIES {
+                    return Step::NonFinite;
+                }
+                self.h = h / 10.0;
+                self.last_rejected = true;
+                return Step::Rejected;
+            }
             self.k[12] = f_new;
             self.t_prev = self.t;
             self.y_prev = self.y;

@@ -272,8 +272,8 @@ fn integrate(
     }
     let knots = &surface.config.parameters.s;
     let interior_knots = &knots[1..knots.len() - 1];
-    // How far past a disarmed end the mass may drift before it is mirrored back.
-    let plane_slack = 1e-9 * (surface.sn() - surface.s1());
+    // How far past a disarmed end the mass may drift (rounding) before it is reflected.
+    let plane_slack = 1e-12 * (surface.sn() - surface.s1());
     loop {
         let (t0, y_start) = (solver.t(), *solver.y());
         if t0 >= settings.t_max {
@@ -321,21 +321,21 @@ fn integrate(
         // The earliest crossing of an armed boundary inside the step.
         let mut first: Option<(f64, Boundary)> = None;
         for (i, boundary) in Boundary::ALL.into_iter().enumerate() {
-            if !armed[i] {
-                continue;
-            }
+            // A disarmed end (just reflected from, or started on) fires only once the mass is
+            // past it by more than the slack, which rounding on the plane never reaches.
+            let shift = if armed[i] { 0.0 } else { plane_slack };
             let (g0, rate0) = boundary.gap(surface, &y_start);
             let (g1, rate1) = boundary.gap(surface, &y_end);
             let ends = StepEnds {
                 t0,
                 t1,
-                g0,
+                g0: g0 + shift,
                 rate0,
-                g1,
+                g1: g1 + shift,
                 rate1,
             };
             let hit = first_crossing(&ends, |t| {
-                boundary.gap(surface, &solver.interpolate(&mut rhs, t)).0
+                boundary.gap(surface, &solver.interpolate(&mut rhs, t)).0 + shift
             });
             if let Some(t) = hit {
                 if first.is_none_or(|(earliest, _)| t < earliest) {
@@ -354,25 +354,7 @@ fn integrate(
         }
         let Some((te, boundary)) = first else {
             for (i, boundary) in Boundary::ALL.into_iter().enumerate() {
-                let gap = boundary.gap(surface, &y_end).0;
-                if !armed[i] && gap < -plane_slack {
-                    // Drifted through an end it sat on (an unstable equilibrium on the plane
-                    // amplifies rounding): continue from the mirror image, as the other half of
-                    // the surface would.
-                    run.reflections += 1;
-                    if run.reflections > settings.max_reflections {
-                        return run.finish(&solver, Ending::ReflectionLimit, t1, y_end);
-                    }
-                    let plane = if boundary == Boundary::Distal {
-                        surface.s1()
-                    } else {
-                        surface.sn()
-                    };
-                    let mirrored = [2.0 * plane - y_end[0], y_end[1], -y_end[2], y_end[3]];
-                    solver.restart(&mut rhs, t1, mirrored);
-                    break;
-                }
-                armed[i] = armed[i] || gap > 0.0;
+                armed[i] = armed[i] || boundary.gap(surface, &y_end).0 > 0.0;
             }
             continue;
         };
@@ -412,19 +394,14 @@ fn time_to_knot(knots: &[f64], y: &State, f: &State, h: f64) -> Option<f64> {
         if d.abs() <= 1e-12 * (1.0 + k.abs()) {
             continue;
         }
-        // The smallest tau in (0, h] with v tau + a tau^2 / 2 = d.
-        let candidates = if a.abs() > 1e-300 {
-            let disc = v * v + 2.0 * a * d;
-            if disc < 0.0 {
-                continue;
-            }
-            let root = disc.sqrt();
-            [(-v + root) / a, (-v - root) / a]
-        } else if v != 0.0 {
-            [d / v, f64::NAN]
-        } else {
+        // The smallest tau in (0, h] with v tau + a tau^2 / 2 = d, by tau = 2d / (v +- root),
+        // which does not cancel when a is tiny.
+        let disc = v * v + 2.0 * a * d;
+        if disc < 0.0 {
             continue;
-        };
+        }
+        let root = disc.sqrt();
+        let candidates = [2.0 * d / (v + root), 2.0 * d / (v - root)];
         for tau in candidates {
             if tau > 0.0 && tau <= h && first.is_none_or(|t| tau < t) {
                 first = Some(tau);

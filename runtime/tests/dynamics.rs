@@ -379,3 +379,95 @@ fn a_recorded_path_is_sampled_evenly_and_keeps_the_energy() {
         );
     }
 }
+
+#[test]
+fn grazing_turns_past_an_edge_are_caught_at_every_margin() {
+    // The pendulum turns at -pi - theta0, past the inside edge by `margin`: it has fallen in,
+    // however thin the excursion, at tight and loose tolerances.
+    let edge = -2.2;
+    let (surface, base) = half_ring((edge, 2.0));
+    for tol in [1e-10, 1e-6] {
+        for margin in [1e-8, 2e-8, 1e-7, 1e-6, 5e-6, 1e-4] {
+            let mut settings = base;
+            settings.rtol = tol;
+            settings.atol = tol;
+            let seed = Seed {
+                s: 1.0,
+                theta: -PI - edge + margin,
+            };
+            let t = run_trajectory(&surface, &Torus, seed, &settings);
+            assert_eq!(
+                t.ending,
+                Ending::FellIn,
+                "tol {tol:e}, margin {margin:e}: {t:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_start_just_past_the_inside_edge_falls_in_at_once() {
+    let (surface, settings) = half_ring((-1.0, 2.0));
+    let t = run_from(&surface, &Torus, [1.0, -1.0 - 1e-12, 0.0, 0.0], &settings);
+    assert_eq!(t.ending, Ending::FellIn);
+    assert_eq!(t.time, 0.0);
+}
+
+/// Torus geometry with a constant push towards the plane s = 0 and a slow fall in theta:
+/// s'' = -1, theta'' = -0.1, so a mass bounces on the plane like a ball on the floor.
+struct Push;
+
+impl SurfaceKernels for Push {
+    fn inputs(&self) -> &'static [&'static str] {
+        Torus.inputs()
+    }
+    fn position(&self, j: &[f64], s: f64, t: f64) -> Position {
+        Torus.position(j, s, t)
+    }
+    fn tangents(&self, j: &[f64], s: f64, t: f64) -> Tangents {
+        Torus.tangents(j, s, t)
+    }
+    fn metric(&self, j: &[f64], s: f64, t: f64) -> Metric {
+        Torus.metric(j, s, t)
+    }
+    fn normal(&self, j: &[f64], s: f64, t: f64) -> Normal {
+        Torus.normal(j, s, t)
+    }
+    fn accel(&self, _: &[f64], _: f64, _: f64, _: f64, _: f64) -> [f64; 2] {
+        [-1.0, -0.1]
+    }
+    fn energy(&self, j: &[f64], s: f64, t: f64, sd: f64, td: f64) -> f64 {
+        Torus.energy(j, s, t, sd, td)
+    }
+}
+
+#[test]
+fn a_mass_bouncing_on_the_plane_is_reflected_every_time() {
+    // From s0 at rest: theta = -0.05 t^2 reaches -1 at t = sqrt(20); each bounce takes
+    // 2 sqrt(2 s0), and s never exceeds s0 (the reflections are elastic in s).
+    let (surface, mut settings) = half_ring((-1.0, 2.0));
+    settings.max_reflections = 100_000;
+    for s0 in [1e-3f64, 0.05, 0.5] {
+        let (t, path) =
+            peristome_runtime::run_recorded(&surface, &Push, [s0, 0.0, 0.0, 0.0], &settings, 1e-3);
+        assert_eq!(t.ending, Ending::FellIn, "s0 = {s0}: {t:?}");
+        assert!(
+            (t.time - 20f64.sqrt()).abs() < 1e-8,
+            "s0 = {s0}: t = {}",
+            t.time
+        );
+        let bounces = (20f64.sqrt() / (2.0 * (2.0 * s0).sqrt()) + 0.5).floor() as u32;
+        assert!(
+            t.reflections.abs_diff(bounces) <= 1,
+            "s0 = {s0}: {} reflections, expected {bounces}",
+            t.reflections
+        );
+        for (time, y) in &path {
+            assert!(
+                y[0] >= -1e-8 && y[0] <= s0 + 1e-8,
+                "s0 = {s0}: s = {} at t = {time}",
+                y[0]
+            );
+        }
+    }
+}
