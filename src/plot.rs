@@ -52,24 +52,56 @@ trait Figure {
         DB::ErrorType: 'static;
 }
 
-/// Writes `<stem>.png` and `<stem>.svg`; returns their paths.
-fn render(stem: &Path, figure: &impl Figure) -> anyhow::Result<[PathBuf; 2]> {
+/// A hidden temporary path beside `path` with the same extension (the backends pick the
+/// format from it), for writing a figure whole before renaming it into place.
+fn partial(path: &Path) -> PathBuf {
+    let name = path
+        .file_name()
+        .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
+    path.with_file_name(format!(".partial-{name}"))
+}
+
+fn finish(temporary: &Path, path: &Path) -> anyhow::Result<()> {
+    std::fs::rename(temporary, path).map_err(|e| {
+        anyhow!(
+            "cannot move {} to {}: {e}",
+            temporary.display(),
+            path.display()
+        )
+    })
+}
+
+/// Draws `figure` at `size` into `<stem>.png` and `<stem>.svg`, each written whole (to a
+/// temporary file, then renamed) or not at all; returns their paths.
+fn render_sized(
+    stem: &Path,
+    size: (u32, u32),
+    figure: &impl Figure,
+) -> anyhow::Result<[PathBuf; 2]> {
     register_font();
     let png = stem.with_extension("png");
     let svg = stem.with_extension("svg");
+    let (png_part, svg_part) = (partial(&png), partial(&svg));
     {
-        let root = BitMapBackend::new(&png, SIZE).into_drawing_area();
+        let root = BitMapBackend::new(&png_part, size).into_drawing_area();
         figure.draw(&root)?;
         root.present()
             .map_err(|e| anyhow!("cannot write {}: {e}", png.display()))?;
     }
+    finish(&png_part, &png)?;
     {
-        let root = SVGBackend::new(&svg, SIZE).into_drawing_area();
+        let root = SVGBackend::new(&svg_part, size).into_drawing_area();
         figure.draw(&root)?;
         root.present()
             .map_err(|e| anyhow!("cannot write {}: {e}", svg.display()))?;
     }
+    finish(&svg_part, &svg)?;
     Ok([png, svg])
+}
+
+/// [`render_sized`] at the standard size.
+fn render(stem: &Path, figure: &impl Figure) -> anyhow::Result<[PathBuf; 2]> {
+    render_sized(stem, SIZE, figure)
 }
 
 fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -428,27 +460,11 @@ pub fn panel_grid(
     (rows, columns): (usize, usize),
     panels: &[Panel],
 ) -> anyhow::Result<[PathBuf; 2]> {
-    register_font();
     let figure = PanelGrid {
         title,
         rows,
         columns,
         panels,
     };
-    let png = stem.with_extension("png");
-    let svg = stem.with_extension("svg");
-    let size = (1500, 1200);
-    {
-        let root = BitMapBackend::new(&png, size).into_drawing_area();
-        figure.draw(&root)?;
-        root.present()
-            .map_err(|e| anyhow!("cannot write {}: {e}", png.display()))?;
-    }
-    {
-        let root = SVGBackend::new(&svg, size).into_drawing_area();
-        figure.draw(&root)?;
-        root.present()
-            .map_err(|e| anyhow!("cannot write {}: {e}", svg.display()))?;
-    }
-    Ok([png, svg])
+    render_sized(stem, (1500, 1200), &figure)
 }
