@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Once;
 
 use anyhow::anyhow;
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
@@ -122,6 +123,24 @@ fn failed<E: std::fmt::Display>(e: E) -> anyhow::Error {
     anyhow!("drawing failed: {e}")
 }
 
+/// The legend of a chart's labelled series, on a white box at the top right.
+fn legend<'a, DB: DrawingBackend + 'a>(
+    chart: &mut ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    size: u32,
+) -> anyhow::Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font(("sans-serif", size))
+        .draw()
+        .map_err(failed)?;
+    Ok(())
+}
+
 /// The chart frame shared by the figures: title, axes, labels.
 fn frame<'a, DB: DrawingBackend>(
     area: &'a DrawingArea<DB, Shift>,
@@ -179,13 +198,7 @@ impl Figure for CategoryMap<'_> {
                 .label(format!("{} ({})", c.name, c.points.len()))
                 .legend(move |(x, y)| Circle::new((x + 8, y), 5, colour.filled()));
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 16))
-            .draw()
-            .map_err(failed)?;
+        legend(&mut chart, 16)?;
         Ok(())
     }
 }
@@ -253,13 +266,7 @@ impl Figure for ValueMap<'_> {
                 .map_err(failed)?
                 .label(name)
                 .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLACK.stroke_width(3)));
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .label_font(("sans-serif", 16))
-                .draw()
-                .map_err(failed)?;
+            legend(&mut chart, 16)?;
         }
         let mut scale = ChartBuilder::on(&bar)
             .margin_top(60)
@@ -361,13 +368,7 @@ impl Figure for LinePlot<'_> {
                 });
         }
         if self.series.len() > 1 {
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK)
-                .label_font(("sans-serif", 16))
-                .draw()
-                .map_err(failed)?;
+            legend(&mut chart, 16)?;
         }
         Ok(())
     }
@@ -441,13 +442,7 @@ impl Figure for PanelGrid<'_> {
                         PathElement::new([(x, y), (x + 14, y)], colour.stroke_width(2))
                     });
             }
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.8))
-                .border_style(BLACK)
-                .label_font(("sans-serif", 10))
-                .draw()
-                .map_err(failed)?;
+            legend(&mut chart, 10)?;
         }
         Ok(())
     }
