@@ -55,3 +55,53 @@ fn the_energy_command_writes_every_panel_and_gain() {
     assert!(image.width() >= 1000);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn flaring_widens_the_rim_monotonically() {
+    // W2/W1 against the flaring scale beta on every category preset: never decreasing.
+    use peristome::kernels::Peristome;
+    use peristome_runtime::{measures, ModelConfig, Surface, SurfaceKernels};
+    for (name, path, text) in peristome::presets::ALL {
+        let mut last = 0.0;
+        for k in 0..=10 {
+            let beta = 0.2 * k as f64;
+            let mut config = ModelConfig::parse(text, path).unwrap();
+            config.flaring.scale = beta;
+            let surface = Surface::new(config, path, Peristome.inputs()).unwrap();
+            let w = measures(&surface, &Peristome, 129).flaring;
+            assert!(
+                w >= last - 1e-12,
+                "{name}: W2/W1 fell from {last} to {w} at beta = {beta}"
+            );
+            last = w;
+        }
+    }
+}
+
+#[test]
+fn on_the_example_cheap_gain_exponents_fall_and_steep_ones_rise() {
+    // The reference: with beta_c = 1 and beta_g < 1, dE falls with flaring. And with a steep
+    // gain exponent against a flat cost (2.5, 0.2), more capture area always pays.
+    let out = assert_cmd::Command::cargo_bin("peristome")
+        .unwrap()
+        .args([
+            "energy", "--to", "2", "--steps", "5", "--delta", "0.1", "--json",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let verdicts: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    for v in verdicts.as_array().unwrap() {
+        let (bg, bc) = (v["beta_g"].as_f64().unwrap(), v["beta_c"].as_f64().unwrap());
+        if (bg, bc) == (0.2, 1.0) {
+            assert_eq!(v["shape"], "falls", "{v}");
+        }
+        if (bg, bc) == (2.5, 0.2) {
+            assert_eq!(v["shape"], "rises", "{v}");
+        }
+    }
+}
