@@ -105,3 +105,35 @@ fn on_the_example_cheap_gain_exponents_fall_and_steep_ones_rise() {
         }
     }
 }
+
+#[test]
+fn the_ribs_study_covers_three_families_and_draws_them() {
+    let dir = std::env::temp_dir().join(format!("peristome-ribs-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let out = assert_cmd::Command::cargo_bin("peristome")
+        .unwrap()
+        .args([
+            "ribs", "--to", "0.01", "--steps", "2", "--delta", "0.2", "--json", "--out",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let steps: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let steps = steps.as_array().unwrap();
+    assert_eq!(steps.len(), 3 * 2);
+    // At eps = 0 the three families are the same smooth surface; ribs add area.
+    let area = |s: &serde_json::Value| s["row"]["surface_area"].as_f64().unwrap();
+    for family in steps.chunks(2) {
+        assert!((area(&family[0]) - area(&steps[0])).abs() < 1e-9);
+        assert!(area(&family[1]) > area(&family[0]));
+    }
+    let csv = std::fs::read_to_string(dir.join("ribs.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 6);
+    assert!(image::open(dir.join("ribs.png")).is_ok());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -9,6 +9,7 @@ mod input;
 mod merge;
 mod prey;
 mod probe;
+mod ribs;
 mod stability;
 mod surface;
 mod sweep;
@@ -55,6 +56,14 @@ pub enum Command {
     ///     && peristome energy --sweep flaring/ --out energy/
     #[command(verbatim_doc_comment)]
     Energy(energy::Args),
+    /// The ribs and teeth study: fall-in fraction, A(eps) and dE against the rib height for
+    /// sinusoidal ridges (m = 1), ridges (m = 4) and teeth (m = 40), seeding the valleys.
+    ///
+    /// Examples:
+    ///   peristome ribs --to 0.02 --steps 6 --out ribs/
+    ///   peristome ribs flared --wavenumber 60 --json
+    #[command(verbatim_doc_comment)]
+    Ribs(ribs::Args),
     /// Join the folders of `capture --shard K/N` runs into the result of one whole run.
     ///
     /// Examples:
@@ -126,6 +135,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Surface(args) => surface::run(&args, cli.quiet),
         Command::Merge(args) => merge::run(&args),
         Command::Energy(args) => energy::run(&args, cli.quiet),
+        Command::Ribs(args) => ribs::run(&args, cli.quiet),
         Command::Stability(args) => stability::run(&args),
         Command::Trajectory(args) => trajectory::run(&args),
         Command::Sweep(args) => sweep::run(&args, cli.quiet),

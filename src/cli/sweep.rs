@@ -8,8 +8,9 @@ use std::path::PathBuf;
 use peristome::kernels::Peristome;
 use peristome::plot::{line_plot, Labels};
 use peristome_runtime::{
-    area, check_metric, measures, run_trajectories, seed_surface, stable_area, summarise, Capture,
-    Outcome, Ribs, Surface, SurfaceKernels, AREA_PANELS, DEFAULT_SEED_LIMIT,
+    area, area_converged, check_metric, measures, run_trajectories, seed_surface, stable_area,
+    summarise, Capture, Outcome, Ribs, Surface, SurfaceKernels, AREA_MAX_PANELS, AREA_PANELS,
+    DEFAULT_SEED_LIMIT,
 };
 use serde::{Deserialize, Serialize};
 
@@ -124,6 +125,7 @@ pub fn compute_step(
     // The stable share of the surface itself (ribbed if it has ribs), at equal panels.
     let stable = stable_area(&surface, &kernels, mu, AREA_PANELS);
     let whole = area(&surface, &kernels, AREA_PANELS);
+    let surface_area = area_converged(&surface, &kernels, 1e-7, AREA_MAX_PANELS);
     let counts = capture.counts;
     let row = Row {
         value,
@@ -131,6 +133,7 @@ pub fn compute_step(
         relative_width_w2_l: m.relative_width,
         area: capture.area.value,
         area_in: capture.area_in.value,
+        surface_area: surface_area.value,
         seeds: counts.total(),
         percent_in: counts.percent(Outcome::In),
         percent_out: counts.percent(Outcome::Out),
@@ -167,8 +170,11 @@ pub struct Row {
     pub value: f64,
     pub flaring_w2_w1: f64,
     pub relative_width_w2_l: f64,
+    /// A of the smooth surface (the area A_in is measured on), and A_in.
     pub area: f64,
     pub area_in: f64,
+    /// The area of the surface itself, ribs included.
+    pub surface_area: f64,
     pub seeds: usize,
     pub percent_in: f64,
     pub percent_out: f64,
@@ -252,16 +258,17 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     };
     if let Some(dir) = &args.out {
         let dir = out_dir(dir)?;
-        let mut csv = String::from("value,w2_w1,w2_l,area,area_in,seeds,percent_in,percent_out,percent_retained,percent_failed,mu,stable_fraction\n");
+        let mut csv = String::from("value,w2_w1,w2_l,area,area_in,surface_area,seeds,percent_in,percent_out,percent_retained,percent_failed,mu,stable_fraction\n");
         for r in &rows {
             writeln!(
                 csv,
-                "{:?},{:?},{:?},{:?},{:?},{},{:?},{:?},{:?},{:?},{:?},{:?}",
+                "{:?},{:?},{:?},{:?},{:?},{:?},{},{:?},{:?},{:?},{:?},{:?},{:?}",
                 r.value,
                 r.flaring_w2_w1,
                 r.relative_width_w2_l,
                 r.area,
                 r.area_in,
+                r.surface_area,
                 r.seeds,
                 r.percent_in,
                 r.percent_out,
