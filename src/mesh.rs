@@ -94,6 +94,14 @@ impl Mesh {
         }
     }
 
+    /// The values of the field `name`, one per vertex.
+    pub fn field(&self, name: &str) -> Option<&[f64]> {
+        self.fields
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, v)| v.as_slice())
+    }
+
     /// Adds a field with one value per vertex of the right half (mirrored to the left half).
     pub fn add_half_field(&mut self, name: &str, right_half: &[f64]) {
         assert_eq!(
@@ -110,7 +118,7 @@ impl Mesh {
     /// field `name` (grey when there is no such field); faces 1-based.
     pub fn to_obj(&self, name: &str, lo: f64, hi: f64) -> String {
         let mut out = format!("# peristome surface mesh (both halves), coloured by {name}\n");
-        let field = self.fields.iter().find(|(n, _)| n == name).map(|(_, v)| v);
+        let field = self.field(name);
         for (k, [x, y, z]) in self.points.iter().enumerate() {
             let [r, g, b] = field.map_or([0.7; 3], |v| colour(v[k], lo, hi));
             let _ = writeln!(out, "v {x} {y} {z} {r:.4} {g:.4} {b:.4}");

@@ -9,7 +9,7 @@
 
 use std::f64::consts::FRAC_PI_2;
 
-use crate::config::{ConfigError, ModelConfig, PARAMETER_NAMES};
+use crate::config::{ConfigError, ModelConfig};
 use crate::spline::Spline;
 
 /// Points per spline piece at which the between-knot checks sample.
@@ -151,7 +151,6 @@ pub fn validate(config: &ModelConfig, text: &str, file: &str) -> Result<Vec<Stri
             ));
         }
     }
-    let _ = PARAMETER_NAMES;
     // Base curve: valid, and never stalling (alpha > 0).
     let curve = config.base_curve(file).map_err(|e| match e {
         ConfigError::BaseCurve { key, reason, .. } => {

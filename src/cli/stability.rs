@@ -5,10 +5,9 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use peristome::kernels::Peristome;
+use peristome::mesh::Mesh;
 use peristome::plot::{value_map, Labels};
-use peristome_runtime::{
-    area_converged, stable_area, SurfaceKernels, AREA_MAX_PANELS, AREA_PANELS,
-};
+use peristome_runtime::{area_converged, stable_area, AREA_MAX_PANELS, AREA_PANELS};
 use serde::Serialize;
 
 use super::input::{load, out_dir, write_atomically};
@@ -62,21 +61,20 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let kernels = Peristome;
     let a = area_converged(&surface, &kernels, 1e-9, AREA_MAX_PANELS);
     let stable = stable_area(&surface, &kernels, mu, AREA_PANELS);
-    let (s1, sn) = (surface.s1(), surface.sn());
-    let mut jets = vec![0.0; surface.len()];
-    // (s, theta, x, y, z, F/N)
-    let mut grid = Vec::with_capacity(n_s * n_theta);
-    for i in 0..n_s {
-        let s = s1 + (sn - s1) * i as f64 / (n_s - 1) as f64;
-        surface.fill(s, &mut jets);
-        let (t1, t2) = (surface.splines[5].value(s), surface.splines[6].value(s));
-        for j in 0..n_theta {
-            let theta = t1 + (t2 - t1) * j as f64 / (n_theta - 1) as f64;
-            let p = kernels.position(&jets, s, theta).cartesian;
-            let f = kernels.normal(&jets, s, theta).friction;
-            grid.push((s, theta, p, f));
-        }
-    }
+    // The mesh's grid of the right half: (s, theta, x y z, F/N).
+    let mesh = Mesh::new(&surface, &kernels, n_s, n_theta, mu);
+    let half = mesh.points.len() / 2;
+    let friction = mesh.field("friction_ratio").expect("every mesh has F/N");
+    let grid: Vec<(f64, f64, [f64; 3], f64)> = (0..half)
+        .map(|k| {
+            (
+                mesh.coordinates[k].0,
+                mesh.coordinates[k].1,
+                mesh.points[k],
+                friction[k],
+            )
+        })
+        .collect();
     let grid_stable = grid.iter().filter(|g| g.3 < mu).count();
     let mut files = Vec::new();
     if let Some(dir) = &args.out {
@@ -111,9 +109,11 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             .map(|p| p.display().to_string()),
         );
         // Seen from above, both halves.
-        let top: Vec<(f64, f64, f64)> = grid
+        let top: Vec<(f64, f64, f64)> = mesh
+            .points
             .iter()
-            .flat_map(|(_, _, [x, y, _], f)| [(*x, *y, *f), (-*x, *y, *f)])
+            .zip(friction)
+            .map(|([x, y, _], f)| (*x, *y, *f))
             .collect();
         let labels = Labels {
             title: &title,
