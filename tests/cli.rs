@@ -510,3 +510,62 @@ fn prey_prints_the_headline_figures_and_draws_the_panels() {
         .contains("rho tan(alpha) <= 1"));
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn reproduce_writes_every_figure_with_a_caption_and_an_index() {
+    let dir = scratch("reproduce");
+    let out = peristome()
+        .args([
+            "reproduce",
+            "--flaring-steps",
+            "3",
+            "--ribs-steps",
+            "2",
+            "--delta",
+            "0.15",
+            "--out",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let md = std::fs::read_to_string(dir.join("index.md")).unwrap();
+    // Every image the index shows exists and is a picture; every data link is a file.
+    let images: Vec<&str> = md
+        .split("](")
+        .skip(1)
+        .filter_map(|rest| rest.split(')').next())
+        .collect();
+    let pngs: Vec<&&str> = images.iter().filter(|p| p.ends_with(".png")).collect();
+    assert_eq!(pngs.len(), 6, "{md}");
+    for link in &images {
+        let path = dir.join(link);
+        assert!(path.is_file(), "{link} is linked but missing");
+        if link.ends_with(".png") {
+            check_png(&path);
+        }
+    }
+    // The captions carry this run's numbers: the three-step flaring sweep's first and last
+    // W2/W1, and the energy verdict of all nine panels.
+    let rows: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("flaring/sweep.json")).unwrap())
+            .unwrap();
+    let rows = rows.as_array().unwrap();
+    assert_eq!(rows.len(), 3);
+    for row in [&rows[0], &rows[2]] {
+        let w = format!("{:.3}", row["flaring_w2_w1"].as_f64().unwrap());
+        assert!(md.contains(&w), "caption lacks W2/W1 = {w}");
+    }
+    assert_eq!(md.matches("(beta_g = ").count(), 9);
+    assert!(md.contains("rho*(pi/4) = 0.5412"));
+    assert!(md.contains("17.16% at alpha = pi/4"));
+    let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    assert_eq!(html.matches("<figure ").count(), 6);
+    assert_eq!(html.matches("<figcaption>").count(), 6);
+    assert!(!html.contains("rho tan(alpha) <= 1"), "caption not escaped");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

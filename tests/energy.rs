@@ -28,6 +28,42 @@ fn shapes_are_classified() {
 }
 
 #[test]
+fn trends_see_through_seed_jitter() {
+    let xs: Vec<f64> = (0..=20).map(|i| 1.6 + 0.08 * i as f64).collect();
+    // A rise with a one-seed wobble: the strict shape turns, the trend rises.
+    let wobble = |i: usize| if i % 4 == 1 { 0.012 } else { 0.0 };
+    let rising: Vec<f64> = xs
+        .iter()
+        .enumerate()
+        .map(|(i, x)| 0.1 * x + wobble(i))
+        .collect();
+    assert_eq!(Shape::of(&rising), Shape::Mixed);
+    assert_eq!(Shape::trend(&xs, &rising), Shape::Rises);
+    let falling: Vec<f64> = rising.iter().map(|y| -y).collect();
+    assert_eq!(Shape::trend(&xs, &falling), Shape::Falls);
+    // A hump and a dip well inside the range, with the same wobble.
+    let hump: Vec<f64> = xs
+        .iter()
+        .enumerate()
+        .map(|(i, x)| -(x - 2.4) * (x - 2.4) + wobble(i))
+        .collect();
+    assert_eq!(Shape::trend(&xs, &hump), Shape::InteriorMaximum);
+    let dip: Vec<f64> = hump.iter().map(|y| -y).collect();
+    assert_eq!(Shape::trend(&xs, &dip), Shape::InteriorMinimum);
+    // A convex rise whose vertex lies left of the range only rises.
+    let convex: Vec<f64> = xs.iter().map(|x| (x - 1.0) * (x - 1.0)).collect();
+    assert_eq!(Shape::trend(&xs, &convex), Shape::Rises);
+    // The order of the points does not matter; two points give the line's sign.
+    let mut rev_x = xs.clone();
+    rev_x.reverse();
+    let mut rev_y = hump.clone();
+    rev_y.reverse();
+    assert_eq!(Shape::trend(&rev_x, &rev_y), Shape::InteriorMaximum);
+    assert_eq!(Shape::trend(&[0.0, 1.0], &[2.0, 1.0]), Shape::Falls);
+    assert_eq!(Shape::trend(&[0.0, 1.0], &[1.0, 1.0]), Shape::Flat);
+}
+
+#[test]
 fn the_energy_command_writes_every_panel_and_gain() {
     let dir = std::env::temp_dir().join(format!("peristome-energy-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);

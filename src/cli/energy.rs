@@ -40,16 +40,19 @@ pub struct Args {
     pub json: bool,
 }
 
-/// The shape of dE against W2/W1 for one panel and gain.
+/// The shape of dE against W2/W1 for one panel and gain: `shape` is the trend (a least-squares
+/// quadratic), `strict_shape` follows every step, seed jitter included.
 #[derive(Debug, Serialize)]
-struct Verdict {
-    beta_g: f64,
-    beta_c: f64,
-    c_g: f64,
-    shape: Shape,
+pub struct Verdict {
+    pub beta_g: f64,
+    pub beta_c: f64,
+    pub c_g: f64,
+    pub shape: Shape,
+    pub strict_shape: Shape,
 }
 
-pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
+/// Runs the study (or reads it), writes the outputs and returns the verdicts.
+pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Verdict>> {
     let start = std::time::Instant::now();
     let rows: Vec<Row> = match &args.sweep {
         Some(dir) => {
@@ -111,12 +114,13 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
                         r.value, r.flaring_w2_w1, r.area, r.area_in
                     )?;
                 }
-                let values: Vec<f64> = points.iter().map(|p| p.1).collect();
+                let (xs, ys): (Vec<f64>, Vec<f64>) = points.iter().copied().unzip();
                 verdicts.push(Verdict {
                     beta_g,
                     beta_c,
                     c_g,
-                    shape: Shape::of(&values),
+                    shape: Shape::trend(&xs, &ys),
+                    strict_shape: Shape::of(&ys),
                 });
                 series.push((format!("c_g = {c_g}"), points));
             }
@@ -155,7 +159,18 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         for chunk in verdicts.chunks(GAINS.len()) {
             let shapes: Vec<String> = chunk
                 .iter()
-                .map(|v| format!("{}: {}", v.c_g, v.shape.describe()))
+                .map(|v| {
+                    if v.shape == v.strict_shape {
+                        format!("{}: {}", v.c_g, v.shape.describe())
+                    } else {
+                        format!(
+                            "{}: {} (step by step: {})",
+                            v.c_g,
+                            v.shape.describe(),
+                            v.strict_shape.describe()
+                        )
+                    }
+                })
                 .collect();
             println!(
                 "  beta_g = {:<3} beta_c = {:<3}  {}",
@@ -165,5 +180,5 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
             );
         }
     }
-    Ok(())
+    Ok(verdicts)
 }

@@ -9,6 +9,7 @@ mod input;
 mod merge;
 mod prey;
 mod probe;
+mod reproduce;
 mod ribs;
 mod stability;
 mod surface;
@@ -64,6 +65,14 @@ pub enum Command {
     ///   peristome ribs flared --wavenumber 60 --json
     #[command(verbatim_doc_comment)]
     Ribs(ribs::Args),
+    /// Regenerate every figure of the studies (flaring, energetics, ribs and teeth, prey) into
+    /// one folder with an index page (index.md and index.html) of figures and captions.
+    ///
+    /// Examples:
+    ///   peristome reproduce                           # into figures/, about 15 s
+    ///   peristome reproduce flared --out flared-figures/ --delta 0.03
+    #[command(verbatim_doc_comment)]
+    Reproduce(reproduce::Args),
     /// Join the folders of `capture --shard K/N` runs into the result of one whole run.
     ///
     /// Examples:
@@ -133,12 +142,13 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
     match cli.command {
         Command::Capture(args) => capture::run(&args, cli.quiet),
         Command::Surface(args) => surface::run(&args, cli.quiet),
+        Command::Reproduce(args) => reproduce::run(&args, cli.quiet),
         Command::Merge(args) => merge::run(&args),
-        Command::Energy(args) => energy::run(&args, cli.quiet),
-        Command::Ribs(args) => ribs::run(&args, cli.quiet),
+        Command::Energy(args) => energy::run(&args, cli.quiet).map(drop),
+        Command::Ribs(args) => ribs::run(&args, cli.quiet).map(drop),
         Command::Stability(args) => stability::run(&args),
         Command::Trajectory(args) => trajectory::run(&args),
-        Command::Sweep(args) => sweep::run(&args, cli.quiet),
+        Command::Sweep(args) => sweep::run(&args, cli.quiet).map(drop),
         Command::Verify(args) => verify::run(&args),
         Command::Prey(args) => prey::run(&args),
         Command::Codegen(args) => codegen::run(&args),

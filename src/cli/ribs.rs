@@ -43,14 +43,16 @@ pub struct Args {
     pub json: bool,
 }
 
+/// One rib height of one family.
 #[derive(Debug, Serialize)]
-struct Step {
-    family: &'static str,
-    sharpness: u32,
-    row: Row,
+pub struct Step {
+    pub family: &'static str,
+    pub sharpness: u32,
+    pub row: Row,
 }
 
-pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
+/// Runs the study, writes the outputs and returns the steps.
+pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Step>> {
     anyhow::ensure!(
         (2..=100).contains(&args.steps),
         "--steps must be between 2 and 100"
@@ -182,5 +184,5 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
             );
         }
     }
-    Ok(())
+    Ok(steps)
 }

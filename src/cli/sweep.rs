@@ -149,7 +149,8 @@ pub fn compute_step(
 }
 
 /// The file in --out where finished steps are appended (and synced) as they finish.
-const CHECKPOINT: &str = "sweep.checkpoint.jsonl";
+/// The file of finished steps in the --out folder.
+pub const CHECKPOINT: &str = "sweep.checkpoint.jsonl";
 
 /// What identifies a sweep: a checkpoint resumes only the run it came from.
 #[derive(Debug, PartialEq, Serialize, Deserialize)]
@@ -184,7 +185,8 @@ pub struct Row {
     pub stable_fraction: f64,
 }
 
-pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
+/// Runs the sweep, writes the outputs and returns the rows.
+pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Row>> {
     let loaded = load(args.config.as_deref())?;
     anyhow::ensure!(
         (1..=1000).contains(&args.steps),
@@ -330,7 +332,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
             );
         }
     }
-    Ok(())
+    Ok(rows)
 }
 
 /// Finished steps, appended one JSON line each and synced, after a first line that identifies

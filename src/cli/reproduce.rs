@@ -1,0 +1,459 @@
+//! `peristome reproduce`: every figure of the studies (flaring, its energetics, ribs and teeth,
+//! finite-sized prey) regenerated into one folder, with an index page (Markdown and HTML) that
+//! shows each figure with a caption written from the numbers of this run.
+
+use std::f64::consts::FRAC_PI_4;
+use std::fmt::Write as _;
+use std::path::PathBuf;
+use std::time::Instant;
+
+use peristome::energy::{Shape, BETAS, GAINS};
+use peristome::prey::{gain, rho_star, Prey};
+
+use super::energy::Verdict;
+use super::input::{load, out_dir, write_atomically};
+use super::ribs::{Step, FAMILIES};
+use super::sweep::{Param, Row};
+use super::{energy, prey, ribs, sweep};
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Model config (TOML) or a preset name; default: the embedded presets/example.toml.
+    pub config: Option<PathBuf>,
+    /// The folder for the figures, their data and index.md / index.html.
+    #[arg(long, default_value = "figures")]
+    pub out: PathBuf,
+    /// Largest flaring scale beta.
+    #[arg(long, default_value_t = 2.0)]
+    pub flaring_to: f64,
+    /// Number of flaring values, 0 included.
+    #[arg(long, default_value_t = 21)]
+    pub flaring_steps: usize,
+    /// Largest rib height.
+    #[arg(long, default_value_t = 0.02)]
+    pub ribs_to: f64,
+    /// Number of rib heights, 0 included.
+    #[arg(long, default_value_t = 6)]
+    pub ribs_steps: usize,
+    /// Rib wavenumber (per unit arc length of the base curve).
+    #[arg(long, default_value_t = 40.0)]
+    pub wavenumber: f64,
+    /// Seed spacing of every capture.
+    #[arg(long, default_value_t = 0.05)]
+    pub delta: f64,
+    /// Friction coefficient for the stable fraction; default: the config's `friction`.
+    #[arg(long)]
+    pub mu: Option<f64>,
+    /// Friction coefficient of the prey report (prey/prey.json).
+    #[arg(long, default_value_t = 0.1)]
+    pub prey_mu: f64,
+}
+
+/// One figure of the index: its image (PNG, with an SVG beside it), caption and data files,
+/// paths relative to the index.
+struct Figure {
+    title: String,
+    image: String,
+    caption: String,
+    data: Vec<String>,
+}
+
+pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
+    let dir = out_dir(&args.out)?;
+    let loaded = load(args.config.as_deref())?;
+    let mut figures = Vec::new();
+    let mut timings = Vec::new();
+
+    let started = Instant::now();
+    println!("== flaring study ==");
+    let flaring_dir = dir.join("flaring");
+    let rows = sweep::run(
+        &sweep::Args {
+            config: args.config.clone(),
+            param: Param::Flaring,
+            from: 0.0,
+            to: args.flaring_to,
+            steps: args.flaring_steps,
+            delta: args.delta,
+            mu: args.mu,
+            wavenumber: args.wavenumber,
+            sharpness: 4,
+            out: Some(flaring_dir.clone()),
+            json: false,
+            // A run cut short left its finished steps here: continue from them.
+            resume: flaring_dir.join(sweep::CHECKPOINT).exists(),
+        },
+        quiet,
+    )?;
+    figures.push(flaring_figure(&rows, args));
+    timings.push(("flaring study", started.elapsed().as_secs_f64()));
+
+    let started = Instant::now();
+    println!("\n== energetics of flaring ==");
+    let verdicts = energy::run(
+        &energy::Args {
+            config: None,
+            sweep: Some(flaring_dir),
+            to: args.flaring_to,
+            steps: args.flaring_steps,
+            delta: args.delta,
+            out: Some(dir.join("energy")),
+            json: false,
+        },
+        quiet,
+    )?;
+    figures.push(energy_figure(&verdicts, &rows));
+    timings.push(("energetics", started.elapsed().as_secs_f64()));
+
+    let started = Instant::now();
+    println!("\n== ribs and teeth ==");
+    let steps = ribs::run(
+        &ribs::Args {
+            config: args.config.clone(),
+            to: args.ribs_to,
+            steps: args.ribs_steps,
+            wavenumber: args.wavenumber,
+            delta: args.delta,
+            out: Some(dir.join("ribs")),
+            json: false,
+        },
+        quiet,
+    )?;
+    figures.push(ribs_figure(&steps, args));
+    timings.push(("ribs and teeth", started.elapsed().as_secs_f64()));
+
+    let started = Instant::now();
+    println!("\n== finite-sized prey ==");
+    prey::run(&prey::Args {
+        alpha: FRAC_PI_4,
+        rho: None,
+        mu: args.prey_mu,
+        out: Some(dir.join("prey")),
+        json: false,
+    })?;
+    figures.extend(prey_figures()?);
+    timings.push(("finite-sized prey", started.elapsed().as_secs_f64()));
+
+    let header = Header {
+        model: loaded.file.clone(),
+        hash: loaded.model_hash(),
+        timings,
+    };
+    for figure in &figures {
+        anyhow::ensure!(
+            dir.join(&figure.image).is_file(),
+            "internal error: the figure {} was not written",
+            figure.image
+        );
+    }
+    write_atomically(
+        &dir.join("index.md"),
+        markdown(&header, &figures).as_bytes(),
+    )?;
+    write_atomically(&dir.join("index.html"), html(&header, &figures).as_bytes())?;
+    println!(
+        "\n{} figures with captions: {} and {}",
+        figures.len(),
+        dir.join("index.md").display(),
+        dir.join("index.html").display()
+    );
+    Ok(())
+}
+
+/// What the index says about the run as a whole.
+struct Header {
+    model: String,
+    hash: String,
+    timings: Vec<(&'static str, f64)>,
+}
+
+fn first_last<T>(items: &[T]) -> (&T, &T) {
+    (&items[0], &items[items.len() - 1])
+}
+
+fn flaring_figure(rows: &[Row], args: &Args) -> Figure {
+    let (a, b) = first_last(rows);
+    Figure {
+        title: "Flaring: capture and stability against the flaring scale".into(),
+        image: "flaring/sweep.png".into(),
+        caption: format!(
+            "The flaring scale beta (f -> beta f, SI 1A; the main text's Fig. 3) from 0 to {} in \
+             {} steps, seeds every delta = {}. W2/W1 goes from {:.3} to {:.3} and the area A from \
+             {:.4} to {:.4}. Fall-in: {:.2}% -> {:.2}% of the seeds; fall-out: {:.2}% -> {:.2}%; \
+             retained {:.2}% -> {:.2}%. Stable at rest (mu = {}): {:.2}% -> {:.2}% of the area.",
+            args.flaring_to,
+            rows.len(),
+            args.delta,
+            a.flaring_w2_w1,
+            b.flaring_w2_w1,
+            a.area,
+            b.area,
+            a.percent_in,
+            b.percent_in,
+            a.percent_out,
+            b.percent_out,
+            a.percent_retained,
+            b.percent_retained,
+            a.mu,
+            100.0 * a.stable_fraction,
+            100.0 * b.stable_fraction,
+        ),
+        data: vec!["flaring/sweep.csv".into(), "flaring/sweep.json".into()],
+    }
+}
+
+/// What the reference reports for a panel, as a test of our shapes, or None where it says
+/// nothing specific.
+fn reference_expectation(beta_g: f64, beta_c: f64) -> Option<(&'static str, &'static [Shape])> {
+    match (beta_g, beta_c) {
+        (0.2, 1.0) => Some(("falls", &[Shape::Falls])),
+        (1.0, 1.0) => Some((
+            "has an interior maximum for most c_g",
+            &[Shape::InteriorMaximum],
+        )),
+        (2.5, 1.0) => Some(("falls first, then rises sharply", &[Shape::InteriorMinimum])),
+        (_, 0.2) => Some(("rises for almost every c_g", &[Shape::Rises])),
+        (_, 2.5) => Some(("falls", &[Shape::Falls])),
+        _ => None,
+    }
+}
+
+fn energy_figure(verdicts: &[Verdict], rows: &[Row]) -> Figure {
+    let (a, b) = first_last(rows);
+    let mut caption = format!(
+        "Net energy dE = c_g A_in^beta_g - A^beta_c (SI eq. 18, c_c = 1) against W2/W1 from \
+         {:.3} to {:.3}, for beta_g, beta_c in {{{}}} (the layout of the reference's Fig. S5) and \
+         c_g from {} to {}. Each panel's trend (a least-squares quadratic unless every step \
+         rises or falls; A_in is counted from about a thousand seeds and jitters by a seed or \
+         two), with what the reference says of it:",
+        a.flaring_w2_w1,
+        b.flaring_w2_w1,
+        BETAS.map(|b| b.to_string()).join(", "),
+        GAINS[0],
+        GAINS[GAINS.len() - 1],
+    );
+    for &beta_g in &BETAS {
+        for &beta_c in &BETAS {
+            let panel: Vec<&Verdict> = verdicts
+                .iter()
+                .filter(|v| v.beta_g == beta_g && v.beta_c == beta_c)
+                .collect();
+            let shapes = describe_gains(&panel);
+            write!(caption, " (beta_g = {beta_g}, beta_c = {beta_c}): {shapes}").expect("string");
+            if let Some((said, expected)) = reference_expectation(beta_g, beta_c) {
+                let agree = panel.iter().filter(|v| expected.contains(&v.shape)).count();
+                write!(
+                    caption,
+                    "; the reference: {said} (here {agree} of {} gains)",
+                    panel.len()
+                )
+                .expect("string");
+            }
+            caption.push('.');
+        }
+    }
+    Figure {
+        title: "Energetics of flaring: dE against W2/W1 (Fig. S5 layout)".into(),
+        image: "energy/energy.png".into(),
+        caption,
+        data: vec!["energy/energy.csv".into(), "energy/energy.json".into()],
+    }
+}
+
+/// "falls for every c_g", or the gains grouped by shape.
+fn describe_gains(panel: &[&Verdict]) -> String {
+    let mut groups: Vec<(Shape, Vec<f64>)> = Vec::new();
+    for v in panel {
+        match groups.iter_mut().find(|(s, _)| *s == v.shape) {
+            Some((_, gains)) => gains.push(v.c_g),
+            None => groups.push((v.shape, vec![v.c_g])),
+        }
+    }
+    if let [(shape, _)] = groups.as_slice() {
+        return format!("{} for every c_g", shape.describe());
+    }
+    groups
+        .iter()
+        .map(|(shape, gains)| {
+            let gains: Vec<String> = gains.iter().map(f64::to_string).collect();
+            format!("{} for c_g = {}", shape.describe(), gains.join(", "))
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+fn ribs_figure(steps: &[Step], args: &Args) -> Figure {
+    let mut caption = format!(
+        "Ribs and teeth (SI 1A and 2C; the main text's Fig. 5): the rib height eps from 0 to {} \
+         in {} steps at wavenumber {}, seeds only on the cross-sections omega lambda(s) = (2n + \
+         1) pi / 2 (SI 2A; these are the valleys of cos^m for even m, and the flanks, where the \
+         ribs add nothing to the radius, for m = 1). Left: fall-in fraction; middle: the area \
+         A(eps) of the ribbed surface; right: dE = 1.5 A_in - A(eps), where A_in is the fall-in \
+         fraction times the smooth surface's area (SI 2C).",
+        args.ribs_to, args.ribs_steps, args.wavenumber
+    );
+    for (name, m) in FAMILIES {
+        let family: Vec<&Row> = steps
+            .iter()
+            .filter(|s| s.sharpness == m)
+            .map(|s| &s.row)
+            .collect();
+        let (a, b) = first_last(&family);
+        let de =
+            |r: &Row| peristome::energy::net_energy(r.area_in, r.surface_area, 1.5, 1.0, 1.0, 1.0);
+        write!(
+            caption,
+            " {name}: fall-in {:.2}% -> {:.2}%, A {:.4} -> {:.4}, dE {:.4} -> {:.4}.",
+            a.percent_in,
+            b.percent_in,
+            a.surface_area,
+            b.surface_area,
+            de(a),
+            de(b)
+        )
+        .expect("string");
+    }
+    Figure {
+        title: "Ribs and teeth: fall-in, area and dE against the rib height".into(),
+        image: "ribs/ribs.png".into(),
+        caption,
+        data: vec!["ribs/ribs.csv".into(), "ribs/ribs.json".into()],
+    }
+}
+
+fn prey_figures() -> anyhow::Result<Vec<Figure>> {
+    let alpha = FRAC_PI_4;
+    let best = Prey::new(alpha, rho_star(alpha))?;
+    Ok(vec![
+        Figure {
+            title: "Finite-sized prey (a): critical inclination against friction".into(),
+            image: "prey/prey-theta-c.png".into(),
+            caption: format!(
+                "theta_c against mu (SI eqs. 23-25 as corrected in src/prey.rs) for alpha = pi/4 \
+                 at the optimal size rho* = {:.4}, beside a point mass (tan theta_c = mu). The \
+                 prey slips at smaller inclinations than a point mass below mu_c = {:.4}; at \
+                 this size mu_c equals the wedging threshold mu_w = {:.4}, so there is no \
+                 tumbling window: above it the prey is wedged and holds at every inclination.",
+                best.rho,
+                best.mu_c(),
+                best.mu_wedge()
+            ),
+            data: vec!["prey/prey-theta-c.csv".into()],
+        },
+        Figure {
+            title: "Finite-sized prey (b): efficiency over size and leg angle".into(),
+            image: "prey/prey-efficiency.png".into(),
+            caption: format!(
+                "The efficiency f(alpha, rho) (SI eq. 28) over the domain rho tan(alpha) <= 1, \
+                 with the path of the optimal size rho*(alpha) (eq. 26). rho*(pi/4) = {:.4} \
+                 (sqrt(1 - 1/sqrt 2) = {:.4}).",
+                rho_star(alpha),
+                (1.0 - 1.0 / 2f64.sqrt()).sqrt()
+            ),
+            data: vec!["prey/prey-efficiency.csv".into()],
+        },
+        Figure {
+            title: "Finite-sized prey (c): the gain of the optimal size".into(),
+            image: "prey/prey-gain.png".into(),
+            caption: format!(
+                "The relative gain G(alpha) = 1 - theta_c(alpha, rho*) / mu for mu << 1: {:.2}% \
+                 at alpha = pi/4 (3 - 2 sqrt 2 = {:.2}%), falling to 0 at alpha = pi/2.",
+                100.0 * gain(alpha),
+                100.0 * (3.0 - 2.0 * 2f64.sqrt())
+            ),
+            data: vec!["prey/prey-gain.csv".into()],
+        },
+    ])
+}
+
+fn markdown(header: &Header, figures: &[Figure]) -> String {
+    let mut md = String::from("# peristome: the studies' figures\n\n");
+    write_header(&mut md, header, |s| s.to_string());
+    for (i, f) in figures.iter().enumerate() {
+        let svg = f.image.replace(".png", ".svg");
+        let data: Vec<String> = f.data.iter().map(|d| format!("[{d}]({d})")).collect();
+        write!(
+            md,
+            "\n## {}. {}\n\n![{}]({})\n\n{}\n\nVector: [{svg}]({svg}). Data: {}.\n",
+            i + 1,
+            f.title,
+            f.title,
+            f.image,
+            f.caption,
+            data.join(", ")
+        )
+        .expect("string");
+    }
+    md
+}
+
+fn html(header: &Header, figures: &[Figure]) -> String {
+    let mut page = String::from(
+        "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n\
+         <title>peristome: the studies' figures</title>\n<style>body{max-width:70em;margin:auto;\
+         font-family:sans-serif;line-height:1.4}img{max-width:100%}figure{margin:2em 0}\
+         figcaption{margin-top:.5em}</style>\n</head>\n<body>\n\
+         <h1>peristome: the studies' figures</h1>\n",
+    );
+    page.push_str("<p>");
+    write_header(&mut page, header, escape);
+    page.push_str("</p>\n");
+    for (i, f) in figures.iter().enumerate() {
+        let svg = f.image.replace(".png", ".svg");
+        let data: Vec<String> = f
+            .data
+            .iter()
+            .map(|d| format!("<a href=\"{0}\">{0}</a>", escape(d)))
+            .collect();
+        write!(
+            page,
+            "<figure id=\"figure-{n}\">\n<h2>{n}. {title}</h2>\n<a href=\"{svg}\"><img src=\"{img}\" \
+             alt=\"{title}\"></a>\n<figcaption>{caption} Data: {data}.</figcaption>\n</figure>\n",
+            n = i + 1,
+            title = escape(&f.title),
+            svg = escape(&svg),
+            img = escape(&f.image),
+            caption = escape(&f.caption),
+            data = data.join(", ")
+        )
+        .expect("string");
+    }
+    page.push_str("</body>\n</html>\n");
+    page
+}
+
+fn write_header(out: &mut String, header: &Header, text: impl Fn(&str) -> String) {
+    let timings: Vec<String> = header
+        .timings
+        .iter()
+        .map(|(what, secs)| format!("{what} {secs:.1} s"))
+        .collect();
+    let line = format!(
+        "Model {} (hash {}), peristome {}. Regenerate with `peristome reproduce`. Wall time: {}.",
+        header.model,
+        header.hash,
+        env!("CARGO_PKG_VERSION"),
+        timings.join(", ")
+    );
+    out.push_str(&text(&line));
+    out.push('\n');
+}
+
+/// The five characters HTML gives meaning to.
+fn escape(text: &str) -> String {
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+        .replace('\'', "&#39;")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn captions_are_escaped_in_html() {
+        assert_eq!(escape("a < b & \"c\""), "a &lt; b &amp; &quot;c&quot;");
+    }
+}
