@@ -214,7 +214,8 @@ fn torus_model_file_agrees_with_the_peristome_special_case() {
     let inputs = t::Jets {
         a: big,
         r,
-        phi: 0.0,
+        _sin_phi: 0.0,
+        _cos_phi: 1.0,
         g: 1.0,
     };
     for s in [0.2, 1.7] {

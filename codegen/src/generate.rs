@@ -40,12 +40,14 @@ pub fn surface_module(src: &str, file: &str) -> Result<Generated, GenerateError>
         file: file.to_string(),
         reason,
     })?;
-    let module = surface.module(&header(file));
+    let mut module = surface.module(&header(file));
+    // The op-count target is measured before hoisting, as SymPy would count it.
+    let target = count(&model, &surface.target_kernel());
+    crate::hoist::hoist_constant_calls(&mut model.graph, &mut module);
     let emitted = emit(&model.graph, &module).map_err(|reason| GenerateError::Emit {
         file: file.to_string(),
         reason,
     })?;
-    let target = count(&model, &surface.target_kernel());
     Ok(Generated {
         emitted,
         target: Some(target),

@@ -102,7 +102,7 @@ impl Graph {
         self.symbol_by_name.get(name).copied()
     }
 
-    fn add_symbol(&mut self, symbol: Symbol) -> SymId {
+    pub(crate) fn add_symbol(&mut self, symbol: Symbol) -> SymId {
         let id = SymId(u32::try_from(self.symbols.len()).expect("more than 2^32 symbols"));
         self.symbol_by_name.insert(symbol.name.clone(), id);
         self.symbols.push(symbol);

@@ -194,6 +194,19 @@ fn split_derivative(name: &str) -> (&str, usize) {
 }
 
 fn source(config: &ModelConfig, name: &str) -> Option<Source> {
+    // Sines and cosines of constants, hoisted out of the kernels by the generator.
+    if let Some(p) = name.strip_prefix("_sin_") {
+        return match source(config, p)? {
+            Source::Constant(c) => Some(Source::Constant(c.sin())),
+            _ => None,
+        };
+    }
+    if let Some(p) = name.strip_prefix("_cos_") {
+        return match source(config, p)? {
+            Source::Constant(c) => Some(Source::Constant(c.cos())),
+            _ => None,
+        };
+    }
     let (base, k) = split_derivative(name);
     if let Some(c) = match name {
         "phi" => Some(config.orientation.tilt),

@@ -58,3 +58,19 @@ fn inputs_are_filled_from_the_config() {
     let e = Surface::new(c, "x", &["nope"]).unwrap_err().to_string();
     assert!(e.contains("`nope`"), "{e}");
 }
+
+#[test]
+fn hoisted_sines_and_cosines_of_constants_are_filled_once() {
+    // The generator hoists sin(phi) and cos(phi) out of the kernels as `_sin_phi`, `_cos_phi`.
+    let c = ModelConfig::parse(EXAMPLE, "presets/example.toml").unwrap();
+    let tilt = c.orientation.tilt;
+    let names = ["_sin_phi", "_cos_phi", "_cos_g"];
+    let surface = Surface::new(c, "presets/example.toml", &names).unwrap();
+    let mut v = [f64::NAN; 3];
+    surface.fill(1.0, &mut v);
+    assert_eq!(v, [tilt.sin(), tilt.cos(), 1f64.cos()]);
+    // Only constants can be hoisted: x varies with s.
+    let c = ModelConfig::parse(EXAMPLE, "x").unwrap();
+    let e = Surface::new(c, "x", &["_sin_x"]).unwrap_err().to_string();
+    assert!(e.contains("`_sin_x`"), "{e}");
+}

@@ -9,22 +9,25 @@ pub struct Jets {
     pub a: f64,
     /// `r`
     pub r: f64,
-    /// `phi`
-    pub phi: f64,
     /// `g`
     pub g: f64,
+    /// `cos(phi)`
+    pub _cos_phi: f64,
+    /// `sin(phi)`
+    pub _sin_phi: f64,
 }
 /// The fields of the inputs struct, in declaration order.
-pub const INPUT_FIELDS: &[&str] = &["a", "r", "phi", "g"];
+pub const INPUT_FIELDS: &[&str] = &["a", "r", "g", "_cos_phi", "_sin_phi"];
 impl Jets {
     /// The inputs from values in [`INPUT_FIELDS`] order.
     #[inline]
-    pub fn from_fields(v: &[f64; 4]) -> Jets {
+    pub fn from_fields(v: &[f64; 5]) -> Jets {
         Jets {
             a: v[0],
             r: v[1],
-            phi: v[2],
-            g: v[3],
+            g: v[2],
+            _cos_phi: v[3],
+            _sin_phi: v[4],
         }
     }
 }
@@ -40,10 +43,10 @@ pub struct Position {
     pub z: f64,
 }
 /// The inputs [`position`] reads.
-pub const POSITION_INPUTS: &[&str] = &["a", "r", "phi"];
+pub const POSITION_INPUTS: &[&str] = &["a", "r", "_cos_phi", "_sin_phi"];
 /// Position: frame components (t, n, b) and Cartesian (x, y, z).
 ///
-/// Cost: 20 ops: 3 add, 9 mul, 0 div, 2 neg, 0 pow, 3 cos, 3 sin.
+/// Cost: 18 ops: 3 add, 9 mul, 0 div, 2 neg, 0 pow, 2 cos, 2 sin.
 #[inline]
 #[allow(
     clippy::approx_constant,
@@ -61,24 +64,22 @@ pub fn position(inp: &Jets, s: f64, theta: f64) -> Position {
     let v6 = -v5;
     let v7 = v2 * v6;
     let v8 = s.cos();
-    let v9 = inp.phi.cos();
-    let v10 = v8 * v9;
-    let v11 = v2 * v10;
-    let v12 = inp.phi.sin();
-    let v13 = -v12;
-    let v14 = v4 * v13;
-    let v15 = v11 + v14;
-    let v16 = v8 * v12;
-    let v17 = v2 * v16;
-    let v18 = v4 * v9;
-    let v19 = v17 + v18;
+    let v9 = v8 * inp._cos_phi;
+    let v10 = v2 * v9;
+    let v11 = -inp._sin_phi;
+    let v12 = v4 * v11;
+    let v13 = v10 + v12;
+    let v14 = v8 * inp._sin_phi;
+    let v15 = v2 * v14;
+    let v16 = v4 * inp._cos_phi;
+    let v17 = v15 + v16;
     Position {
         p_t: 0.0,
         p_n: v2,
         p_b: v4,
         x: v7,
-        y: v15,
-        z: v19,
+        y: v13,
+        z: v17,
     }
 }
 /// Outputs of [`tangents`].
@@ -168,10 +169,10 @@ pub struct Normal {
     pub friction: f64,
 }
 /// The inputs [`normal`] reads.
-pub const NORMAL_INPUTS: &[&str] = &["a", "r", "phi"];
+pub const NORMAL_INPUTS: &[&str] = &["a", "r", "_cos_phi", "_sin_phi"];
 /// Unit normal n, e_z . n and the dry-friction ratio F/N.
 ///
-/// Cost: 31 ops: 3 add, 12 mul, 2 div, 4 neg, 4 pow, 1 abs, 3 cos, 2 sin.
+/// Cost: 29 ops: 3 add, 12 mul, 2 div, 4 neg, 4 pow, 1 abs, 2 cos, 1 sin.
 #[inline]
 #[allow(
     clippy::approx_constant,
@@ -195,28 +196,26 @@ pub fn normal(inp: &Jets, s: f64, theta: f64) -> Normal {
     let v12 = v10 * v11;
     let v13 = -v12;
     let v14 = s.cos();
-    let v15 = inp.phi.sin();
-    let v16 = v14 * v15;
-    let v17 = v7 * v16;
-    let v18 = inp.phi.cos();
-    let v19 = v3 * v10;
-    let v20 = v18 * v19;
-    let v21 = v17 + v20;
-    let v22 = v6 * v21;
-    let v23 = -v22;
-    let v24 = -v21;
-    let v25 = v24 * v24;
-    let v26 = v4 - v25;
-    let v27 = v26.sqrt();
-    let v28 = v24.abs();
-    let v29 = 1.0 / v28;
-    let v30 = v27 * v29;
+    let v15 = v14 * inp._sin_phi;
+    let v16 = v7 * v15;
+    let v17 = v3 * v10;
+    let v18 = inp._cos_phi * v17;
+    let v19 = v16 + v18;
+    let v20 = v6 * v19;
+    let v21 = -v20;
+    let v22 = -v19;
+    let v23 = v22 * v22;
+    let v24 = v4 - v23;
+    let v25 = v24.sqrt();
+    let v26 = v22.abs();
+    let v27 = 1.0 / v26;
+    let v28 = v25 * v27;
     Normal {
         n_t: 0.0,
         n_n: v9,
         n_b: v13,
-        ez_n: v23,
-        friction: v30,
+        ez_n: v21,
+        friction: v28,
     }
 }
 /// Outputs of [`accel`].
@@ -227,10 +226,10 @@ pub struct Accel {
     pub thetadd: f64,
 }
 /// The inputs [`accel`] reads.
-pub const ACCEL_INPUTS: &[&str] = &["a", "r", "phi", "g"];
+pub const ACCEL_INPUTS: &[&str] = &["a", "r", "g", "_cos_phi", "_sin_phi"];
 /// Accelerations (s'', theta'') of a point mass on the frictionless surface.
 ///
-/// Cost: 30 ops: 4 add, 14 mul, 2 div, 1 neg, 3 pow, 3 cos, 3 sin.
+/// Cost: 28 ops: 4 add, 14 mul, 2 div, 1 neg, 3 pow, 2 cos, 2 sin.
 #[inline]
 #[allow(
     clippy::approx_constant,
@@ -248,28 +247,26 @@ pub fn accel(inp: &Jets, s: f64, theta: f64, sdot: f64, thetadot: f64) -> Accel 
     let v6 = sdot * v5;
     let v7 = thetadot * v6;
     let v8 = s.sin();
-    let v9 = inp.phi.sin();
-    let v10 = v8 * v9;
-    let v11 = v3 * inp.g;
-    let v12 = v10 * v11;
-    let v13 = v7 * 2.0;
-    let v14 = v12 + v13;
-    let v15 = v3 * v3;
-    let v16 = v14 / v15;
-    let v17 = -v16;
-    let v18 = sdot * sdot;
-    let v19 = v5 * v18;
-    let v20 = s.cos();
-    let v21 = v9 * v20;
-    let v22 = v4 * v21;
-    let v23 = inp.phi.cos();
-    let v24 = v2 * v23;
-    let v25 = v24 - v22;
-    let v26 = inp.g * v25;
-    let v27 = v19 - v26;
-    let v28 = inp.r * inp.r;
-    let v29 = v27 / v28;
-    Accel { sdd: v17, thetadd: v29 }
+    let v9 = v8 * inp._sin_phi;
+    let v10 = v3 * inp.g;
+    let v11 = v9 * v10;
+    let v12 = v7 * 2.0;
+    let v13 = v11 + v12;
+    let v14 = v3 * v3;
+    let v15 = v13 / v14;
+    let v16 = -v15;
+    let v17 = sdot * sdot;
+    let v18 = v5 * v17;
+    let v19 = s.cos();
+    let v20 = inp._sin_phi * v19;
+    let v21 = v4 * v20;
+    let v22 = v2 * inp._cos_phi;
+    let v23 = v22 - v21;
+    let v24 = inp.g * v23;
+    let v25 = v18 - v24;
+    let v26 = inp.r * inp.r;
+    let v27 = v25 / v26;
+    Accel { sdd: v16, thetadd: v27 }
 }
 /// Outputs of [`energy`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -278,10 +275,10 @@ pub struct Energy {
     pub e: f64,
 }
 /// The inputs [`energy`] reads.
-pub const ENERGY_INPUTS: &[&str] = &["a", "r", "phi", "g"];
+pub const ENERGY_INPUTS: &[&str] = &["a", "r", "g", "_cos_phi", "_sin_phi"];
 /// Energy E = (1/2) q'^T G q' + g P_z (conserved along trajectories).
 ///
-/// Cost: 22 ops: 5 add, 10 mul, 0 div, 0 neg, 2 pow, 3 cos, 2 sin.
+/// Cost: 20 ops: 5 add, 10 mul, 0 div, 0 neg, 2 pow, 2 cos, 1 sin.
 #[inline]
 #[allow(
     clippy::approx_constant,
@@ -297,20 +294,18 @@ pub fn energy(inp: &Jets, s: f64, theta: f64, sdot: f64, thetadot: f64) -> Energ
     let v4 = v3 * v3;
     let v5 = inp.r * thetadot;
     let v6 = v5 * v5;
-    let v7 = s.cos();
-    let v8 = inp.phi.sin();
-    let v9 = v7 * v8;
-    let v10 = v1 - inp.a;
-    let v11 = v9 * v10;
-    let v12 = inp.phi.cos();
-    let v13 = theta.sin();
-    let v14 = inp.r * v12;
-    let v15 = v13 * v14;
-    let v16 = v11 + v15;
-    let v17 = inp.g * v16;
-    let v18 = v4 * 0.5;
-    let v19 = v6 * 0.5;
-    let v20 = v17 + v18;
-    let v21 = v19 + v20;
-    Energy { e: v21 }
+    let v7 = v1 - inp.a;
+    let v8 = s.cos();
+    let v9 = v8 * inp._sin_phi;
+    let v10 = v7 * v9;
+    let v11 = theta.sin();
+    let v12 = inp.r * v11;
+    let v13 = inp._cos_phi * v12;
+    let v14 = v10 + v13;
+    let v15 = inp.g * v14;
+    let v16 = v4 * 0.5;
+    let v17 = v6 * 0.5;
+    let v18 = v15 + v16;
+    let v19 = v17 + v18;
+    Energy { e: v19 }
 }

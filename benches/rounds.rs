@@ -1,0 +1,111 @@
+//! The hot paths timed as the minimum and median over many short interleaved rounds: on a
+//! shared machine whose other tenants slow a run by up to 2x, the minimum is the cost of the code
+//! and the median what a user sees. One acceleration evaluation given its jets, the jets of one
+//! point, and the example preset's median trajectory at rtol 1e-10.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use peristome::generated::peristome as k;
+use peristome::kernels::Peristome;
+use peristome_runtime::{
+    run_trajectory, seed_surface, ModelConfig, Seed, Settings, Surface, SurfaceKernels,
+};
+
+fn example() -> (Surface, Settings) {
+    let (file, text) = peristome::presets::DEFAULT;
+    let config = ModelConfig::parse(text, file).unwrap();
+    let settings = Settings::from_dynamics(&config.dynamics);
+    (
+        Surface::new(config, file, Peristome.inputs()).unwrap(),
+        settings,
+    )
+}
+
+/// The seed with the median number of RHS evaluations among every 20th seed (the
+/// `trajectory` bench's choice).
+fn median_seed(surface: &Surface, settings: &Settings) -> (Seed, u64) {
+    let seeds = seed_surface(surface, &Peristome, 0.05, 1_000_000).unwrap();
+    let mut work: Vec<(u64, Seed)> = seeds
+        .iter()
+        .step_by(20)
+        .map(|&seed| {
+            (
+                run_trajectory(surface, &Peristome, seed, settings).rhs_evaluations,
+                seed,
+            )
+        })
+        .collect();
+    work.sort_by_key(|w| w.0);
+    let (rhs, seed) = work[work.len() / 2];
+    (seed, rhs)
+}
+
+/// Nanoseconds per call of `f`, over `calls` calls.
+fn round(calls: u32, mut f: impl FnMut()) -> f64 {
+    let start = Instant::now();
+    for _ in 0..calls {
+        f();
+    }
+    start.elapsed().as_secs_f64() * 1e9 / f64::from(calls)
+}
+
+fn report(what: &str, unit: f64, unit_name: &str, times: &mut [f64]) {
+    times.sort_by(f64::total_cmp);
+    let at = |p: f64| times[((times.len() - 1) as f64 * p).round() as usize] / unit;
+    println!(
+        "  {what:<34} min {:>8.2}  p25 {:>8.2}  median {:>8.2} {unit_name}",
+        times[0] / unit,
+        at(0.25),
+        at(0.5)
+    );
+}
+
+fn main() {
+    // `cargo test --benches` runs this without `--bench`: a quick pass only.
+    let rounds = if std::env::args().any(|a| a == "--bench") {
+        1000
+    } else {
+        3
+    };
+    let (surface, settings) = example();
+    let (seed, rhs) = median_seed(&surface, &settings);
+    let mut jets = vec![0.0; surface.len()];
+    surface.fill(1.1, &mut jets);
+    let fields: &[f64; k::INPUT_FIELDS.len()] = jets.as_slice().try_into().unwrap();
+    // The kernels bench's point: ribbed (eps = 0.01, omega = 60, m = 4), tilt 0.5.
+    let mut ribbed = k::Jets::from_fields(fields);
+    (ribbed.eps, ribbed.omega, ribbed.m, ribbed.lambda) = (0.01, 60.0, 4.0, 0.8);
+    let smooth = k::Jets::from_fields(fields);
+    let (mut accel_ribbed, mut accel_smooth, mut fill, mut trajectory) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..rounds {
+        accel_ribbed.push(round(2000, || {
+            black_box(k::accel(black_box(&ribbed), 1.1, black_box(0.4), 0.2, -0.3));
+        }));
+        accel_smooth.push(round(2000, || {
+            black_box(k::accel(black_box(&smooth), 1.1, black_box(0.4), 0.2, -0.3));
+        }));
+        fill.push(round(2000, || {
+            surface.fill_varying(black_box(1.1), black_box(&mut jets))
+        }));
+        trajectory.push(round(10, || {
+            black_box(run_trajectory(
+                &surface,
+                &Peristome,
+                black_box(seed),
+                &settings,
+            ));
+        }));
+    }
+    println!("{rounds} interleaved rounds:");
+    report("accel, ribbed point", 1.0, "ns", &mut accel_ribbed);
+    report("accel, smooth example point", 1.0, "ns", &mut accel_smooth);
+    report("jets of one point (fill_varying)", 1.0, "ns", &mut fill);
+    report(
+        &format!("median trajectory ({rhs} RHS)"),
+        1000.0,
+        "us",
+        &mut trajectory,
+    );
+}
