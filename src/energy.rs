@@ -26,6 +26,8 @@ pub enum Shape {
     /// Several turns.
     Mixed,
     Flat,
+    /// Non-finite values.
+    Undefined,
 }
 
 impl Shape {
@@ -61,67 +63,70 @@ impl Shape {
     }
 
     /// The trend of y against x. Points in x order that rise or fall at every step are
-    /// [`Shape::of`] them; otherwise the shape of the least-squares quadratic through them over
-    /// [min x, max x], which sees through the jitter of a capture fraction counted from about a
-    /// thousand seeds (turns one or two seeds wide). The quadratic's slope at both ends decides;
-    /// slopes that move y by less than 1e-9 of its range across the interval count as zero.
+    /// [`Shape::of`] them; otherwise the least-squares quadratic through them decides, which sees
+    /// through the jitter of a capture fraction counted from about a thousand seeds (turns one
+    /// or two seeds wide). Only changes of the fit larger than twice the scatter of the points
+    /// about it count: an interior extremum needs the fit to drop by that much from its vertex
+    /// to both ends; otherwise the sign of the fit's end-to-end change, if that is larger, is
+    /// the trend, and the points are flat. Non-finite values have no shape.
     pub fn trend(xs: &[f64], ys: &[f64]) -> Shape {
         assert_eq!(xs.len(), ys.len(), "one y per x");
+        if xs.iter().chain(ys).any(|v| !v.is_finite()) {
+            return Shape::Undefined;
+        }
         let mut order: Vec<usize> = (0..xs.len()).collect();
         order.sort_by(|&a, &b| xs[a].total_cmp(&xs[b]));
         let in_order: Vec<f64> = order.iter().map(|&i| ys[i]).collect();
         let strict = Shape::of(&in_order);
-        if matches!(strict, Shape::Rises | Shape::Falls | Shape::Flat) {
+        let mut distinct: Vec<f64> = xs.to_vec();
+        distinct.sort_by(f64::total_cmp);
+        distinct.dedup();
+        // A quadratic needs three abscissae; with fewer, the steps are all there is.
+        if matches!(strict, Shape::Rises | Shape::Falls | Shape::Flat) || distinct.len() < 3 {
             return strict;
         }
-        let (x0, x1) = xs
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-                (a.min(*v), b.max(*v))
-            });
-        let (y0, y1) = ys
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
-                (a.min(*v), b.max(*v))
-            });
-        if xs.len() < 2 || x1 <= x0 || y1 <= y0 {
-            return Shape::Flat;
-        }
+        let (x0, x1) = (distinct[0], distinct[distinct.len() - 1]);
         // On u in [-1, 1] the normal equations are well conditioned.
         let half = 0.5 * (x1 - x0);
         let us: Vec<f64> = xs.iter().map(|x| (x - x0) / half - 1.0).collect();
-        let degree = if xs.len() >= 3 { 2 } else { 1 };
-        let mut normal = nalgebra::DMatrix::<f64>::zeros(degree + 1, degree + 1);
-        let mut rhs = nalgebra::DVector::<f64>::zeros(degree + 1);
+        let mut normal = nalgebra::Matrix3::<f64>::zeros();
+        let mut rhs = nalgebra::Vector3::<f64>::zeros();
         for (u, y) in us.iter().zip(ys) {
-            for i in 0..=degree {
-                rhs[i] += u.powi(i as i32) * y;
-                for j in 0..=degree {
-                    normal[(i, j)] += u.powi((i + j) as i32);
+            let powers = [1.0, *u, u * u];
+            for i in 0..3 {
+                rhs[i] += powers[i] * y;
+                for j in 0..3 {
+                    normal[(i, j)] += powers[i] * powers[j];
                 }
             }
         }
         let Some(c) = normal.lu().solve(&rhs) else {
-            return Shape::Mixed;
+            return strict;
         };
-        let curvature = if degree == 2 { c[2] } else { 0.0 };
-        // dy/du at u = -1 and u = 1, as the change of y across the interval.
-        let tolerance = 1e-9 * (y1 - y0);
-        let sign = |d: f64| {
-            if d.abs() * 2.0 <= tolerance {
-                0
-            } else if d > 0.0 {
-                1
-            } else {
-                -1
+        let fit = |u: f64| c[0] + u * (c[1] + u * c[2]);
+        let residuals: f64 = us.iter().zip(ys).map(|(u, y)| (y - fit(*u)).powi(2)).sum();
+        let dof = xs.len().saturating_sub(3).max(1) as f64;
+        let noise = 2.0 * (residuals / dof).sqrt();
+        let (left, right) = (fit(-1.0), fit(1.0));
+        if c[2] != 0.0 {
+            let vertex = -c[1] / (2.0 * c[2]);
+            if vertex.abs() < 1.0 {
+                let top = fit(vertex);
+                let (drop_left, drop_right) = (top - left, top - right);
+                if drop_left > noise && drop_right > noise {
+                    return Shape::InteriorMaximum;
+                }
+                if drop_left < -noise && drop_right < -noise {
+                    return Shape::InteriorMinimum;
+                }
             }
-        };
-        match (sign(c[1] - 2.0 * curvature), sign(c[1] + 2.0 * curvature)) {
-            (0, 0) => Shape::Flat,
-            (a, b) if a >= 0 && b >= 0 => Shape::Rises,
-            (a, b) if a <= 0 && b <= 0 => Shape::Falls,
-            (1, -1) => Shape::InteriorMaximum,
-            _ => Shape::InteriorMinimum,
+        }
+        if right - left > noise {
+            Shape::Rises
+        } else if left - right > noise {
+            Shape::Falls
+        } else {
+            Shape::Flat
         }
     }
 
@@ -133,6 +138,7 @@ impl Shape {
             Shape::InteriorMinimum => "falls, then rises",
             Shape::Mixed => "turns several times",
             Shape::Flat => "is flat",
+            Shape::Undefined => "has non-finite values",
         }
     }
 }

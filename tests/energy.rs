@@ -50,17 +50,55 @@ fn trends_see_through_seed_jitter() {
     assert_eq!(Shape::trend(&xs, &hump), Shape::InteriorMaximum);
     let dip: Vec<f64> = hump.iter().map(|y| -y).collect();
     assert_eq!(Shape::trend(&xs, &dip), Shape::InteriorMinimum);
-    // A convex rise whose vertex lies left of the range only rises.
-    let convex: Vec<f64> = xs.iter().map(|x| (x - 1.0) * (x - 1.0)).collect();
+    // A convex rise whose vertex lies left of the range only rises, jitter and all.
+    let convex: Vec<f64> = xs
+        .iter()
+        .enumerate()
+        .map(|(i, x)| (x - 1.0) * (x - 1.0) + 12.5 * wobble(i))
+        .collect();
+    assert_eq!(Shape::of(&convex), Shape::Mixed);
     assert_eq!(Shape::trend(&xs, &convex), Shape::Rises);
-    // The order of the points does not matter; two points give the line's sign.
+    // The order of the points does not matter.
     let mut rev_x = xs.clone();
     rev_x.reverse();
     let mut rev_y = hump.clone();
     rev_y.reverse();
     assert_eq!(Shape::trend(&rev_x, &rev_y), Shape::InteriorMaximum);
-    assert_eq!(Shape::trend(&[0.0, 1.0], &[2.0, 1.0]), Shape::Falls);
-    assert_eq!(Shape::trend(&[0.0, 1.0], &[1.0, 1.0]), Shape::Flat);
+    // Pure jitter about a level is flat, not a hump.
+    let level: Vec<f64> = (0..xs.len()).map(|i| 1.0 + wobble(i)).collect();
+    assert_eq!(Shape::trend(&xs, &level), Shape::Flat);
+    // Non-finite values have no shape; ties in x leave too few abscissae for a quadratic.
+    assert_eq!(
+        Shape::trend(&[0.0, 1.0, 2.0, 3.0], &[0.0, 1.0, f64::NAN, 2.0]),
+        Shape::Undefined
+    );
+    assert_eq!(
+        Shape::trend(&[0.0, 0.0, 1.0], &[0.0, 1.0, 0.5]),
+        Shape::of(&[0.0, 1.0, 0.5])
+    );
+}
+
+#[test]
+fn a_rise_whose_fit_turns_only_within_the_jitter_rises() {
+    // dE of the (1, 1) panel at c_g = 1.75 in a 21-step flaring study of the example: the
+    // largest value is the last, but a quadratic through the seed jitter bends down at the end
+    // by less than the jitter. Points clustered at small W2/W1, as in the study.
+    let xs: Vec<f64> = (0..21)
+        .map(|i| {
+            let b = 0.1 * i as f64;
+            1.6 + 0.05 * b + 0.4 * (b - 1.0).max(0.0).powi(2)
+        })
+        .collect();
+    let jitter = [
+        0.0, 0.01, -0.008, 0.012, -0.01, 0.006, 0.0, -0.012, 0.01, -0.004,
+    ];
+    let ys: Vec<f64> = xs
+        .iter()
+        .enumerate()
+        .map(|(i, x)| 0.6 + 0.05 * (x - 1.6) + jitter[i % jitter.len()])
+        .collect();
+    assert_eq!(Shape::of(&ys), Shape::Mixed);
+    assert_eq!(Shape::trend(&xs, &ys), Shape::Rises);
 }
 
 #[test]

@@ -43,6 +43,7 @@ pub fn surface_module(src: &str, file: &str) -> Result<Generated, GenerateError>
     let mut module = surface.module(&header(file));
     // The op-count target is measured before hoisting, as SymPy would count it.
     let target = count(&model, &surface.target_kernel());
+    let nodes = model.graph.len();
     crate::hoist::hoist_constant_calls(&mut model.graph, &mut module);
     let emitted = emit(&model.graph, &module).map_err(|reason| GenerateError::Emit {
         file: file.to_string(),
@@ -51,7 +52,7 @@ pub fn surface_module(src: &str, file: &str) -> Result<Generated, GenerateError>
     Ok(Generated {
         emitted,
         target: Some(target),
-        nodes: model.graph.len(),
+        nodes,
     })
 }
 

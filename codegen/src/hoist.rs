@@ -1,6 +1,6 @@
-//! Hoisting: sines and cosines of runtime constants (such as the tilt, `sin(phi)`) become
-//! inputs of their own, `_sin_phi` and `_cos_phi`, which the caller computes once per set of
-//! parameters instead of at every evaluation of a kernel.
+//! Hoisting: sines and cosines of real parameters (such as the tilt: `sin(phi)`; integer
+//! parameters are left alone) become inputs of their own, `_sin_phi` and `_cos_phi`, which the
+//! caller computes once per set of parameters instead of at every evaluation of a kernel.
 
 use std::collections::HashMap;
 

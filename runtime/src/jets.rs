@@ -193,31 +193,31 @@ fn split_derivative(name: &str) -> (&str, usize) {
     (name, 0)
 }
 
+/// The value of a constant input: the tilt, gravity and the rib constants.
+fn constant(config: &ModelConfig, name: &str) -> Option<f64> {
+    let ribs = config.ribs.as_ref();
+    match name {
+        "phi" => Some(config.orientation.tilt),
+        "g" => Some(config.dynamics.gravity),
+        "eps" => Some(ribs.map_or(0.0, |r| r.height)),
+        "omega" => Some(ribs.map_or(0.0, |r| r.wavenumber)),
+        "m" => Some(ribs.map_or(1.0, |r| f64::from(r.sharpness))),
+        _ => None,
+    }
+}
+
 fn source(config: &ModelConfig, name: &str) -> Option<Source> {
     // Sines and cosines of constants, hoisted out of the kernels by the generator.
     if let Some(p) = name.strip_prefix("_sin_") {
-        return match source(config, p)? {
-            Source::Constant(c) => Some(Source::Constant(c.sin())),
-            _ => None,
-        };
+        return constant(config, p).map(|c| Source::Constant(c.sin()));
     }
     if let Some(p) = name.strip_prefix("_cos_") {
-        return match source(config, p)? {
-            Source::Constant(c) => Some(Source::Constant(c.cos())),
-            _ => None,
-        };
+        return constant(config, p).map(|c| Source::Constant(c.cos()));
     }
-    let (base, k) = split_derivative(name);
-    if let Some(c) = match name {
-        "phi" => Some(config.orientation.tilt),
-        "g" => Some(config.dynamics.gravity),
-        "eps" => Some(config.ribs.as_ref().map_or(0.0, |r| r.height)),
-        "omega" => Some(config.ribs.as_ref().map_or(0.0, |r| r.wavenumber)),
-        "m" => Some(config.ribs.as_ref().map_or(1.0, |r| f64::from(r.sharpness))),
-        _ => None,
-    } {
+    if let Some(c) = constant(config, name) {
         return Some(Source::Constant(c));
     }
+    let (base, k) = split_derivative(name);
     match base {
         "x" if k <= 3 => Some(Source::Curve(0, k)),
         "y" if k <= 3 => Some(Source::Curve(1, k)),

@@ -69,8 +69,11 @@ fn hoisted_sines_and_cosines_of_constants_are_filled_once() {
     let mut v = [f64::NAN; 3];
     surface.fill(1.0, &mut v);
     assert_eq!(v, [tilt.sin(), tilt.cos(), 1f64.cos()]);
-    // Only constants can be hoisted: x varies with s.
-    let c = ModelConfig::parse(EXAMPLE, "x").unwrap();
-    let e = Surface::new(c, "x", &["_sin_x"]).unwrap_err().to_string();
-    assert!(e.contains("`_sin_x`"), "{e}");
+    // Only constants can be hoisted: x varies with s, and lambda, though filled with 0 when
+    // there are no ribs, is a function of s.
+    for name in ["_sin_x", "_cos_lambda"] {
+        let c = ModelConfig::parse(EXAMPLE, "x").unwrap();
+        let e = Surface::new(c, "x", &[name]).unwrap_err().to_string();
+        assert!(e.contains(&format!("`{name}`")), "{e}");
+    }
 }

@@ -44,9 +44,44 @@ pub struct Args {
     /// Friction coefficient for the stable fraction; default: the config's `friction`.
     #[arg(long)]
     pub mu: Option<f64>,
-    /// Friction coefficient of the prey report (prey/prey.json).
+    /// Friction coefficient of the prey report printed with the figures.
     #[arg(long, default_value_t = 0.1)]
     pub prey_mu: f64,
+    /// Start the flaring study afresh even if --out holds the finished steps of an interrupted
+    /// run (by default they are continued).
+    #[arg(long)]
+    pub fresh: bool,
+}
+
+/// Checks every argument before any study starts, naming this command's flags.
+fn check(args: &Args) -> anyhow::Result<()> {
+    anyhow::ensure!(
+        (2..=200).contains(&args.flaring_steps),
+        "--flaring-steps must be between 2 and 200, got {}",
+        args.flaring_steps
+    );
+    anyhow::ensure!(
+        (2..=100).contains(&args.ribs_steps),
+        "--ribs-steps must be between 2 and 100, got {}",
+        args.ribs_steps
+    );
+    for (flag, value) in [
+        ("--flaring-to", args.flaring_to),
+        ("--ribs-to", args.ribs_to),
+        ("--wavenumber", args.wavenumber),
+        ("--delta", args.delta),
+    ] {
+        anyhow::ensure!(
+            value > 0.0 && value.is_finite(),
+            "{flag} must be a positive number, got {value}"
+        );
+    }
+    anyhow::ensure!(
+        args.prey_mu >= 0.0 && args.prey_mu.is_finite(),
+        "--prey-mu must be a non-negative number, got {}",
+        args.prey_mu
+    );
+    Ok(())
 }
 
 /// One figure of the index: its image (PNG, with an SVG beside it), caption and data files,
@@ -59,14 +94,32 @@ struct Figure {
 }
 
 pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
-    let dir = out_dir(&args.out)?;
+    check(args)?;
     let loaded = load(args.config.as_deref())?;
+    let dir = out_dir(&args.out)?;
+    // An index from an earlier run must not stand beside the data of this one if it fails.
+    for page in ["index.md", "index.html"] {
+        match std::fs::remove_file(dir.join(page)) {
+            Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
+                anyhow::bail!("cannot remove the old {}: {e}", dir.join(page).display())
+            }
+            _ => {}
+        }
+    }
+    let command = std::iter::once("peristome".to_string())
+        .chain(std::env::args().skip(1))
+        .collect::<Vec<_>>()
+        .join(" ");
     let mut figures = Vec::new();
     let mut timings = Vec::new();
 
     let started = Instant::now();
     println!("== flaring study ==");
     let flaring_dir = dir.join("flaring");
+    let checkpoint = flaring_dir.join(sweep::CHECKPOINT);
+    if args.fresh && checkpoint.exists() {
+        std::fs::remove_file(&checkpoint)?;
+    }
     let rows = sweep::run(
         &sweep::Args {
             config: args.config.clone(),
@@ -76,15 +129,31 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
             steps: args.flaring_steps,
             delta: args.delta,
             mu: args.mu,
-            wavenumber: args.wavenumber,
-            sharpness: 4,
+            // Rib settings do not enter a flaring study (the energy command uses the same).
+            wavenumber: 0.0,
+            sharpness: 1,
             out: Some(flaring_dir.clone()),
             json: false,
             // A run cut short left its finished steps here: continue from them.
-            resume: flaring_dir.join(sweep::CHECKPOINT).exists(),
+            resume: checkpoint.exists(),
         },
         quiet,
-    )?;
+    )
+    .map_err(|e| {
+        if super::input::interrupted() {
+            anyhow::anyhow!(
+                "interrupted; the finished flaring steps are kept in {}: run the same command \
+                 again to continue from them",
+                checkpoint.display()
+            )
+        } else if checkpoint.exists() {
+            anyhow::anyhow!(
+                "{e:#}\n(add --fresh to start the flaring study again from its first step)"
+            )
+        } else {
+            e
+        }
+    })?;
     figures.push(flaring_figure(&rows, args));
     timings.push(("flaring study", started.elapsed().as_secs_f64()));
 
@@ -137,15 +206,9 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let header = Header {
         model: loaded.file.clone(),
         hash: loaded.model_hash(),
+        command,
         timings,
     };
-    for figure in &figures {
-        anyhow::ensure!(
-            dir.join(&figure.image).is_file(),
-            "internal error: the figure {} was not written",
-            figure.image
-        );
-    }
     write_atomically(
         &dir.join("index.md"),
         markdown(&header, &figures).as_bytes(),
@@ -164,6 +227,8 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
 struct Header {
     model: String,
     hash: String,
+    /// The command line of this run.
+    command: String,
     timings: Vec<(&'static str, f64)>,
 }
 
@@ -368,7 +433,7 @@ fn prey_figures() -> anyhow::Result<Vec<Figure>> {
 
 fn markdown(header: &Header, figures: &[Figure]) -> String {
     let mut md = String::from("# peristome: the studies' figures\n\n");
-    write_header(&mut md, header, |s| s.to_string());
+    write_header(&mut md, header, |s| format!("`{}`", s.replace('`', "'")));
     for (i, f) in figures.iter().enumerate() {
         let svg = f.image.replace(".png", ".svg");
         let data: Vec<String> = f.data.iter().map(|d| format!("[{d}]({d})")).collect();
@@ -396,7 +461,7 @@ fn html(header: &Header, figures: &[Figure]) -> String {
          <h1>peristome: the studies' figures</h1>\n",
     );
     page.push_str("<p>");
-    write_header(&mut page, header, escape);
+    write_header(&mut page, header, |s| format!("<code>{}</code>", escape(s)));
     page.push_str("</p>\n");
     for (i, f) in figures.iter().enumerate() {
         let svg = f.image.replace(".png", ".svg");
@@ -422,21 +487,22 @@ fn html(header: &Header, figures: &[Figure]) -> String {
     page
 }
 
-fn write_header(out: &mut String, header: &Header, text: impl Fn(&str) -> String) {
+fn write_header(out: &mut String, header: &Header, code: impl Fn(&str) -> String) {
     let timings: Vec<String> = header
         .timings
         .iter()
         .map(|(what, secs)| format!("{what} {secs:.1} s"))
         .collect();
-    let line = format!(
-        "Model {} (hash {}), peristome {}. Regenerate with `peristome reproduce`. Wall time: {}.",
-        header.model,
+    writeln!(
+        out,
+        "Model {} (hash {}), peristome {}. Made by {}. Wall time: {}.",
+        code(&header.model),
         header.hash,
         env!("CARGO_PKG_VERSION"),
+        code(&header.command),
         timings.join(", ")
-    );
-    out.push_str(&text(&line));
-    out.push('\n');
+    )
+    .expect("string");
 }
 
 /// The five characters HTML gives meaning to.
