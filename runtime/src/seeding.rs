@@ -1,6 +1,7 @@
 //! Seed points spread evenly over the surface (SI section 2A): along each cross-section theta
 //! advances by delta / sqrt(G22); the next cross-section is delta / sqrt(G11) further in s,
-//! measured at the last seed. Ribbed surfaces are seeded only in the valleys. Seeds can also be
+//! measured at the last seed. Models with ribs (of any height, zero too) are seeded only in
+//! the valleys. Seeds can also be
 //! read from a CSV of (s, theta).
 
 use crate::jets::Surface;
@@ -71,7 +72,9 @@ pub fn seed_surface(
         Ok(delta / positive_root(g11, s, last, "G11")?)
     };
     match &surface.config.ribs {
-        Some(ribs) if ribs.height != 0.0 && ribs.wavenumber > 0.0 => {
+        // A model with ribs, at zero height too: a study over the rib height then starts from
+        // the same seeds as its other steps (SI 2A).
+        Some(ribs) if ribs.wavenumber > 0.0 => {
             // Valleys: omega lambda(s) = (2n + 1) pi / 2, with lambda(s1) = 0.
             let half_period = std::f64::consts::PI / ribs.wavenumber;
             let mut target = 0.5 * half_period;

@@ -149,7 +149,6 @@ pub fn compute_step(
 }
 
 /// The file in --out where finished steps are appended (and synced) as they finish.
-/// The file of finished steps in the --out folder.
 pub const CHECKPOINT: &str = "sweep.checkpoint.jsonl";
 
 /// What identifies a sweep: a checkpoint resumes only the run it came from.
