@@ -1,10 +1,8 @@
 //! Runs the `peristome` binary as a user would.
 
-use assert_cmd::Command;
+mod support;
 
-fn peristome() -> Command {
-    Command::cargo_bin("peristome").expect("binary is built")
-}
+use support::cli::{assert_success, check_png, json_of, peristome, scratch};
 
 #[test]
 fn codegen_prints_parsable_rust_and_op_counts_for_the_default_model() {
@@ -40,7 +38,7 @@ fn codegen_of_a_file_matches_the_library() {
 
 #[test]
 fn codegen_reports_bad_models_with_position_and_exit_code() {
-    let dir = std::env::temp_dir().join(format!("peristome-cli-{}", std::process::id()));
+    let dir = scratch("cli");
     std::fs::create_dir_all(&dir).unwrap();
     let bad = dir.join("bad.model");
     std::fs::write(
@@ -83,11 +81,7 @@ fn probe_prints_consistent_json_for_the_default_config() {
         ])
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_success(&out);
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let f = |k: &str| v[k].as_f64().unwrap_or_else(|| panic!("{k} missing"));
     let det = f("g11") * f("g22") - f("g12") * f("g12");
@@ -118,7 +112,7 @@ fn probe_rejects_points_off_the_surface_and_bad_configs() {
     assert!(String::from_utf8(out.stderr)
         .unwrap()
         .contains("outside the surface"));
-    let dir = std::env::temp_dir().join(format!("peristome-probe-{}", std::process::id()));
+    let dir = scratch("probe");
     std::fs::create_dir_all(&dir).unwrap();
     let bad = dir.join("bad.toml");
     let text = std::fs::read_to_string("presets/example.toml")
@@ -142,17 +136,13 @@ fn probe_rejects_points_off_the_surface_and_bad_configs() {
 
 #[test]
 fn capture_writes_a_csv_row_per_seed_and_a_summary_that_adds_up() {
-    let dir = std::env::temp_dir().join(format!("peristome-capture-{}", std::process::id()));
+    let dir = scratch("capture");
     let out = peristome()
         .args(["capture", "--delta", "0.1", "--json", "--out"])
         .arg(&dir)
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_success(&out);
     let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let count = |key: &str| summary[key].as_u64().unwrap();
     let seeds = count("seeds");
@@ -198,7 +188,7 @@ fn capture_writes_a_csv_row_per_seed_and_a_summary_that_adds_up() {
 
 #[test]
 fn capture_reads_seeds_from_a_csv_and_names_a_bad_line() {
-    let dir = std::env::temp_dir().join(format!("peristome-seeds-{}", std::process::id()));
+    let dir = scratch("seeds");
     std::fs::create_dir_all(&dir).unwrap();
     let good = dir.join("seeds.csv");
     std::fs::write(&good, "s,theta\n0.5,0.0\n1.0,1.0\n").unwrap();
@@ -209,11 +199,7 @@ fn capture_reads_seeds_from_a_csv_and_names_a_bad_line() {
         .arg("--json")
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_success(&out);
     let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(summary["seeds"], 2);
     let bad = dir.join("bad.csv");
@@ -228,34 +214,6 @@ fn capture_reads_seeds_from_a_csv_and_names_a_bad_line() {
     let err = String::from_utf8(out.stderr).unwrap();
     assert!(err.contains("bad.csv:3"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
-}
-
-fn scratch(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("peristome-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    dir
-}
-
-fn json_of(out: &std::process::Output) -> serde_json::Value {
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is JSON")
-}
-
-/// Decodes a PNG and checks it is a picture with more than one colour.
-fn check_png(path: &std::path::Path) {
-    let image = image::open(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    let rgb = image.to_rgb8();
-    assert!(rgb.width() >= 400 && rgb.height() >= 300);
-    let first = *rgb.get_pixel(0, 0);
-    assert!(
-        rgb.pixels().any(|p| *p != first),
-        "{} is blank",
-        path.display()
-    );
 }
 
 #[test]
@@ -528,11 +486,7 @@ fn reproduce_writes_every_figure_with_a_caption_and_an_index() {
         .arg(&dir)
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_success(&out);
     let md = std::fs::read_to_string(dir.join("index.md")).unwrap();
     // Every image the index shows exists and is a picture; every data link is a file.
     let images: Vec<&str> = md

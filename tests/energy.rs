@@ -1,7 +1,10 @@
 //! The energetics helpers: dE's formula and the shape classifier, and the energy command's
 //! outputs (9 panels x 6 gains, a figure that decodes).
 
+mod support;
+
 use peristome::energy::{net_energy, Shape, BETAS, GAINS};
+use support::cli::{assert_success, peristome, scratch};
 
 #[test]
 fn net_energy_is_the_reference_formula() {
@@ -103,21 +106,15 @@ fn a_rise_whose_fit_turns_only_within_the_jitter_rises() {
 
 #[test]
 fn the_energy_command_writes_every_panel_and_gain() {
-    let dir = std::env::temp_dir().join(format!("peristome-energy-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let out = assert_cmd::Command::cargo_bin("peristome")
-        .unwrap()
+    let dir = scratch("energy");
+    let out = peristome()
         .args([
             "energy", "--to", "1.5", "--steps", "3", "--delta", "0.15", "--json", "--out",
         ])
         .arg(&dir)
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_success(&out);
     let verdicts: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(
         verdicts.as_array().unwrap().len(),
@@ -156,18 +153,13 @@ fn flaring_widens_the_rim_monotonically() {
 fn on_the_example_cheap_gain_exponents_fall_and_steep_ones_rise() {
     // The reference: with beta_c = 1 and beta_g < 1, dE falls with flaring. And with a steep
     // gain exponent against a flat cost (2.5, 0.2), more capture area always pays.
-    let out = assert_cmd::Command::cargo_bin("peristome")
-        .unwrap()
+    let out = peristome()
         .args([
             "energy", "--to", "2", "--steps", "5", "--delta", "0.1", "--json",
         ])
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_success(&out);
     let verdicts: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     for v in verdicts.as_array().unwrap() {
         let (bg, bc) = (v["beta_g"].as_f64().unwrap(), v["beta_c"].as_f64().unwrap());
@@ -182,21 +174,15 @@ fn on_the_example_cheap_gain_exponents_fall_and_steep_ones_rise() {
 
 #[test]
 fn the_ribs_study_covers_three_families_and_draws_them() {
-    let dir = std::env::temp_dir().join(format!("peristome-ribs-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let out = assert_cmd::Command::cargo_bin("peristome")
-        .unwrap()
+    let dir = scratch("ribs");
+    let out = peristome()
         .args([
             "ribs", "--to", "0.01", "--steps", "2", "--delta", "0.2", "--json", "--out",
         ])
         .arg(&dir)
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    assert_success(&out);
     let steps: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     let steps = steps.as_array().unwrap();
     assert_eq!(steps.len(), 3 * 2);

@@ -1,6 +1,8 @@
 //! Each preset's surface measures fall in the ranges its file states (`# measures:` line), and
 //! every preset runs: seeds, trajectories with no failure, a converged area.
 
+mod support;
+
 use peristome::kernels::Peristome;
 use peristome_runtime::{
     area_converged, check_metric, measures, run_trajectories, seed_surface, ModelConfig, Outcome,
@@ -76,17 +78,11 @@ fn every_preset_runs_without_failures() {
 
 #[test]
 fn surface_prints_the_measures_of_a_preset_given_by_name() {
-    let out = assert_cmd::Command::cargo_bin("peristome")
-        .unwrap()
+    let out = support::cli::peristome()
         .args(["surface", "cylindrical", "--grid", "3", "3", "--json"])
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let report: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let report = support::cli::json_of(&out);
     assert_eq!(report["config"], "presets/cylindrical.toml");
     let (_, text) = peristome::presets::by_name("cylindrical").unwrap();
     for (measure, lo, hi) in stated_ranges(text) {

@@ -3,16 +3,12 @@
 
 use std::path::{Path, PathBuf};
 
-use assert_cmd::Command;
+mod support;
 
-fn peristome() -> Command {
-    Command::cargo_bin("peristome").expect("binary is built")
-}
+use support::cli::{assert_success, peristome};
 
 fn scratch() -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("peristome-shards-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    dir
+    support::cli::scratch("shards")
 }
 
 fn capture(args: &[&str], out: &Path) {
@@ -23,11 +19,7 @@ fn capture(args: &[&str], out: &Path) {
         .arg(out)
         .output()
         .unwrap();
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
+    assert_success(&run);
 }
 
 fn merge(shards: &[&Path], out: &Path) -> std::process::Output {
@@ -56,11 +48,7 @@ fn three_shards_merge_into_the_unsharded_run_byte_for_byte() {
     capture(&["--delta", "0.1"], &whole);
     // Shards given in any order.
     let run = merge(&[&s3, &s1, &s2], &merged);
-    assert!(
-        run.status.success(),
-        "{}",
-        String::from_utf8_lossy(&run.stderr)
-    );
+    assert_success(&run);
     for file in ["capture.csv", "capture.json"] {
         let (a, b) = (
             std::fs::read(whole.join(file)).unwrap(),
