@@ -61,6 +61,19 @@ fn to_cartesian(frame: &[V3; 3], c: V3) -> V3 {
     out
 }
 
+/// The central-difference step in s at `s`: `h`, or less on a ribbed surface, where the rib
+/// term cos(omega lambda)^m changes at the rate m omega alpha and central differences err by
+/// about (m omega alpha h)^2; the step keeps that product at 1e-4.
+fn step_in_s(surface: &Surface, s: f64, h: f64) -> f64 {
+    match &surface.config.ribs {
+        Some(r) if r.height != 0.0 => {
+            let rate = f64::from(r.sharpness) * r.wavenumber * surface.curve.speed(s);
+            h.min(1e-4 / rate.max(1e-300))
+        }
+        _ => h,
+    }
+}
+
 /// Checks `points` random points (and velocities) of `surface`; returns the worst relative
 /// error of each kernel.
 pub fn verify(
@@ -85,18 +98,22 @@ pub fn verify(
             ..Worst::default()
         })
         .collect();
-    let h = 1e-5;
+    let h_theta = 1e-5;
     for _ in 0..points {
         // Interior points, so that s +- h stays on the surface.
         let s = s1 + (sn - s1) * (0.02 + 0.96 * rng.next_f64());
         let (t1, t2) = (surface.splines[5].value(s), surface.splines[6].value(s));
         let theta = t1 + (t2 - t1) * rng.next_f64();
         let (sd, td) = (2.0 * rng.next_f64() - 1.0, 2.0 * rng.next_f64() - 1.0);
+        let h = step_in_s(surface, s, h_theta);
         let j0 = at(s);
         let (jp, jm) = (at(s + h), at(s - h));
         let pos = |j: &[f64], s: f64, t: f64| kernels.position(j, s, t).cartesian;
         let ps = scale(sub(pos(&jp, s + h, theta), pos(&jm, s - h, theta)), 0.5 / h);
-        let pt = scale(sub(pos(&j0, s, theta + h), pos(&j0, s, theta - h)), 0.5 / h);
+        let pt = scale(
+            sub(pos(&j0, s, theta + h_theta), pos(&j0, s, theta - h_theta)),
+            0.5 / h_theta,
+        );
         let fr = frame(surface, s);
         let tangents = kernels.tangents(&j0, s, theta);
         let mut record = |k: usize, error: f64| {
@@ -135,7 +152,7 @@ pub fn verify(
             let m = kernels.metric(j, s, t);
             [[m.g11, m.g12], [m.g12, m.g22]]
         };
-        let d = |a: [[f64; 2]; 2], b: [[f64; 2]; 2]| {
+        let d = |a: [[f64; 2]; 2], b: [[f64; 2]; 2], h: f64| {
             let mut out = [[0.0; 2]; 2];
             for i in 0..2 {
                 for k in 0..2 {
@@ -144,14 +161,19 @@ pub fn verify(
             }
             out
         };
-        let g_s = d(metric(&jp, s + h, theta), metric(&jm, s - h, theta));
-        let g_t = d(metric(&j0, s, theta + h), metric(&j0, s, theta - h));
+        let g_s = d(metric(&jp, s + h, theta), metric(&jm, s - h, theta), h);
+        let g_t = d(
+            metric(&j0, s, theta + h_theta),
+            metric(&j0, s, theta - h_theta),
+            h_theta,
+        );
         let q = [sd, td];
         let quad = |a: [[f64; 2]; 2]| {
             q[0] * q[0] * a[0][0] + 2.0 * q[0] * q[1] * a[0][1] + q[1] * q[1] * a[1][1]
         };
         let z_s = (pos(&jp, s + h, theta)[2] - pos(&jm, s - h, theta)[2]) * 0.5 / h;
-        let z_t = (pos(&j0, s, theta + h)[2] - pos(&j0, s, theta - h)[2]) * 0.5 / h;
+        let z_t =
+            (pos(&j0, s, theta + h_theta)[2] - pos(&j0, s, theta - h_theta)[2]) * 0.5 / h_theta;
         let mut rhs = [0.0; 2];
         for (i, (grad, z)) in [(quad(g_s), z_s), (quad(g_t), z_t)].into_iter().enumerate() {
             let dgdt_q: f64 = (0..2)

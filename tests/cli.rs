@@ -400,6 +400,33 @@ fn verify_passes_on_the_generated_kernels_and_fails_at_an_impossible_tolerance()
 }
 
 #[test]
+fn verify_passes_on_ribbed_and_toothed_surfaces() {
+    // The step in s shrinks with the rib rate m omega alpha, so that steep ribs (m = 40) are
+    // resolved; with one fixed step the toothed preset's accelerations missed by 1e-4.
+    for preset in ["ribbed", "toothed"] {
+        let out = peristome()
+            .args([
+                "verify",
+                preset,
+                "--points",
+                "100",
+                "--tolerance",
+                "1e-7",
+                "--json",
+            ])
+            .output()
+            .unwrap();
+        let worst = json_of(&out);
+        for w in worst.as_array().unwrap() {
+            assert!(
+                w["relative_error"].as_f64().unwrap() < 1e-7,
+                "{preset}: {w}"
+            );
+        }
+    }
+}
+
+#[test]
 fn a_mu_sweep_runs_the_dynamics_once_and_the_stable_share_rises() {
     let dir = scratch("sweep");
     let out = peristome()
