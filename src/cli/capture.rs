@@ -82,9 +82,13 @@ pub struct Summary {
     pub percent_out: f64,
     pub percent_retained: f64,
     pub percent_failed: f64,
+    /// A of the smooth surface for a model with ribs (A_in is measured on it, SI 2C).
     pub area: f64,
     pub area_error: f64,
     pub area_in: f64,
+    /// True when the model has ribs, so that `area` is the smooth surface's.
+    #[serde(default)]
+    pub ribbed: bool,
     pub rtol: f64,
     pub atol: f64,
     pub t_max: f64,
@@ -161,6 +165,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         area: capture.area.value,
         area_error: capture.area.error,
         area_in: 0.0,
+        ribbed: surface.config.ribs.as_ref().is_some_and(|r| r.height != 0.0),
         rtol: settings.rtol,
         atol: settings.atol,
         t_max: settings.t_max,
@@ -294,7 +299,17 @@ pub fn print_summary(s: &Summary) {
         s.retained, s.percent_retained
     );
     println!("  failed     {:>7}  {:6.2} %", s.failed, s.percent_failed);
-    println!("  area A     {:.9} (+- {:.1e})", s.area, s.area_error);
+    println!(
+        "  area A     {:.9} (+- {:.1e}){}",
+        s.area,
+        s.area_error,
+        if s.ribbed {
+            " of the smooth surface, on which A_in is measured (SI 2C); \
+             `peristome surface` gives the ribbed area"
+        } else {
+            ""
+        }
+    );
     println!("  area A_in  {:.9}", s.area_in);
     if let Some(shard) = &s.shard {
         println!("  shard      {shard} of {} seeds", s.seeds_total);
