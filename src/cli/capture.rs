@@ -165,7 +165,11 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         area: capture.area.value,
         area_error: capture.area.error,
         area_in: 0.0,
-        ribbed: surface.config.ribs.as_ref().is_some_and(|r| r.height != 0.0),
+        ribbed: surface
+            .config
+            .ribs
+            .as_ref()
+            .is_some_and(|r| r.height != 0.0),
         rtol: settings.rtol,
         atol: settings.atol,
         t_max: settings.t_max,
