@@ -3,24 +3,15 @@
 //! and the median what a user sees. One acceleration evaluation given its jets, the jets of one
 //! point, and the example preset's median trajectory at rtol 1e-10.
 
+mod common;
+
 use std::hint::black_box;
 use std::time::Instant;
 
+use common::example;
 use peristome::generated::peristome as k;
 use peristome::kernels::Peristome;
-use peristome_runtime::{
-    run_trajectory, seed_surface, ModelConfig, Seed, Settings, Surface, SurfaceKernels,
-};
-
-fn example() -> (Surface, Settings) {
-    let (file, text) = peristome::presets::DEFAULT;
-    let config = ModelConfig::parse(text, file).unwrap();
-    let settings = Settings::from_dynamics(&config.dynamics);
-    (
-        Surface::new(config, file, Peristome.inputs()).unwrap(),
-        settings,
-    )
-}
+use peristome_runtime::{run_trajectory, seed_surface, Seed, Settings, Surface};
 
 /// The seed with the median number of RHS evaluations among every 20th seed (the
 /// `trajectory` bench's choice).

@@ -2,23 +2,14 @@
 //! seed with the median work among a fixed set, with the spread of the set printed), and the
 //! whole surface seeded at delta = 0.05 run in parallel.
 
+mod common;
+
 use std::time::Instant;
 
+use common::example;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use peristome::kernels::Peristome;
-use peristome_runtime::{
-    capture, run_trajectory, seed_surface, ModelConfig, Seed, Settings, Surface, SurfaceKernels,
-};
-
-fn example() -> (Surface, Settings) {
-    let (file, text) = peristome::presets::DEFAULT;
-    let config = ModelConfig::parse(text, file).unwrap();
-    let settings = Settings::from_dynamics(&config.dynamics);
-    (
-        Surface::new(config, file, Peristome.inputs()).unwrap(),
-        settings,
-    )
-}
+use peristome_runtime::{capture, run_trajectory, seed_surface, Seed};
 
 fn percentile(sorted: &[f64], p: f64) -> f64 {
     sorted[((sorted.len() - 1) as f64 * p).round() as usize]
