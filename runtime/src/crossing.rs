@@ -90,7 +90,8 @@ pub fn first_crossing(ends: &StepEnds, mut g: impl FnMut(f64) -> f64) -> Option<
     taus[SAMPLES - 1] = p;
     taus[SAMPLES] = q;
     taus.sort_unstable_by(|a, b| a.total_cmp(b));
-    let mut samples = [(t0, ends.g0); SAMPLES + 2];
+    // The start, every tau (uniform and stationary) and the end.
+    let mut samples = [(t0, ends.g0); SAMPLES + 3];
     let mut count = 1;
     for tau in taus.into_iter().filter(|t| !t.is_nan()).chain([1.0]) {
         let t = if tau == 1.0 { t1 } else { t0 + (t1 - t0) * tau };

@@ -50,3 +50,19 @@ fn a_start_past_the_edge_crosses_at_once_and_a_clear_step_not_at_all() {
     let g = |t: f64| 1.0 + t;
     assert_eq!(first_crossing(&ends_of(0.0, 1.0, g, |_| 1.0), g), None);
 }
+
+#[test]
+fn a_step_with_two_interior_stationary_points_and_no_crossing_is_sampled_whole() {
+    // g = 1 + 14 tau (tau - 1/2)(tau - 1): a cubic (the Hermite model is exact) with a maximum
+    // of 1.67 and a minimum of 0.33 inside the step, never below zero. Every sample is taken
+    // (15 uniform, 2 stationary, the end); an array one short of that panicked here.
+    let g = |t: f64| 1.0 + 14.0 * t * (t - 0.5) * (t - 1.0);
+    let dg = |t: f64| 14.0 * (3.0 * t * t - 3.0 * t + 0.5);
+    let ends = ends_of(0.0, 1.0, g, dg);
+    assert_eq!(first_crossing(&ends, g), None);
+    // Lowered by 0.4, the minimum dips below zero and is found.
+    let low = |t: f64| g(t) - 0.4;
+    let ends = ends_of(0.0, 1.0, low, dg);
+    let t = first_crossing(&ends, low).expect("the dip crosses");
+    assert!(low(t).abs() < 1e-9 && t > 0.5 && t < 0.79, "{t}");
+}
