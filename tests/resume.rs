@@ -120,9 +120,10 @@ fn a_killed_sweep_resumes_to_the_result_of_a_clean_run() {
 fn ctrl_c_stops_a_capture_cleanly_and_writes_nothing() {
     let dir = std::env::temp_dir().join(format!("peristome-interrupt-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
-    // Tens of thousands of seeds: long enough to interrupt.
+    // About 160,000 seeds: seconds of trajectories even in a release build, so the signal
+    // lands while they run (at delta 0.008 a release build had finished them by then).
     let child = Command::new(binary())
-        .args(["capture", "--delta", "0.008", "--out"])
+        .args(["capture", "--delta", "0.004", "--out"])
         .arg(&dir)
         .stdout(Stdio::null())
         .stderr(Stdio::piped())

@@ -10,12 +10,12 @@ use anyhow::Context;
 use peristome::kernels::Peristome;
 use peristome::plot::{category_map, Category, Labels, OUTCOME_COLOURS};
 use peristome_runtime::{
-    read_seeds_csv, run_trajectories_with, seed_surface, summarise, Counts, Outcome, Seed,
-    SurfaceKernels, DEFAULT_SEED_LIMIT,
+    read_seeds_csv, seed_surface, summarise, Counts, Outcome, Seed, SurfaceKernels,
+    DEFAULT_SEED_LIMIT,
 };
 use serde::{Deserialize, Serialize};
 
-use super::input::{interrupted, load, out_dir, progress, write_atomically};
+use super::input::{load, out_dir, progress, run_trajectories_interruptibly, write_atomically};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -133,16 +133,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let seeds: Vec<Seed> = mine.iter().map(|m| m.1).collect();
     let start = Instant::now();
     let bar = progress(seeds.len() as u64, "trajectories", quiet);
-    let trajectories = run_trajectories_with(
-        &surface,
-        &kernels,
-        &seeds,
-        &settings,
-        &|| bar.inc(1),
-        &interrupted,
-    )?;
-    bar.finish_and_clear();
-    anyhow::ensure!(!interrupted(), "interrupted by Ctrl-C: nothing written");
+    let trajectories = run_trajectories_interruptibly(&surface, &kernels, &seeds, &settings, &bar)?;
     let seconds = start.elapsed().as_secs_f64();
     let capture = summarise(&surface, &kernels, trajectories);
     let mut summary = Summary {

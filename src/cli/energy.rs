@@ -12,7 +12,7 @@ use peristome::energy::{net_energy, Shape, BETAS, GAINS};
 use peristome::plot::{panel_grid, Panel};
 use serde::Serialize;
 
-use super::input::{interrupted, load, out_dir, progress, write_atomically};
+use super::input::{load, out_dir, progress, write_atomically};
 use super::sweep::{compute_step, Param, Row, Spec};
 
 #[derive(Debug, clap::Args)]
@@ -82,11 +82,6 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Verdict>> {
             let bar = progress(args.steps as u64, "flaring study", quiet);
             let mut rows = Vec::with_capacity(args.steps);
             for i in 0..args.steps {
-                anyhow::ensure!(
-                    !interrupted(),
-                    "interrupted: nothing written (for a study that keeps its finished steps, run \
-                     `sweep --param flaring --out DIR` and then `energy --sweep DIR`)"
-                );
                 let beta = args.to * i as f64 / (args.steps - 1) as f64;
                 rows.push(compute_step(&loaded, &spec, beta, &mut None)?);
                 bar.inc(1);

@@ -9,7 +9,10 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
 use peristome::kernels::Peristome;
-use peristome_runtime::{check_metric, ModelConfig, Settings, Surface, SurfaceKernels};
+use peristome_runtime::{
+    check_metric, run_trajectories_with, ModelConfig, Seed, Settings, Surface, SurfaceKernels,
+    Trajectory,
+};
 
 /// A model config as loaded: the name it goes by, its text and the parsed config.
 pub struct Loaded {
@@ -99,6 +102,28 @@ pub fn catch_interrupts() {
 /// True once Ctrl-C was pressed.
 pub fn interrupted() -> bool {
     INTERRUPTED.load(Ordering::SeqCst)
+}
+
+/// Runs a trajectory from every seed in parallel, ticking `bar`. At Ctrl-C no further
+/// trajectory starts, and the run fails once those under way have finished.
+pub fn run_trajectories_interruptibly(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    seeds: &[Seed],
+    settings: &Settings,
+    bar: &ProgressBar,
+) -> anyhow::Result<Vec<Trajectory>> {
+    let runs = run_trajectories_with(
+        surface,
+        kernels,
+        seeds,
+        settings,
+        &|| bar.inc(1),
+        &interrupted,
+    )?;
+    bar.finish_and_clear();
+    anyhow::ensure!(!interrupted(), "interrupted by Ctrl-C: nothing written");
+    Ok(runs)
 }
 
 /// A progress bar on stderr, hidden when stderr is not a terminal or `quiet` is set.

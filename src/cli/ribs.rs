@@ -9,7 +9,7 @@ use peristome::energy::{net_energy, GAINS};
 use peristome::plot::{panel_grid, Panel};
 use serde::Serialize;
 
-use super::input::{interrupted, load, out_dir, progress, write_atomically};
+use super::input::{load, out_dir, progress, write_atomically};
 use super::sweep::{compute_step, Param, Row, Spec};
 
 /// The rib sharpness of each family.
@@ -75,10 +75,6 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Step>> {
             sharpness,
         };
         for i in 0..args.steps {
-            anyhow::ensure!(
-                !interrupted(),
-                "interrupted: the ribs study wrote nothing (it takes seconds: run it again)"
-            );
             let eps = args.to * i as f64 / (args.steps - 1) as f64;
             steps.push(Step {
                 family,

@@ -6,13 +6,12 @@ use std::path::PathBuf;
 use peristome::kernels::Peristome;
 use peristome::mesh::{outcome_code, Mesh};
 use peristome_runtime::{
-    area_converged, measures, run_trajectories_with, stable_area, Measures, Seed, AREA_MAX_PANELS,
-    AREA_PANELS,
+    area_converged, measures, stable_area, Measures, Seed, AREA_MAX_PANELS, AREA_PANELS,
 };
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::input::{interrupted, load, out_dir, progress, write_atomically};
+use super::input::{load, out_dir, progress, run_trajectories_interruptibly, write_atomically};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -76,16 +75,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
             .map(|&(s, theta)| Seed { s, theta })
             .collect();
         let bar = progress(seeds.len() as u64, "trajectories", quiet);
-        let runs = run_trajectories_with(
-            &surface,
-            &kernels,
-            &seeds,
-            &settings,
-            &|| bar.inc(1),
-            &interrupted,
-        )?;
-        bar.finish_and_clear();
-        anyhow::ensure!(!interrupted(), "interrupted by Ctrl-C: nothing written");
+        let runs = run_trajectories_interruptibly(&surface, &kernels, &seeds, &settings, &bar)?;
         let codes: Vec<f64> = runs.iter().map(|t| outcome_code(t.outcome())).collect();
         mesh.add_half_field("outcome", &codes);
     }

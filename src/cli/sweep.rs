@@ -8,13 +8,14 @@ use std::path::PathBuf;
 use peristome::kernels::Peristome;
 use peristome::plot::{line_plot, Labels};
 use peristome_runtime::{
-    area, area_converged, check_metric, measures, run_trajectories, seed_surface, stable_area,
-    summarise, Capture, Outcome, Ribs, Surface, SurfaceKernels, AREA_MAX_PANELS, AREA_PANELS,
-    DEFAULT_SEED_LIMIT,
+    area, area_converged, check_metric, measures, seed_surface, stable_area, summarise, Capture,
+    Outcome, Ribs, Surface, SurfaceKernels, AREA_MAX_PANELS, AREA_PANELS, DEFAULT_SEED_LIMIT,
 };
 use serde::{Deserialize, Serialize};
 
-use super::input::{interrupted, load, out_dir, progress, write_atomically, Loaded};
+use super::input::{
+    interrupted, load, out_dir, progress, run_trajectories_interruptibly, write_atomically, Loaded,
+};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum Param {
@@ -118,7 +119,10 @@ pub fn compute_step(
         (Some(c), Param::Mu) => c.clone(),
         _ => {
             let seeds = seed_surface(&surface, &kernels, spec.delta, DEFAULT_SEED_LIMIT)?;
-            let runs = run_trajectories(&surface, &kernels, &seeds, &settings)?;
+            // Ctrl-C stops the step too, not only the loop between steps.
+            let hidden = indicatif::ProgressBar::hidden();
+            let runs =
+                run_trajectories_interruptibly(&surface, &kernels, &seeds, &settings, &hidden)?;
             summarise(&surface, &kernels, runs)
         }
     };
@@ -236,6 +240,18 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Row>> {
     };
     let mut capture_cache = None;
     for &value in &values[rows.len()..] {
+        // A step cut short by Ctrl-C fails; the steps before it are kept.
+        match compute_step(&loaded, &spec, value, &mut capture_cache) {
+            Ok(row) => {
+                if let Some(c) = checkpoint.as_mut() {
+                    c.append(&row)?;
+                }
+                rows.push(row);
+                bar.inc(1);
+            }
+            Err(e) if !interrupted() => return Err(e),
+            Err(_) => {}
+        }
         if interrupted() {
             bar.finish_and_clear();
             anyhow::bail!(
@@ -245,11 +261,6 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Row>> {
                 values.len()
             );
         }
-        rows.push(compute_step(&loaded, &spec, value, &mut capture_cache)?);
-        if let Some(c) = checkpoint.as_mut() {
-            c.append(rows.last().expect("just pushed"))?;
-        }
-        bar.inc(1);
     }
     bar.finish_and_clear();
     let name = match args.param {
