@@ -88,6 +88,25 @@ fn tilted_torus(knots: &[f64]) -> (Surface, Settings) {
 }
 
 #[test]
+fn a_seed_a_rounding_error_off_a_zero_state_runs_like_the_zero_state() {
+    // Seeding along s = 0 can land on theta = 1.4e-16 instead of 0: the state is then zero on
+    // the scale of atol but not exactly. It used to fail with "step size underflow" at t = 0.
+    let (surface, settings) = example("");
+    let exact = run_trajectory(&surface, &Peristome, Seed { s: 0.0, theta: 0.0 }, &settings);
+    let off = Seed {
+        s: 0.0,
+        theta: 1.3877787807814457e-16,
+    };
+    let near = run_trajectory(&surface, &Peristome, off, &settings);
+    assert_eq!(near.outcome(), exact.outcome(), "{:?}", near.ending);
+    assert_ne!(near.outcome(), Outcome::Failed);
+    assert!(
+        (near.time - exact.time).abs() < 1e-8 * exact.time,
+        "{near:?}"
+    );
+}
+
+#[test]
 fn seeds_on_the_symmetry_plane_stay_on_it() {
     // By symmetry a mass released on the plane slides within it. At the back (s = pi) the
     // plane is a ridge in s, an unstable equilibrium that amplifies rounding (x(pi) = sin(pi)

@@ -107,10 +107,13 @@ impl Dop853 {
                 .sqrt()
         };
         let (dnf, dny) = (norm(&self.f).powi(2), norm(&self.y).powi(2));
+        // Hairer's first guess, never below his 1e-6 for a zero state: a state near zero on the
+        // scale of atol (a seed at s = 0, theta = 1.4e-16) gave 1.6e-19, below the underflow
+        // bound at t = 0, while theta = 0 exactly took the 1e-6 branch and ran.
         let mut h = if dnf <= 1e-10 || dny <= 1e-10 {
             1e-6
         } else {
-            (dny / dnf).sqrt() * 0.01
+            ((dny / dnf).sqrt() * 0.01).max(1e-6)
         };
         h = h.min(self.h_max);
         let probe: State = std::array::from_fn(|i| self.y[i] + h * self.f[i]);
