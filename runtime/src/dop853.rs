@@ -98,6 +98,18 @@ impl Dop853 {
     }
 
     /// Hairer's starting step: an explicit Euler probe of the second derivative.
+    /// A trial that strayed into non-finite values: rejected, the next one ten times shorter,
+    /// up to NON_FINITE_RETRIES times per trajectory.
+    fn retry_shorter(&mut self, h: f64) -> Step {
+        self.non_finite_retries += 1;
+        if self.non_finite_retries > NON_FINITE_RETRIES {
+            return Step::NonFinite;
+        }
+        self.h = h / 10.0;
+        self.last_rejected = true;
+        Step::Rejected
+    }
+
     fn initial_step(&mut self, rhs: &mut impl FnMut(&State) -> State) -> f64 {
         let scale: State = std::array::from_fn(|i| self.atol + self.rtol * self.y[i].abs());
         let norm = |v: &State| {
@@ -199,13 +211,7 @@ impl Dop853 {
         }
         let err = h.abs() * err * (1.0 / (4.0 * deno)).sqrt();
         if !err.is_finite() || !y_new.iter().all(|v| v.is_finite()) {
-            self.non_finite_retries += 1;
-            if self.non_finite_retries > NON_FINITE_RETRIES {
-                return Step::NonFinite;
-            }
-            self.h = h / 10.0;
-            self.last_rejected = true;
-            return Step::Rejected;
+            return self.retry_shorter(h);
         }
         let fac11 = err.powf(0.125);
         if err <= 1.0 {
@@ -218,14 +224,8 @@ impl Dop853 {
             let f_new = rhs(&y_new);
             self.evaluations += 1;
             if !f_new.iter().all(|v| v.is_finite()) {
-                // The step lands where the right-hand side is not finite: retry shorter.
-                self.non_finite_retries += 1;
-                if self.non_finite_retries > NON_FINITE_RETRIES {
-                    return Step::NonFinite;
-                }
-                self.h = h / 10.0;
-                self.last_rejected = true;
-                return Step::Rejected;
+                // The step lands where the right-hand side is not finite.
+                return self.retry_shorter(h);
             }
             self.k[12] = f_new;
             self.t_prev = self.t;
