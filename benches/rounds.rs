@@ -45,7 +45,7 @@ fn report(what: &str, unit: f64, unit_name: &str, times: &mut [f64]) {
     times.sort_by(f64::total_cmp);
     let at = |p: f64| times[((times.len() - 1) as f64 * p).round() as usize] / unit;
     println!(
-        "  {what:<34} min {:>8.2}  p25 {:>8.2}  median {:>8.2} {unit_name}",
+        "  {what:<36} min {:>8.2}  p25 {:>8.2}  median {:>8.2} {unit_name}",
         times[0] / unit,
         at(0.25),
         at(0.5)
@@ -63,24 +63,45 @@ fn main() {
     let (seed, rhs) = median_seed(&surface, &settings);
     let mut jets = vec![0.0; surface.len()];
     surface.fill(1.1, &mut jets);
-    let fields: &[f64; k::INPUT_FIELDS.len()] = jets.as_slice().try_into().unwrap();
+    let fields: [f64; k::INPUT_FIELDS.len()] = jets.as_slice().try_into().unwrap();
     // The kernels bench's point: ribbed (eps = 0.01, omega = 60, m = 4), tilt 0.5.
-    let mut ribbed = k::Jets::from_fields(fields);
-    (ribbed.eps, ribbed.omega, ribbed.m, ribbed.lambda) = (0.01, 60.0, 4.0, 0.8);
-    let smooth = k::Jets::from_fields(fields);
-    let (mut accel_ribbed, mut accel_smooth, mut fill, mut trajectory) =
-        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut ribbed_fields = fields;
+    for (name, value) in [("eps", 0.01), ("omega", 60.0), ("m", 4.0), ("lambda", 0.8)] {
+        let i = k::INPUT_FIELDS.iter().position(|f| *f == name).unwrap();
+        ribbed_fields[i] = value;
+    }
+    let ribbed = k::Jets::from_fields(&ribbed_fields);
+    let smooth = k::Jets::from_fields(&fields);
+    let mut times: [Vec<f64>; 6] = Default::default();
     for _ in 0..rounds {
-        accel_ribbed.push(round(2000, || {
+        times[0].push(round(2000, || {
             black_box(k::accel(black_box(&ribbed), 1.1, black_box(0.4), 0.2, -0.3));
         }));
-        accel_smooth.push(round(2000, || {
+        times[1].push(round(2000, || {
+            black_box(Peristome::dispatched_accel(
+                black_box(&ribbed_fields),
+                1.1,
+                black_box(0.4),
+                0.2,
+                -0.3,
+            ));
+        }));
+        times[2].push(round(2000, || {
             black_box(k::accel(black_box(&smooth), 1.1, black_box(0.4), 0.2, -0.3));
         }));
-        fill.push(round(2000, || {
+        times[3].push(round(2000, || {
+            black_box(Peristome::dispatched_accel(
+                black_box(&fields),
+                1.1,
+                black_box(0.4),
+                0.2,
+                -0.3,
+            ));
+        }));
+        times[4].push(round(2000, || {
             surface.fill_varying(black_box(1.1), black_box(&mut jets))
         }));
-        trajectory.push(round(10, || {
+        times[5].push(round(10, || {
             black_box(run_trajectory(
                 &surface,
                 &Peristome,
@@ -89,14 +110,30 @@ fn main() {
             ));
         }));
     }
-    println!("{rounds} interleaved rounds:");
-    report("accel, ribbed point", 1.0, "ns", &mut accel_ribbed);
-    report("accel, smooth example point", 1.0, "ns", &mut accel_smooth);
-    report("jets of one point (fill_varying)", 1.0, "ns", &mut fill);
+    println!(
+        "{rounds} interleaved rounds (dispatched: {}):",
+        Peristome::instruction_set()
+    );
+    let [ribbed, ribbed_dispatched, smooth, smooth_dispatched, fill, trajectory] = &mut times;
+    report("accel, ribbed point, baseline", 1.0, "ns", ribbed);
+    report(
+        "accel, ribbed point, dispatched",
+        1.0,
+        "ns",
+        ribbed_dispatched,
+    );
+    report("accel, smooth point, baseline", 1.0, "ns", smooth);
+    report(
+        "accel, smooth point, dispatched",
+        1.0,
+        "ns",
+        smooth_dispatched,
+    );
+    report("jets of one point (fill_varying)", 1.0, "ns", fill);
     report(
         &format!("median trajectory ({rhs} RHS)"),
         1000.0,
         "us",
-        &mut trajectory,
+        trajectory,
     );
 }

@@ -5,6 +5,24 @@ use peristome_runtime::{Metric, Normal, Position, SurfaceKernels, Tangents};
 
 use crate::generated;
 
+/// Defines `$name`, the generated `accel` of `$module` compiled with the given target features.
+/// The jets are read inside, so that they go from the runtime's slice to registers unstored.
+macro_rules! accel_for {
+    ($module:ident, $name:ident $(, $feature:literal)*) => {
+        $(#[target_feature(enable = $feature)])*
+        fn $name(
+            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+            s: f64,
+            theta: f64,
+            sdot: f64,
+            thetadot: f64,
+        ) -> generated::$module::Accel {
+            let jets = generated::$module::Jets::from_fields(fields);
+            generated::$module::accel(&jets, s, theta, sdot, thetadot)
+        }
+    };
+}
+
 /// Implements [`SurfaceKernels`] for a generated module (all surface modules share one shape).
 macro_rules! surface_kernels {
     ($ty:ident, $module:ident) => {
@@ -18,6 +36,49 @@ macro_rules! surface_kernels {
                     .try_into()
                     .expect("the runtime fills one value per input");
                 generated::$module::Jets::from_fields(fields)
+            }
+
+            /// The instruction set [`Self::dispatched_accel`] runs on this CPU.
+            pub fn instruction_set() -> &'static str {
+                #[cfg(target_arch = "x86_64")]
+                {
+                    if std::arch::is_x86_feature_detected!("avx512vl") {
+                        return "AVX-512";
+                    }
+                    if std::arch::is_x86_feature_detected!("avx2") {
+                        return "AVX2";
+                    }
+                }
+                "baseline"
+            }
+
+            /// The generated `accel` from the runtime's jets, in the widest instruction set
+            /// this CPU has: what the integrator calls.
+            #[inline]
+            pub fn dispatched_accel(
+                fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                s: f64,
+                theta: f64,
+                sdot: f64,
+                thetadot: f64,
+            ) -> generated::$module::Accel {
+                #[cfg(target_arch = "x86_64")]
+                {
+                    // No fused multiply-add is enabled or formed, so every version gives the
+                    // same results to the bit.
+                    accel_for!($module, accel_avx512, "avx512f", "avx512vl");
+                    accel_for!($module, accel_avx2, "avx2");
+                    if std::arch::is_x86_feature_detected!("avx512vl") {
+                        // SAFETY: the CPU has AVX-512 F and VL, checked on the line above.
+                        return unsafe { accel_avx512(fields, s, theta, sdot, thetadot) };
+                    }
+                    if std::arch::is_x86_feature_detected!("avx2") {
+                        // SAFETY: the CPU has AVX2, checked on the line above.
+                        return unsafe { accel_avx2(fields, s, theta, sdot, thetadot) };
+                    }
+                }
+                accel_for!($module, accel_baseline);
+                accel_baseline(fields, s, theta, sdot, thetadot)
             }
         }
 
@@ -69,7 +130,10 @@ macro_rules! surface_kernels {
                 sdot: f64,
                 thetadot: f64,
             ) -> [f64; 2] {
-                let a = generated::$module::accel(&Self::jets(jets), s, theta, sdot, thetadot);
+                let fields = jets
+                    .try_into()
+                    .expect("the runtime fills one value per input");
+                let a = Self::dispatched_accel(fields, s, theta, sdot, thetadot);
                 [a.sdd, a.thetadd]
             }
 

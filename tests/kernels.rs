@@ -231,3 +231,25 @@ fn torus_model_file_agrees_with_the_peristome_special_case() {
         }
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// The integrator's accel runs the kernel compiled for this CPU's widest instruction set;
+    /// with no fused multiply-add it must give the portable build's results to the bit.
+    #[test]
+    fn dispatched_accel_is_the_portable_kernel_to_the_bit(
+        surf in surfaces(),
+        s in 0.0..6.0f64,
+        theta in -1.5..1.5f64,
+        sdot in -2.0..2.0f64,
+        thetadot in -3.0..3.0f64,
+    ) {
+        let jets = surf.jets(s);
+        let portable = k::accel(&jets, s, theta, sdot, thetadot);
+        let dispatched =
+            peristome::kernels::Peristome::dispatched_accel(&jets.to_fields(), s, theta, sdot, thetadot);
+        prop_assert_eq!(portable.sdd.to_bits(), dispatched.sdd.to_bits());
+        prop_assert_eq!(portable.thetadd.to_bits(), dispatched.thetadd.to_bits());
+    }
+}

@@ -7,6 +7,10 @@ use quote::{format_ident, quote};
 use crate::graph::Graph;
 use crate::lower::{Op, OpCount, Program, Value};
 use crate::node::{Func, Id, SymId};
+use crate::schedule::{schedule, Step};
+
+/// The source of [`crate::sincos`], copied into every generated file that calls it.
+const SINCOS_SOURCE: &str = include_str!("sincos.rs");
 
 /// One generated function.
 #[derive(Clone, Debug)]
@@ -83,11 +87,18 @@ pub fn emit(g: &Graph, module: &Module) -> Result<Emitted, EmitError> {
     used_inputs.sort();
     used_inputs.dedup();
     let mut reports = Vec::new();
+    let mut uses_sincos = false;
     for (k, needs) in module.kernels.iter().zip(&per_kernel) {
-        let (tokens, count) = emit_kernel(g, k, &input_type, needs)?;
+        let (tokens, count, uses) = emit_kernel(g, k, &input_type, needs)?;
         reports.push((k.name.clone(), count));
         kernels.push(tokens);
+        uses_sincos |= uses;
     }
+    let sincos = if uses_sincos {
+        sincos_module()?
+    } else {
+        TokenStream::new()
+    };
     let fields = used_inputs
         .iter()
         .map(|&s| {
@@ -102,6 +113,10 @@ pub fn emit(g: &Graph, module: &Module) -> Result<Emitted, EmitError> {
         .map(|&s| g.symbol(s).ident.as_str())
         .collect();
     let count = Literal::usize_unsuffixed(used_inputs.len());
+    let field_idents = used_inputs
+        .iter()
+        .map(|&s| ident(&g.symbol(s).ident))
+        .collect::<Result<Vec<_>, EmitError>>()?;
     let v_name = if used_inputs.is_empty() {
         format_ident!("_v")
     } else {
@@ -131,9 +146,17 @@ pub fn emit(g: &Graph, module: &Module) -> Result<Emitted, EmitError> {
             pub fn from_fields(#v_name: &[f64; #count]) -> #input_type {
                 #input_type { #(#from_fields)* }
             }
+
+            /// The values in [`INPUT_FIELDS`] order.
+            #[inline]
+            pub fn to_fields(&self) -> [f64; #count] {
+                [#(self.#field_idents),*]
+            }
         }
 
         #(#kernels)*
+
+        #sincos
     };
     let parsed =
         syn::parse_file(&file.to_string()).map_err(|e| EmitError::Unparsable(e.to_string()))?;
@@ -147,7 +170,7 @@ fn emit_kernel(
     k: &Kernel,
     input_type: &Ident,
     needs: &[SymId],
-) -> Result<(TokenStream, OpCount), EmitError> {
+) -> Result<(TokenStream, OpCount, bool), EmitError> {
     let mut seen = std::collections::BTreeSet::new();
     for (name, _) in &k.outputs {
         if !seen.insert(name) {
@@ -170,12 +193,38 @@ fn emit_kernel(
     let mut names: Vec<Option<TokenStream>> = vec![None; program.ops().len()];
     let mut lets = Vec::new();
     let mut next = 0usize;
+    let mut uses_sincos = false;
     let mut fresh = || {
         let i = format_ident!("v{}", next);
         next += 1;
         i
     };
-    for v in live {
+    let (steps, lanes) = schedule(&program, &live);
+    for step in steps {
+        let v = match step {
+            Step::Op(v) => v,
+            Step::SinCos { batch, args } => {
+                let batch_lanes = || lanes.iter().flatten().filter(|l| l.batch == batch);
+                let sin = format_ident!("sin{}", batch);
+                let cos = format_ident!("cos{}", batch);
+                let bind = |used: bool, id: &Ident| if used { quote!(#id) } else { quote!(_) };
+                let sin_pat = bind(batch_lanes().any(|l| l.sine), &sin);
+                let cos_pat = bind(batch_lanes().any(|l| !l.sine), &cos);
+                let args = args
+                    .iter()
+                    .map(|&a| names[a.0 as usize].clone().expect("arguments come first"));
+                lets.push(quote!(let (#sin_pat, #cos_pat) = sincos::sin_cos([#(#args),*]);));
+                for (i, lane) in lanes.iter().enumerate() {
+                    if let Some(l) = lane.filter(|l| l.batch == batch) {
+                        let index = Literal::usize_unsuffixed(l.lane);
+                        let array = if l.sine { &sin } else { &cos };
+                        names[i] = Some(quote!(#array[#index]));
+                    }
+                }
+                uses_sincos = true;
+                continue;
+            }
+        };
         let name = |v: Value, names: &[Option<TokenStream>]| {
             names[v.0 as usize].clone().expect("operands come first")
         };
@@ -300,14 +349,21 @@ fn emit_kernel(
         #[doc = #doc]
         #[doc = ""]
         #[doc = #counts]
-        #[inline]
+        #[inline(always)]
         #[allow(clippy::approx_constant, clippy::too_many_lines, clippy::let_and_return, non_snake_case)]
         pub fn #fn_name(#inp: &#input_type, #(#args),*) -> #out_type {
             #(#lets)*
             #out_type { #(#inits)* }
         }
     };
-    Ok((tokens, count))
+    Ok((tokens, count, uses_sincos))
+}
+
+/// The batched sine and cosine, [`crate::sincos`], as a private module of the generated file.
+fn sincos_module() -> Result<TokenStream, EmitError> {
+    let file = syn::parse_file(SINCOS_SOURCE).map_err(|e| EmitError::Unparsable(e.to_string()))?;
+    let (attrs, items) = (file.attrs, file.items);
+    Ok(quote!(mod sincos { #(#attrs)* #(#items)* }))
 }
 
 fn needs_arg(program: &Program, outputs: &[Value], s: SymId) -> bool {

@@ -18,7 +18,9 @@ mod mechanics;
 mod model;
 mod node;
 mod parse;
+mod schedule;
 mod simplify;
+pub mod sincos;
 mod symbol;
 
 pub use display::Show;

@@ -180,7 +180,8 @@ fn common_subexpressions_are_computed_once() {
     let m = Model::parse(src, "cse").unwrap();
     let module = kernel_of(&m, "cse", &["p", "q"]);
     let e = emit(&m.graph, &module).unwrap();
-    assert_eq!(e.code.matches(".sin()").count(), 1, "{}", e.code);
+    assert_eq!(e.code.matches("sincos::sin_cos(").count(), 1, "{}", e.code);
+    assert!(!e.code.contains(".sin()"), "{}", e.code);
     // x*a, sin, s^2 (1 pow), +1, s*x
     let count = &e.reports[0].1;
     assert_eq!(
@@ -276,4 +277,67 @@ fn powers_of_integer_parameters_use_powi_and_share_one_call() {
         1,
         "one powf for the real exponent:\n{code}"
     );
+}
+
+#[test]
+fn sines_and_cosines_are_batched_by_nesting_depth_and_agree() {
+    // sin and cos of x share a lane; sin(a x) takes a second lane; sin(cos(x) + a) needs cos(x)
+    // first, so it goes in a second batch; exp(sin(x)) reads the first batch's result.
+    let src = "let x = variable();\nlet y = variable();\nlet a = parameter();\n\
+               let p = sin(x) * cos(x) + sin(a * x);\n\
+               let q = sin(cos(x) + a) + exp(sin(x));\n\
+               let r = cos(y) * y;";
+    let m = Model::parse(src, "batches").unwrap();
+    let (x, y) = (m.variable("x").unwrap(), m.variable("y").unwrap());
+    let names = ["p", "q", "r"];
+    let outputs: Vec<_> = names
+        .iter()
+        .map(|n| (n.to_string(), m.scalar(n).unwrap()))
+        .collect();
+    let module = Module {
+        header: "batches".into(),
+        input_type: "Inputs".into(),
+        kernels: vec![Kernel {
+            name: "all".into(),
+            output_type: "All".into(),
+            doc: "batches".into(),
+            args: vec![x, y],
+            outputs: outputs.clone(),
+        }],
+    };
+    let code = emit(&m.graph, &module).expect("emits").code;
+    assert_eq!(code.matches("sincos::sin_cos(").count(), 2, "{code}");
+    assert!(
+        code.contains("let (sin0, cos0) = sincos::sin_cos(["),
+        "{code}"
+    );
+    assert!(code.contains("let (sin1, _) = sincos::sin_cos(["), "{code}");
+    assert!(
+        !code.contains(".sin()") && !code.contains(".cos()"),
+        "{code}"
+    );
+    let first = code.lines().find(|l| l.contains("sin0, cos0")).unwrap();
+    assert_eq!(
+        first.matches(',').count(),
+        3,
+        "three lanes, x, a x and y: {first}"
+    );
+    let main = format!(
+        "{code}\nfn main() {{ println!(\"{{:?}}\", all(&Inputs {{ a: 0.7 }}, 1.3, -0.4)); }}\n"
+    );
+    let (dir, bin) = compile("batches", &main);
+    let out = String::from_utf8(Command::new(&bin).output().unwrap().stdout).unwrap();
+    let mut env = Env::new(&m.graph);
+    env.set(x, 1.3)
+        .set(y, -0.4)
+        .set(m.graph.symbol_named("a").unwrap(), 0.7);
+    for (name, id) in &outputs {
+        let want = m.graph.eval(*id, &env);
+        let got = field(&out, name);
+        assert!(
+            (got - want).abs() <= 4e-16 * want.abs().max(1.0),
+            "{name}: compiled {got} vs interpreter {want}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).ok();
 }

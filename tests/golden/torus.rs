@@ -30,6 +30,11 @@ impl Jets {
             _sin_phi: v[4],
         }
     }
+    /// The values in [`INPUT_FIELDS`] order.
+    #[inline]
+    pub fn to_fields(&self) -> [f64; 5] {
+        [self.a, self.r, self.g, self._cos_phi, self._sin_phi]
+    }
 }
 /// Outputs of [`position`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -47,7 +52,7 @@ pub const POSITION_INPUTS: &[&str] = &["a", "r", "_cos_phi", "_sin_phi"];
 /// Position: frame components (t, n, b) and Cartesian (x, y, z).
 ///
 /// Cost: 18 ops: 3 add, 9 mul, 0 div, 2 neg, 0 pow, 2 cos, 2 sin.
-#[inline]
+#[inline(always)]
 #[allow(
     clippy::approx_constant,
     clippy::too_many_lines,
@@ -55,31 +60,28 @@ pub const POSITION_INPUTS: &[&str] = &["a", "r", "_cos_phi", "_sin_phi"];
     non_snake_case
 )]
 pub fn position(inp: &Jets, s: f64, theta: f64) -> Position {
-    let v0 = theta.cos();
-    let v1 = inp.r * v0;
-    let v2 = v1 - inp.a;
-    let v3 = theta.sin();
-    let v4 = inp.r * v3;
-    let v5 = s.sin();
-    let v6 = -v5;
-    let v7 = v2 * v6;
-    let v8 = s.cos();
-    let v9 = v8 * inp._cos_phi;
-    let v10 = v2 * v9;
-    let v11 = -inp._sin_phi;
-    let v12 = v4 * v11;
-    let v13 = v10 + v12;
-    let v14 = v8 * inp._sin_phi;
-    let v15 = v2 * v14;
-    let v16 = v4 * inp._cos_phi;
-    let v17 = v15 + v16;
+    let (sin0, cos0) = sincos::sin_cos([theta, s]);
+    let v0 = inp.r * cos0[0];
+    let v1 = v0 - inp.a;
+    let v2 = inp.r * sin0[0];
+    let v3 = -sin0[1];
+    let v4 = v1 * v3;
+    let v5 = cos0[1] * inp._cos_phi;
+    let v6 = v1 * v5;
+    let v7 = -inp._sin_phi;
+    let v8 = v2 * v7;
+    let v9 = v6 + v8;
+    let v10 = cos0[1] * inp._sin_phi;
+    let v11 = v1 * v10;
+    let v12 = v2 * inp._cos_phi;
+    let v13 = v11 + v12;
     Position {
         p_t: 0.0,
-        p_n: v2,
-        p_b: v4,
-        x: v7,
-        y: v13,
-        z: v17,
+        p_n: v1,
+        p_b: v2,
+        x: v4,
+        y: v9,
+        z: v13,
     }
 }
 /// Outputs of [`tangents`].
@@ -98,7 +100,7 @@ pub const TANGENTS_INPUTS: &[&str] = &["a", "r"];
 /// Tangent vectors P_s and P_theta in frame components.
 ///
 /// Cost: 6 ops: 1 add, 2 mul, 0 div, 1 neg, 0 pow, 1 cos, 1 sin.
-#[inline]
+#[inline(always)]
 #[allow(
     clippy::approx_constant,
     clippy::too_many_lines,
@@ -106,19 +108,18 @@ pub const TANGENTS_INPUTS: &[&str] = &["a", "r"];
     non_snake_case
 )]
 pub fn tangents(inp: &Jets, _s: f64, theta: f64) -> Tangents {
-    let v0 = theta.cos();
-    let v1 = inp.r * v0;
-    let v2 = inp.a - v1;
-    let v3 = theta.sin();
-    let v4 = inp.r * v3;
-    let v5 = -v4;
+    let (sin0, cos0) = sincos::sin_cos([theta]);
+    let v0 = inp.r * cos0[0];
+    let v1 = inp.a - v0;
+    let v2 = inp.r * sin0[0];
+    let v3 = -v2;
     Tangents {
-        ps_t: v2,
+        ps_t: v1,
         ps_n: 0.0,
         ps_b: 0.0,
         pt_t: 0.0,
-        pt_n: v5,
-        pt_b: v1,
+        pt_n: v3,
+        pt_b: v0,
     }
 }
 /// Outputs of [`metric`].
@@ -135,7 +136,7 @@ pub const METRIC_INPUTS: &[&str] = &["a", "r"];
 /// Metric G_ij and the area element sqrt(det G).
 ///
 /// Cost: 8 ops: 1 add, 2 mul, 0 div, 0 neg, 4 pow, 1 cos.
-#[inline]
+#[inline(always)]
 #[allow(
     clippy::approx_constant,
     clippy::too_many_lines,
@@ -143,19 +144,19 @@ pub const METRIC_INPUTS: &[&str] = &["a", "r"];
     non_snake_case
 )]
 pub fn metric(inp: &Jets, _s: f64, theta: f64) -> Metric {
-    let v0 = theta.cos();
-    let v1 = inp.r * v0;
-    let v2 = inp.a - v1;
-    let v3 = v2 * v2;
-    let v4 = inp.r * inp.r;
-    let v5 = inp.r * v2;
-    let v6 = v5 * v5;
-    let v7 = v6.sqrt();
+    let (_, cos0) = sincos::sin_cos([theta]);
+    let v0 = inp.r * cos0[0];
+    let v1 = inp.a - v0;
+    let v2 = v1 * v1;
+    let v3 = inp.r * inp.r;
+    let v4 = inp.r * v1;
+    let v5 = v4 * v4;
+    let v6 = v5.sqrt();
     Metric {
-        g11: v3,
+        g11: v2,
         g12: 0.0,
-        g22: v4,
-        sqrt_det: v7,
+        g22: v3,
+        sqrt_det: v6,
     }
 }
 /// Outputs of [`normal`].
@@ -173,7 +174,7 @@ pub const NORMAL_INPUTS: &[&str] = &["a", "r", "_cos_phi", "_sin_phi"];
 /// Unit normal n, e_z . n and the dry-friction ratio F/N.
 ///
 /// Cost: 29 ops: 3 add, 12 mul, 2 div, 4 neg, 4 pow, 1 abs, 2 cos, 1 sin.
-#[inline]
+#[inline(always)]
 #[allow(
     clippy::approx_constant,
     clippy::too_many_lines,
@@ -181,41 +182,39 @@ pub const NORMAL_INPUTS: &[&str] = &["a", "r", "_cos_phi", "_sin_phi"];
     non_snake_case
 )]
 pub fn normal(inp: &Jets, s: f64, theta: f64) -> Normal {
-    let v0 = theta.cos();
-    let v1 = inp.r * v0;
-    let v2 = inp.a - v1;
-    let v3 = inp.r * v2;
-    let v4 = v3 * v3;
-    let v5 = v4.sqrt();
-    let v6 = 1.0 / v5;
-    let v7 = v1 * v2;
-    let v8 = v6 * v7;
-    let v9 = -v8;
-    let v10 = theta.sin();
-    let v11 = v3 * v6;
-    let v12 = v10 * v11;
-    let v13 = -v12;
-    let v14 = s.cos();
-    let v15 = v14 * inp._sin_phi;
-    let v16 = v7 * v15;
-    let v17 = v3 * v10;
-    let v18 = inp._cos_phi * v17;
-    let v19 = v16 + v18;
-    let v20 = v6 * v19;
-    let v21 = -v20;
-    let v22 = -v19;
-    let v23 = v22 * v22;
-    let v24 = v4 - v23;
-    let v25 = v24.sqrt();
-    let v26 = v22.abs();
-    let v27 = 1.0 / v26;
-    let v28 = v25 * v27;
+    let (sin0, cos0) = sincos::sin_cos([theta, s]);
+    let v0 = inp.r * cos0[0];
+    let v1 = inp.a - v0;
+    let v2 = inp.r * v1;
+    let v3 = v2 * v2;
+    let v4 = v3.sqrt();
+    let v5 = 1.0 / v4;
+    let v6 = v0 * v1;
+    let v7 = v5 * v6;
+    let v8 = -v7;
+    let v9 = v2 * v5;
+    let v10 = sin0[0] * v9;
+    let v11 = -v10;
+    let v12 = cos0[1] * inp._sin_phi;
+    let v13 = v6 * v12;
+    let v14 = v2 * sin0[0];
+    let v15 = inp._cos_phi * v14;
+    let v16 = v13 + v15;
+    let v17 = v5 * v16;
+    let v18 = -v17;
+    let v19 = -v16;
+    let v20 = v19 * v19;
+    let v21 = v3 - v20;
+    let v22 = v21.sqrt();
+    let v23 = v19.abs();
+    let v24 = 1.0 / v23;
+    let v25 = v22 * v24;
     Normal {
         n_t: 0.0,
-        n_n: v9,
-        n_b: v13,
-        ez_n: v21,
-        friction: v28,
+        n_n: v8,
+        n_b: v11,
+        ez_n: v18,
+        friction: v25,
     }
 }
 /// Outputs of [`accel`].
@@ -230,7 +229,7 @@ pub const ACCEL_INPUTS: &[&str] = &["a", "r", "g", "_cos_phi", "_sin_phi"];
 /// Accelerations (s'', theta'') of a point mass on the frictionless surface.
 ///
 /// Cost: 28 ops: 4 add, 14 mul, 2 div, 1 neg, 3 pow, 2 cos, 2 sin.
-#[inline]
+#[inline(always)]
 #[allow(
     clippy::approx_constant,
     clippy::too_many_lines,
@@ -238,35 +237,32 @@ pub const ACCEL_INPUTS: &[&str] = &["a", "r", "g", "_cos_phi", "_sin_phi"];
     non_snake_case
 )]
 pub fn accel(inp: &Jets, s: f64, theta: f64, sdot: f64, thetadot: f64) -> Accel {
-    let v0 = theta.sin();
-    let v1 = theta.cos();
-    let v2 = inp.r * v1;
-    let v3 = inp.a - v2;
-    let v4 = inp.r * v0;
-    let v5 = v3 * v4;
-    let v6 = sdot * v5;
-    let v7 = thetadot * v6;
-    let v8 = s.sin();
-    let v9 = v8 * inp._sin_phi;
-    let v10 = v3 * inp.g;
-    let v11 = v9 * v10;
-    let v12 = v7 * 2.0;
-    let v13 = v11 + v12;
-    let v14 = v3 * v3;
-    let v15 = v13 / v14;
-    let v16 = -v15;
-    let v17 = sdot * sdot;
-    let v18 = v5 * v17;
-    let v19 = s.cos();
-    let v20 = inp._sin_phi * v19;
-    let v21 = v4 * v20;
-    let v22 = v2 * inp._cos_phi;
-    let v23 = v22 - v21;
-    let v24 = inp.g * v23;
-    let v25 = v18 - v24;
-    let v26 = inp.r * inp.r;
-    let v27 = v25 / v26;
-    Accel { sdd: v16, thetadd: v27 }
+    let (sin0, cos0) = sincos::sin_cos([theta, s]);
+    let v0 = inp.r * cos0[0];
+    let v1 = inp.a - v0;
+    let v2 = inp.r * sin0[0];
+    let v3 = v1 * v2;
+    let v4 = sdot * v3;
+    let v5 = thetadot * v4;
+    let v6 = sin0[1] * inp._sin_phi;
+    let v7 = v1 * inp.g;
+    let v8 = v6 * v7;
+    let v9 = v5 * 2.0;
+    let v10 = v8 + v9;
+    let v11 = v1 * v1;
+    let v12 = v10 / v11;
+    let v13 = -v12;
+    let v14 = sdot * sdot;
+    let v15 = v3 * v14;
+    let v16 = inp._sin_phi * cos0[1];
+    let v17 = v2 * v16;
+    let v18 = v0 * inp._cos_phi;
+    let v19 = v18 - v17;
+    let v20 = inp.g * v19;
+    let v21 = v15 - v20;
+    let v22 = inp.r * inp.r;
+    let v23 = v21 / v22;
+    Accel { sdd: v13, thetadd: v23 }
 }
 /// Outputs of [`energy`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -279,7 +275,7 @@ pub const ENERGY_INPUTS: &[&str] = &["a", "r", "g", "_cos_phi", "_sin_phi"];
 /// Energy E = (1/2) q'^T G q' + g P_z (conserved along trajectories).
 ///
 /// Cost: 20 ops: 5 add, 10 mul, 0 div, 0 neg, 2 pow, 2 cos, 1 sin.
-#[inline]
+#[inline(always)]
 #[allow(
     clippy::approx_constant,
     clippy::too_many_lines,
@@ -287,25 +283,116 @@ pub const ENERGY_INPUTS: &[&str] = &["a", "r", "g", "_cos_phi", "_sin_phi"];
     non_snake_case
 )]
 pub fn energy(inp: &Jets, s: f64, theta: f64, sdot: f64, thetadot: f64) -> Energy {
-    let v0 = theta.cos();
-    let v1 = inp.r * v0;
-    let v2 = inp.a - v1;
-    let v3 = v2 * sdot;
-    let v4 = v3 * v3;
-    let v5 = inp.r * thetadot;
-    let v6 = v5 * v5;
-    let v7 = v1 - inp.a;
-    let v8 = s.cos();
-    let v9 = v8 * inp._sin_phi;
-    let v10 = v7 * v9;
-    let v11 = theta.sin();
-    let v12 = inp.r * v11;
-    let v13 = inp._cos_phi * v12;
-    let v14 = v10 + v13;
-    let v15 = inp.g * v14;
-    let v16 = v4 * 0.5;
-    let v17 = v6 * 0.5;
-    let v18 = v15 + v16;
-    let v19 = v17 + v18;
-    Energy { e: v19 }
+    let (sin0, cos0) = sincos::sin_cos([theta, s]);
+    let v0 = inp.r * cos0[0];
+    let v1 = inp.a - v0;
+    let v2 = v1 * sdot;
+    let v3 = v2 * v2;
+    let v4 = inp.r * thetadot;
+    let v5 = v4 * v4;
+    let v6 = v0 - inp.a;
+    let v7 = cos0[1] * inp._sin_phi;
+    let v8 = v6 * v7;
+    let v9 = inp.r * sin0[0];
+    let v10 = inp._cos_phi * v9;
+    let v11 = v8 + v10;
+    let v12 = inp.g * v11;
+    let v13 = v3 * 0.5;
+    let v14 = v5 * 0.5;
+    let v15 = v12 + v13;
+    let v16 = v14 + v15;
+    Energy { e: v16 }
+}
+mod sincos {
+    //! Sine and cosine of several arguments at once, lane by lane, for the emitted kernels: one
+    //! call in place of a libm call per argument, which keeps the kernel's registers live (a libm call
+    //! spills every vector register) and lets the compiler run the lanes side by side.
+    //!
+    //! This file is compiled twice: as a module of the code generator (where its tests live) and,
+    //! verbatim, as a private module of every generated file that calls it (see `emit.rs`), so that
+    //! generated code stays self-contained.
+    //!
+    //! Method: fdlibm's (Sun Microsystems, 1993): the argument is reduced by the nearest multiple
+    //! n pi/2 with pi/2 split in three 33-bit parts (so n * part is exact for |n| < 2^20), and
+    //! the sine and cosine of the remainder |r| <= pi/4 come from fdlibm's minimax polynomials
+    //! `__kernel_sin` and `__kernel_cos`; the quadrant n mod 4 swaps and negates them. The error is
+    //! within about one unit in the last place of libm's correctly rounded results for |x| below
+    //! 1e5 (tested); larger, infinite and NaN arguments fall back to libm for the whole call.
+    /// pi/2 in three parts of 33 significant bits each (fdlibm's `pio2_1`, `pio2_2`, `pio2_3`).
+    const PIO2: [f64; 3] = [
+        1.5707963267341256,
+        6.077100506303966e-11,
+        2.0222662487111665e-21,
+    ];
+    /// `__kernel_sin`'s coefficients of r^3, r^5, ..., r^13.
+    const SIN: [f64; 6] = [
+        -0.16666666666666632,
+        0.00833333333332249,
+        -0.0001984126982985795,
+        2.7557313707070068e-06,
+        -2.5050760253406863e-08,
+        1.58969099521155e-10,
+    ];
+    /// `__kernel_cos`'s coefficients of r^4, r^6, ..., r^14.
+    const COS: [f64; 6] = [
+        0.0416666666666666,
+        -0.001388888888887411,
+        2.480158728947673e-05,
+        -2.7557314351390663e-07,
+        2.087572321298175e-09,
+        -1.1359647557788195e-11,
+    ];
+    /// 1.5 * 2^52: adding it rounds a double of magnitude below 2^51 to an integer (ties to even)
+    /// and leaves that integer in the low bits of the sum.
+    const ROUND: f64 = 6755399441055744.0;
+    /// Beyond this the three-part reduction loses accuracy; libm takes over.
+    const LIMIT: f64 = 1.0e5;
+    /// `(sin x, cos x)` for every lane of `x`.
+    #[inline(always)]
+    #[allow(clippy::needless_range_loop)]
+    pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+        let mut in_range = true;
+        for v in x {
+            in_range &= v.abs() < LIMIT;
+        }
+        if !in_range {
+            return sin_cos_libm(x);
+        }
+        let mut sin = [0.0; N];
+        let mut cos = [0.0; N];
+        for i in 0..N {
+            let t = x[i] * std::f64::consts::FRAC_2_PI + ROUND;
+            let n = t - ROUND;
+            let r = ((x[i] - n * PIO2[0]) - n * PIO2[1]) - n * PIO2[2];
+            let z = r * r;
+            let w = z * z;
+            let ps = SIN[1] + z * (SIN[2] + z * SIN[3]) + z * w * (SIN[4] + z * SIN[5]);
+            let s = r + r * z * (SIN[0] + z * ps);
+            let s = if r == 0.0 { r } else { s };
+            let pc = z * (COS[0] + z * (COS[1] + z * COS[2]))
+                + w * w * (COS[3] + z * (COS[4] + z * COS[5]));
+            let half = 0.5 * z;
+            let one_minus = 1.0 - half;
+            let c = one_minus + (((1.0 - one_minus) - half) + z * pc);
+            let q = t.to_bits();
+            let swap = 0u64.wrapping_sub(q & 1);
+            let (sb, cb) = (s.to_bits(), c.to_bits());
+            let sin_bits = (sb & !swap) | (cb & swap);
+            let cos_bits = (cb & !swap) | (sb & swap);
+            sin[i] = f64::from_bits(sin_bits ^ ((q & 2) << 62));
+            cos[i] = f64::from_bits(cos_bits ^ ((q.wrapping_add(1) & 2) << 62));
+        }
+        (sin, cos)
+    }
+    /// libm for every lane: arguments beyond [`LIMIT`], infinities and NaN.
+    #[cold]
+    #[inline(never)]
+    fn sin_cos_libm<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+        let mut sin = [0.0; N];
+        let mut cos = [0.0; N];
+        for (i, v) in x.into_iter().enumerate() {
+            (sin[i], cos[i]) = v.sin_cos();
+        }
+        (sin, cos)
+    }
 }

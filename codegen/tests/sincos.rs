@@ -1,0 +1,106 @@
+//! The batched sine and cosine of the emitted kernels against libm: error in units in the last
+//! place over the ranges the kernels meet, exact signs at zero, libm's answers beyond the
+//! reduction's range and for infinities and NaN, and lanes independent of each other.
+
+use peristome_codegen::sincos::sin_cos;
+
+/// A reproducible uniform stream on [0, 1) (SplitMix64).
+struct Uniform(u64);
+
+impl Uniform {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// |a - b| in units in the last place of b (b's spacing, floored at that of the smallest normal).
+fn ulps(a: f64, b: f64) -> f64 {
+    let spacing = f64::from_bits(b.abs().max(f64::MIN_POSITIVE).to_bits() + 1)
+        - b.abs().max(f64::MIN_POSITIVE);
+    (a - b).abs() / spacing
+}
+
+/// The largest error over `n` arguments drawn by `draw`, as (ulps of the value, absolute).
+fn worst(n: usize, mut draw: impl FnMut() -> f64) -> (f64, f64) {
+    let (mut rel, mut abs) = (0.0f64, 0.0f64);
+    for _ in 0..n {
+        let x = [draw(), draw(), draw()];
+        let (s, c) = sin_cos(x);
+        for i in 0..3 {
+            let (ls, lc) = x[i].sin_cos();
+            abs = abs.max((s[i] - ls).abs()).max((c[i] - lc).abs());
+            // Relative error only where the value is not the remnant of a cancellation.
+            if ls.abs() > 1e-3 {
+                rel = rel.max(ulps(s[i], ls));
+            }
+            if lc.abs() > 1e-3 {
+                rel = rel.max(ulps(c[i], lc));
+            }
+        }
+    }
+    (rel, abs)
+}
+
+#[test]
+fn within_two_ulps_of_libm_over_the_kernels_ranges() {
+    let mut u = Uniform(1);
+    for (half_width, n) in [
+        (1.0, 200_000),
+        (4.0, 200_000),
+        (400.0, 200_000),
+        (9.9e4, 200_000),
+    ] {
+        let (rel, abs) = worst(n, || (2.0 * u.next() - 1.0) * half_width);
+        println!("|x| < {half_width}: {rel:.2} ulp, {abs:.2e} absolute");
+        assert!(rel <= 2.0, "|x| < {half_width}: {rel} ulp");
+        assert!(abs <= 2.3e-16, "|x| < {half_width}: {abs:e} absolute");
+    }
+}
+
+#[test]
+fn near_multiples_of_a_quarter_turn_the_error_stays_absolute() {
+    // Where sin or cos passes through zero the reduction's rounding is all that is left.
+    let mut u = Uniform(2);
+    let (_, abs) = worst(100_000, || {
+        let k = (u.next() * 2000.0).floor() - 1000.0;
+        k * std::f64::consts::FRAC_PI_2 + (u.next() - 0.5) * 1e-9
+    });
+    assert!(abs <= 2.3e-16, "{abs:e}");
+}
+
+#[test]
+fn tiny_and_zero_arguments_keep_their_sign() {
+    let (s, c) = sin_cos([0.0, -0.0, 1e-300, -5e-324]);
+    assert_eq!(
+        s.map(f64::to_bits),
+        [0.0, -0.0, 1e-300, -5e-324].map(f64::to_bits)
+    );
+    assert_eq!(c, [1.0; 4]);
+}
+
+#[test]
+fn outside_the_reduction_range_every_lane_is_libm() {
+    let x = [0.5, 1.0e5, -3.0e7, 2.0];
+    let (s, c) = sin_cos(x);
+    for i in 0..4 {
+        assert_eq!((s[i], c[i]), x[i].sin_cos(), "lane {i}");
+    }
+    let (s, c) = sin_cos([f64::INFINITY, f64::NAN, 0.25]);
+    assert!(s[0].is_nan() && c[0].is_nan() && s[1].is_nan() && c[1].is_nan());
+    assert_eq!((s[2], c[2]), 0.25f64.sin_cos());
+}
+
+#[test]
+fn each_lane_is_its_own_argument() {
+    let x = [0.3, 48.0, -2.5, 0.04, 7.0];
+    let (s, c) = sin_cos(x);
+    for i in 0..x.len() {
+        let (one_s, one_c) = sin_cos([x[i]]);
+        assert_eq!((s[i], c[i]), (one_s[0], one_c[0]), "lane {i}");
+    }
+    assert_eq!(sin_cos::<0>([]), ([], []));
+}
