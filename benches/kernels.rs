@@ -1,9 +1,11 @@
 //! Criterion bench of the generated peristome kernels given their jets (one acceleration
-//! evaluation is the integrator's inner call; the metric; the normal), and of filling the jets
-//! themselves from a model config (splines, base curve, arc length).
+//! evaluation is the integrator's inner call, portable and as dispatched to this CPU's widest
+//! instruction set; the metric; the normal), and of filling the jets themselves from a model
+//! config (splines, base curve, arc length).
 
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use peristome::generated::peristome as k;
+use peristome::kernels::Peristome;
 use peristome_runtime::{ModelConfig, Surface};
 
 fn jets() -> k::Jets {
@@ -55,6 +57,19 @@ fn kernels(c: &mut Criterion) {
             )
         })
     });
+    // What the integrator calls: the same kernel in the widest instruction set this CPU has.
+    let fields = j.to_fields();
+    c.bench_function("accel_dispatched", |b| {
+        b.iter(|| {
+            Peristome::dispatched_accel(
+                black_box(&fields),
+                black_box(1.1),
+                black_box(0.4),
+                black_box(0.2),
+                black_box(-0.3),
+            )
+        })
+    });
     c.bench_function("metric", |b| {
         b.iter(|| k::metric(black_box(&j), black_box(1.1), black_box(0.4)))
     });
@@ -84,8 +99,8 @@ fn kernels(c: &mut Criterion) {
     c.bench_function("jets_then_accel", |b| {
         b.iter(|| {
             surface.fill(black_box(1.1), &mut jets);
-            let j = k::Jets::from_fields(jets.as_slice().try_into().expect("sized"));
-            k::accel(&j, 1.1, black_box(0.4), 0.2, -0.3)
+            let fields = jets.as_slice().try_into().expect("sized");
+            Peristome::dispatched_accel(fields, 1.1, black_box(0.4), 0.2, -0.3)
         })
     });
 }

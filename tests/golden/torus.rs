@@ -351,47 +351,33 @@ mod sincos {
     #[inline(always)]
     #[allow(clippy::needless_range_loop)]
     pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
-        let mut in_range = true;
-        for v in x {
-            in_range &= v.abs() < LIMIT;
-        }
-        if !in_range {
-            return sin_cos_libm(x);
-        }
         let mut sin = [0.0; N];
         let mut cos = [0.0; N];
+        if x.iter().any(|v| !(v.abs() < LIMIT)) {
+            for i in 0..N {
+                (sin[i], cos[i]) = x[i].sin_cos();
+            }
+            return (sin, cos);
+        }
         for i in 0..N {
-            let t = x[i] * std::f64::consts::FRAC_2_PI + ROUND;
+            let ax = x[i].abs();
+            let t = ax * std::f64::consts::FRAC_2_PI + ROUND;
             let n = t - ROUND;
-            let r = ((x[i] - n * PIO2[0]) - n * PIO2[1]) - n * PIO2[2];
+            let r = ((ax - n * PIO2[0]) - n * PIO2[1]) - n * PIO2[2];
             let z = r * r;
             let w = z * z;
             let ps = SIN[1] + z * (SIN[2] + z * SIN[3]) + z * w * (SIN[4] + z * SIN[5]);
             let s = r + r * z * (SIN[0] + z * ps);
-            let s = if r == 0.0 { r } else { s };
             let pc = z * (COS[0] + z * (COS[1] + z * COS[2]))
                 + w * w * (COS[3] + z * (COS[4] + z * COS[5]));
             let half = 0.5 * z;
             let one_minus = 1.0 - half;
             let c = one_minus + (((1.0 - one_minus) - half) + z * pc);
             let q = t.to_bits();
-            let swap = 0u64.wrapping_sub(q & 1);
-            let (sb, cb) = (s.to_bits(), c.to_bits());
-            let sin_bits = (sb & !swap) | (cb & swap);
-            let cos_bits = (cb & !swap) | (sb & swap);
-            sin[i] = f64::from_bits(sin_bits ^ ((q & 2) << 62));
-            cos[i] = f64::from_bits(cos_bits ^ ((q.wrapping_add(1) & 2) << 62));
-        }
-        (sin, cos)
-    }
-    /// libm for every lane: arguments beyond [`LIMIT`], infinities and NaN.
-    #[cold]
-    #[inline(never)]
-    fn sin_cos_libm<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
-        let mut sin = [0.0; N];
-        let mut cos = [0.0; N];
-        for (i, v) in x.into_iter().enumerate() {
-            (sin[i], cos[i]) = v.sin_cos();
+            let (a, b) = if q & 1 == 1 { (c, s) } else { (s, c) };
+            let sign_of_x = x[i].to_bits() & (1 << 63);
+            sin[i] = f64::from_bits(a.to_bits() ^ ((q & 2) << 62) ^ sign_of_x);
+            cos[i] = f64::from_bits(b.to_bits() ^ ((q.wrapping_add(1) & 2) << 62));
         }
         (sin, cos)
     }
