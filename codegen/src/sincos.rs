@@ -49,7 +49,7 @@ const LIMIT: f64 = 1.0e5;
 pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut sin = [0.0; N];
     let mut cos = [0.0; N];
-    if x.iter().any(|v| !(v.abs() < LIMIT)) {
+    if !x.iter().all(|v| v.abs() < LIMIT) {
         // Inline rather than a cold function: measured faster in the kernels (register use).
         for i in 0..N {
             (sin[i], cos[i]) = x[i].sin_cos();

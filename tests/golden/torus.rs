@@ -353,7 +353,7 @@ mod sincos {
     pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
         let mut sin = [0.0; N];
         let mut cos = [0.0; N];
-        if x.iter().any(|v| !(v.abs() < LIMIT)) {
+        if !x.iter().all(|v| v.abs() < LIMIT) {
             for i in 0..N {
                 (sin[i], cos[i]) = x[i].sin_cos();
             }
