@@ -116,6 +116,21 @@ fn kernel_of(m: &Model, header: &str, names: &[&str]) -> Module {
     }
 }
 
+/// A module with one kernel `all` of the variables `x` and `y`, emitting `outputs`.
+fn all_of(m: &Model, header: &str, outputs: &[(String, peristome_codegen::Id)]) -> Module {
+    Module {
+        header: header.into(),
+        input_type: "Inputs".into(),
+        kernels: vec![Kernel {
+            name: "all".into(),
+            output_type: "All".into(),
+            doc: header.into(),
+            args: vec![m.variable("x").unwrap(), m.variable("y").unwrap()],
+            outputs: outputs.to_vec(),
+        }],
+    }
+}
+
 /// Compiles `source` (a program with `main`) with rustc in a fresh directory and returns the
 /// directory and the binary.
 fn compile(tag: &str, source: &str) -> (std::path::PathBuf, std::path::PathBuf) {
@@ -231,17 +246,7 @@ fn unfoldable_and_overflowing_constants_compile_and_agree() {
     let outputs: Vec<_> = (0..exprs.len())
         .map(|i| (format!("e{i}"), m.scalar(&format!("e{i}")).unwrap()))
         .collect();
-    let module = Module {
-        header: "constants".into(),
-        input_type: "Inputs".into(),
-        kernels: vec![Kernel {
-            name: "all".into(),
-            output_type: "All".into(),
-            doc: "constants".into(),
-            args: vec![x, y],
-            outputs: outputs.clone(),
-        }],
-    };
+    let module = all_of(&m, "constants", &outputs);
     let code = emit(&m.graph, &module).expect("emits").code;
     let main = format!(
         "{code}\nfn main() {{ println!(\"{{:?}}\", all(&Inputs::default(), 0.5, 0.25)); }}\n"
@@ -294,17 +299,7 @@ fn sines_and_cosines_are_batched_by_nesting_depth_and_agree() {
         .iter()
         .map(|n| (n.to_string(), m.scalar(n).unwrap()))
         .collect();
-    let module = Module {
-        header: "batches".into(),
-        input_type: "Inputs".into(),
-        kernels: vec![Kernel {
-            name: "all".into(),
-            output_type: "All".into(),
-            doc: "batches".into(),
-            args: vec![x, y],
-            outputs: outputs.clone(),
-        }],
-    };
+    let module = all_of(&m, "batches", &outputs);
     let code = emit(&m.graph, &module).expect("emits").code;
     assert_eq!(code.matches("sincos::sin_cos(").count(), 2, "{code}");
     assert!(
