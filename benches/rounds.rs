@@ -112,7 +112,7 @@ fn main() {
     }
     println!(
         "{rounds} interleaved rounds (dispatched: {}):",
-        Peristome::instruction_set()
+        peristome::kernels::InstructionSet::of_this_cpu().name()
     );
     let [ribbed, ribbed_dispatched, smooth, smooth_dispatched, fill, trajectory] = &mut times;
     report("accel, ribbed point, baseline", 1.0, "ns", ribbed);

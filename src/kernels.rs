@@ -5,6 +5,45 @@ use peristome_runtime::{Metric, Normal, Position, SurfaceKernels, Tangents};
 
 use crate::generated;
 
+/// The instruction sets the generated `accel` is compiled for, widest first.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum InstructionSet {
+    /// AVX-512 F and VL: 32 vector registers, so the kernel spills less.
+    Avx512,
+    /// AVX2: three-operand instructions, 256-bit lanes.
+    Avx2,
+    /// The target's baseline (SSE2 on x86-64; every other architecture).
+    Baseline,
+}
+
+impl InstructionSet {
+    /// The widest this CPU has (the detection is cached by `std`).
+    #[inline]
+    pub fn of_this_cpu() -> InstructionSet {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx512f")
+                && std::arch::is_x86_feature_detected!("avx512vl")
+            {
+                return InstructionSet::Avx512;
+            }
+            if std::arch::is_x86_feature_detected!("avx2") {
+                return InstructionSet::Avx2;
+            }
+        }
+        InstructionSet::Baseline
+    }
+
+    /// The name printed by the benches.
+    pub fn name(self) -> &'static str {
+        match self {
+            InstructionSet::Avx512 => "AVX-512",
+            InstructionSet::Avx2 => "AVX2",
+            InstructionSet::Baseline => "baseline",
+        }
+    }
+}
+
 /// Defines `$name`, the generated `accel` of `$module` compiled with the given target features.
 /// The jets are read inside, so that they go from the runtime's slice to registers unstored.
 macro_rules! accel_for {
@@ -38,20 +77,6 @@ macro_rules! surface_kernels {
                 generated::$module::Jets::from_fields(fields)
             }
 
-            /// The instruction set [`Self::dispatched_accel`] runs on this CPU.
-            pub fn instruction_set() -> &'static str {
-                #[cfg(target_arch = "x86_64")]
-                {
-                    if std::arch::is_x86_feature_detected!("avx512vl") {
-                        return "AVX-512";
-                    }
-                    if std::arch::is_x86_feature_detected!("avx2") {
-                        return "AVX2";
-                    }
-                }
-                "baseline"
-            }
-
             /// The generated `accel` from the runtime's jets, in the widest instruction set
             /// this CPU has: what the integrator calls.
             #[inline]
@@ -62,19 +87,22 @@ macro_rules! surface_kernels {
                 sdot: f64,
                 thetadot: f64,
             ) -> generated::$module::Accel {
+                // No fused multiply-add is enabled or formed, so every version gives the same
+                // results to the bit.
                 #[cfg(target_arch = "x86_64")]
                 {
-                    // No fused multiply-add is enabled or formed, so every version gives the
-                    // same results to the bit.
                     accel_for!($module, accel_avx512, "avx512f", "avx512vl");
                     accel_for!($module, accel_avx2, "avx2");
-                    if std::arch::is_x86_feature_detected!("avx512vl") {
-                        // SAFETY: the CPU has AVX-512 F and VL, checked on the line above.
-                        return unsafe { accel_avx512(fields, s, theta, sdot, thetadot) };
-                    }
-                    if std::arch::is_x86_feature_detected!("avx2") {
-                        // SAFETY: the CPU has AVX2, checked on the line above.
-                        return unsafe { accel_avx2(fields, s, theta, sdot, thetadot) };
+                    match InstructionSet::of_this_cpu() {
+                        // SAFETY: the CPU has AVX-512 F and VL (checked by `of_this_cpu`).
+                        InstructionSet::Avx512 => {
+                            return unsafe { accel_avx512(fields, s, theta, sdot, thetadot) }
+                        }
+                        // SAFETY: the CPU has AVX2 (checked by `of_this_cpu`).
+                        InstructionSet::Avx2 => {
+                            return unsafe { accel_avx2(fields, s, theta, sdot, thetadot) }
+                        }
+                        InstructionSet::Baseline => {}
                     }
                 }
                 accel_for!($module, accel_baseline);
