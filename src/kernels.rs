@@ -17,21 +17,38 @@ pub enum InstructionSet {
 }
 
 impl InstructionSet {
+    /// Every set, widest first.
+    pub const ALL: [InstructionSet; 3] = [
+        InstructionSet::Avx512,
+        InstructionSet::Avx2,
+        InstructionSet::Baseline,
+    ];
+
     /// The widest this CPU has (the detection is cached by `std`).
     #[inline]
     pub fn of_this_cpu() -> InstructionSet {
-        #[cfg(target_arch = "x86_64")]
-        {
-            if std::arch::is_x86_feature_detected!("avx512f")
-                && std::arch::is_x86_feature_detected!("avx512vl")
-            {
-                return InstructionSet::Avx512;
+        let widest = Self::ALL.into_iter().find(|set| set.runs_here());
+        widest.unwrap_or(InstructionSet::Baseline)
+    }
+
+    /// Whether this CPU (and its operating system) runs code compiled for the set.
+    #[inline]
+    pub fn runs_here(self) -> bool {
+        match self {
+            #[cfg(target_arch = "x86_64")]
+            // rustc's `avx512f` implies AVX2 and FMA: detect all that the version enables.
+            InstructionSet::Avx512 => {
+                std::arch::is_x86_feature_detected!("avx512f")
+                    && std::arch::is_x86_feature_detected!("avx512vl")
+                    && std::arch::is_x86_feature_detected!("avx2")
+                    && std::arch::is_x86_feature_detected!("fma")
             }
-            if std::arch::is_x86_feature_detected!("avx2") {
-                return InstructionSet::Avx2;
-            }
+            #[cfg(target_arch = "x86_64")]
+            InstructionSet::Avx2 => std::arch::is_x86_feature_detected!("avx2"),
+            InstructionSet::Baseline => true,
+            #[cfg(not(target_arch = "x86_64"))]
+            _ => false,
         }
-        InstructionSet::Baseline
     }
 
     /// The name printed by the benches.
@@ -87,26 +104,54 @@ macro_rules! surface_kernels {
                 sdot: f64,
                 thetadot: f64,
             ) -> generated::$module::Accel {
-                // No fused multiply-add is enabled or formed, so every version gives the same
-                // results to the bit.
+                Self::accel_with(
+                    InstructionSet::of_this_cpu(),
+                    fields,
+                    s,
+                    theta,
+                    sdot,
+                    thetadot,
+                )
+                .expect("this CPU has its own widest instruction set")
+            }
+
+            /// The generated `accel` compiled for `set`, or `None` if this CPU lacks it.
+            /// Rust never contracts `a * b + c` into a fused multiply-add (AVX-512 enables
+            /// the instruction, but only an explicit `mul_add` would use it, and the generated
+            /// code has none), so every version gives the same results to the bit.
+            #[inline]
+            pub fn accel_with(
+                set: InstructionSet,
+                fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                s: f64,
+                theta: f64,
+                sdot: f64,
+                thetadot: f64,
+            ) -> Option<generated::$module::Accel> {
+                if !set.runs_here() {
+                    return None;
+                }
+                accel_for!($module, accel_baseline);
                 #[cfg(target_arch = "x86_64")]
                 {
                     accel_for!($module, accel_avx512, "avx512f", "avx512vl");
                     accel_for!($module, accel_avx2, "avx2");
-                    match InstructionSet::of_this_cpu() {
-                        // SAFETY: the CPU has AVX-512 F and VL (checked by `of_this_cpu`).
+                    match set {
+                        // SAFETY: the CPU has AVX-512 F, VL, AVX2 and FMA (`runs_here`).
                         InstructionSet::Avx512 => {
-                            return unsafe { accel_avx512(fields, s, theta, sdot, thetadot) }
+                            Some(unsafe { accel_avx512(fields, s, theta, sdot, thetadot) })
                         }
-                        // SAFETY: the CPU has AVX2 (checked by `of_this_cpu`).
+                        // SAFETY: the CPU has AVX2 (`runs_here`).
                         InstructionSet::Avx2 => {
-                            return unsafe { accel_avx2(fields, s, theta, sdot, thetadot) }
+                            Some(unsafe { accel_avx2(fields, s, theta, sdot, thetadot) })
                         }
-                        InstructionSet::Baseline => {}
+                        InstructionSet::Baseline => {
+                            Some(accel_baseline(fields, s, theta, sdot, thetadot))
+                        }
                     }
                 }
-                accel_for!($module, accel_baseline);
-                accel_baseline(fields, s, theta, sdot, thetadot)
+                #[cfg(not(target_arch = "x86_64"))]
+                Some(accel_baseline(fields, s, theta, sdot, thetadot))
             }
         }
 

@@ -236,20 +236,27 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
     /// The integrator's accel runs the kernel compiled for this CPU's widest instruction set;
-    /// with no fused multiply-add it must give the portable build's results to the bit.
+    /// with no fused multiply-add formed, every version this CPU runs must give the portable
+    /// build's results to the bit.
     #[test]
-    fn dispatched_accel_is_the_portable_kernel_to_the_bit(
+    fn every_instruction_set_gives_the_portable_kernels_bits(
         surf in surfaces(),
         s in 0.0..6.0f64,
         theta in -1.5..1.5f64,
         sdot in -2.0..2.0f64,
         thetadot in -3.0..3.0f64,
     ) {
+        use peristome::kernels::{InstructionSet, Peristome};
         let jets = surf.jets(s);
+        let fields = jets.to_fields();
         let portable = k::accel(&jets, s, theta, sdot, thetadot);
-        let dispatched =
-            peristome::kernels::Peristome::dispatched_accel(&jets.to_fields(), s, theta, sdot, thetadot);
-        prop_assert_eq!(portable.sdd.to_bits(), dispatched.sdd.to_bits());
-        prop_assert_eq!(portable.thetadd.to_bits(), dispatched.thetadd.to_bits());
+        let bits = |a: k::Accel| (a.sdd.to_bits(), a.thetadd.to_bits());
+        for set in InstructionSet::ALL {
+            if let Some(a) = Peristome::accel_with(set, &fields, s, theta, sdot, thetadot) {
+                prop_assert_eq!(bits(a), bits(portable), "{}", set.name());
+            }
+        }
+        let dispatched = Peristome::dispatched_accel(&fields, s, theta, sdot, thetadot);
+        prop_assert_eq!(bits(dispatched), bits(portable));
     }
 }

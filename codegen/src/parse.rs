@@ -124,7 +124,8 @@ fn reserved(name: &str) -> Option<String> {
             "`{name}`: names starting with `_` are reserved for generated code"
         ));
     }
-    if name == "inp" || digits_after("v") {
+    // `v<n>` name values, `sin<n>` and `cos<n>` the batched sines and cosines of a kernel.
+    if name == "inp" || digits_after("v") || digits_after("sin") || digits_after("cos") {
         return Some(format!(
             "`{name}` is reserved for generated code; choose another name"
         ));

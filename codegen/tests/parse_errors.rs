@@ -42,6 +42,8 @@ fn error_table() {
         ("let x = variable();\nlet y = 1.0 + variable();", 2, 15, "declares a symbol"),
         ("let sin = parameter();", 1, 5, "built-in name"),
         ("let v3 = parameter();", 1, 5, "reserved for generated code"),
+        ("let sin0 = variable();", 1, 5, "reserved for generated code"),
+        ("let cos12 = parameter();", 1, 5, "reserved for generated code"),
         ("let _s = variable();", 1, 5, "names starting with `_` are reserved"),
         ("let r0_d1 = parameter();", 1, 5, "derivatives of declared functions"),
         ("let x = variable();\nlet y = 2u8 * x;", 2, 9, "unsupported literal suffix"),

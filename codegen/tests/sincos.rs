@@ -1,6 +1,7 @@
 //! The batched sine and cosine of the emitted kernels against libm: error in units in the last
-//! place over the ranges the kernels meet, exact signs at zero, libm's answers beyond the
-//! reduction's range and for infinities and NaN, and lanes independent of each other.
+//! place over the ranges the kernels meet and beside multiples of pi/2, exact signs at zero,
+//! libm's answers beyond the reduction's range and for infinities and NaN, and lanes that do
+//! not depend on each other.
 
 use peristome_codegen::sincos::sin_cos;
 
@@ -83,15 +84,59 @@ fn tiny_and_zero_arguments_keep_their_sign() {
 }
 
 #[test]
-fn outside_the_reduction_range_every_lane_is_libm() {
-    let x = [0.5, 1.0e5, -3.0e7, 2.0];
+fn beside_multiples_of_a_quarter_turn_the_error_stays_relative() {
+    // Doubles next to n pi/2, where sin or cos is tiny and only a reduction carrying pi/2 to
+    // well beyond double precision keeps the last places (found by an independent review, the
+    // first four against a 300-bit reference).
+    let mut x = vec![
+        46066.74387591393,
+        92133.48775182787,
+        364.424747816416,
+        45.553093477052,
+    ];
+    x.extend(
+        (1..=60_000)
+            .step_by(7)
+            .map(|n| f64::from(n) * std::f64::consts::FRAC_PI_2),
+    );
+    for v in [
+        std::f64::consts::PI,
+        2.0 * std::f64::consts::PI,
+        1.5 * std::f64::consts::PI,
+    ] {
+        x.push(v);
+    }
+    for &v in &x {
+        let (s, c) = sin_cos([v]);
+        let (ls, lc) = v.sin_cos();
+        assert!(
+            ulps(s[0], ls) <= 2.0,
+            "sin({v:e}) = {:e}, libm {ls:e}",
+            s[0]
+        );
+        assert!(
+            ulps(c[0], lc) <= 2.0,
+            "cos({v:e}) = {:e}, libm {lc:e}",
+            c[0]
+        );
+    }
+}
+
+#[test]
+fn outside_the_reduction_range_a_lane_is_libm_and_the_others_do_not_change() {
+    let x = [0.5, 1.0e5, -3.0e7, 198.42700507417516];
     let (s, c) = sin_cos(x);
-    for i in 0..4 {
+    for i in 1..3 {
         assert_eq!((s[i], c[i]), x[i].sin_cos(), "lane {i}");
     }
-    let (s, c) = sin_cos([f64::INFINITY, f64::NAN, 0.25]);
+    for i in [0, 3] {
+        let (alone_s, alone_c) = sin_cos([x[i]]);
+        assert_eq!((s[i], c[i]), (alone_s[0], alone_c[0]), "lane {i}");
+    }
+    let (s, c) = sin_cos([f64::INFINITY, f64::NAN, 198.42700507417516]);
     assert!(s[0].is_nan() && c[0].is_nan() && s[1].is_nan() && c[1].is_nan());
-    assert_eq!((s[2], c[2]), 0.25f64.sin_cos());
+    let (alone_s, alone_c) = sin_cos([198.42700507417516]);
+    assert_eq!((s[2], c[2]), (alone_s[0], alone_c[0]));
 }
 
 #[test]

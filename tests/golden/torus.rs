@@ -313,16 +313,20 @@ mod sincos {
     //! generated code stays self-contained.
     //!
     //! Method: fdlibm's (Sun Microsystems, 1993): the argument is reduced by the nearest multiple
-    //! n pi/2 with pi/2 split in three 33-bit parts (so n * part is exact for |n| < 2^20), and
-    //! the sine and cosine of the remainder |r| <= pi/4 come from fdlibm's minimax polynomials
-    //! `__kernel_sin` and `__kernel_cos`; the quadrant n mod 4 swaps and negates them. The error is
-    //! within about one unit in the last place of libm's correctly rounded results for |x| below
-    //! 1e5 (tested); larger, infinite and NaN arguments fall back to libm for the whole call.
-    /// pi/2 in three parts of 33 significant bits each (fdlibm's `pio2_1`, `pio2_2`, `pio2_3`).
-    const PIO2: [f64; 3] = [
+    //! n pi/2, with pi/2 split in three parts of at most 33 bits (so n * part is exact for
+    //! |n| < 2^20) and a fourth for the rest, so that the remainder is right to the last place
+    //! even beside a multiple of pi/2; the sine and cosine of the remainder |r| <= pi/4 come from
+    //! fdlibm's minimax polynomials `__kernel_sin` and `__kernel_cos` (without their correction
+    //! for the remainder's own rounding); the quadrant n mod 4 swaps and negates them. Below
+    //! |x| = 1e5 the result is within 2 units in the last place of libm's (tested); a lane beyond
+    //! that, infinite or NaN is libm's own answer, and the other lanes do not depend on it.
+    /// pi/2 in four parts: fdlibm's `pio2_1`, `pio2_2`, `pio2_3` (at most 33 significant bits)
+    /// and `pio2_3t`, the rest.
+    const PIO2: [f64; 4] = [
         1.5707963267341256,
         6.077100506303966e-11,
         2.0222662487111665e-21,
+        8.4784276603689e-32,
     ];
     /// `__kernel_sin`'s coefficients of r^3, r^5, ..., r^13.
     const SIN: [f64; 6] = [
@@ -345,7 +349,7 @@ mod sincos {
     /// 1.5 * 2^52: adding it rounds a double of magnitude below 2^51 to an integer (ties to even)
     /// and leaves that integer in the low bits of the sum.
     const ROUND: f64 = 6755399441055744.0;
-    /// Beyond this the three-part reduction loses accuracy; libm takes over.
+    /// Beyond this the reduction loses accuracy (n * part is no longer exact); libm takes over.
     const LIMIT: f64 = 1.0e5;
     /// `(sin x, cos x)` for every lane of `x`.
     #[inline(always)]
@@ -353,17 +357,11 @@ mod sincos {
     pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
         let mut sin = [0.0; N];
         let mut cos = [0.0; N];
-        if !x.iter().all(|v| v.abs() < LIMIT) {
-            for i in 0..N {
-                (sin[i], cos[i]) = x[i].sin_cos();
-            }
-            return (sin, cos);
-        }
         for i in 0..N {
             let ax = x[i].abs();
             let t = ax * std::f64::consts::FRAC_2_PI + ROUND;
             let n = t - ROUND;
-            let r = ((ax - n * PIO2[0]) - n * PIO2[1]) - n * PIO2[2];
+            let r = (((ax - n * PIO2[0]) - n * PIO2[1]) - n * PIO2[2]) - n * PIO2[3];
             let z = r * r;
             let w = z * z;
             let ps = SIN[1] + z * (SIN[2] + z * SIN[3]) + z * w * (SIN[4] + z * SIN[5]);
@@ -378,6 +376,13 @@ mod sincos {
             let sign_of_x = x[i].to_bits() & (1 << 63);
             sin[i] = f64::from_bits(a.to_bits() ^ ((q & 2) << 62) ^ sign_of_x);
             cos[i] = f64::from_bits(b.to_bits() ^ ((q.wrapping_add(1) & 2) << 62));
+        }
+        if !x.iter().all(|v| v.abs() < LIMIT) {
+            for i in 0..N {
+                if x[i].abs() >= LIMIT || x[i].is_nan() {
+                    (sin[i], cos[i]) = x[i].sin_cos();
+                }
+            }
         }
         (sin, cos)
     }
