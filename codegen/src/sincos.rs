@@ -49,41 +49,61 @@ const LIMIT: f64 = 1.0e5;
 
 /// `(sin x, cos x)` for every lane of `x`.
 #[inline(always)]
-#[allow(clippy::needless_range_loop)] // One loop body per lane, several arrays indexed.
+#[allow(clippy::needless_range_loop)] // One loop body per lane, two arrays written.
 pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+    if !x.iter().all(|v| v.abs() < LIMIT) {
+        return sin_cos_mixed(x);
+    }
     let mut sin = [0.0; N];
     let mut cos = [0.0; N];
     for i in 0..N {
-        // sin is odd and cos even: reduce |x| and give the sine x's sign at the end, which
-        // also keeps sin(-0) = -0.
-        let ax = x[i].abs();
-        let t = ax * std::f64::consts::FRAC_2_PI + ROUND;
-        let n = t - ROUND;
-        let r = (((ax - n * PIO2[0]) - n * PIO2[1]) - n * PIO2[2]) - n * PIO2[3];
-        let z = r * r;
-        let w = z * z;
-        let ps = SIN[1] + z * (SIN[2] + z * SIN[3]) + z * w * (SIN[4] + z * SIN[5]);
-        let s = r + r * z * (SIN[0] + z * ps);
-        let pc =
-            z * (COS[0] + z * (COS[1] + z * COS[2])) + w * w * (COS[3] + z * (COS[4] + z * COS[5]));
-        let half = 0.5 * z;
-        let one_minus = 1.0 - half;
-        let c = one_minus + (((1.0 - one_minus) - half) + z * pc);
-        // Quadrant q = n mod 4 (the low bits of t): odd q swaps sine and cosine, q = 2, 3
-        // negate the sine and q = 1, 2 the cosine.
-        let q = t.to_bits();
-        let (a, b) = if q & 1 == 1 { (c, s) } else { (s, c) };
-        let sign_of_x = x[i].to_bits() & (1 << 63);
-        sin[i] = f64::from_bits(a.to_bits() ^ ((q & 2) << 62) ^ sign_of_x);
-        cos[i] = f64::from_bits(b.to_bits() ^ ((q.wrapping_add(1) & 2) << 62));
-    }
-    if !x.iter().all(|v| v.abs() < LIMIT) {
-        // Inline rather than a cold function: measured faster in the kernels (register use).
-        for i in 0..N {
-            if x[i].abs() >= LIMIT || x[i].is_nan() {
-                (sin[i], cos[i]) = x[i].sin_cos();
-            }
-        }
+        (sin[i], cos[i]) = reduced(x[i]);
     }
     (sin, cos)
+}
+
+/// Some lane is beyond [`LIMIT`], infinite or NaN: those lanes are libm's, the others as
+/// always (so that no lane depends on another).
+#[cold]
+#[inline(never)]
+fn sin_cos_mixed<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+    let mut sin = [0.0; N];
+    let mut cos = [0.0; N];
+    for i in 0..N {
+        (sin[i], cos[i]) = if x[i].abs() < LIMIT {
+            reduced(x[i])
+        } else {
+            x[i].sin_cos()
+        };
+    }
+    (sin, cos)
+}
+
+/// `(sin x, cos x)` for |x| < [`LIMIT`].
+#[inline(always)]
+fn reduced(x: f64) -> (f64, f64) {
+    // sin is odd and cos even: reduce |x| and give the sine x's sign at the end, which
+    // also keeps sin(-0) = -0.
+    let ax = x.abs();
+    let t = ax * std::f64::consts::FRAC_2_PI + ROUND;
+    let n = t - ROUND;
+    let r = (((ax - n * PIO2[0]) - n * PIO2[1]) - n * PIO2[2]) - n * PIO2[3];
+    let z = r * r;
+    let w = z * z;
+    let ps = SIN[1] + z * (SIN[2] + z * SIN[3]) + z * w * (SIN[4] + z * SIN[5]);
+    let s = r + r * z * (SIN[0] + z * ps);
+    let pc =
+        z * (COS[0] + z * (COS[1] + z * COS[2])) + w * w * (COS[3] + z * (COS[4] + z * COS[5]));
+    let half = 0.5 * z;
+    let one_minus = 1.0 - half;
+    let c = one_minus + (((1.0 - one_minus) - half) + z * pc);
+    // Quadrant q = n mod 4 (the low bits of t): odd q swaps sine and cosine, q = 2, 3
+    // negate the sine and q = 1, 2 the cosine.
+    let q = t.to_bits();
+    let (a, b) = if q & 1 == 1 { (c, s) } else { (s, c) };
+    let sign_of_x = x.to_bits() & (1 << 63);
+    (
+        f64::from_bits(a.to_bits() ^ ((q & 2) << 62) ^ sign_of_x),
+        f64::from_bits(b.to_bits() ^ ((q.wrapping_add(1) & 2) << 62)),
+    )
 }
