@@ -24,11 +24,14 @@ impl InstructionSet {
         InstructionSet::Baseline,
     ];
 
-    /// The widest this CPU has (the detection is cached by `std`).
+    /// The widest this CPU has, detected once per process.
     #[inline]
     pub fn of_this_cpu() -> InstructionSet {
-        let widest = Self::ALL.into_iter().find(|set| set.runs_here());
-        widest.unwrap_or(InstructionSet::Baseline)
+        static WIDEST: std::sync::OnceLock<InstructionSet> = std::sync::OnceLock::new();
+        *WIDEST.get_or_init(|| {
+            let widest = Self::ALL.into_iter().find(|set| set.runs_here());
+            widest.unwrap_or(InstructionSet::Baseline)
+        })
     }
 
     /// Whether this CPU (and its operating system) runs code compiled for the set.
@@ -87,11 +90,13 @@ macro_rules! surface_kernels {
         pub struct $ty;
 
         impl $ty {
+            fn fields(jets: &[f64]) -> &[f64; generated::$module::INPUT_FIELDS.len()] {
+                jets.try_into()
+                    .expect("the runtime fills one value per input")
+            }
+
             fn jets(jets: &[f64]) -> generated::$module::Jets {
-                let fields = jets
-                    .try_into()
-                    .expect("the runtime fills one value per input");
-                generated::$module::Jets::from_fields(fields)
+                generated::$module::Jets::from_fields(Self::fields(jets))
             }
 
             /// The generated `accel` from the runtime's jets, in the widest instruction set
@@ -104,15 +109,9 @@ macro_rules! surface_kernels {
                 sdot: f64,
                 thetadot: f64,
             ) -> generated::$module::Accel {
-                Self::accel_with(
-                    InstructionSet::of_this_cpu(),
-                    fields,
-                    s,
-                    theta,
-                    sdot,
-                    thetadot,
-                )
-                .expect("this CPU has its own widest instruction set")
+                let set = InstructionSet::of_this_cpu();
+                // SAFETY: `of_this_cpu` returns a set this CPU runs.
+                unsafe { Self::accel_unchecked(set, fields, s, theta, sdot, thetadot) }
             }
 
             /// The generated `accel` compiled for `set`, or `None` if this CPU lacks it.
@@ -128,30 +127,47 @@ macro_rules! surface_kernels {
                 sdot: f64,
                 thetadot: f64,
             ) -> Option<generated::$module::Accel> {
-                if !set.runs_here() {
-                    return None;
-                }
+                // SAFETY: checked by `runs_here` first.
+                set.runs_here().then(|| unsafe {
+                    Self::accel_unchecked(set, fields, s, theta, sdot, thetadot)
+                })
+            }
+
+            /// # Safety
+            /// `set.runs_here()` must hold.
+            #[inline]
+            unsafe fn accel_unchecked(
+                set: InstructionSet,
+                fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                s: f64,
+                theta: f64,
+                sdot: f64,
+                thetadot: f64,
+            ) -> generated::$module::Accel {
                 accel_for!($module, accel_baseline);
                 #[cfg(target_arch = "x86_64")]
                 {
                     accel_for!($module, accel_avx512, "avx512f", "avx512vl");
                     accel_for!($module, accel_avx2, "avx2");
                     match set {
-                        // SAFETY: the CPU has AVX-512 F, VL, AVX2 and FMA (`runs_here`).
-                        InstructionSet::Avx512 => {
-                            Some(unsafe { accel_avx512(fields, s, theta, sdot, thetadot) })
-                        }
-                        // SAFETY: the CPU has AVX2 (`runs_here`).
-                        InstructionSet::Avx2 => {
-                            Some(unsafe { accel_avx2(fields, s, theta, sdot, thetadot) })
-                        }
+                        // SAFETY: the caller promises the CPU runs AVX-512 F, VL, AVX2, FMA.
+                        InstructionSet::Avx512 => unsafe {
+                            accel_avx512(fields, s, theta, sdot, thetadot)
+                        },
+                        // SAFETY: the caller promises the CPU runs AVX2.
+                        InstructionSet::Avx2 => unsafe {
+                            accel_avx2(fields, s, theta, sdot, thetadot)
+                        },
                         InstructionSet::Baseline => {
-                            Some(accel_baseline(fields, s, theta, sdot, thetadot))
+                            accel_baseline(fields, s, theta, sdot, thetadot)
                         }
                     }
                 }
                 #[cfg(not(target_arch = "x86_64"))]
-                Some(accel_baseline(fields, s, theta, sdot, thetadot))
+                {
+                    let _ = set; // Only the baseline exists here.
+                    accel_baseline(fields, s, theta, sdot, thetadot)
+                }
             }
         }
 
@@ -203,10 +219,7 @@ macro_rules! surface_kernels {
                 sdot: f64,
                 thetadot: f64,
             ) -> [f64; 2] {
-                let fields = jets
-                    .try_into()
-                    .expect("the runtime fills one value per input");
-                let a = Self::dispatched_accel(fields, s, theta, sdot, thetadot);
+                let a = Self::dispatched_accel(Self::fields(jets), s, theta, sdot, thetadot);
                 [a.sdd, a.thetadd]
             }
 
