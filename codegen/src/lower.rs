@@ -288,7 +288,17 @@ impl Program {
                 content = candidate;
             }
         }
-        if parts.iter().all(|(c, _)| *c < 0.0) {
+        // The sign goes with the term of the smallest value, so that `a - b` and `b - a` are
+        // one subtraction and a sign the enclosing product or sum absorbs.
+        let leading = parts
+            .iter()
+            .filter_map(|(c, v)| v.map(|v| (v, *c)))
+            .min_by_key(|(v, _)| *v);
+        let negative = match leading {
+            Some((_, c)) => c < 0.0,
+            None => parts.iter().all(|(c, _)| *c < 0.0),
+        };
+        if negative {
             content = -content;
         }
         let mut positives = Vec::new();
@@ -395,9 +405,18 @@ impl Program {
         }
     }
 
+    /// `b` or `-b`, whichever costs no negation: for a base raised to an even power.
+    fn lower_up_to_sign(&mut self, g: &Graph, b: Id) -> Value {
+        match self.lower_scaled(g, b) {
+            (k, Some(v)) if k == -1.0 => v,
+            _ => self.lower(g, b),
+        }
+    }
+
     /// `base^k` for a factor recognised by [`integer_power`].
     fn lower_power_base(&mut self, g: &Graph, p: &Power, k: u32) -> Value {
         let base = match p.base {
+            PowerBase::Node(b) if k % 2 == 0 => self.lower_up_to_sign(g, b),
             PowerBase::Node(b) => self.lower(g, b),
             PowerBase::ExpOf(product, sign) => {
                 let (k, arg) = self.lower_product(g, factors_of(g, product));
@@ -461,7 +480,11 @@ impl Program {
 
     /// `b^k` for a positive numeric exponent.
     fn lower_power(&mut self, g: &Graph, b: Id, k: f64) -> Value {
-        let base = self.lower(g, b);
+        let base = if k % 2.0 == 0.0 && k <= 64.0 {
+            self.lower_up_to_sign(g, b)
+        } else {
+            self.lower(g, b)
+        };
         let whole = k.trunc();
         let frac = k - whole;
         let int_part = |p: &mut Program, n: f64| match n as u32 {

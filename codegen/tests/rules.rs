@@ -113,3 +113,20 @@ text! {
     t_cancels_after_expansion: "(x + 1) * (x - 1) - x * x" => "-1",
     t_expanded_when_cheaper: "a * (x + y) - a * y" => "x*a",
 }
+
+/// Operations (sympy style) of lowering `exprs` together into one program.
+fn ops_together(exprs: &[&str]) -> usize {
+    let (m, ids) = common::parse_all(exprs);
+    let mut p = peristome_codegen::Program::new();
+    let roots: Vec<_> = ids.iter().map(|&id| p.lower(&m.graph, id)).collect();
+    p.count(&roots).total()
+}
+
+#[test]
+fn a_difference_and_its_negation_share_one_subtraction() {
+    // (a - b) x + c and (b - a) y + c: one subtraction, two products, an addition and a
+    // subtraction; signing each difference by its own first term would need two subtractions.
+    assert_eq!(ops_together(&["c + (a - b) * x", "c + (b - a) * y"]), 5);
+    // A square does not care about the sign of its base: no negation.
+    assert_eq!(ops_together(&["(b - a).powi(2) + (a - b) * x"]), 4);
+}

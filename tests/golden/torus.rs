@@ -202,13 +202,13 @@ pub fn normal(inp: &Jets, s: f64, theta: f64) -> Normal {
     let v16 = v13 + v15;
     let v17 = v5 * v16;
     let v18 = -v17;
-    let v19 = -v16;
-    let v20 = v19 * v19;
-    let v21 = v3 - v20;
-    let v22 = v21.sqrt();
-    let v23 = v19.abs();
+    let v19 = v16 * v16;
+    let v20 = v3 - v19;
+    let v21 = v20.sqrt();
+    let v22 = -v16;
+    let v23 = v22.abs();
     let v24 = 1.0 / v23;
-    let v25 = v22 * v24;
+    let v25 = v21 * v24;
     Normal {
         n_t: 0.0,
         n_n: v8,
@@ -257,9 +257,9 @@ pub fn accel(inp: &Jets, s: f64, theta: f64, sdot: f64, thetadot: f64) -> Accel 
     let v16 = inp._sin_phi * cos0[1];
     let v17 = v2 * v16;
     let v18 = v0 * inp._cos_phi;
-    let v19 = v18 - v17;
+    let v19 = v17 - v18;
     let v20 = inp.g * v19;
-    let v21 = v15 - v20;
+    let v21 = v15 + v20;
     let v22 = inp.r * inp.r;
     let v23 = v21 / v22;
     Accel { sdd: v13, thetadd: v23 }
@@ -274,7 +274,7 @@ pub struct Energy {
 pub const ENERGY_INPUTS: &[&str] = &["a", "r", "g", "_cos_phi", "_sin_phi"];
 /// Energy E = (1/2) q'^T G q' + g P_z (conserved along trajectories).
 ///
-/// Cost: 20 ops: 5 add, 10 mul, 0 div, 0 neg, 2 pow, 2 cos, 1 sin.
+/// Cost: 19 ops: 4 add, 10 mul, 0 div, 0 neg, 2 pow, 2 cos, 1 sin.
 #[inline(always)]
 #[allow(
     clippy::approx_constant,
@@ -290,18 +290,17 @@ pub fn energy(inp: &Jets, s: f64, theta: f64, sdot: f64, thetadot: f64) -> Energ
     let v3 = v2 * v2;
     let v4 = inp.r * thetadot;
     let v5 = v4 * v4;
-    let v6 = v0 - inp.a;
-    let v7 = cos0[1] * inp._sin_phi;
-    let v8 = v6 * v7;
-    let v9 = inp.r * sin0[0];
-    let v10 = inp._cos_phi * v9;
-    let v11 = v8 + v10;
-    let v12 = inp.g * v11;
-    let v13 = v3 * 0.5;
-    let v14 = v5 * 0.5;
-    let v15 = v12 + v13;
-    let v16 = v14 + v15;
-    Energy { e: v16 }
+    let v6 = cos0[1] * inp._sin_phi;
+    let v7 = v1 * v6;
+    let v8 = inp.r * sin0[0];
+    let v9 = inp._cos_phi * v8;
+    let v10 = v7 - v9;
+    let v11 = inp.g * v10;
+    let v12 = v3 * 0.5;
+    let v13 = v5 * 0.5;
+    let v14 = v12 + v13;
+    let v15 = v14 - v11;
+    Energy { e: v15 }
 }
 mod sincos {
     //! Sine and cosine of several arguments at once, lane by lane, for the emitted kernels: one
