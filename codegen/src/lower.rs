@@ -408,7 +408,7 @@ impl Program {
     /// `b` or `-b`, whichever costs no negation: for a base raised to an even power.
     fn lower_up_to_sign(&mut self, g: &Graph, b: Id) -> Value {
         match self.lower_scaled(g, b) {
-            (k, Some(v)) if k == -1.0 => v,
+            (-1.0, Some(v)) => v,
             _ => self.lower(g, b),
         }
     }
@@ -416,7 +416,7 @@ impl Program {
     /// `base^k` for a factor recognised by [`integer_power`].
     fn lower_power_base(&mut self, g: &Graph, p: &Power, k: u32) -> Value {
         let base = match p.base {
-            PowerBase::Node(b) if k % 2 == 0 => self.lower_up_to_sign(g, b),
+            PowerBase::Node(b) if k.is_multiple_of(2) => self.lower_up_to_sign(g, b),
             PowerBase::Node(b) => self.lower(g, b),
             PowerBase::ExpOf(product, sign) => {
                 let (k, arg) = self.lower_product(g, factors_of(g, product));
