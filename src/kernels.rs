@@ -64,10 +64,11 @@ impl InstructionSet {
     }
 }
 
-/// Defines `$name`, the generated `accel` of `$module` compiled with the given target features.
-/// The jets are read inside, so that they go from the runtime's slice to registers unstored.
+/// Defines `$name`, the generated `accel` of `$module` compiled with the given target features
+/// and computing its sines and cosines with `$lanes`. The jets are read inside, so that they go
+/// from the runtime's slice to registers unstored.
 macro_rules! accel_for {
-    ($module:ident, $name:ident $(, $feature:literal)*) => {
+    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
         $(#[target_feature(enable = $feature)])*
         fn $name(
             fields: &[f64; generated::$module::INPUT_FIELDS.len()],
@@ -77,7 +78,7 @@ macro_rules! accel_for {
             thetadot: f64,
         ) -> generated::$module::Accel {
             let jets = generated::$module::Jets::from_fields(fields);
-            generated::$module::accel(&jets, s, theta, sdot, thetadot)
+            generated::$module::accel_using($lanes, &jets, s, theta, sdot, thetadot)
         }
     };
 }
@@ -144,11 +145,25 @@ macro_rules! surface_kernels {
                 sdot: f64,
                 thetadot: f64,
             ) -> generated::$module::Accel {
-                accel_for!($module, accel_baseline);
+                use generated::$module::sincos;
+                accel_for!($module, accel_baseline, sincos::Portable);
                 #[cfg(target_arch = "x86_64")]
                 {
-                    accel_for!($module, accel_avx512, "avx512f", "avx512vl");
-                    accel_for!($module, accel_avx2, "avx2");
+                    // SAFETY (both): these versions are compiled for AVX2 or wider and run
+                    // only where the CPU has it (the callers' promise).
+                    accel_for!(
+                        $module,
+                        accel_avx512,
+                        unsafe { sincos::Avx2::new_unchecked() },
+                        "avx512f",
+                        "avx512vl"
+                    );
+                    accel_for!(
+                        $module,
+                        accel_avx2,
+                        unsafe { sincos::Avx2::new_unchecked() },
+                        "avx2"
+                    );
                     match set {
                         // SAFETY: the caller promises the CPU runs AVX-512 F, VL, AVX2, FMA.
                         InstructionSet::Avx512 => unsafe {

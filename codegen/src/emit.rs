@@ -9,8 +9,13 @@ use crate::lower::{Op, OpCount, Program, Value};
 use crate::node::{Func, Id, SymId};
 use crate::schedule::{schedule, Step};
 
-/// The source of [`crate::sincos`], copied into every generated file that calls it.
-const SINCOS_SOURCE: &str = include_str!("sincos.rs");
+/// The elementary functions generated code calls instead of libm's, by module name: copied
+/// into every generated file ([`crate::sincos`], [`crate::exp`], [`crate::powi`]).
+const INLINE_MATH: [(&str, &str); 3] = [
+    ("sincos", include_str!("sincos.rs")),
+    ("exp", include_str!("exp.rs")),
+    ("powi", include_str!("powi.rs")),
+];
 
 /// One generated function.
 #[derive(Clone, Debug)]
@@ -87,18 +92,12 @@ pub fn emit(g: &Graph, module: &Module) -> Result<Emitted, EmitError> {
     used_inputs.sort();
     used_inputs.dedup();
     let mut reports = Vec::new();
-    let mut uses_sincos = false;
     for (k, needs) in module.kernels.iter().zip(&per_kernel) {
-        let (tokens, count, uses) = emit_kernel(g, k, &input_type, needs)?;
+        let (tokens, count) = emit_kernel(g, k, &input_type, needs)?;
         reports.push((k.name.clone(), count));
         kernels.push(tokens);
-        uses_sincos |= uses;
     }
-    let sincos = if uses_sincos {
-        sincos_module()?
-    } else {
-        TokenStream::new()
-    };
+    let inline_math = inline_math_modules()?;
     let fields = used_inputs
         .iter()
         .map(|&s| {
@@ -156,7 +155,7 @@ pub fn emit(g: &Graph, module: &Module) -> Result<Emitted, EmitError> {
 
         #(#kernels)*
 
-        #sincos
+        #inline_math
     };
     let parsed =
         syn::parse_file(&file.to_string()).map_err(|e| EmitError::Unparsable(e.to_string()))?;
@@ -170,7 +169,7 @@ fn emit_kernel(
     k: &Kernel,
     input_type: &Ident,
     needs: &[SymId],
-) -> Result<(TokenStream, OpCount, bool), EmitError> {
+) -> Result<(TokenStream, OpCount), EmitError> {
     let mut seen = std::collections::BTreeSet::new();
     for (name, _) in &k.outputs {
         if !seen.insert(name) {
@@ -213,7 +212,7 @@ fn emit_kernel(
                 let args = args
                     .iter()
                     .map(|&a| names[a.0 as usize].clone().expect("arguments come first"));
-                lets.push(quote!(let (#sin_pat, #cos_pat) = sincos::sin_cos([#(#args),*]);));
+                lets.push(quote!(let (#sin_pat, #cos_pat) = lanes.sin_cos([#(#args),*]);));
                 for (i, lane) in lanes.iter().enumerate() {
                     if let Some(l) = lane.filter(|l| l.batch == batch) {
                         let index = Literal::usize_unsuffixed(l.lane);
@@ -283,8 +282,12 @@ fn emit_kernel(
                 quote!(#a.powf(#b))
             }
             Op::PowiDyn(a, b) => {
-                let (a, b) = (typed(a, &names), name(b, &names));
-                quote!(#a.powi(#b as i32))
+                let (a, b) = (name(a, &names), name(b, &names));
+                quote!(powi::powi(#a, #b as i32))
+            }
+            Op::Call(Func::Exp, a) => {
+                let a = name(a, &names);
+                quote!(exp::exp(#a))
             }
             Op::Call(f, a) => {
                 let a = typed(a, &names);
@@ -311,28 +314,37 @@ fn emit_kernel(
         fields.push(quote!(pub #f: f64,));
         inits.push(quote!(#f: #value,));
     }
-    let args = k
+    // Arguments the outputs do not read keep a leading underscore.
+    let arg_names = k
         .args
         .iter()
         .map(|&s| {
-            let used = needs_arg(&program, &outputs, s);
             let base = &g.symbol(s).ident;
-            let name = if used {
-                base.clone()
+            if needs_arg(&program, &outputs, s) {
+                ident(base)
             } else {
-                format!("_{base}")
-            };
-            let id = ident(&name)?;
-            Ok(quote!(#id: f64))
+                ident(&format!("_{base}"))
+            }
         })
         .collect::<Result<Vec<_>, EmitError>>()?;
+    let args: Vec<TokenStream> = arg_names.iter().map(|id| quote!(#id: f64)).collect();
     let inp = if needs.is_empty() {
         format_ident!("_inp")
     } else {
         format_ident!("inp")
     };
+    let lanes = if uses_sincos {
+        format_ident!("lanes")
+    } else {
+        format_ident!("_lanes")
+    };
     let doc = format!(" {}", k.doc);
     let counts = format!(" Cost: {count}.");
+    let using_name = format_ident!("{}_using", k.name);
+    let using_doc = format!(
+        " [`{}`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).",
+        k.name
+    );
     let struct_doc = format!(" Outputs of [`{}`].", k.name);
     let needs_const = format_ident!("{}_INPUTS", k.name.to_uppercase());
     let needs_doc = format!(" The inputs [`{}`] reads.", k.name);
@@ -350,20 +362,32 @@ fn emit_kernel(
         #[doc = ""]
         #[doc = #counts]
         #[inline(always)]
+        #[allow(non_snake_case)]
+        pub fn #fn_name(inp: &#input_type, #(#args),*) -> #out_type {
+            #using_name(sincos::Portable, inp, #(#arg_names),*)
+        }
+
+        #[doc = #using_doc]
+        #[inline(always)]
         #[allow(clippy::approx_constant, clippy::too_many_lines, clippy::let_and_return, non_snake_case)]
-        pub fn #fn_name(#inp: &#input_type, #(#args),*) -> #out_type {
+        pub fn #using_name<L: sincos::SinCos>(#lanes: L, #inp: &#input_type, #(#args),*) -> #out_type {
             #(#lets)*
             #out_type { #(#inits)* }
         }
     };
-    Ok((tokens, count, uses_sincos))
+    Ok((tokens, count))
 }
 
-/// The batched sine and cosine, [`crate::sincos`], as a private module of the generated file.
-fn sincos_module() -> Result<TokenStream, EmitError> {
-    let file = syn::parse_file(SINCOS_SOURCE).map_err(|e| EmitError::Unparsable(e.to_string()))?;
-    let (attrs, items) = (file.attrs, file.items);
-    Ok(quote!(mod sincos { #(#attrs)* #(#items)* }))
+/// [`INLINE_MATH`] as modules of the generated file (public: callers pick a
+/// [`crate::sincos::SinCos`] for the `_using` kernels, and nothing is dead code).
+fn inline_math_modules() -> Result<TokenStream, EmitError> {
+    let mut modules = TokenStream::new();
+    for (name, source) in INLINE_MATH {
+        let file = syn::parse_file(source).map_err(|e| EmitError::Unparsable(e.to_string()))?;
+        let (name, attrs, items) = (format_ident!("{}", name), file.attrs, file.items);
+        modules.extend(quote!(pub mod #name { #(#attrs)* #(#items)* }));
+    }
+    Ok(modules)
 }
 
 fn needs_arg(program: &Program, outputs: &[Value], s: SymId) -> bool {

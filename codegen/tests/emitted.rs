@@ -195,7 +195,7 @@ fn common_subexpressions_are_computed_once() {
     let m = Model::parse(src, "cse").unwrap();
     let module = kernel_of(&m, "cse", &["p", "q"]);
     let e = emit(&m.graph, &module).unwrap();
-    assert_eq!(e.code.matches("sincos::sin_cos(").count(), 1, "{}", e.code);
+    assert_eq!(e.code.matches("lanes.sin_cos(").count(), 1, "{}", e.code);
     assert!(!e.code.contains(".sin()"), "{}", e.code);
     // x*a, sin, s^2 (1 pow), +1, s*x
     let count = &e.reports[0].1;
@@ -212,7 +212,10 @@ fn integer_powers_become_products() {
     let m = Model::parse(src, "pow").unwrap();
     let module = kernel_of(&m, "pow", &["p"]);
     let code = emit(&m.graph, &module).unwrap().code;
-    assert!(!code.contains("powi") && !code.contains("powf"), "{code}");
+    assert!(
+        !code.contains(".powi(") && !code.contains("powi::powi(") && !code.contains(".powf("),
+        "{code}"
+    );
     assert!(code.contains(".sqrt()"), "{code}");
     assert!(
         code.starts_with("// pow\n// Do not edit by hand."),
@@ -301,12 +304,12 @@ fn sines_and_cosines_are_batched_by_nesting_depth_and_agree() {
         .collect();
     let module = all_of(&m, "batches", &outputs);
     let code = emit(&m.graph, &module).expect("emits").code;
-    assert_eq!(code.matches("sincos::sin_cos(").count(), 2, "{code}");
+    assert_eq!(code.matches("lanes.sin_cos(").count(), 2, "{code}");
     assert!(
-        code.contains("let (sin0, cos0) = sincos::sin_cos(["),
+        code.contains("let (sin0, cos0) = lanes.sin_cos(["),
         "{code}"
     );
-    assert!(code.contains("let (sin1, _) = sincos::sin_cos(["), "{code}");
+    assert!(code.contains("let (sin1, _) = lanes.sin_cos(["), "{code}");
     assert!(
         !code.contains(".sin()") && !code.contains(".cos()"),
         "{code}"

@@ -149,3 +149,78 @@ fn each_lane_is_its_own_argument() {
     }
     assert_eq!(sin_cos::<0>([]), ([], []));
 }
+
+/// Every implementation this CPU runs, by name.
+fn implementations() -> Vec<&'static str> {
+    let mut names = vec!["portable"];
+    #[cfg(target_arch = "x86_64")]
+    if peristome_codegen::sincos::Avx2::new().is_some() {
+        names.push("avx2");
+    }
+    names
+}
+
+/// `(sin, cos)` of `x` by the implementation `name`.
+fn by<const N: usize>(name: &str, x: [f64; N]) -> ([f64; N], [f64; N]) {
+    use peristome_codegen::sincos::{Portable, SinCos};
+    match name {
+        "portable" => Portable.sin_cos(x),
+        #[cfg(target_arch = "x86_64")]
+        "avx2" => peristome_codegen::sincos::Avx2::new()
+            .expect("listed only where it runs")
+            .sin_cos(x),
+        other => panic!("no implementation {other}"),
+    }
+}
+
+/// Asserts that every implementation gives the portable bits for `x`.
+fn same_bits_everywhere<const N: usize>(x: [f64; N]) {
+    let (ps, pc) = sin_cos(x);
+    for name in implementations() {
+        let (s, c) = by(name, x);
+        for i in 0..N {
+            assert_eq!(
+                (s[i].to_bits(), c[i].to_bits()),
+                (ps[i].to_bits(), pc[i].to_bits()),
+                "{name}, lane {i} of {x:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn every_implementation_gives_the_portable_bits() {
+    println!("implementations here: {:?}", implementations());
+    let mut u = Uniform(3);
+    for half_width in [1.0, 8.0, 400.0, 9.9e4] {
+        for _ in 0..20_000 {
+            let mut draw = || (2.0 * u.next() - 1.0) * half_width;
+            same_bits_everywhere([draw(), draw(), draw()]);
+            same_bits_everywhere([draw(), draw(), draw(), draw(), draw()]);
+        }
+    }
+    // Signed zeros, tiny arguments, multiples of pi/2, and lanes that go to libm beside ones
+    // that do not, in every position of a batch of four and across a batch boundary.
+    let special = [
+        0.0,
+        -0.0,
+        5e-324,
+        -1e-300,
+        std::f64::consts::FRAC_PI_2,
+        -std::f64::consts::PI,
+        46066.74387591393,
+        1.0e5,
+        -3.0e7,
+        f64::INFINITY,
+        f64::NAN,
+    ];
+    for &a in &special {
+        for &b in &special {
+            same_bits_everywhere([a, 0.7, b, -2.5]);
+            same_bits_everywhere([a, b]);
+            same_bits_everywhere([1.5, -0.25, 3.0, 0.125, a, b, 9.0]);
+        }
+    }
+    same_bits_everywhere::<0>([]);
+    same_bits_everywhere([0.3; 9]);
+}

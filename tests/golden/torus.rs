@@ -53,14 +53,25 @@ pub const POSITION_INPUTS: &[&str] = &["a", "r", "_cos_phi", "_sin_phi"];
 ///
 /// Cost: 18 ops: 3 add, 9 mul, 0 div, 2 neg, 0 pow, 2 cos, 2 sin.
 #[inline(always)]
+#[allow(non_snake_case)]
+pub fn position(inp: &Jets, s: f64, theta: f64) -> Position {
+    position_using(sincos::Portable, inp, s, theta)
+}
+/// [`position`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
+#[inline(always)]
 #[allow(
     clippy::approx_constant,
     clippy::too_many_lines,
     clippy::let_and_return,
     non_snake_case
 )]
-pub fn position(inp: &Jets, s: f64, theta: f64) -> Position {
-    let (sin0, cos0) = sincos::sin_cos([theta, s]);
+pub fn position_using<L: sincos::SinCos>(
+    lanes: L,
+    inp: &Jets,
+    s: f64,
+    theta: f64,
+) -> Position {
+    let (sin0, cos0) = lanes.sin_cos([theta, s]);
     let v0 = inp.r * cos0[0];
     let v1 = v0 - inp.a;
     let v2 = inp.r * sin0[0];
@@ -101,14 +112,25 @@ pub const TANGENTS_INPUTS: &[&str] = &["a", "r"];
 ///
 /// Cost: 6 ops: 1 add, 2 mul, 0 div, 1 neg, 0 pow, 1 cos, 1 sin.
 #[inline(always)]
+#[allow(non_snake_case)]
+pub fn tangents(inp: &Jets, _s: f64, theta: f64) -> Tangents {
+    tangents_using(sincos::Portable, inp, _s, theta)
+}
+/// [`tangents`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
+#[inline(always)]
 #[allow(
     clippy::approx_constant,
     clippy::too_many_lines,
     clippy::let_and_return,
     non_snake_case
 )]
-pub fn tangents(inp: &Jets, _s: f64, theta: f64) -> Tangents {
-    let (sin0, cos0) = sincos::sin_cos([theta]);
+pub fn tangents_using<L: sincos::SinCos>(
+    lanes: L,
+    inp: &Jets,
+    _s: f64,
+    theta: f64,
+) -> Tangents {
+    let (sin0, cos0) = lanes.sin_cos([theta]);
     let v0 = inp.r * cos0[0];
     let v1 = inp.a - v0;
     let v2 = inp.r * sin0[0];
@@ -137,14 +159,25 @@ pub const METRIC_INPUTS: &[&str] = &["a", "r"];
 ///
 /// Cost: 8 ops: 1 add, 2 mul, 0 div, 0 neg, 4 pow, 1 cos.
 #[inline(always)]
+#[allow(non_snake_case)]
+pub fn metric(inp: &Jets, _s: f64, theta: f64) -> Metric {
+    metric_using(sincos::Portable, inp, _s, theta)
+}
+/// [`metric`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
+#[inline(always)]
 #[allow(
     clippy::approx_constant,
     clippy::too_many_lines,
     clippy::let_and_return,
     non_snake_case
 )]
-pub fn metric(inp: &Jets, _s: f64, theta: f64) -> Metric {
-    let (_, cos0) = sincos::sin_cos([theta]);
+pub fn metric_using<L: sincos::SinCos>(
+    lanes: L,
+    inp: &Jets,
+    _s: f64,
+    theta: f64,
+) -> Metric {
+    let (_, cos0) = lanes.sin_cos([theta]);
     let v0 = inp.r * cos0[0];
     let v1 = inp.a - v0;
     let v2 = v1 * v1;
@@ -175,14 +208,25 @@ pub const NORMAL_INPUTS: &[&str] = &["a", "r", "_cos_phi", "_sin_phi"];
 ///
 /// Cost: 29 ops: 3 add, 12 mul, 2 div, 4 neg, 4 pow, 1 abs, 2 cos, 1 sin.
 #[inline(always)]
+#[allow(non_snake_case)]
+pub fn normal(inp: &Jets, s: f64, theta: f64) -> Normal {
+    normal_using(sincos::Portable, inp, s, theta)
+}
+/// [`normal`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
+#[inline(always)]
 #[allow(
     clippy::approx_constant,
     clippy::too_many_lines,
     clippy::let_and_return,
     non_snake_case
 )]
-pub fn normal(inp: &Jets, s: f64, theta: f64) -> Normal {
-    let (sin0, cos0) = sincos::sin_cos([theta, s]);
+pub fn normal_using<L: sincos::SinCos>(
+    lanes: L,
+    inp: &Jets,
+    s: f64,
+    theta: f64,
+) -> Normal {
+    let (sin0, cos0) = lanes.sin_cos([theta, s]);
     let v0 = inp.r * cos0[0];
     let v1 = inp.a - v0;
     let v2 = inp.r * v1;
@@ -230,14 +274,27 @@ pub const ACCEL_INPUTS: &[&str] = &["a", "r", "g", "_cos_phi", "_sin_phi"];
 ///
 /// Cost: 28 ops: 4 add, 14 mul, 2 div, 1 neg, 3 pow, 2 cos, 2 sin.
 #[inline(always)]
+#[allow(non_snake_case)]
+pub fn accel(inp: &Jets, s: f64, theta: f64, sdot: f64, thetadot: f64) -> Accel {
+    accel_using(sincos::Portable, inp, s, theta, sdot, thetadot)
+}
+/// [`accel`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
+#[inline(always)]
 #[allow(
     clippy::approx_constant,
     clippy::too_many_lines,
     clippy::let_and_return,
     non_snake_case
 )]
-pub fn accel(inp: &Jets, s: f64, theta: f64, sdot: f64, thetadot: f64) -> Accel {
-    let (sin0, cos0) = sincos::sin_cos([theta, s]);
+pub fn accel_using<L: sincos::SinCos>(
+    lanes: L,
+    inp: &Jets,
+    s: f64,
+    theta: f64,
+    sdot: f64,
+    thetadot: f64,
+) -> Accel {
+    let (sin0, cos0) = lanes.sin_cos([theta, s]);
     let v0 = inp.r * cos0[0];
     let v1 = inp.a - v0;
     let v2 = inp.r * sin0[0];
@@ -276,14 +333,27 @@ pub const ENERGY_INPUTS: &[&str] = &["a", "r", "g", "_cos_phi", "_sin_phi"];
 ///
 /// Cost: 19 ops: 4 add, 10 mul, 0 div, 0 neg, 2 pow, 2 cos, 1 sin.
 #[inline(always)]
+#[allow(non_snake_case)]
+pub fn energy(inp: &Jets, s: f64, theta: f64, sdot: f64, thetadot: f64) -> Energy {
+    energy_using(sincos::Portable, inp, s, theta, sdot, thetadot)
+}
+/// [`energy`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
+#[inline(always)]
 #[allow(
     clippy::approx_constant,
     clippy::too_many_lines,
     clippy::let_and_return,
     non_snake_case
 )]
-pub fn energy(inp: &Jets, s: f64, theta: f64, sdot: f64, thetadot: f64) -> Energy {
-    let (sin0, cos0) = sincos::sin_cos([theta, s]);
+pub fn energy_using<L: sincos::SinCos>(
+    lanes: L,
+    inp: &Jets,
+    s: f64,
+    theta: f64,
+    sdot: f64,
+    thetadot: f64,
+) -> Energy {
+    let (sin0, cos0) = lanes.sin_cos([theta, s]);
     let v0 = inp.r * cos0[0];
     let v1 = inp.a - v0;
     let v2 = v1 * sdot;
@@ -302,14 +372,14 @@ pub fn energy(inp: &Jets, s: f64, theta: f64, sdot: f64, thetadot: f64) -> Energ
     let v15 = v14 - v11;
     Energy { e: v15 }
 }
-mod sincos {
-    //! Sine and cosine of several arguments at once, lane by lane, for the emitted kernels: one
-    //! call in place of a libm call per argument, which keeps the kernel's registers live (a libm call
-    //! spills every vector register) and lets the compiler run the lanes side by side.
+pub mod sincos {
+    //! Sine and cosine of several arguments at once, for the emitted kernels: one call in place of
+    //! a libm call per argument, which keeps the kernel's registers live (a libm call spills every
+    //! vector register), lane by lane on any target or four lanes to a register with AVX2.
     //!
     //! This file is compiled twice: as a module of the code generator (where its tests live) and,
-    //! verbatim, as a private module of every generated file that calls it (see `emit.rs`), so that
-    //! generated code stays self-contained.
+    //! verbatim, as a module of every generated file (see `emit.rs`), so that generated code stays
+    //! self-contained. A kernel is generic over [`SinCos`]; the caller picks the implementation.
     //!
     //! Method: fdlibm's (Sun Microsystems, 1993): the argument is reduced by the nearest multiple
     //! n pi/2, with pi/2 split in three parts of at most 33 bits (so n * part is exact for
@@ -318,7 +388,23 @@ mod sincos {
     //! fdlibm's minimax polynomials `__kernel_sin` and `__kernel_cos` (without their correction
     //! for the remainder's own rounding); the quadrant n mod 4 swaps and negates them. Below
     //! |x| = 1e5 the result is within 2 units in the last place of libm's (tested); a lane beyond
-    //! that, infinite or NaN is libm's own answer, and the other lanes do not depend on it.
+    //! that, infinite or NaN is libm's own answer, and the other lanes do not depend on it. Every
+    //! implementation performs the same operations in the same order (no fused multiply-add), so
+    //! they agree to the bit (tested).
+    /// How a kernel computes a batch of sines and cosines.
+    pub trait SinCos: Copy {
+        /// `(sin x, cos x)` for every lane of `x`.
+        fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]);
+    }
+    /// Lane by lane, on any target.
+    #[derive(Clone, Copy, Debug, Default)]
+    pub struct Portable;
+    impl SinCos for Portable {
+        #[inline(always)]
+        fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]) {
+            sin_cos(x)
+        }
+    }
     /// pi/2 in four parts: fdlibm's `pio2_1`, `pio2_2`, `pio2_3` (at most 33 significant bits)
     /// and `pio2_3t`, the rest.
     const PIO2: [f64; 4] = [
@@ -350,7 +436,7 @@ mod sincos {
     const ROUND: f64 = 6755399441055744.0;
     /// Beyond this the reduction loses accuracy (n * part is no longer exact); libm takes over.
     const LIMIT: f64 = 1.0e5;
-    /// `(sin x, cos x)` for every lane of `x`.
+    /// `(sin x, cos x)` for every lane of `x`, lane by lane (what [`Portable`] computes).
     #[inline(always)]
     #[allow(clippy::needless_range_loop)]
     pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
@@ -403,5 +489,477 @@ mod sincos {
             f64::from_bits(a.to_bits() ^ ((q & 2) << 62) ^ sign_of_x),
             f64::from_bits(b.to_bits() ^ ((q.wrapping_add(1) & 2) << 62)),
         )
+    }
+    /// Four lanes to a 256-bit register; a value of this type is proof that the CPU runs AVX2.
+    #[cfg(target_arch = "x86_64")]
+    #[derive(Clone, Copy, Debug)]
+    pub struct Avx2(());
+    #[cfg(target_arch = "x86_64")]
+    impl Avx2 {
+        /// `Some` if this CPU runs AVX2.
+        pub fn new() -> Option<Avx2> {
+            std::arch::is_x86_feature_detected!("avx2").then_some(Avx2(()))
+        }
+        /// # Safety
+        /// The CPU must run AVX2 (for instance: the caller is compiled for it and only called
+        /// where it runs).
+        #[inline(always)]
+        pub unsafe fn new_unchecked() -> Avx2 {
+            Avx2(())
+        }
+    }
+    #[cfg(target_arch = "x86_64")]
+    impl SinCos for Avx2 {
+        #[inline(always)]
+        fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]) {
+            let mut sin = [0.0; N];
+            let mut cos = [0.0; N];
+            for start in (0..N).step_by(4) {
+                let n = (N - start).min(4);
+                let mut four = [0.0; 4];
+                four[..n].copy_from_slice(&x[start..start + n]);
+                let (s, c) = unsafe { avx2::sin_cos(four) };
+                sin[start..start + n].copy_from_slice(&s[..n]);
+                cos[start..start + n].copy_from_slice(&c[..n]);
+            }
+            (sin, cos)
+        }
+    }
+    /// [`reduced`] for four lanes at once, operation for operation.
+    #[cfg(target_arch = "x86_64")]
+    mod avx2 {
+        use super::{COS, LIMIT, PIO2, ROUND, SIN};
+        use std::arch::x86_64::*;
+        /// `(sin x, cos x)` for four lanes; a lane beyond [`LIMIT`], infinite or NaN sends the
+        /// four to [`mixed`].
+        #[inline]
+        #[target_feature(enable = "avx2")]
+        pub(super) fn sin_cos(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
+            let k = _mm256_set1_pd;
+            let add = |a, b| _mm256_add_pd(a, b);
+            let sub = |a, b| _mm256_sub_pd(a, b);
+            let mul = |a, b| _mm256_mul_pd(a, b);
+            let x = _mm256_set_pd(x[3], x[2], x[1], x[0]);
+            let sign_bit = k(-0.0);
+            let ax = _mm256_andnot_pd(sign_bit, x);
+            let inside = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_LT_OQ>(ax, k(LIMIT)))
+                == 0b1111;
+            let t = add(mul(ax, k(std::f64::consts::FRAC_2_PI)), k(ROUND));
+            let n = sub(t, k(ROUND));
+            let r = sub(
+                sub(
+                    sub(sub(ax, mul(n, k(PIO2[0]))), mul(n, k(PIO2[1]))),
+                    mul(n, k(PIO2[2])),
+                ),
+                mul(n, k(PIO2[3])),
+            );
+            let z = mul(r, r);
+            let w = mul(z, z);
+            let ps = add(
+                add(k(SIN[1]), mul(z, add(k(SIN[2]), mul(z, k(SIN[3]))))),
+                mul(mul(z, w), add(k(SIN[4]), mul(z, k(SIN[5])))),
+            );
+            let s = add(r, mul(mul(r, z), add(k(SIN[0]), mul(z, ps))));
+            let pc = add(
+                mul(z, add(k(COS[0]), mul(z, add(k(COS[1]), mul(z, k(COS[2])))))),
+                mul(mul(w, w), add(k(COS[3]), mul(z, add(k(COS[4]), mul(z, k(COS[5])))))),
+            );
+            let half = mul(k(0.5), z);
+            let one_minus = sub(k(1.0), half);
+            let c = add(one_minus, add(sub(sub(k(1.0), one_minus), half), mul(z, pc)));
+            let q = _mm256_castpd_si256(t);
+            let one = _mm256_set1_epi64x(1);
+            let two = _mm256_set1_epi64x(2);
+            let odd = _mm256_castsi256_pd(
+                _mm256_cmpeq_epi64(_mm256_and_si256(q, one), one),
+            );
+            let a = _mm256_blendv_pd(s, c, odd);
+            let b = _mm256_blendv_pd(c, s, odd);
+            let sin_flip = _mm256_castsi256_pd(
+                _mm256_slli_epi64::<62>(_mm256_and_si256(q, two)),
+            );
+            let cos_flip = _mm256_castsi256_pd(
+                _mm256_slli_epi64::<62>(_mm256_and_si256(_mm256_add_epi64(q, one), two)),
+            );
+            let sin = _mm256_xor_pd(
+                _mm256_xor_pd(a, sin_flip),
+                _mm256_and_pd(sign_bit, x),
+            );
+            let cos = _mm256_xor_pd(b, cos_flip);
+            if !inside {
+                return mixed(x);
+            }
+            (lanes(sin), lanes(cos))
+        }
+        /// Some lane is beyond [`LIMIT`], infinite or NaN: those lanes are libm's, the others
+        /// [`super::reduced`]'s, which are the same to the bit as the vector's.
+        #[cold]
+        #[inline(never)]
+        #[target_feature(enable = "avx2")]
+        fn mixed(x: __m256d) -> ([f64; 4], [f64; 4]) {
+            let x = lanes(x);
+            let mut sin = [0.0; 4];
+            let mut cos = [0.0; 4];
+            for i in 0..4 {
+                (sin[i], cos[i]) = if x[i].abs() < LIMIT {
+                    super::reduced(x[i])
+                } else {
+                    x[i].sin_cos()
+                };
+            }
+            (sin, cos)
+        }
+        /// The four lanes of a register.
+        #[inline]
+        #[target_feature(enable = "avx2")]
+        fn lanes(v: __m256d) -> [f64; 4] {
+            let mut out = [0.0; 4];
+            unsafe { _mm256_storeu_pd(out.as_mut_ptr(), v) };
+            out
+        }
+    }
+}
+pub mod exp {
+    //! The exponential for the emitted kernels, inline: a libm call spills every live vector
+    //! register of the kernel around it, and an inline exp keeps them.
+    //!
+    //! Like `sincos.rs`, this file is compiled twice: as a module of the code generator (tested
+    //! there) and verbatim as a module of every generated file.
+    //!
+    //! Method (the table-driven scheme of Tang, ACM TOMS 1989, with 128 entries): x = (n + k/128)
+    //! ln 2 + r with k in 0..128 and |r| <= ln 2 / 256; then e^x = 2^n 2^(k/128) e^r, where 2^(k/128)
+    //! is a tabulated double plus a relative tail and e^r - 1 is its Taylor polynomial to r^5
+    //! (truncation below 1e-18 relative). Below |x| = 700 the result is within 1 unit in the last
+    //! place of libm's (tested); beyond that, for infinities and NaN it is libm's.
+    /// ln 2 / 128 in two parts, the first of 36 significant bits (so m * part is exact for
+    /// |m| < 2^17, which |x| < [`LIMIT`] ensures).
+    const LN2_BY_128: [f64; 2] = [0.005415212348111709, 1.2864023111638346e-14];
+    /// 128 / ln 2.
+    const BY_LN2_128: f64 = 184.6649652337873;
+    /// The double nearest 2^(k/128) (from `tools/exp_table.py`, 300-bit arithmetic).
+    #[allow(clippy::approx_constant)]
+    const SCALE: [f64; 128] = [
+        1.0,
+        1.0054299011128027,
+        1.0108892860517005,
+        1.016378314910953,
+        1.0218971486541166,
+        1.0274459491187637,
+        1.0330248790212284,
+        1.0386341019613787,
+        1.0442737824274138,
+        1.0499440858006872,
+        1.0556451783605572,
+        1.061377227289262,
+        1.0671404006768237,
+        1.0729348675259756,
+        1.0787607977571199,
+        1.0846183622133092,
+        1.0905077326652577,
+        1.0964290818163769,
+        1.102382583307841,
+        1.1083684117236787,
+        1.1143867425958924,
+        1.1204377524096067,
+        1.1265216186082418,
+        1.1326385195987192,
+        1.1387886347566916,
+        1.1449721444318042,
+        1.1511892299529827,
+        1.1574400736337511,
+        1.1637248587775775,
+        1.1700437696832502,
+        1.1763969916502812,
+        1.182784710984341,
+        1.189207115002721,
+        1.1956643920398273,
+        1.202156731452703,
+        1.2086843236265816,
+        1.215247359980469,
+        1.2218460329727576,
+        1.22848053610687,
+        1.2351510639369334,
+        1.241857812073484,
+        1.2486009771892048,
+        1.255380757024691,
+        1.2621973503942507,
+        1.2690509571917332,
+        1.275941778396392,
+        1.2828700160787783,
+        1.2898358734066657,
+        1.2968395546510096,
+        1.3038812651919358,
+        1.3109612115247644,
+        1.318079601266064,
+        1.3252366431597413,
+        1.3324325470831615,
+        1.339667524053303,
+        1.3469417862329458,
+        1.3542555469368927,
+        1.3616090206382248,
+        1.3690024229745905,
+        1.3764359707545302,
+        1.383909881963832,
+        1.3914243757719262,
+        1.3989796725383112,
+        1.4065759938190154,
+        1.4142135623730951,
+        1.4218926021691656,
+        1.42961333839197,
+        1.4373759974489824,
+        1.4451808069770467,
+        1.4530279958490526,
+        1.460917794180647,
+        1.4688504333369818,
+        1.4768261459394993,
+        1.4848451658727524,
+        1.4929077282912648,
+        1.5010140696264256,
+        1.5091644275934228,
+        1.5173590411982147,
+        1.5255981507445384,
+        1.533881997840956,
+        1.5422108254079407,
+        1.550584877685,
+        1.559004400237837,
+        1.567469639965553,
+        1.5759808451078865,
+        1.5845382652524937,
+        1.593142151342267,
+        1.6017927556826934,
+        1.6104903319492543,
+        1.6192351351948637,
+        1.6280274218573478,
+        1.6368674497669644,
+        1.645755478153965,
+        1.6546917676561943,
+        1.6636765803267364,
+        1.6727101796415966,
+        1.681792830507429,
+        1.6909247992693053,
+        1.7001063537185235,
+        1.709337763100463,
+        1.718619298122478,
+        1.7279512309618377,
+        1.7373338352737062,
+        1.746767386199169,
+        1.7562521603732995,
+        1.7657884359332727,
+        1.7753764925265212,
+        1.785016611318935,
+        1.7947090750031072,
+        1.804454167806624,
+        1.8142521755003989,
+        1.8241033854070534,
+        1.8340080864093424,
+        1.843966568958626,
+        1.8539791250833855,
+        1.864046048397789,
+        1.8741676341103,
+        1.8843441790323345,
+        1.8945759815869656,
+        1.9048633418176741,
+        1.9152065613971474,
+        1.925605943636125,
+        1.9360617934922943,
+        1.9465744175792332,
+        1.9571441241754002,
+        1.9677712232331759,
+        1.978456026387951,
+        1.9891988469672663,
+    ];
+    /// 2^(k/128) / SCALE[k] - 1, rounded.
+    const TAIL: [f64; 128] = [
+        0.0,
+        9.447885451727066e-17,
+        -1.507066976926039e-17,
+        -5.679155082825012e-17,
+        4.9997448722726326e-17,
+        -4.823683599994895e-17,
+        7.357846871247418e-18,
+        5.773230223741951e-17,
+        8.189317638195515e-17,
+        5.326891139980878e-17,
+        1.6665881442326747e-18,
+        -1.128113245461828e-17,
+        -7.402825309426177e-17,
+        -3.578659767309563e-18,
+        -6.170654745608695e-17,
+        2.919139999949279e-17,
+        -2.7939114859515733e-17,
+        -5.399285355184285e-17,
+        4.776959425256223e-17,
+        -7.927701432338473e-17,
+        9.341710609905046e-17,
+        -5.534520675707472e-17,
+        4.585670326662351e-17,
+        2.8582430411116143e-17,
+        7.826573258636076e-17,
+        4.053626906769216e-17,
+        2.823784425951061e-17,
+        -7.882802262487991e-17,
+        3.2904726646008416e-17,
+        -1.5792094703347882e-18,
+        4.721368121170128e-17,
+        1.3045277096919659e-17,
+        3.3484623336251524e-17,
+        3.8611199774925664e-17,
+        5.527550048505249e-17,
+        -3.927184172445234e-17,
+        -6.346552106729483e-17,
+        -8.684417614865944e-17,
+        -1.5456342819397733e-17,
+        -8.70763476495455e-17,
+        3.750854201303127e-17,
+        -6.616854503526488e-17,
+        -5.346099009198751e-18,
+        -2.443726321015018e-17,
+        2.1023049675215714e-18,
+        7.771067937501065e-17,
+        1.3357510088834541e-17,
+        6.938291696959204e-17,
+        1.9572585293112036e-17,
+        6.632256961675804e-17,
+        -5.478069123926778e-17,
+        -4.140839310392624e-17,
+        -2.1571477251208752e-17,
+        -3.8287766552120535e-17,
+        6.663804589232195e-17,
+        2.3936187400285282e-17,
+        5.68648095791174e-17,
+        1.1264523354521684e-18,
+        7.007875046906994e-17,
+        -5.0119214278381254e-17,
+        -4.8923067513522756e-17,
+        -3.5260089953269434e-17,
+        -6.872303720902018e-17,
+        5.001446664133532e-18,
+        -6.835808657661922e-17,
+        -1.1307344092910212e-17,
+        -8.416011634717156e-18,
+        -2.9247977035436566e-17,
+        -2.092304381843353e-17,
+        -3.9778645875427124e-17,
+        -3.833464968654295e-17,
+        5.763611164480894e-17,
+        -2.3591094770850053e-17,
+        7.260074661098575e-17,
+        9.50689710108796e-18,
+        -4.272956133839906e-17,
+        -6.735219232374683e-17,
+        -2.8396044410430936e-17,
+        -7.226635472101257e-17,
+        5.786121003395918e-17,
+        5.1548301170786783e-17,
+        -9.416257568878152e-18,
+        2.4253985766689806e-17,
+        -6.604314051707707e-17,
+        -6.432131775424189e-18,
+        -1.2204007601863921e-17,
+        -6.336161863401293e-17,
+        -3.7800879246373815e-17,
+        1.5341410053603723e-17,
+        1.2932855580427452e-17,
+        -4.123367330661149e-17,
+        4.703083974463456e-17,
+        -6.152602891550265e-17,
+        5.827849326195279e-17,
+        3.540948262646183e-17,
+        -3.2741571320938764e-17,
+        4.875160526227062e-17,
+        -5.718569790077838e-17,
+        -4.719539664590972e-18,
+        -5.773451958805706e-17,
+        -1.0772487078934056e-17,
+        -6.221808618533911e-17,
+        1.821405440362259e-17,
+        -6.155536546227639e-17,
+        1.685487290628973e-17,
+        5.3581249177694816e-17,
+        3.621615935336894e-17,
+        8.588379527574144e-18,
+        1.01562190116415e-17,
+        -2.869134889187244e-17,
+        -5.495118966122005e-17,
+        -5.56965572431627e-17,
+        1.790126907604513e-17,
+        -3.2211766346200164e-17,
+        5.265370768556274e-17,
+        3.5089866402403033e-17,
+        -3.266924100901318e-17,
+        -4.3657593008079375e-17,
+        1.7963932659833022e-17,
+        3.4300925275214166e-17,
+        -5.545065618639427e-17,
+        -5.149009745457733e-17,
+        5.336805878514151e-17,
+        3.498978661192973e-17,
+        4.5784915277060095e-17,
+        -5.241934575393899e-17,
+        2.0414278897578303e-17,
+        4.124842848606488e-18,
+    ];
+    /// 1.5 * 2^52: adding it rounds a double of magnitude below 2^51 to an integer (ties to even)
+    /// and leaves that integer in the low bits of the sum.
+    const ROUND: f64 = 6755399441055744.0;
+    /// Beyond this the scale 2^n leaves the normal range; libm takes over.
+    const LIMIT: f64 = 700.0;
+    /// e^x.
+    #[inline(always)]
+    pub fn exp(x: f64) -> f64 {
+        if x.abs() < LIMIT { tabulated(x) } else { beyond(x) }
+    }
+    /// e^x for |x| < [`LIMIT`]: x = m ln 2 / 128 + r.
+    #[inline(always)]
+    fn tabulated(x: f64) -> f64 {
+        let t = x * BY_LN2_128 + ROUND;
+        let m = t - ROUND;
+        let r = (x - m * LN2_BY_128[0]) - m * LN2_BY_128[1];
+        let bits = t.to_bits().wrapping_sub(ROUND.to_bits());
+        let k = (bits & 127) as usize;
+        let n = (bits as i64) >> 7;
+        let scale = f64::from_bits(SCALE[k].to_bits().wrapping_add((n as u64) << 52));
+        let r2 = r * r;
+        let em1 = r + r2 * (0.5 + r * (1.0 / 6.0))
+            + r2 * r2 * (1.0 / 24.0 + r * (1.0 / 120.0));
+        scale + scale * (TAIL[k] + em1)
+    }
+    /// |x| >= [`LIMIT`], infinite or NaN.
+    #[cold]
+    #[inline(never)]
+    fn beyond(x: f64) -> f64 {
+        x.exp()
+    }
+    /// The table: `(SCALE, TAIL)`, for tests.
+    pub fn table() -> (&'static [f64; 128], &'static [f64; 128]) {
+        (&SCALE, &TAIL)
+    }
+}
+pub mod powi {
+    //! Whole powers with an exponent known only at run time (`c^(m-2)` for a model's integer
+    //! parameter m), inline: `f64::powi` with a variable exponent is a call, which spills every
+    //! live vector register of the kernel around it.
+    //!
+    //! Like `sincos.rs`, this file is compiled twice: as a module of the code generator (tested
+    //! there) and verbatim as a module of every generated file.
+    /// x^n by squaring and multiplying from the exponent's lowest bit, the order of
+    /// `compiler-builtins`' `__powidf2` (what `f64::powi` calls), so the results are the same to
+    /// the bit (tested).
+    #[inline(always)]
+    pub fn powi(x: f64, n: i32) -> f64 {
+        let mut e = n.unsigned_abs();
+        let mut base = x;
+        let mut r = 1.0;
+        loop {
+            if e & 1 == 1 {
+                r *= base;
+            }
+            e >>= 1;
+            if e == 0 {
+                break;
+            }
+            base *= base;
+        }
+        if n < 0 { 1.0 / r } else { r }
     }
 }

@@ -1,0 +1,112 @@
+//! The emitted kernels' exponential against libm (error in units in the last place, exact
+//! special values, libm's answers beyond the table's range), and its table against an
+//! independent route: double-double arithmetic raising each entry to the 128th power.
+
+use peristome_codegen::exp::exp;
+
+/// A reproducible uniform stream on [0, 1) (SplitMix64).
+struct Uniform(u64);
+
+impl Uniform {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// |a - b| in units in the last place of b.
+fn ulps(a: f64, b: f64) -> f64 {
+    let spacing = f64::from_bits(b.abs().to_bits() + 1) - b.abs();
+    (a - b).abs() / spacing
+}
+
+#[test]
+fn within_one_ulp_of_libm() {
+    let mut u = Uniform(11);
+    for half_width in [1e-6, 0.01, 1.0, 10.0, 100.0, 699.9] {
+        let mut worst = 0.0f64;
+        for _ in 0..200_000 {
+            let x = (2.0 * u.next() - 1.0) * half_width;
+            worst = worst.max(ulps(exp(x), x.exp()));
+        }
+        println!("|x| < {half_width}: {worst:.3} ulp");
+        assert!(worst <= 1.0, "|x| < {half_width}: {worst} ulp");
+    }
+}
+
+#[test]
+fn exact_where_the_value_is_exact() {
+    assert_eq!(exp(0.0), 1.0);
+    assert_eq!(exp(-0.0), 1.0);
+    assert_eq!(exp(5e-324), 1.0);
+    assert_eq!(exp(-1e-300), 1.0);
+    // Multiples of ln 2 / 128 land on table entries: e^(k ln2 / 128) = 2^(k/128).
+    for k in -1000..1000 {
+        let x = f64::from(k) * std::f64::consts::LN_2 / 128.0;
+        assert!(ulps(exp(x), x.exp()) <= 1.0, "k = {k}");
+    }
+}
+
+#[test]
+fn beyond_the_table_it_is_libm() {
+    for x in [700.0, -700.0, 709.7, -745.0, -800.0, 1e10, f64::INFINITY] {
+        assert_eq!(exp(x).to_bits(), x.exp().to_bits(), "{x}");
+    }
+    assert_eq!(exp(f64::NEG_INFINITY), 0.0);
+    assert!(exp(f64::NAN).is_nan());
+    // Just inside the limit the table's scale is still a normal number.
+    for x in [699.999, -699.999] {
+        assert!(ulps(exp(x), x.exp()) <= 1.0, "{x}");
+    }
+}
+
+/// A double-double `hi + lo`, |lo| <= ulp(hi) / 2.
+#[derive(Clone, Copy)]
+struct Dd(f64, f64);
+
+impl Dd {
+    /// Exact product of two doubles (`mul_add` is exact-rounded, in software if need be).
+    fn prod(a: f64, b: f64) -> Dd {
+        let p = a * b;
+        Dd(p, a.mul_add(b, -p))
+    }
+
+    fn sum(a: f64, b: f64) -> Dd {
+        let s = a + b;
+        let v = s - a;
+        Dd(s, (a - (s - v)) + (b - v))
+    }
+
+    fn square(self) -> Dd {
+        let Dd(hi, lo) = Dd::prod(self.0, self.0);
+        let lo = lo + 2.0 * self.0 * self.1 + self.1 * self.1;
+        Dd::sum(hi, lo)
+    }
+}
+
+#[test]
+fn every_table_entry_raised_to_the_128th_power_is_its_power_of_two() {
+    let (scale, tail) = peristome_codegen::exp::table();
+    for k in 0..128 {
+        // scale is the nearest double: the relative rest is at most half an ulp of [1, 2).
+        assert!(
+            tail[k].abs() <= f64::EPSILON / 2.0,
+            "tail {k}: {:e}",
+            tail[k]
+        );
+        // (scale (1 + tail))^128 = 2^k to double-double accuracy (seven squarings multiply a
+        // relative error by 128; an entry off by 2^-96 relative would miss by 2^-89).
+        let Dd(hi, lo) = Dd::prod(scale[k], tail[k]);
+        let mut v = Dd::sum(scale[k], hi);
+        v.1 += lo;
+        for _ in 0..7 {
+            v = v.square();
+        }
+        let want = 2f64.powi(k as i32);
+        let rel = ((v.0 - want) + v.1) / want;
+        assert!(rel.abs() < 2f64.powi(-95), "entry {k}: relative {rel:e}");
+    }
+}
