@@ -1,6 +1,7 @@
 //! The hot paths timed as the minimum and median over many short interleaved rounds: on a
 //! shared machine whose other tenants slow a run by up to 2x, the minimum is the cost of the code
-//! and the median what a user sees. One acceleration evaluation given its jets, the jets of one
+//! and the median what a user sees. One acceleration evaluation given its jets (the baseline
+//! version and the one dispatched to this CPU, as the integrator calls them), the jets of one
 //! point, and the example preset's median trajectory at rtol 1e-10.
 
 mod common;
@@ -10,7 +11,7 @@ use std::time::Instant;
 
 use common::example;
 use peristome::generated::peristome as k;
-use peristome::kernels::Peristome;
+use peristome::kernels::{InstructionSet, Peristome};
 use peristome_runtime::{run_trajectory, seed_surface, Seed, Settings, Surface};
 
 /// The seed with the median number of RHS evaluations among every 20th seed (the
@@ -70,12 +71,17 @@ fn main() {
         let i = k::INPUT_FIELDS.iter().position(|f| *f == name).unwrap();
         ribbed_fields[i] = value;
     }
-    let ribbed = k::Jets::from_fields(&ribbed_fields);
-    let smooth = k::Jets::from_fields(&fields);
     let mut times: [Vec<f64>; 6] = Default::default();
     for _ in 0..rounds {
         times[0].push(round(2000, || {
-            black_box(k::accel(black_box(&ribbed), 1.1, black_box(0.4), 0.2, -0.3));
+            black_box(Peristome::accel_with(
+                InstructionSet::Baseline,
+                black_box(&ribbed_fields),
+                1.1,
+                black_box(0.4),
+                0.2,
+                -0.3,
+            ));
         }));
         times[1].push(round(2000, || {
             black_box(Peristome::dispatched_accel(
@@ -87,7 +93,14 @@ fn main() {
             ));
         }));
         times[2].push(round(2000, || {
-            black_box(k::accel(black_box(&smooth), 1.1, black_box(0.4), 0.2, -0.3));
+            black_box(Peristome::accel_with(
+                InstructionSet::Baseline,
+                black_box(&fields),
+                1.1,
+                black_box(0.4),
+                0.2,
+                -0.3,
+            ));
         }));
         times[3].push(round(2000, || {
             black_box(Peristome::dispatched_accel(

@@ -188,7 +188,7 @@ fn emit_kernel(
         .map(|(_, id)| program.lower(g, *id))
         .collect();
     let count = program.count(&outputs);
-    let live = program.live(&outputs);
+    let live = crate::schedule::pressure_order(&program, &outputs);
     let mut names: Vec<Option<TokenStream>> = vec![None; program.ops().len()];
     let mut lets = Vec::new();
     let mut next = 0usize;

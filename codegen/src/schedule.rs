@@ -91,3 +91,51 @@ fn closure(program: &Program, roots: &[Value]) -> Vec<bool> {
     }
     seen
 }
+
+/// The values `roots` need, in an order that keeps few of them live at once: depth first from
+/// each root, the operand that needs more registers (its Ershov number, counting the DAG as a
+/// tree) first, so that its result waits while the smaller one is computed.
+pub fn pressure_order(program: &Program, roots: &[Value]) -> Vec<Value> {
+    let n = program.ops().len();
+    let mut need = vec![0u32; n];
+    for (i, &op) in program.ops().iter().enumerate() {
+        let args = operands(op);
+        need[i] = match args.as_slice() {
+            [] => 1,
+            [a] => need[a.0 as usize],
+            [a, b] => {
+                let (x, y) = (need[a.0 as usize], need[b.0 as usize]);
+                if x == y {
+                    x + 1
+                } else {
+                    x.max(y)
+                }
+            }
+            _ => unreachable!("operations have at most two operands"),
+        };
+    }
+    let mut placed = vec![false; n];
+    let mut order = Vec::new();
+    // (value, whether its operands are placed)
+    let mut stack: Vec<(Value, bool)> = roots.iter().rev().map(|&r| (r, false)).collect();
+    while let Some((v, expanded)) = stack.pop() {
+        if placed[v.0 as usize] {
+            continue;
+        }
+        if expanded {
+            placed[v.0 as usize] = true;
+            order.push(v);
+            continue;
+        }
+        stack.push((v, true));
+        let mut args = operands(program.op(v));
+        // Pushed last is visited first: the larger need goes last.
+        args.sort_by_key(|a| need[a.0 as usize]);
+        for a in args {
+            if !placed[a.0 as usize] {
+                stack.push((a, false));
+            }
+        }
+    }
+    order
+}

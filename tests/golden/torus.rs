@@ -229,30 +229,30 @@ pub fn normal_using<L: sincos::SinCos>(
     let (sin0, cos0) = lanes.sin_cos([theta, s]);
     let v0 = inp.r * cos0[0];
     let v1 = inp.a - v0;
-    let v2 = inp.r * v1;
-    let v3 = v2 * v2;
-    let v4 = v3.sqrt();
-    let v5 = 1.0 / v4;
-    let v6 = v0 * v1;
-    let v7 = v5 * v6;
+    let v2 = v0 * v1;
+    let v3 = inp.r * v1;
+    let v4 = v3 * v3;
+    let v5 = v4.sqrt();
+    let v6 = 1.0 / v5;
+    let v7 = v6 * v2;
     let v8 = -v7;
-    let v9 = v2 * v5;
+    let v9 = v3 * v6;
     let v10 = sin0[0] * v9;
     let v11 = -v10;
     let v12 = cos0[1] * inp._sin_phi;
-    let v13 = v6 * v12;
-    let v14 = v2 * sin0[0];
+    let v13 = v2 * v12;
+    let v14 = v3 * sin0[0];
     let v15 = inp._cos_phi * v14;
     let v16 = v13 + v15;
-    let v17 = v5 * v16;
+    let v17 = v6 * v16;
     let v18 = -v17;
-    let v19 = v16 * v16;
-    let v20 = v3 - v19;
-    let v21 = v20.sqrt();
-    let v22 = -v16;
-    let v23 = v22.abs();
-    let v24 = 1.0 / v23;
-    let v25 = v21 * v24;
+    let v19 = -v16;
+    let v20 = v19.abs();
+    let v21 = 1.0 / v20;
+    let v22 = v16 * v16;
+    let v23 = v4 - v22;
+    let v24 = v23.sqrt();
+    let v25 = v24 * v21;
     Normal {
         n_t: 0.0,
         n_n: v8,
@@ -295,28 +295,28 @@ pub fn accel_using<L: sincos::SinCos>(
     thetadot: f64,
 ) -> Accel {
     let (sin0, cos0) = lanes.sin_cos([theta, s]);
-    let v0 = inp.r * cos0[0];
-    let v1 = inp.a - v0;
-    let v2 = inp.r * sin0[0];
-    let v3 = v1 * v2;
+    let v0 = inp.r * sin0[0];
+    let v1 = inp.r * cos0[0];
+    let v2 = inp.a - v1;
+    let v3 = v2 * v0;
     let v4 = sdot * v3;
     let v5 = thetadot * v4;
-    let v6 = sin0[1] * inp._sin_phi;
-    let v7 = v1 * inp.g;
-    let v8 = v6 * v7;
-    let v9 = v5 * 2.0;
-    let v10 = v8 + v9;
-    let v11 = v1 * v1;
+    let v6 = v5 * 2.0;
+    let v7 = v2 * inp.g;
+    let v8 = sin0[1] * inp._sin_phi;
+    let v9 = v8 * v7;
+    let v10 = v9 + v6;
+    let v11 = v2 * v2;
     let v12 = v10 / v11;
     let v13 = -v12;
-    let v14 = sdot * sdot;
-    let v15 = v3 * v14;
-    let v16 = inp._sin_phi * cos0[1];
-    let v17 = v2 * v16;
-    let v18 = v0 * inp._cos_phi;
-    let v19 = v17 - v18;
-    let v20 = inp.g * v19;
-    let v21 = v15 + v20;
+    let v14 = inp._sin_phi * cos0[1];
+    let v15 = v0 * v14;
+    let v16 = v1 * inp._cos_phi;
+    let v17 = v15 - v16;
+    let v18 = inp.g * v17;
+    let v19 = sdot * sdot;
+    let v20 = v3 * v19;
+    let v21 = v20 + v18;
     let v22 = inp.r * inp.r;
     let v23 = v21 / v22;
     Accel { sdd: v13, thetadd: v23 }
@@ -353,23 +353,23 @@ pub fn energy_using<L: sincos::SinCos>(
     sdot: f64,
     thetadot: f64,
 ) -> Energy {
-    let (sin0, cos0) = lanes.sin_cos([theta, s]);
-    let v0 = inp.r * cos0[0];
-    let v1 = inp.a - v0;
-    let v2 = v1 * sdot;
-    let v3 = v2 * v2;
-    let v4 = inp.r * thetadot;
-    let v5 = v4 * v4;
-    let v6 = cos0[1] * inp._sin_phi;
-    let v7 = v1 * v6;
-    let v8 = inp.r * sin0[0];
-    let v9 = inp._cos_phi * v8;
-    let v10 = v7 - v9;
-    let v11 = inp.g * v10;
-    let v12 = v3 * 0.5;
-    let v13 = v5 * 0.5;
-    let v14 = v12 + v13;
-    let v15 = v14 - v11;
+    let (sin0, cos0) = lanes.sin_cos([s, theta]);
+    let v0 = cos0[0] * inp._sin_phi;
+    let v1 = inp.r * cos0[1];
+    let v2 = inp.a - v1;
+    let v3 = v2 * v0;
+    let v4 = inp.r * sin0[1];
+    let v5 = inp._cos_phi * v4;
+    let v6 = v3 - v5;
+    let v7 = inp.g * v6;
+    let v8 = inp.r * thetadot;
+    let v9 = v8 * v8;
+    let v10 = v9 * 0.5;
+    let v11 = v2 * sdot;
+    let v12 = v11 * v11;
+    let v13 = v12 * 0.5;
+    let v14 = v13 + v10;
+    let v15 = v14 - v7;
     Energy { e: v15 }
 }
 pub mod sincos {
