@@ -146,7 +146,7 @@ macro_rules! surface_kernels {
                 thetadot: f64,
             ) -> generated::$module::Accel {
                 use generated::$module::sincos;
-                accel_for!($module, accel_baseline, sincos::Portable);
+                accel_for!($module, accel_baseline, sincos::Baseline::default());
                 #[cfg(target_arch = "x86_64")]
                 {
                     // SAFETY (both): these versions are compiled for AVX2 or wider and run

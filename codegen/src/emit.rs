@@ -364,7 +364,7 @@ fn emit_kernel(
         #[inline(always)]
         #[allow(non_snake_case)]
         pub fn #fn_name(inp: &#input_type, #(#args),*) -> #out_type {
-            #using_name(sincos::Portable, inp, #(#arg_names),*)
+            #using_name(sincos::Baseline::default(), inp, #(#arg_names),*)
         }
 
         #[doc = #using_doc]

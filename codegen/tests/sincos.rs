@@ -154,8 +154,11 @@ fn each_lane_is_its_own_argument() {
 fn implementations() -> Vec<&'static str> {
     let mut names = vec!["portable"];
     #[cfg(target_arch = "x86_64")]
-    if peristome_codegen::sincos::Avx2::new().is_some() {
-        names.push("avx2");
+    {
+        names.push("sse2");
+        if peristome_codegen::sincos::Avx2::new().is_some() {
+            names.push("avx2");
+        }
     }
     names
 }
@@ -165,6 +168,8 @@ fn by<const N: usize>(name: &str, x: [f64; N]) -> ([f64; N], [f64; N]) {
     use peristome_codegen::sincos::{Portable, SinCos};
     match name {
         "portable" => Portable.sin_cos(x),
+        #[cfg(target_arch = "x86_64")]
+        "sse2" => peristome_codegen::sincos::Sse2.sin_cos(x),
         #[cfg(target_arch = "x86_64")]
         "avx2" => peristome_codegen::sincos::Avx2::new()
             .expect("listed only where it runs")

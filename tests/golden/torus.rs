@@ -55,7 +55,7 @@ pub const POSITION_INPUTS: &[&str] = &["a", "r", "_cos_phi", "_sin_phi"];
 #[inline(always)]
 #[allow(non_snake_case)]
 pub fn position(inp: &Jets, s: f64, theta: f64) -> Position {
-    position_using(sincos::Portable, inp, s, theta)
+    position_using(sincos::Baseline::default(), inp, s, theta)
 }
 /// [`position`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
 #[inline(always)]
@@ -114,7 +114,7 @@ pub const TANGENTS_INPUTS: &[&str] = &["a", "r"];
 #[inline(always)]
 #[allow(non_snake_case)]
 pub fn tangents(inp: &Jets, _s: f64, theta: f64) -> Tangents {
-    tangents_using(sincos::Portable, inp, _s, theta)
+    tangents_using(sincos::Baseline::default(), inp, _s, theta)
 }
 /// [`tangents`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
 #[inline(always)]
@@ -161,7 +161,7 @@ pub const METRIC_INPUTS: &[&str] = &["a", "r"];
 #[inline(always)]
 #[allow(non_snake_case)]
 pub fn metric(inp: &Jets, _s: f64, theta: f64) -> Metric {
-    metric_using(sincos::Portable, inp, _s, theta)
+    metric_using(sincos::Baseline::default(), inp, _s, theta)
 }
 /// [`metric`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
 #[inline(always)]
@@ -210,7 +210,7 @@ pub const NORMAL_INPUTS: &[&str] = &["a", "r", "_cos_phi", "_sin_phi"];
 #[inline(always)]
 #[allow(non_snake_case)]
 pub fn normal(inp: &Jets, s: f64, theta: f64) -> Normal {
-    normal_using(sincos::Portable, inp, s, theta)
+    normal_using(sincos::Baseline::default(), inp, s, theta)
 }
 /// [`normal`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
 #[inline(always)]
@@ -276,7 +276,7 @@ pub const ACCEL_INPUTS: &[&str] = &["a", "r", "g", "_cos_phi", "_sin_phi"];
 #[inline(always)]
 #[allow(non_snake_case)]
 pub fn accel(inp: &Jets, s: f64, theta: f64, sdot: f64, thetadot: f64) -> Accel {
-    accel_using(sincos::Portable, inp, s, theta, sdot, thetadot)
+    accel_using(sincos::Baseline::default(), inp, s, theta, sdot, thetadot)
 }
 /// [`accel`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
 #[inline(always)]
@@ -335,7 +335,7 @@ pub const ENERGY_INPUTS: &[&str] = &["a", "r", "g", "_cos_phi", "_sin_phi"];
 #[inline(always)]
 #[allow(non_snake_case)]
 pub fn energy(inp: &Jets, s: f64, theta: f64, sdot: f64, thetadot: f64) -> Energy {
-    energy_using(sincos::Portable, inp, s, theta, sdot, thetadot)
+    energy_using(sincos::Baseline::default(), inp, s, theta, sdot, thetadot)
 }
 /// [`energy`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
 #[inline(always)]
@@ -457,14 +457,20 @@ pub mod sincos {
     fn sin_cos_mixed<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
         let mut sin = [0.0; N];
         let mut cos = [0.0; N];
-        for i in 0..N {
+        mixed_lanes(&x, &mut sin, &mut cos);
+        (sin, cos)
+    }
+    /// [`sin_cos_mixed`] over slices of one length.
+    #[cold]
+    #[inline(never)]
+    fn mixed_lanes(x: &[f64], sin: &mut [f64], cos: &mut [f64]) {
+        for i in 0..x.len() {
             (sin[i], cos[i]) = if x[i].abs() < LIMIT {
                 reduced(x[i])
             } else {
                 x[i].sin_cos()
             };
         }
-        (sin, cos)
     }
     /// `(sin x, cos x)` for |x| < [`LIMIT`].
     #[inline(always)]
@@ -490,6 +496,25 @@ pub mod sincos {
             f64::from_bits(b.to_bits() ^ ((q.wrapping_add(1) & 2) << 62)),
         )
     }
+    /// The widest implementation every CPU of the target runs: [`Sse2`] on x86-64, [`Portable`]
+    /// elsewhere. The kernels without an explicit choice use it.
+    #[cfg(target_arch = "x86_64")]
+    pub type Baseline = Sse2;
+    /// The widest implementation every CPU of the target runs: [`Sse2`] on x86-64, [`Portable`]
+    /// elsewhere. The kernels without an explicit choice use it.
+    #[cfg(not(target_arch = "x86_64"))]
+    pub type Baseline = Portable;
+    /// Two lanes to a 128-bit register: SSE2, which every x86-64 CPU has.
+    #[cfg(target_arch = "x86_64")]
+    #[derive(Clone, Copy, Debug, Default)]
+    pub struct Sse2;
+    #[cfg(target_arch = "x86_64")]
+    impl SinCos for Sse2 {
+        #[inline(always)]
+        fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]) {
+            unsafe { vector::in_registers::<std::arch::x86_64::__m128d, N>(x) }
+        }
+    }
     /// Four lanes to a 256-bit register; a value of this type is proof that the CPU runs AVX2.
     #[cfg(target_arch = "x86_64")]
     #[derive(Clone, Copy, Debug)]
@@ -512,110 +537,230 @@ pub mod sincos {
     impl SinCos for Avx2 {
         #[inline(always)]
         fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]) {
-            let mut sin = [0.0; N];
-            let mut cos = [0.0; N];
-            for start in (0..N).step_by(4) {
-                let n = (N - start).min(4);
-                let mut four = [0.0; 4];
-                four[..n].copy_from_slice(&x[start..start + n]);
-                let (s, c) = unsafe { avx2::sin_cos(four) };
-                sin[start..start + n].copy_from_slice(&s[..n]);
-                cos[start..start + n].copy_from_slice(&c[..n]);
-            }
-            (sin, cos)
+            unsafe { vector::in_registers::<std::arch::x86_64::__m256d, N>(x) }
         }
     }
-    /// [`reduced`] for four lanes at once, operation for operation.
+    /// [`reduced`] for a register of lanes at once, operation for operation, over the register
+    /// types of [`Sse2`] and [`Avx2`].
     #[cfg(target_arch = "x86_64")]
-    mod avx2 {
+    mod vector {
         use super::{COS, LIMIT, PIO2, ROUND, SIN};
         use std::arch::x86_64::*;
-        /// `(sin x, cos x)` for four lanes; a lane beyond [`LIMIT`], infinite or NaN sends the
-        /// four to [`mixed`].
-        #[inline]
-        #[target_feature(enable = "avx2")]
-        pub(super) fn sin_cos(x: [f64; 4]) -> ([f64; 4], [f64; 4]) {
-            let k = _mm256_set1_pd;
-            let add = |a, b| _mm256_add_pd(a, b);
-            let sub = |a, b| _mm256_sub_pd(a, b);
-            let mul = |a, b| _mm256_mul_pd(a, b);
-            let x = _mm256_set_pd(x[3], x[2], x[1], x[0]);
-            let sign_bit = k(-0.0);
-            let ax = _mm256_andnot_pd(sign_bit, x);
-            let inside = _mm256_movemask_pd(_mm256_cmp_pd::<_CMP_LT_OQ>(ax, k(LIMIT)))
-                == 0b1111;
-            let t = add(mul(ax, k(std::f64::consts::FRAC_2_PI)), k(ROUND));
-            let n = sub(t, k(ROUND));
-            let r = sub(
-                sub(
-                    sub(sub(ax, mul(n, k(PIO2[0]))), mul(n, k(PIO2[1]))),
-                    mul(n, k(PIO2[2])),
-                ),
-                mul(n, k(PIO2[3])),
-            );
-            let z = mul(r, r);
-            let w = mul(z, z);
-            let ps = add(
-                add(k(SIN[1]), mul(z, add(k(SIN[2]), mul(z, k(SIN[3]))))),
-                mul(mul(z, w), add(k(SIN[4]), mul(z, k(SIN[5])))),
-            );
-            let s = add(r, mul(mul(r, z), add(k(SIN[0]), mul(z, ps))));
-            let pc = add(
-                mul(z, add(k(COS[0]), mul(z, add(k(COS[1]), mul(z, k(COS[2])))))),
-                mul(mul(w, w), add(k(COS[3]), mul(z, add(k(COS[4]), mul(z, k(COS[5])))))),
-            );
-            let half = mul(k(0.5), z);
-            let one_minus = sub(k(1.0), half);
-            let c = add(one_minus, add(sub(sub(k(1.0), one_minus), half), mul(z, pc)));
-            let q = _mm256_castpd_si256(t);
-            let one = _mm256_set1_epi64x(1);
-            let two = _mm256_set1_epi64x(2);
-            let odd = _mm256_castsi256_pd(
-                _mm256_cmpeq_epi64(_mm256_and_si256(q, one), one),
-            );
-            let a = _mm256_blendv_pd(s, c, odd);
-            let b = _mm256_blendv_pd(c, s, odd);
-            let sin_flip = _mm256_castsi256_pd(
-                _mm256_slli_epi64::<62>(_mm256_and_si256(q, two)),
-            );
-            let cos_flip = _mm256_castsi256_pd(
-                _mm256_slli_epi64::<62>(_mm256_and_si256(_mm256_add_epi64(q, one), two)),
-            );
-            let sin = _mm256_xor_pd(
-                _mm256_xor_pd(a, sin_flip),
-                _mm256_and_pd(sign_bit, x),
-            );
-            let cos = _mm256_xor_pd(b, cos_flip);
-            if !inside {
-                return mixed(x);
-            }
-            (lanes(sin), lanes(cos))
+        /// A register of doubles and the operations [`sin_cos`] needs; every method needs the CPU
+        /// to run the register's instruction set (the callers' promise).
+        pub(super) trait Register: Copy {
+            const LANES: usize;
+            /// The first `LANES` values of `x` (zero beyond its end), from registers: a load of
+            /// an array filled just before would stall on its stores.
+            unsafe fn from_lanes(x: &[f64]) -> Self;
+            unsafe fn to_lanes(self, out: &mut [f64]);
+            unsafe fn splat(c: f64) -> Self;
+            unsafe fn add(self, b: Self) -> Self;
+            unsafe fn sub(self, b: Self) -> Self;
+            unsafe fn mul(self, b: Self) -> Self;
+            unsafe fn and(self, b: Self) -> Self;
+            unsafe fn and_not(self, b: Self) -> Self;
+            unsafe fn xor(self, b: Self) -> Self;
+            /// Whether every lane is below `limit` (false for NaN).
+            unsafe fn all_below(self, limit: f64) -> bool;
+            /// Per lane: `b` where the low bit of `q`'s lane is set, else `a`.
+            unsafe fn select_odd(q: Self, a: Self, b: Self) -> Self;
+            /// Per lane: the lane's bit 1 moved to the sign bit.
+            unsafe fn bit1_to_sign(q: Self) -> Self;
+            /// Per lane: the lane plus one, as an integer.
+            unsafe fn plus_one(q: Self) -> Self;
         }
-        /// Some lane is beyond [`LIMIT`], infinite or NaN: those lanes are libm's, the others
-        /// [`super::reduced`]'s, which are the same to the bit as the vector's.
-        #[cold]
-        #[inline(never)]
-        #[target_feature(enable = "avx2")]
-        fn mixed(x: __m256d) -> ([f64; 4], [f64; 4]) {
-            let x = lanes(x);
-            let mut sin = [0.0; 4];
-            let mut cos = [0.0; 4];
-            for i in 0..4 {
-                (sin[i], cos[i]) = if x[i].abs() < LIMIT {
-                    super::reduced(x[i])
-                } else {
-                    x[i].sin_cos()
-                };
+        /// `sin_cos` of `x`, `R::LANES` lanes at a time.
+        ///
+        /// # Safety
+        /// The CPU must run `R`'s instruction set.
+        #[inline(always)]
+        pub(super) unsafe fn in_registers<R: Register, const N: usize>(
+            x: [f64; N],
+        ) -> ([f64; N], [f64; N]) {
+            let mut sin = [0.0; N];
+            let mut cos = [0.0; N];
+            for start in (0..N).step_by(R::LANES) {
+                let end = (start + R::LANES).min(N);
+                let lanes = R::from_lanes(&x[start..end]);
+                match sin_cos(lanes) {
+                    Some((s, c)) => {
+                        s.to_lanes(&mut sin[start..end]);
+                        c.to_lanes(&mut cos[start..end]);
+                    }
+                    None => {
+                        super::mixed_lanes(
+                            &x[start..end],
+                            &mut sin[start..end],
+                            &mut cos[start..end],
+                        );
+                    }
+                }
             }
             (sin, cos)
         }
-        /// The four lanes of a register.
-        #[inline]
-        #[target_feature(enable = "avx2")]
-        fn lanes(v: __m256d) -> [f64; 4] {
-            let mut out = [0.0; 4];
-            unsafe { _mm256_storeu_pd(out.as_mut_ptr(), v) };
-            out
+        /// `(sin x, cos x)` lane by lane, or `None` if a lane is beyond [`LIMIT`], infinite or NaN.
+        #[inline(always)]
+        unsafe fn sin_cos<R: Register>(x: R) -> Option<(R, R)> {
+            let k = |c| R::splat(c);
+            let sign_bit = k(-0.0);
+            let ax = sign_bit.and_not(x);
+            let inside = ax.all_below(LIMIT);
+            let t = ax.mul(k(std::f64::consts::FRAC_2_PI)).add(k(ROUND));
+            let n = t.sub(k(ROUND));
+            let r = ax
+                .sub(n.mul(k(PIO2[0])))
+                .sub(n.mul(k(PIO2[1])))
+                .sub(n.mul(k(PIO2[2])))
+                .sub(n.mul(k(PIO2[3])));
+            let z = r.mul(r);
+            let w = z.mul(z);
+            let ps = k(SIN[1])
+                .add(z.mul(k(SIN[2]).add(z.mul(k(SIN[3])))))
+                .add(z.mul(w).mul(k(SIN[4]).add(z.mul(k(SIN[5])))));
+            let s = r.add(r.mul(z).mul(k(SIN[0]).add(z.mul(ps))));
+            let pc = z
+                .mul(k(COS[0]).add(z.mul(k(COS[1]).add(z.mul(k(COS[2]))))))
+                .add(
+                    w.mul(w).mul(k(COS[3]).add(z.mul(k(COS[4]).add(z.mul(k(COS[5])))))),
+                );
+            let half = k(0.5).mul(z);
+            let one_minus = k(1.0).sub(half);
+            let c = one_minus.add(k(1.0).sub(one_minus).sub(half).add(z.mul(pc)));
+            let a = R::select_odd(t, s, c);
+            let b = R::select_odd(t, c, s);
+            let sin = a.xor(R::bit1_to_sign(t)).xor(sign_bit.and(x));
+            let cos = b.xor(R::bit1_to_sign(R::plus_one(t)));
+            inside.then_some((sin, cos))
+        }
+        impl Register for __m128d {
+            const LANES: usize = 2;
+            #[inline(always)]
+            unsafe fn from_lanes(x: &[f64]) -> Self {
+                let at = |i: usize| x.get(i).copied().unwrap_or(0.0);
+                _mm_set_pd(at(1), at(0))
+            }
+            #[inline(always)]
+            unsafe fn to_lanes(self, out: &mut [f64]) {
+                let mut all = [0.0; 2];
+                _mm_storeu_pd(all.as_mut_ptr(), self);
+                out.copy_from_slice(&all[..out.len()]);
+            }
+            #[inline(always)]
+            unsafe fn splat(c: f64) -> Self {
+                _mm_set1_pd(c)
+            }
+            #[inline(always)]
+            unsafe fn add(self, b: Self) -> Self {
+                _mm_add_pd(self, b)
+            }
+            #[inline(always)]
+            unsafe fn sub(self, b: Self) -> Self {
+                _mm_sub_pd(self, b)
+            }
+            #[inline(always)]
+            unsafe fn mul(self, b: Self) -> Self {
+                _mm_mul_pd(self, b)
+            }
+            #[inline(always)]
+            unsafe fn and(self, b: Self) -> Self {
+                _mm_and_pd(self, b)
+            }
+            #[inline(always)]
+            unsafe fn and_not(self, b: Self) -> Self {
+                _mm_andnot_pd(self, b)
+            }
+            #[inline(always)]
+            unsafe fn xor(self, b: Self) -> Self {
+                _mm_xor_pd(self, b)
+            }
+            #[inline(always)]
+            unsafe fn all_below(self, limit: f64) -> bool {
+                _mm_movemask_pd(_mm_cmplt_pd(self, _mm_set1_pd(limit))) == 0b11
+            }
+            #[inline(always)]
+            unsafe fn select_odd(q: Self, a: Self, b: Self) -> Self {
+                let low = _mm_and_si128(_mm_castpd_si128(q), _mm_set1_epi64x(1));
+                let odd = _mm_castsi128_pd(_mm_sub_epi64(_mm_setzero_si128(), low));
+                _mm_or_pd(_mm_and_pd(odd, b), _mm_andnot_pd(odd, a))
+            }
+            #[inline(always)]
+            unsafe fn bit1_to_sign(q: Self) -> Self {
+                let bit = _mm_and_si128(_mm_castpd_si128(q), _mm_set1_epi64x(2));
+                _mm_castsi128_pd(_mm_slli_epi64::<62>(bit))
+            }
+            #[inline(always)]
+            unsafe fn plus_one(q: Self) -> Self {
+                _mm_castsi128_pd(_mm_add_epi64(_mm_castpd_si128(q), _mm_set1_epi64x(1)))
+            }
+        }
+        impl Register for __m256d {
+            const LANES: usize = 4;
+            #[inline(always)]
+            unsafe fn from_lanes(x: &[f64]) -> Self {
+                let at = |i: usize| x.get(i).copied().unwrap_or(0.0);
+                _mm256_set_pd(at(3), at(2), at(1), at(0))
+            }
+            #[inline(always)]
+            unsafe fn to_lanes(self, out: &mut [f64]) {
+                let mut all = [0.0; 4];
+                _mm256_storeu_pd(all.as_mut_ptr(), self);
+                out.copy_from_slice(&all[..out.len()]);
+            }
+            #[inline(always)]
+            unsafe fn splat(c: f64) -> Self {
+                _mm256_set1_pd(c)
+            }
+            #[inline(always)]
+            unsafe fn add(self, b: Self) -> Self {
+                _mm256_add_pd(self, b)
+            }
+            #[inline(always)]
+            unsafe fn sub(self, b: Self) -> Self {
+                _mm256_sub_pd(self, b)
+            }
+            #[inline(always)]
+            unsafe fn mul(self, b: Self) -> Self {
+                _mm256_mul_pd(self, b)
+            }
+            #[inline(always)]
+            unsafe fn and(self, b: Self) -> Self {
+                _mm256_and_pd(self, b)
+            }
+            #[inline(always)]
+            unsafe fn and_not(self, b: Self) -> Self {
+                _mm256_andnot_pd(self, b)
+            }
+            #[inline(always)]
+            unsafe fn xor(self, b: Self) -> Self {
+                _mm256_xor_pd(self, b)
+            }
+            #[inline(always)]
+            unsafe fn all_below(self, limit: f64) -> bool {
+                _mm256_movemask_pd(
+                    _mm256_cmp_pd::<_CMP_LT_OQ>(self, _mm256_set1_pd(limit)),
+                ) == 0b1111
+            }
+            #[inline(always)]
+            unsafe fn select_odd(q: Self, a: Self, b: Self) -> Self {
+                let one = _mm256_set1_epi64x(1);
+                let low = _mm256_and_si256(_mm256_castpd_si256(q), one);
+                _mm256_blendv_pd(a, b, _mm256_castsi256_pd(_mm256_cmpeq_epi64(low, one)))
+            }
+            #[inline(always)]
+            unsafe fn bit1_to_sign(q: Self) -> Self {
+                let bit = _mm256_and_si256(
+                    _mm256_castpd_si256(q),
+                    _mm256_set1_epi64x(2),
+                );
+                _mm256_castsi256_pd(_mm256_slli_epi64::<62>(bit))
+            }
+            #[inline(always)]
+            unsafe fn plus_one(q: Self) -> Self {
+                _mm256_castsi256_pd(
+                    _mm256_add_epi64(_mm256_castpd_si256(q), _mm256_set1_epi64x(1)),
+                )
+            }
         }
     }
 }
