@@ -4,24 +4,8 @@
 
 use peristome_codegen::exp::exp;
 
-/// A reproducible uniform stream on [0, 1) (SplitMix64).
-struct Uniform(u64);
-
-impl Uniform {
-    fn next(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
-
-/// |a - b| in units in the last place of b.
-fn ulps(a: f64, b: f64) -> f64 {
-    let spacing = f64::from_bits(b.abs().to_bits() + 1) - b.abs();
-    (a - b).abs() / spacing
-}
+mod against_libm;
+use against_libm::{ulps, Uniform};
 
 #[test]
 fn within_one_ulp_of_libm() {
