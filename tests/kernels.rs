@@ -236,8 +236,9 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
     /// The integrator's accel runs the kernel compiled for this CPU's widest instruction set;
-    /// with no fused multiply-add formed, every version this CPU runs must give the portable
-    /// build's results to the bit.
+    /// with no fused multiply-add formed and every sine implementation doing the portable
+    /// lanes' operations, every version this CPU runs must give the results of the portable
+    /// kernel (sines lane by lane, no target features) to the bit.
     #[test]
     fn every_instruction_set_gives_the_portable_kernels_bits(
         surf in surfaces(),
@@ -249,7 +250,14 @@ proptest! {
         use peristome::kernels::{InstructionSet, Peristome};
         let jets = surf.jets(s);
         let fields = jets.to_fields();
-        let portable = k::accel(&jets, s, theta, sdot, thetadot);
+        let portable = k::accel_using(
+            peristome::generated::peristome::sincos::Portable,
+            &jets,
+            s,
+            theta,
+            sdot,
+            thetadot,
+        );
         let bits = |a: k::Accel| (a.sdd.to_bits(), a.thetadd.to_bits());
         for set in InstructionSet::ALL {
             if let Some(a) = Peristome::accel_with(set, &fields, s, theta, sdot, thetadot) {
@@ -258,5 +266,6 @@ proptest! {
         }
         let dispatched = Peristome::dispatched_accel(&fields, s, theta, sdot, thetadot);
         prop_assert_eq!(bits(dispatched), bits(portable));
+        prop_assert_eq!(bits(k::accel(&jets, s, theta, sdot, thetadot)), bits(portable));
     }
 }

@@ -281,7 +281,8 @@ const TAIL: [f64; 128] = [
 /// 1.5 * 2^52: adding it rounds a double of magnitude below 2^51 to an integer (ties to even)
 /// and leaves that integer in the low bits of the sum.
 const ROUND: f64 = 6755399441055744.0;
-/// Beyond this the scale 2^n leaves the normal range; libm takes over.
+/// A margin inside the range where 2^n stays normal (down to about -708) and e^x finite (up
+/// to about 709.8); libm takes over beyond it.
 const LIMIT: f64 = 700.0;
 
 /// e^x.

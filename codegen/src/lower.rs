@@ -213,6 +213,13 @@ impl Program {
         let Some(v) = v else {
             return self.signed_constant(k);
         };
+        if k == -1.0 {
+            // -(a - b) as b - a: no negation, and the sign of an exact zero stays that of the
+            // difference as written (+0 for a = b).
+            if let Op::Sub(a, b) = self.op(v) {
+                return self.push(Op::Sub(b, a));
+            }
+        }
         let magnitude = if k.abs() == 1.0 {
             v
         } else {

@@ -124,8 +124,14 @@ fn reserved(name: &str) -> Option<String> {
             "`{name}`: names starting with `_` are reserved for generated code"
         ));
     }
-    // `v<n>` name values, `sin<n>` and `cos<n>` the batched sines and cosines of a kernel.
-    if name == "inp" || digits_after("v") || digits_after("sin") || digits_after("cos") {
+    // `v<n>` name values, `sin<n>` and `cos<n>` the batched sines and cosines of a kernel,
+    // `inp` its inputs and `lanes` who computes its sines.
+    if name == "inp"
+        || name == "lanes"
+        || digits_after("v")
+        || digits_after("sin")
+        || digits_after("cos")
+    {
         return Some(format!(
             "`{name}` is reserved for generated code; choose another name"
         ));

@@ -1,5 +1,6 @@
-//! The emission order of a kernel: every sine and cosine is gathered into batches, one
-//! [`crate::sincos::sin_cos`] call per batch, placed as soon as its arguments are known.
+//! The emission order of a kernel: depth first from the outputs, and every sine and cosine
+//! gathered into batches, one `lanes.sin_cos` call (see [`crate::sincos::SinCos`]) per batch,
+//! placed as soon as its arguments are known.
 //!
 //! A sine or cosine nested in another's argument (`sin(cos(x))`) goes in a later batch: batch k
 //! holds the calls whose arguments contain calls of batch k - 1 at most. Sine and cosine of one

@@ -1,6 +1,7 @@
 //! Sine and cosine of several arguments at once, for the emitted kernels: one call in place of
 //! a libm call per argument, which keeps the kernel's registers live (a libm call spills every
-//! vector register), lane by lane on any target or four lanes to a register with AVX2.
+//! vector register): lane by lane on any target, two lanes to a register with SSE2 (every
+//! x86-64 CPU) or four with AVX2.
 //!
 //! This file is compiled twice: as a module of the code generator (where its tests live) and,
 //! verbatim, as a module of every generated file (see `emit.rs`), so that generated code stays
@@ -63,7 +64,8 @@ const COS: [f64; 6] = [
 /// 1.5 * 2^52: adding it rounds a double of magnitude below 2^51 to an integer (ties to even)
 /// and leaves that integer in the low bits of the sum.
 const ROUND: f64 = 6755399441055744.0;
-/// Beyond this the reduction loses accuracy (n * part is no longer exact); libm takes over.
+/// The range where the reduction is tested (n below 2^16, well inside the |n| < 2^20 where
+/// n * part is exact); libm takes over beyond it.
 const LIMIT: f64 = 1.0e5;
 
 /// `(sin x, cos x)` for every lane of `x`, lane by lane (what [`Portable`] computes).

@@ -339,3 +339,58 @@ fn sines_and_cosines_are_batched_by_nesting_depth_and_agree() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// Differences whose sign the lowering moves (`a - b` and `b - a` share one subtraction; even
+/// powers drop the sign) under odd powers, products, quotients and functions, compiled and
+/// compared with the interpreter; at x = y also the sign of the exact zero (signum, atan2 and
+/// 1/0 see it).
+#[test]
+fn moved_signs_of_differences_keep_the_values() {
+    let exprs = [
+        "y - x",
+        "x + 2.0 * (x - y).powi(3)",
+        "(y - x).powi(3) * x",
+        "(x - y).powi(2) * (y - x) + (y - x).powi(5)",
+        "(x - y).powi(-3) + (y - x).powi(-2)",
+        "sin(x - y) * (y - x)",
+        "exp(y - x) - (x - y) / 3.0",
+        "signum(x - y)",
+        "atan2(x - y, -1.0)",
+        "1.0 / (x - y)",
+    ];
+    let mut src = String::from("let x = variable();\nlet y = variable();\n");
+    for (i, e) in exprs.iter().enumerate() {
+        src.push_str(&format!("let e{i} = {e};\n"));
+    }
+    let m = Model::parse(&src, "signs").expect("parses");
+    let (x, y) = (m.variable("x").unwrap(), m.variable("y").unwrap());
+    let outputs: Vec<_> = (0..exprs.len())
+        .map(|i| (format!("e{i}"), m.scalar(&format!("e{i}")).unwrap()))
+        .collect();
+    let module = all_of(&m, "signs", &outputs);
+    let code = emit(&m.graph, &module).expect("emits").code;
+    let main = format!(
+        "{code}\nfn main() {{\n let v: Vec<f64> = std::env::args().skip(1).map(|a| a.parse().unwrap()).collect();\n println!(\"{{:?}}\", all(&Inputs::default(), v[0], v[1]));\n}}\n"
+    );
+    let (dir, bin) = compile("signs", &main);
+    for (px, py) in [(0.5, 0.25), (0.3, 1.7), (0.5, 0.5)] {
+        let out = Command::new(&bin)
+            .args([px.to_string(), py.to_string()])
+            .output()
+            .unwrap();
+        let out = String::from_utf8(out.stdout).unwrap();
+        let mut env = Env::new(&m.graph);
+        env.set(x, px).set(y, py);
+        for ((name, id), text) in outputs.iter().zip(exprs) {
+            let want = m.graph.eval(*id, &env);
+            let got = field(&out, name);
+            let same = got.to_bits() == want.to_bits()
+                || (got - want).abs() <= 1e-12 * want.abs() && got.signum() == want.signum();
+            assert!(
+                same,
+                "{text} at ({px}, {py}): compiled {got:e}, interpreter {want:e}"
+            );
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}

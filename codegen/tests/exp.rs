@@ -5,7 +5,7 @@
 use peristome_codegen::exp::exp;
 
 mod against_libm;
-use against_libm::{ulps, Uniform};
+use against_libm::{ulps, worse, Uniform};
 
 #[test]
 fn within_one_ulp_of_libm() {
@@ -14,7 +14,7 @@ fn within_one_ulp_of_libm() {
         let mut worst = 0.0f64;
         for _ in 0..200_000 {
             let x = (2.0 * u.next() - 1.0) * half_width;
-            worst = worst.max(ulps(exp(x), x.exp()));
+            worst = worse(worst, ulps(exp(x), x.exp()));
         }
         println!("|x| < {half_width}: {worst:.3} ulp");
         assert!(worst <= 1.0, "|x| < {half_width}: {worst} ulp");
@@ -22,15 +22,21 @@ fn within_one_ulp_of_libm() {
 }
 
 #[test]
-fn exact_where_the_value_is_exact() {
-    assert_eq!(exp(0.0), 1.0);
-    assert_eq!(exp(-0.0), 1.0);
-    assert_eq!(exp(5e-324), 1.0);
-    assert_eq!(exp(-1e-300), 1.0);
-    // Multiples of ln 2 / 128 land on table entries: e^(k ln2 / 128) = 2^(k/128).
-    for k in -1000..1000 {
+fn one_at_zero_and_below_the_rounding() {
+    for x in [0.0, -0.0, 5e-324, -5e-324, 1e-300, -1e-300, 1e-17, -1e-17] {
+        assert_eq!(exp(x), 1.0, "{x:e}");
+    }
+}
+
+#[test]
+fn within_one_ulp_beside_the_table_points() {
+    // x near k ln 2 / 128, where the remainder r is near zero and the table entry is all.
+    for k in -90_000..90_000 {
         let x = f64::from(k) * std::f64::consts::LN_2 / 128.0;
-        assert!(ulps(exp(x), x.exp()) <= 1.0, "k = {k}");
+        for x in [x, x.next_up(), x.next_down()] {
+            let e = ulps(exp(x), x.exp());
+            assert!(e <= 1.0, "x = {x:e}: {e} ulp");
+        }
     }
 }
 

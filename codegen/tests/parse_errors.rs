@@ -43,6 +43,7 @@ fn error_table() {
         ("let sin = parameter();", 1, 5, "built-in name"),
         ("let v3 = parameter();", 1, 5, "reserved for generated code"),
         ("let sin0 = variable();", 1, 5, "reserved for generated code"),
+        ("let lanes = variable();", 1, 5, "reserved for generated code"),
         ("let cos12 = parameter();", 1, 5, "reserved for generated code"),
         ("let _s = variable();", 1, 5, "names starting with `_` are reserved"),
         ("let r0_d1 = parameter();", 1, 5, "derivatives of declared functions"),

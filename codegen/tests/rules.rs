@@ -129,4 +129,7 @@ fn a_difference_and_its_negation_share_one_subtraction() {
     assert_eq!(ops_together(&["c + (a - b) * x", "c + (b - a) * y"]), 5);
     // A square does not care about the sign of its base: no negation.
     assert_eq!(ops_together(&["(b - a).powi(2) + (a - b) * x"]), 4);
+    // A difference whose sign nothing absorbs is computed the other way round, not negated.
+    assert_eq!(ops_together(&["a", "b - a"]), 1);
+    assert_eq!(ops_together(&["a", "sin(b - a)"]), 2);
 }

@@ -6,7 +6,7 @@
 use peristome_codegen::sincos::sin_cos;
 
 mod against_libm;
-use against_libm::{ulps, Uniform};
+use against_libm::{ulps, worse, Uniform};
 
 /// The largest error over `n` arguments drawn by `draw`, as (ulps of the value, absolute).
 fn worst(n: usize, mut draw: impl FnMut() -> f64) -> (f64, f64) {
@@ -16,13 +16,13 @@ fn worst(n: usize, mut draw: impl FnMut() -> f64) -> (f64, f64) {
         let (s, c) = sin_cos(x);
         for i in 0..3 {
             let (ls, lc) = x[i].sin_cos();
-            abs = abs.max((s[i] - ls).abs()).max((c[i] - lc).abs());
+            abs = worse(worse(abs, (s[i] - ls).abs()), (c[i] - lc).abs());
             // Relative error only where the value is not the remnant of a cancellation.
             if ls.abs() > 1e-3 {
-                rel = rel.max(ulps(s[i], ls));
+                rel = worse(rel, ulps(s[i], ls));
             }
             if lc.abs() > 1e-3 {
-                rel = rel.max(ulps(c[i], lc));
+                rel = worse(rel, ulps(c[i], lc));
             }
         }
     }
@@ -141,6 +141,7 @@ fn implementations() -> Vec<&'static str> {
         names.push("sse2");
         if peristome_codegen::sincos::Avx2::new().is_some() {
             names.push("avx2");
+            names.push("avx2, inlined into an AVX2 function");
         }
     }
     names
@@ -154,11 +155,24 @@ fn by<const N: usize>(name: &str, x: [f64; N]) -> ([f64; N], [f64; N]) {
         #[cfg(target_arch = "x86_64")]
         "sse2" => peristome_codegen::sincos::Sse2.sin_cos(x),
         #[cfg(target_arch = "x86_64")]
+        // SAFETY: listed only where the CPU runs AVX2.
+        "avx2, inlined into an AVX2 function" => unsafe { inside_avx2(x) },
+        #[cfg(target_arch = "x86_64")]
         "avx2" => peristome_codegen::sincos::Avx2::new()
             .expect("listed only where it runs")
             .sin_cos(x),
         other => panic!("no implementation {other}"),
     }
+}
+
+/// [`peristome_codegen::sincos::Avx2`] as the kernels run it: inlined into a function compiled
+/// for AVX2, where the intrinsics are inlined too.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+fn inside_avx2<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+    use peristome_codegen::sincos::{Avx2, SinCos};
+    // SAFETY: this function runs only where the CPU has AVX2.
+    unsafe { Avx2::new_unchecked() }.sin_cos(x)
 }
 
 /// Asserts that every implementation gives the portable bits for `x`.

@@ -14,6 +14,15 @@ impl Uniform {
     }
 }
 
+/// The larger of two errors, NaN counting as infinite (`f64::max` would drop it).
+pub fn worse(a: f64, b: f64) -> f64 {
+    if a.is_nan() || b.is_nan() {
+        f64::INFINITY
+    } else {
+        a.max(b)
+    }
+}
+
 /// |a - b| in units in the last place of b (b's spacing, floored at that of the smallest normal).
 pub fn ulps(a: f64, b: f64) -> f64 {
     let spacing = f64::from_bits(b.abs().max(f64::MIN_POSITIVE).to_bits() + 1)
