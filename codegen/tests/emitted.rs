@@ -131,6 +131,25 @@ fn all_of(m: &Model, header: &str, outputs: &[(String, peristome_codegen::Id)]) 
     }
 }
 
+/// A model of variables x, y and the outputs `e0, e1, ...` = `exprs`, and the emitted code of
+/// one kernel `all(inp, x, y)` of them all.
+fn kernel_of_exprs(
+    header: &str,
+    exprs: &[&str],
+) -> (Model, Vec<(String, peristome_codegen::Id)>, String) {
+    let mut src = String::from("let x = variable();\nlet y = variable();\n");
+    for (i, e) in exprs.iter().enumerate() {
+        src.push_str(&format!("let e{i} = {e};\n"));
+    }
+    let m = Model::parse(&src, header).expect("parses without panicking");
+    let outputs: Vec<_> = (0..exprs.len())
+        .map(|i| (format!("e{i}"), m.scalar(&format!("e{i}")).unwrap()))
+        .collect();
+    let module = all_of(&m, header, &outputs);
+    let code = emit(&m.graph, &module).expect("emits").code;
+    (m, outputs, code)
+}
+
 /// Compiles `source` (a program with `main`) with rustc in a fresh directory and returns the
 /// directory and the binary.
 fn compile(tag: &str, source: &str) -> (std::path::PathBuf, std::path::PathBuf) {
@@ -240,17 +259,8 @@ fn unfoldable_and_overflowing_constants_compile_and_agree() {
         "1e-300 * x + 1e-300 * y + 1e300 * x * y",
         "1e200 * 1e200 * powf(2.0, x) * powf(2.0, -x)",
     ];
-    let mut src = String::from("let x = variable();\nlet y = variable();\n");
-    for (i, e) in exprs.iter().enumerate() {
-        src.push_str(&format!("let e{i} = {e};\n"));
-    }
-    let m = Model::parse(&src, "constants").expect("parses without panicking");
+    let (m, outputs, code) = kernel_of_exprs("constants", &exprs);
     let (x, y) = (m.variable("x").unwrap(), m.variable("y").unwrap());
-    let outputs: Vec<_> = (0..exprs.len())
-        .map(|i| (format!("e{i}"), m.scalar(&format!("e{i}")).unwrap()))
-        .collect();
-    let module = all_of(&m, "constants", &outputs);
-    let code = emit(&m.graph, &module).expect("emits").code;
     let main = format!(
         "{code}\nfn main() {{ println!(\"{{:?}}\", all(&Inputs::default(), 0.5, 0.25)); }}\n"
     );
@@ -358,17 +368,8 @@ fn moved_signs_of_differences_keep_the_values() {
         "atan2(x - y, -1.0)",
         "1.0 / (x - y)",
     ];
-    let mut src = String::from("let x = variable();\nlet y = variable();\n");
-    for (i, e) in exprs.iter().enumerate() {
-        src.push_str(&format!("let e{i} = {e};\n"));
-    }
-    let m = Model::parse(&src, "signs").expect("parses");
+    let (m, outputs, code) = kernel_of_exprs("signs", &exprs);
     let (x, y) = (m.variable("x").unwrap(), m.variable("y").unwrap());
-    let outputs: Vec<_> = (0..exprs.len())
-        .map(|i| (format!("e{i}"), m.scalar(&format!("e{i}")).unwrap()))
-        .collect();
-    let module = all_of(&m, "signs", &outputs);
-    let code = emit(&m.graph, &module).expect("emits").code;
     let main = format!(
         "{code}\nfn main() {{\n let v: Vec<f64> = std::env::args().skip(1).map(|a| a.parse().unwrap()).collect();\n println!(\"{{:?}}\", all(&Inputs::default(), v[0], v[1]));\n}}\n"
     );
