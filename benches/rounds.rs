@@ -71,50 +71,52 @@ fn main() {
         let i = k::INPUT_FIELDS.iter().position(|f| *f == name).unwrap();
         ribbed_fields[i] = value;
     }
-    let mut times: [Vec<f64>; 6] = Default::default();
+    // The accel rows: at each point, the baseline version and the dispatched one, as the
+    // integrator calls them.
+    let rows = [
+        (
+            "accel, ribbed point, baseline",
+            Some(InstructionSet::Baseline),
+            &ribbed_fields,
+        ),
+        ("accel, ribbed point, dispatched", None, &ribbed_fields),
+        (
+            "accel, smooth point, baseline",
+            Some(InstructionSet::Baseline),
+            &fields,
+        ),
+        ("accel, smooth point, dispatched", None, &fields),
+    ];
+    let mut accel_times: [Vec<f64>; 4] = Default::default();
+    let (mut fill, mut trajectory) = (Vec::new(), Vec::new());
     for _ in 0..rounds {
-        times[0].push(round(2000, || {
-            black_box(Peristome::accel_with(
-                InstructionSet::Baseline,
-                black_box(&ribbed_fields),
-                1.1,
-                black_box(0.4),
-                0.2,
-                -0.3,
-            ));
-        }));
-        times[1].push(round(2000, || {
-            black_box(Peristome::dispatched_accel(
-                black_box(&ribbed_fields),
-                1.1,
-                black_box(0.4),
-                0.2,
-                -0.3,
-            ));
-        }));
-        times[2].push(round(2000, || {
-            black_box(Peristome::accel_with(
-                InstructionSet::Baseline,
-                black_box(&fields),
-                1.1,
-                black_box(0.4),
-                0.2,
-                -0.3,
-            ));
-        }));
-        times[3].push(round(2000, || {
-            black_box(Peristome::dispatched_accel(
-                black_box(&fields),
-                1.1,
-                black_box(0.4),
-                0.2,
-                -0.3,
-            ));
-        }));
-        times[4].push(round(2000, || {
+        for ((_, set, point), times) in rows.iter().zip(&mut accel_times) {
+            times.push(match set {
+                Some(set) => round(2000, || {
+                    black_box(Peristome::accel_with(
+                        *set,
+                        black_box(point),
+                        1.1,
+                        black_box(0.4),
+                        0.2,
+                        -0.3,
+                    ));
+                }),
+                None => round(2000, || {
+                    black_box(Peristome::dispatched_accel(
+                        black_box(point),
+                        1.1,
+                        black_box(0.4),
+                        0.2,
+                        -0.3,
+                    ));
+                }),
+            });
+        }
+        fill.push(round(2000, || {
             surface.fill_varying(black_box(1.1), black_box(&mut jets))
         }));
-        times[5].push(round(10, || {
+        trajectory.push(round(10, || {
             black_box(run_trajectory(
                 &surface,
                 &Peristome,
@@ -125,28 +127,16 @@ fn main() {
     }
     println!(
         "{rounds} interleaved rounds (dispatched: {}):",
-        peristome::kernels::InstructionSet::of_this_cpu().name()
+        InstructionSet::of_this_cpu().name()
     );
-    let [ribbed, ribbed_dispatched, smooth, smooth_dispatched, fill, trajectory] = &mut times;
-    report("accel, ribbed point, baseline", 1.0, "ns", ribbed);
-    report(
-        "accel, ribbed point, dispatched",
-        1.0,
-        "ns",
-        ribbed_dispatched,
-    );
-    report("accel, smooth point, baseline", 1.0, "ns", smooth);
-    report(
-        "accel, smooth point, dispatched",
-        1.0,
-        "ns",
-        smooth_dispatched,
-    );
-    report("jets of one point (fill_varying)", 1.0, "ns", fill);
+    for ((what, _, _), times) in rows.iter().zip(&mut accel_times) {
+        report(what, 1.0, "ns", times);
+    }
+    report("jets of one point (fill_varying)", 1.0, "ns", &mut fill);
     report(
         &format!("median trajectory ({rhs} RHS)"),
         1000.0,
         "us",
-        trajectory,
+        &mut trajectory,
     );
 }

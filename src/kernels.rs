@@ -118,7 +118,8 @@ macro_rules! surface_kernels {
             /// The generated `accel` compiled for `set`, or `None` if this CPU lacks it.
             /// Rust never contracts `a * b + c` into a fused multiply-add (AVX-512 enables
             /// the instruction, but only an explicit `mul_add` would use it, and the generated
-            /// code has none), so every version gives the same results to the bit.
+            /// code has none), and every `sincos` implementation performs the portable lanes'
+            /// operations in their order, so every version gives the same results to the bit.
             #[inline]
             pub fn accel_with(
                 set: InstructionSet,

@@ -84,11 +84,8 @@ pub fn schedule(program: &Program, live: &[Value]) -> (Vec<Step>, Vec<Option<Lan
 /// Marks every value `roots` depend on, the roots included.
 fn closure(program: &Program, roots: &[Value]) -> Vec<bool> {
     let mut seen = vec![false; program.ops().len()];
-    let mut stack = roots.to_vec();
-    while let Some(v) = stack.pop() {
-        if !std::mem::replace(&mut seen[v.0 as usize], true) {
-            stack.extend(operands(program.op(v)));
-        }
+    for v in program.live(roots) {
+        seen[v.0 as usize] = true;
     }
     seen
 }

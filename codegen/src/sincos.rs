@@ -84,7 +84,8 @@ pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
 }
 
 /// Some lane is beyond [`LIMIT`], infinite or NaN: those lanes are libm's, the others as
-/// always (so that no lane depends on another).
+/// always (so that no lane depends on another). Returning arrays by value keeps the hot
+/// path's arrays out of memory.
 #[cold]
 #[inline(never)]
 fn sin_cos_mixed<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
