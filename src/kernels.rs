@@ -1,7 +1,9 @@
 //! The runtime's kernel trait implemented by the generated models: the only place where
 //! generated code and the runtime meet.
 
-use peristome_runtime::{Metric, Normal, Position, SurfaceKernels, Tangents};
+use peristome_runtime::{
+    Constant, Input, Interface, Metric, Normal, Position, SurfaceKernels, Tangents,
+};
 
 use crate::generated;
 
@@ -188,8 +190,51 @@ macro_rules! surface_kernels {
         }
 
         impl SurfaceKernels for $ty {
-            fn inputs(&self) -> &'static [&'static str] {
-                generated::$module::INPUT_FIELDS
+            fn interface(&self) -> &'static Interface {
+                use generated::$module::interface as generated_interface;
+                const N_INPUTS: usize = generated_interface::INPUTS.len();
+                const N_CONSTANTS: usize = generated_interface::CONSTANTS.len();
+                const INPUTS: [Input; N_INPUTS] = {
+                    let mut out = [Input::ArcLength; N_INPUTS];
+                    let mut k = 0;
+                    while k < N_INPUTS {
+                        out[k] = match generated_interface::INPUTS[k] {
+                            generated_interface::Input::Jet { function, order } => Input::Jet {
+                                function,
+                                order: order as usize,
+                            },
+                            generated_interface::Input::ArcLength => Input::ArcLength,
+                            generated_interface::Input::Constant(name) => Input::Constant(name),
+                            generated_interface::Input::Sin(name) => Input::Sin(name),
+                            generated_interface::Input::Cos(name) => Input::Cos(name),
+                        };
+                        k += 1;
+                    }
+                    out
+                };
+                const CONSTANTS: [Constant; N_CONSTANTS] = {
+                    let mut out = [Constant {
+                        name: "",
+                        integer: false,
+                    }; N_CONSTANTS];
+                    let mut k = 0;
+                    while k < N_CONSTANTS {
+                        let c = generated_interface::CONSTANTS[k];
+                        out[k] = Constant {
+                            name: c.name,
+                            integer: c.integer,
+                        };
+                        k += 1;
+                    }
+                    out
+                };
+                const INTERFACE: Interface = Interface {
+                    name: stringify!($module),
+                    inputs: &INPUTS,
+                    functions: generated_interface::FUNCTIONS,
+                    constants: &CONSTANTS,
+                };
+                &INTERFACE
             }
 
             fn position(&self, jets: &[f64], s: f64, theta: f64) -> Position {
@@ -246,5 +291,5 @@ macro_rules! surface_kernels {
     };
 }
 
-surface_kernels!(Peristome, peristome);
-surface_kernels!(Torus, torus);
+// `surface_kernels!(Peristome, peristome);` and so on, one line per model file.
+include!(concat!(env!("OUT_DIR"), "/kernels.rs"));

@@ -6,6 +6,7 @@
 pub mod energy;
 pub mod generated;
 pub mod kernels;
+pub mod loaded;
 pub mod mesh;
 pub mod models;
 pub mod plot;

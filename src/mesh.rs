@@ -49,7 +49,7 @@ impl Mesh {
         for i in 0..n_s {
             let s = s1 + (sn - s1) * i as f64 / (n_s - 1) as f64;
             surface.fill(s, &mut jets);
-            let (t1, t2) = (surface.splines[5].value(s), surface.splines[6].value(s));
+            let (t1, t2) = surface.edges(s);
             for j in 0..n_theta {
                 let theta = t1 + (t2 - t1) * j as f64 / (n_theta - 1) as f64;
                 points.push(kernels.position(&jets, s, theta).cartesian);

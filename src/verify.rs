@@ -102,7 +102,7 @@ pub fn verify(
     for _ in 0..points {
         // Interior points, so that s +- h stays on the surface.
         let s = s1 + (sn - s1) * (0.02 + 0.96 * rng.next_f64());
-        let (t1, t2) = (surface.splines[5].value(s), surface.splines[6].value(s));
+        let (t1, t2) = surface.edges(s);
         let theta = t1 + (t2 - t1) * rng.next_f64();
         let (sd, td) = (2.0 * rng.next_f64() - 1.0, 2.0 * rng.next_f64() - 1.0);
         let h = step_in_s(surface, s, h_theta);

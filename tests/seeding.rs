@@ -15,7 +15,7 @@ fn seeds_of_the_example_lie_on_the_surface_a_distance_delta_apart() {
     for w in seeds.windows(2) {
         let (a, b) = (w[0], w[1]);
         surface.fill(a.s, &mut jets);
-        let (t1, t2) = (surface.splines[5].value(a.s), surface.splines[6].value(a.s));
+        let (t1, t2) = surface.edges(a.s);
         assert!(a.theta >= t1 - 1e-12 && a.theta <= t2 + 1e-12);
         if a.s == b.s {
             // Neighbours on a cross-section: the arc between them is delta to first order.

@@ -73,24 +73,35 @@ fn literal(c: f64) -> TokenStream {
     quote!(#lit)
 }
 
+/// The symbols each kernel of `module` reads from the inputs struct (its arguments excluded).
+fn kernel_inputs(g: &Graph, module: &Module) -> Vec<Vec<SymId>> {
+    module
+        .kernels
+        .iter()
+        .map(|k| {
+            let roots: Vec<Id> = k.outputs.iter().map(|(_, id)| *id).collect();
+            g.free_symbols(&roots)
+                .into_iter()
+                .filter(|s| !k.args.contains(s))
+                .collect()
+        })
+        .collect()
+}
+
+/// The fields of the inputs struct of `module`, in their order (`INPUT_FIELDS`).
+pub fn module_inputs(g: &Graph, module: &Module) -> Vec<SymId> {
+    let mut used: Vec<SymId> = kernel_inputs(g, module).into_iter().flatten().collect();
+    used.sort();
+    used.dedup();
+    used
+}
+
 /// Emits a module of kernels over `g`.
 pub fn emit(g: &Graph, module: &Module) -> Result<Emitted, EmitError> {
     let input_type = ident(&module.input_type)?;
     let mut kernels = Vec::new();
-    let mut used_inputs: Vec<SymId> = Vec::new();
-    let mut per_kernel = Vec::new();
-    for k in &module.kernels {
-        let roots: Vec<Id> = k.outputs.iter().map(|(_, id)| *id).collect();
-        let needs: Vec<SymId> = g
-            .free_symbols(&roots)
-            .into_iter()
-            .filter(|s| !k.args.contains(s))
-            .collect();
-        used_inputs.extend(&needs);
-        per_kernel.push(needs);
-    }
-    used_inputs.sort();
-    used_inputs.dedup();
+    let per_kernel = kernel_inputs(g, module);
+    let used_inputs = module_inputs(g, module);
     let mut reports = Vec::new();
     for (k, needs) in module.kernels.iter().zip(&per_kernel) {
         let (tokens, count) = emit_kernel(g, k, &input_type, needs)?;

@@ -1,7 +1,11 @@
 //! One-call entry points: model text in, formatted Rust and op counts out (used by the build
 //! script and by `peristome codegen`).
 
-use crate::emit::{emit, EmitError, Emitted, Kernel, Module};
+use crate::emit::{emit, module_inputs, EmitError, Emitted, Kernel, Module};
+use crate::interface::{
+    declarations, input_kinds, interface_tokens, InputKind,
+    InterfaceError,
+};
 use crate::lower::{OpCount, Program};
 use crate::mechanics::{Surface, SurfaceError};
 use crate::model::{BindingKind, Model, Value};
@@ -16,6 +20,11 @@ pub enum GenerateError {
     Surface { file: String, reason: SurfaceError },
     #[error("{file}: {reason}")]
     Emit { file: String, reason: EmitError },
+    #[error("{file}: {reason}")]
+    Interface {
+        file: String,
+        reason: InterfaceError,
+    },
 }
 
 /// Generated code with its reports.
@@ -27,6 +36,8 @@ pub struct Generated {
     pub target: Option<OpCount>,
     /// Nodes in the DAG after derivation and simplification.
     pub nodes: usize,
+    /// What each input of the kernels is, in `INPUT_FIELDS` order (surface models only).
+    pub inputs: Vec<InputKind>,
 }
 
 fn header(file: &str) -> String {
@@ -44,15 +55,31 @@ pub fn surface_module(src: &str, file: &str) -> Result<Generated, GenerateError>
     // The op-count target is measured before hoisting, as SymPy would count it.
     let target = count(&model, &surface.target_kernel());
     let nodes = model.graph.len();
-    crate::hoist::hoist_constant_calls(&mut model.graph, &mut module);
-    let emitted = emit(&model.graph, &module).map_err(|reason| GenerateError::Emit {
+    let hoisted = crate::hoist::hoist_constant_calls(&mut model.graph, &mut module);
+    let mut emitted = emit(&model.graph, &module).map_err(|reason| GenerateError::Emit {
         file: file.to_string(),
         reason,
     })?;
+    let fields = module_inputs(&model.graph, &module);
+    let inputs = input_kinds(&mut model.graph, &fields, &hoisted, surface.u).map_err(|reason| {
+        GenerateError::Interface {
+            file: file.to_string(),
+            reason,
+        }
+    })?;
+    let (functions, constants) = declarations(&model, surface.u);
+    let tokens = interface_tokens(&inputs, &functions, &constants);
+    let parsed = syn::parse_file(&tokens.to_string()).map_err(|e| GenerateError::Emit {
+        file: file.to_string(),
+        reason: EmitError::Unparsable(e.to_string()),
+    })?;
+    emitted.code.push('\n');
+    emitted.code.push_str(&prettyplease::unparse(&parsed));
     Ok(Generated {
         emitted,
         target: Some(target),
         nodes,
+        inputs,
     })
 }
 
@@ -99,6 +126,7 @@ pub fn bindings_module(src: &str, file: &str) -> Result<Generated, GenerateError
         emitted,
         target: None,
         nodes: model.graph.len(),
+        inputs: Vec::new(),
     })
 }
 

@@ -86,7 +86,7 @@ fn integral_on(
     let mut jets = vec![0.0; surface.len()];
     integrate(s1, sn, along_s, |s| {
         surface.fill(s, &mut jets);
-        let (t1, t2) = (surface.splines[5].value(s), surface.splines[6].value(s));
+        let (t1, t2) = surface.edges(s);
         integrate(t1, t2, around, |t| {
             weight(&jets, s, t) * kernels.metric(&jets, s, t).sqrt_det
         })

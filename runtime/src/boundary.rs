@@ -38,11 +38,11 @@ impl Boundary {
         let [s, theta, sdot, thetadot] = *y;
         match self {
             Boundary::Inside => {
-                let edge = surface.splines[5].jet(s);
+                let edge = surface.splines.theta1().jet(s);
                 (theta - edge[0], thetadot - edge[1] * sdot)
             }
             Boundary::Outside => {
-                let edge = surface.splines[6].jet(s);
+                let edge = surface.splines.theta2().jet(s);
                 (edge[0] - theta, edge[1] * sdot - thetadot)
             }
             Boundary::Distal => (s - surface.s1(), sdot),

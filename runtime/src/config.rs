@@ -1,6 +1,7 @@
 //! Model configs: the TOML file that gives a surface its numbers (base curve, tilt, parameter
 //! tables at knots, ribs, flaring, dynamics settings). Unknown keys are rejected.
 
+use std::collections::BTreeMap;
 use std::path::Path;
 
 use serde::Deserialize;
@@ -14,6 +15,9 @@ use crate::spline::{EndCondition, Spline, SplineError};
 #[serde(deny_unknown_fields)]
 pub struct ModelConfig {
     pub name: String,
+    /// The surface model, by the stem of its file in `models/` (default `peristome`).
+    #[serde(default = "default_model")]
+    pub model: String,
     pub base_curve: BaseCurveConfig,
     #[serde(default)]
     pub orientation: Orientation,
@@ -23,6 +27,16 @@ pub struct ModelConfig {
     pub flaring: Flaring,
     #[serde(default)]
     pub dynamics: Dynamics,
+    /// `[constants]`: the model's scalars that have no table of their own.
+    #[serde(default)]
+    pub constants: BTreeMap<String, f64>,
+}
+
+/// The model a config without a `model` key selects.
+pub const DEFAULT_MODEL: &str = "peristome";
+
+fn default_model() -> String {
+    DEFAULT_MODEL.to_string()
 }
 
 /// `[base_curve]`. (A plain struct rather than a tagged enum, so that errors point at the key.)
@@ -62,21 +76,24 @@ pub struct Orientation {
     pub tilt: f64,
 }
 
-/// `[parameters]`: the cross-section parameters at the knots `s`, splined in s.
+/// `[parameters]`: the knots `s` and, for every function of s the model declares (beside the
+/// base curve), its values at the knots, splined in s. `theta1` and `theta2` are the edges.
+/// (Which tables belong is checked against the model: see [`crate::check_against_model`].)
 #[derive(Clone, Debug, Deserialize, PartialEq)]
-#[serde(deny_unknown_fields)]
 pub struct Parameters {
     pub s: Vec<f64>,
-    pub h2: Vec<f64>,
-    pub r0: Vec<f64>,
-    pub f: Vec<f64>,
-    pub varphi: Vec<f64>,
-    #[serde(rename = "Theta")]
-    pub theta_rot: Vec<f64>,
-    pub theta1: Vec<f64>,
-    pub theta2: Vec<f64>,
     #[serde(default)]
     pub end_condition: EndCondition,
+    /// The value tables by name, such as `r0` or `Theta`.
+    #[serde(flatten)]
+    pub tables: BTreeMap<String, Vec<f64>>,
+}
+
+impl Parameters {
+    /// The table `name`, if the config has one.
+    pub fn table(&self, name: &str) -> Option<&[f64]> {
+        self.tables.get(name).map(Vec::as_slice)
+    }
 }
 
 /// `[ribs]`: rho = r0 e^(f theta) + height cos(wavenumber lambda)^sharpness.
@@ -191,16 +208,23 @@ pub enum ConfigError {
         key: String,
         message: String,
     },
+    /// A key the config lacks.
+    #[error("{file}: {key}: missing: {message}")]
+    Missing {
+        file: String,
+        key: String,
+        message: String,
+    },
     #[error("{file}: [parameters] {key}: {reason}")]
     Table {
         file: String,
-        key: &'static str,
+        key: String,
         reason: SplineError,
     },
 }
 
-/// The parameter splines of a config, in the order `h2 r0 f varphi Theta theta1 theta2`.
-pub const PARAMETER_NAMES: [&str; 7] = ["h2", "r0", "f", "varphi", "Theta", "theta1", "theta2"];
+/// The edges of the surface in theta: tables every config has, whatever the model.
+pub const EDGES: [&str; 2] = ["theta1", "theta2"];
 
 impl CurveKind {
     pub fn name(self) -> &'static str {
@@ -306,29 +330,94 @@ impl ModelConfig {
         }
     }
 
-    /// The seven parameter splines, in [`PARAMETER_NAMES`] order.
-    pub fn splines(&self, file: &str) -> Result<[Spline; 7], ConfigError> {
+    /// The splines of every `[parameters]` table, by name.
+    pub fn splines(&self, file: &str) -> Result<NamedSplines, ConfigError> {
         let p = &self.parameters;
-        let tables = [
-            &p.h2,
-            &p.r0,
-            &p.f,
-            &p.varphi,
-            &p.theta_rot,
-            &p.theta1,
-            &p.theta2,
-        ];
-        let mut out = Vec::with_capacity(7);
-        for (key, values) in PARAMETER_NAMES.iter().zip(tables) {
+        let mut names = Vec::with_capacity(p.tables.len());
+        let mut splines = Vec::with_capacity(p.tables.len());
+        for (key, values) in &p.tables {
             let spline = Spline::new(&p.s, values, p.end_condition).map_err(|reason| {
                 ConfigError::Table {
                     file: file.to_string(),
-                    key,
+                    key: key.clone(),
                     reason,
                 }
             })?;
-            out.push(spline);
+            names.push(key.clone());
+            splines.push(spline);
         }
-        Ok(out.try_into().expect("seven tables"))
+        let position = |edge: &str| {
+            names
+                .iter()
+                .position(|n| n == edge)
+                .ok_or_else(|| ConfigError::Missing {
+                    file: file.to_string(),
+                    key: format!("parameters.{edge}"),
+                    message: "every config needs the edges theta1 and theta2 (one value per knot)"
+                        .to_string(),
+                })
+        };
+        let edges = [position(EDGES[0])?, position(EDGES[1])?];
+        Ok(NamedSplines {
+            names,
+            splines,
+            edges,
+        })
+    }
+}
+
+/// The splines of a config's `[parameters]` tables, found by name; the edges theta1 and
+/// theta2 are always among them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NamedSplines {
+    names: Vec<String>,
+    splines: Vec<Spline>,
+    edges: [usize; 2],
+}
+
+impl NamedSplines {
+    /// The spline of the table `name`.
+    pub fn get(&self, name: &str) -> Option<&Spline> {
+        self.index(name).map(|i| &self.splines[i])
+    }
+
+    /// The position of `name` among [`NamedSplines::all`].
+    pub fn index(&self, name: &str) -> Option<usize> {
+        self.names.iter().position(|n| n == name)
+    }
+
+    /// Every spline with its name, in name order.
+    pub fn all(&self) -> impl Iterator<Item = (&str, &Spline)> {
+        self.names.iter().map(String::as_str).zip(&self.splines)
+    }
+
+    /// The number of tables.
+    pub fn len(&self) -> usize {
+        self.splines.len()
+    }
+
+    /// True when there is no table (never, since the edges are always there).
+    pub fn is_empty(&self) -> bool {
+        self.splines.is_empty()
+    }
+
+    /// The spline at `index` (see [`NamedSplines::index`]).
+    pub fn at(&self, index: usize) -> &Spline {
+        &self.splines[index]
+    }
+
+    /// The inside edge theta1 (where the mass falls in).
+    pub fn theta1(&self) -> &Spline {
+        &self.splines[self.edges[0]]
+    }
+
+    /// The outside edge theta2 (where the mass falls out).
+    pub fn theta2(&self) -> &Spline {
+        &self.splines[self.edges[1]]
+    }
+
+    /// (theta1, theta2) at `s`.
+    pub fn edges(&self, s: f64) -> (f64, f64) {
+        (self.theta1().value(s), self.theta2().value(s))
     }
 }

@@ -1,16 +1,18 @@
-//! Filling the kernels' inputs from a model config: a plan made once from the input names,
-//! then one pass per s with no allocation.
+//! Filling the kernels' inputs from a model config: a plan made once from the model's typed
+//! inputs, then one pass per s with no allocation.
 
-use crate::config::{ConfigError, ModelConfig, PARAMETER_NAMES};
+use crate::config::{ConfigError, ModelConfig, NamedSplines};
 use crate::curve::{ArcLength, BaseCurve};
-use crate::spline::{interval, Spline};
+use crate::inputs::{constant_value, BASE_CURVE, FLARING};
+use crate::kernel::{Input, SurfaceKernels};
+use crate::spline::interval;
 
 /// Where one input comes from.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Source {
     /// Base curve x (0) or y (1), derivative `order`.
     Curve(usize, usize),
-    /// Parameter spline `index` (in `PARAMETER_NAMES` order), derivative `order`, times `scale`.
+    /// Parameter spline `index` (see [`NamedSplines::index`]), derivative `order`, times `scale`.
     Spline(usize, usize, f64),
     ArcLength,
     Constant(f64),
@@ -18,17 +20,21 @@ enum Source {
 
 /// An input the config cannot provide.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[error("the surface model reads `{0}`, which a model config does not provide")]
-pub struct UnknownInput(pub String);
+#[error("the surface model `{model}` reads {what}, which this config does not provide")]
+pub struct UnknownInput {
+    pub model: String,
+    pub what: String,
+}
 
 /// The model config made ready for evaluation at any s.
 #[derive(Clone, Debug)]
 pub struct Surface {
     pub config: ModelConfig,
     pub curve: BaseCurve,
-    pub splines: [Spline; 7],
+    pub splines: NamedSplines,
     pub arc_length: ArcLength,
-    names: Vec<String>,
+    model: &'static str,
+    inputs: &'static [Input],
     plan: Vec<Source>,
     varying: Varying,
 }
@@ -36,31 +42,40 @@ pub struct Surface {
 /// Cells of the arc-length table: Hermite interpolation error ~ (length / cells)^4.
 const ARC_CELLS: usize = 4096;
 
+/// Highest derivative the splines and base curves give.
+const MAX_ORDER: usize = 3;
+
 impl Surface {
-    /// Prepares `config` for kernels reading `inputs`.
+    /// Prepares `config` for `kernels`. The config should have passed
+    /// [`crate::check_against_model`] (which places its errors in the file); this checks only
+    /// that every input has a source.
     pub fn new(
         config: ModelConfig,
         file: &str,
-        inputs: &[&str],
+        kernels: &dyn SurfaceKernels,
     ) -> Result<Surface, SurfaceSetupError> {
         let splines = config.splines(file)?;
         let curve = config.base_curve(file)?;
         let knots = &config.parameters.s;
         let arc_length = ArcLength::new(&curve, knots[0], knots[knots.len() - 1], ARC_CELLS);
-        let plan = inputs
-            .iter()
-            .map(|name| source(&config, name).ok_or_else(|| UnknownInput(name.to_string())))
-            .collect::<Result<Vec<_>, _>>()?;
-        let varying = Varying::of(&plan);
+        let interface = kernels.interface();
+        let plan = plan(&config, &splines, interface.name, interface.inputs)?;
+        let varying = Varying::of(&plan, splines.len());
         Ok(Surface {
             config,
             curve,
             splines,
             arc_length,
-            names: inputs.iter().map(|name| name.to_string()).collect(),
+            model: interface.name,
+            inputs: interface.inputs,
             plan,
             varying,
         })
+    }
+
+    /// The name of the model the surface was prepared for.
+    pub fn model(&self) -> &'static str {
+        self.model
     }
 
     /// The distal end s1 (first knot).
@@ -74,16 +89,18 @@ impl Surface {
         knots[knots.len() - 1]
     }
 
+    /// (theta1, theta2), the edges, at `s`.
+    pub fn edges(&self, s: f64) -> (f64, f64) {
+        self.splines.edges(s)
+    }
+
     /// The same surface without ribs (eps = 0), for the smooth area that A_in is measured on.
     pub fn without_ribs(&self) -> Surface {
         let mut smooth = self.clone();
         smooth.config.ribs = None;
-        smooth.plan = self
-            .names
-            .iter()
-            .map(|name| source(&smooth.config, name).expect("the names were accepted before"))
-            .collect();
-        smooth.varying = Varying::of(&smooth.plan);
+        smooth.plan = plan(&smooth.config, &smooth.splines, self.model, self.inputs)
+            .expect("the inputs were accepted before");
+        smooth.varying = Varying::of(&smooth.plan, smooth.splines.len());
         smooth
     }
 
@@ -115,15 +132,17 @@ impl Surface {
     /// Fills only the inputs that depend on s; the constant slots of `out` are left as they
     /// are (see [`Surface::fill_constants`]).
     pub fn fill_varying(&self, s: f64, out: &mut [f64]) {
-        let (x, y) = self.curve.jets(s);
-        let curve = [x, y];
-        for &(slot, which, k) in &self.varying.curve {
-            out[slot] = curve[which][k];
+        if !self.varying.curve.is_empty() {
+            let (x, y) = self.curve.jets(s);
+            let curve = [x, y];
+            for &(slot, which, k) in &self.varying.curve {
+                out[slot] = curve[which][k];
+            }
         }
-        // The seven splines share their knots: one search finds the piece for all.
+        // The splines share their knots: one search finds the piece for all.
         let piece = interval(&self.config.parameters.s, s);
         for &(index, first) in &self.varying.splines {
-            let jet = self.splines[index].jet_in(piece, s);
+            let jet = self.splines.at(index).jet_in(piece, s);
             for &(slot, k, scale) in &self.varying.spline_slots[first.0..first.1] {
                 out[slot] = scale * jet[k];
             }
@@ -132,6 +151,48 @@ impl Surface {
             out[slot] = self.arc_length.value(s);
         }
     }
+}
+
+/// The source of every input of `model`, or the first that `config` cannot give.
+fn plan(
+    config: &ModelConfig,
+    splines: &NamedSplines,
+    model: &str,
+    inputs: &[Input],
+) -> Result<Vec<Source>, UnknownInput> {
+    let unknown = |what: String| UnknownInput {
+        model: model.to_string(),
+        what,
+    };
+    let constant = |name: &str| {
+        constant_value(config, name).ok_or_else(|| unknown(format!("the scalar `{name}`")))
+    };
+    inputs
+        .iter()
+        .map(|input| match *input {
+            Input::Constant(name) => constant(name).map(Source::Constant),
+            Input::Sin(name) => constant(name).map(|c| Source::Constant(c.sin())),
+            Input::Cos(name) => constant(name).map(|c| Source::Constant(c.cos())),
+            Input::ArcLength => Ok(Source::ArcLength),
+            Input::Jet { order, function } if order > MAX_ORDER => Err(unknown(format!(
+                "derivative {order} of `{function}` (splines give {MAX_ORDER})"
+            ))),
+            Input::Jet { function, order } => {
+                if let Some(which) = BASE_CURVE.iter().position(|c| *c == function) {
+                    return Ok(Source::Curve(which, order));
+                }
+                let index = splines
+                    .index(function)
+                    .ok_or_else(|| unknown(format!("the function `{function}` of s")))?;
+                let scale = if function == FLARING {
+                    config.flaring.scale
+                } else {
+                    1.0
+                };
+                Ok(Source::Spline(index, order, scale))
+            }
+        })
+        .collect()
 }
 
 /// The s-dependent part of the plan, grouped by source so that filling does not branch.
@@ -147,7 +208,7 @@ struct Varying {
 }
 
 impl Varying {
-    fn of(plan: &[Source]) -> Varying {
+    fn of(plan: &[Source], splines: usize) -> Varying {
         let mut varying = Varying::default();
         for (slot, src) in plan.iter().enumerate() {
             match *src {
@@ -156,7 +217,7 @@ impl Varying {
                 Source::Spline(..) | Source::Constant(_) => {}
             }
         }
-        for index in 0..7 {
+        for index in 0..splines {
             let start = varying.spline_slots.len();
             for (slot, src) in plan.iter().enumerate() {
                 if let Source::Spline(i, k, scale) = *src {
@@ -181,59 +242,4 @@ pub enum SurfaceSetupError {
     Config(#[from] ConfigError),
     #[error(transparent)]
     Input(#[from] UnknownInput),
-}
-
-/// `name` or `name_d<k>`.
-fn split_derivative(name: &str) -> (&str, usize) {
-    if let Some(i) = name.rfind("_d") {
-        if let Ok(k) = name[i + 2..].parse::<usize>() {
-            return (&name[..i], k);
-        }
-    }
-    (name, 0)
-}
-
-/// The value of a constant input: the tilt, gravity and the rib constants.
-fn constant(config: &ModelConfig, name: &str) -> Option<f64> {
-    let ribs = config.ribs.as_ref();
-    match name {
-        "phi" => Some(config.orientation.tilt),
-        "g" => Some(config.dynamics.gravity),
-        "eps" => Some(ribs.map_or(0.0, |r| r.height)),
-        "omega" => Some(ribs.map_or(0.0, |r| r.wavenumber)),
-        "m" => Some(ribs.map_or(1.0, |r| f64::from(r.sharpness))),
-        _ => None,
-    }
-}
-
-fn source(config: &ModelConfig, name: &str) -> Option<Source> {
-    // Sines and cosines of constants, hoisted out of the kernels by the generator.
-    if let Some(p) = name.strip_prefix("_sin_") {
-        return constant(config, p).map(|c| Source::Constant(c.sin()));
-    }
-    if let Some(p) = name.strip_prefix("_cos_") {
-        return constant(config, p).map(|c| Source::Constant(c.cos()));
-    }
-    if let Some(c) = constant(config, name) {
-        return Some(Source::Constant(c));
-    }
-    let (base, k) = split_derivative(name);
-    match base {
-        "x" if k <= 3 => Some(Source::Curve(0, k)),
-        "y" if k <= 3 => Some(Source::Curve(1, k)),
-        // Without ribs lambda only appears multiplied by eps = 0: skip the table lookup.
-        "lambda" if k == 0 && config.ribs.as_ref().is_none_or(|r| r.height == 0.0) => {
-            Some(Source::Constant(0.0))
-        }
-        "lambda" if k == 0 => Some(Source::ArcLength),
-        _ => {
-            let index = PARAMETER_NAMES.iter().position(|p| *p == base)?;
-            let scale = if base == "f" {
-                config.flaring.scale
-            } else {
-                1.0
-            };
-            (k <= 3).then_some(Source::Spline(index, k, scale))
-        }
-    }
 }

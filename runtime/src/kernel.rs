@@ -32,12 +32,71 @@ pub struct Normal {
     pub friction: f64,
 }
 
-/// A generated surface model. `jets` holds the values named by [`SurfaceKernels::inputs`], in
-/// that order, at the point's s.
+/// One input of a model's kernels, as the generator describes it: the runtime fills each from
+/// the config by what it is, never by its name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Input {
+    /// Derivative `order` of the declared function `function` of s.
+    Jet {
+        function: &'static str,
+        order: usize,
+    },
+    /// The arc length lambda of the base curve (x(s), y(s)) from s1.
+    ArcLength,
+    /// A declared scalar.
+    Constant(&'static str),
+    /// The sine of a declared scalar, computed once per surface.
+    Sin(&'static str),
+    /// The cosine of a declared scalar, computed once per surface.
+    Cos(&'static str),
+}
+
+/// A scalar a model declares.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Constant {
+    pub name: &'static str,
+    /// Declared with `integer_parameter()`: only whole numbers.
+    pub integer: bool,
+}
+
+/// What a model's kernels read ([`Interface::inputs`], in the order of the `jets` slices) and
+/// what its file declares.
+#[derive(Clone, Copy, Debug)]
+pub struct Interface {
+    /// The model's name: the stem of its file.
+    pub name: &'static str,
+    pub inputs: &'static [Input],
+    /// The functions of s, in declaration order.
+    pub functions: &'static [&'static str],
+    /// The scalars, in declaration order.
+    pub constants: &'static [Constant],
+}
+
+impl Interface {
+    /// Whether the model declares the function of s `name`.
+    pub fn declares_function(&self, name: &str) -> bool {
+        self.functions.contains(&name)
+    }
+
+    /// The declared scalar `name`.
+    pub fn constant(&self, name: &str) -> Option<Constant> {
+        self.constants.iter().copied().find(|c| c.name == name)
+    }
+
+    /// A model has ribs when it declares their height, wavenumber and sharpness (`eps`,
+    /// `omega`, `m`, filled from a config's `[ribs]`).
+    pub fn has_ribs(&self) -> bool {
+        crate::inputs::RIB_CONSTANTS
+            .iter()
+            .all(|name| self.constant(name).is_some())
+    }
+}
+
+/// A generated surface model. `jets` holds the values of [`Interface::inputs`], in that order,
+/// at the point's s.
 pub trait SurfaceKernels: Sync {
-    /// The names of the inputs the kernels read: functions of s and their derivatives
-    /// (`r0`, `r0_d1`, `x_d3`), the arc length `lambda`, and constants (`phi`, `eps`, `g`).
-    fn inputs(&self) -> &'static [&'static str];
+    /// What the kernels read and what the model declares.
+    fn interface(&self) -> &'static Interface;
     fn position(&self, jets: &[f64], s: f64, theta: f64) -> Position;
     fn tangents(&self, jets: &[f64], s: f64, theta: f64) -> Tangents;
     fn metric(&self, jets: &[f64], s: f64, theta: f64) -> Metric;

@@ -13,6 +13,7 @@ mod crossing;
 mod curve;
 mod dop853;
 mod dop853_tableau;
+mod inputs;
 mod jets;
 mod kernel;
 mod measures;
@@ -31,14 +32,18 @@ pub use capture::{
     AREA_MAX_PANELS, AREA_PANELS,
 };
 pub use config::{
-    BaseCurveConfig, ConfigError, CurveKind, Dynamics, Flaring, ModelConfig, Orientation,
-    Parameters, Ribs, PARAMETER_NAMES,
+    BaseCurveConfig, ConfigError, CurveKind, Dynamics, Flaring, ModelConfig, NamedSplines,
+    Orientation, Parameters, Ribs, DEFAULT_MODEL, EDGES,
 };
 pub use crossing::{first_crossing, StepEnds};
 pub use curve::{ArcLength, BaseCurve};
 pub use dop853::{Dop853, Step, NON_FINITE_RETRIES};
 pub use jets::{Surface, SurfaceSetupError, UnknownInput};
-pub use kernel::{Metric, Normal, Position, SurfaceKernels, Tangents};
+pub use inputs::{
+    check_against_model, constant_names, constant_value, describe, parameter_tables, BASE_CURVE,
+    FLARING, RIB_CONSTANTS,
+};
+pub use kernel::{Constant, Input, Interface, Metric, Normal, Position, SurfaceKernels, Tangents};
 pub use measures::{measures, width, Measures};
 pub use quintic::{Parity, QuinticSpline};
 pub use random::Lcg;
@@ -49,4 +54,4 @@ pub use trajectory::{
     check_inputs, run_from, run_recorded, run_trajectory, Ending, Outcome, Settings, TooManyInputs,
     Trajectory, MAX_INPUTS,
 };
-pub use validate::{check_metric, DegenerateSurface};
+pub use validate::{check_metric, key_position, DegenerateSurface};

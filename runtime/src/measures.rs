@@ -30,7 +30,7 @@ pub struct Measures {
 /// W(s): the distance between the inside and outside edges of the cross-section at s.
 pub fn width(surface: &Surface, kernels: &dyn SurfaceKernels, s: f64, jets: &mut [f64]) -> f64 {
     surface.fill(s, jets);
-    let (t1, t2) = (surface.splines[5].value(s), surface.splines[6].value(s));
+    let (t1, t2) = surface.edges(s);
     let (a, b) = (
         kernels.position(jets, s, t1).cartesian,
         kernels.position(jets, s, t2).cartesian,

@@ -56,7 +56,7 @@ pub fn seed_surface(
     // Seeds one cross-section and returns the step in s to the next.
     let mut cross_section = |s: f64, seeds: &mut Vec<Seed>| -> Result<f64, SeedingError> {
         surface.fill(s, &mut jets);
-        let (t1, t2) = (surface.splines[5].value(s), surface.splines[6].value(s));
+        let (t1, t2) = surface.edges(s);
         let mut theta = t1;
         while theta <= t2 {
             seeds.push(Seed { s, theta });
@@ -173,10 +173,7 @@ pub fn read_seeds_csv(
                 seed.s
             )));
         }
-        let (t1, t2) = (
-            surface.splines[5].value(seed.s),
-            surface.splines[6].value(seed.s),
-        );
+        let (t1, t2) = surface.edges(seed.s);
         if !(t1..=t2).contains(&seed.theta) {
             return Err(bad(format!(
                 "theta = {} is off the surface, which at s = {} runs from theta1 = {t1} to \

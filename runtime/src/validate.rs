@@ -10,19 +10,18 @@
 use std::f64::consts::FRAC_PI_2;
 
 use crate::config::{ConfigError, ModelConfig};
-use crate::spline::Spline;
 
 /// Points per spline piece at which the between-knot checks sample.
 const SAMPLES_PER_PIECE: usize = 64;
 
 /// Where keys are in the text.
-struct Locator {
+pub(crate) struct Locator {
     document: Option<toml_edit::ImDocument<String>>,
     text: String,
 }
 
 impl Locator {
-    fn new(text: &str) -> Locator {
+    pub(crate) fn new(text: &str) -> Locator {
         Locator {
             document: toml_edit::ImDocument::parse(text.to_string()).ok(),
             text: text.to_string(),
@@ -30,7 +29,7 @@ impl Locator {
     }
 
     /// The 1-based line and column of `table.key` (or of the table, or the file start).
-    fn position(&self, table: &str, key: Option<&str>) -> (usize, usize) {
+    pub(crate) fn position(&self, table: &str, key: Option<&str>) -> (usize, usize) {
         let span = self.document.as_ref().and_then(|doc| {
             let table_item = doc.get(table)?;
             let item = match key {
@@ -46,6 +45,12 @@ impl Locator {
         let column = before.rfind('\n').map_or(offset, |i| offset - i - 1) + 1;
         (line, column)
     }
+}
+
+/// The 1-based line and column of `table.key` in the config `text` (of `table` when `key` is
+/// `None`; a top-level key is a `table` without a key), or 1:1 when it is absent.
+pub fn key_position(text: &str, table: &str, key: Option<&str>) -> (usize, usize) {
+    Locator::new(text).position(table, key)
 }
 
 /// The error for `table.key`.
@@ -109,35 +114,52 @@ pub fn validate(config: &ModelConfig, text: &str, file: &str) -> Result<Vec<Stri
         ));
     }
     // Parameter tables: lengths, knots, finiteness (the spline constructor's checks).
+    if let Some(edge) = crate::config::EDGES
+        .iter()
+        .find(|edge| config.parameters.table(edge).is_none())
+    {
+        let (line, column) = locator.position("parameters", None);
+        return Err(ConfigError::Invalid {
+            file: file.to_string(),
+            line,
+            column,
+            key: "parameters".to_string(),
+            message: format!(
+                "missing the table `{edge}`: every config has the edges theta1 and theta2 (one \
+                 value per knot)"
+            ),
+        });
+    }
     let splines = config.splines(file).map_err(|e| match e {
         ConfigError::Table { key, reason, .. } => {
             let key = if matches!(reason, crate::spline::SplineError::NotIncreasing { .. }) {
-                "s"
+                "s".to_string()
             } else {
                 key
             };
-            invalid(file, &locator, "parameters", key, reason.to_string())
+            invalid(file, &locator, "parameters", &key, reason.to_string())
         }
         other => other,
     })?;
-    // Between the knots: r0 > 0 and theta1 < theta2.
+    // Between the knots: r0 > 0 (where the model has a tube radius) and theta1 < theta2.
     let knots = &config.parameters.s;
-    let at = |spline: &Spline, s: f64| spline.value(s);
+    let radius = splines.get("r0");
     for s in samples(knots) {
-        let r0 = at(&splines[1], s);
-        if !(r0 > 0.0) {
-            return Err(invalid(
-                file,
-                &locator,
-                "parameters",
-                "r0",
-                format!(
-                    "the tube radius must stay positive on [s1, sn], but its spline is {r0:.6} at \
-                     s = {s:.6}"
-                ),
-            ));
+        if let Some(r0) = radius.map(|spline| spline.value(s)) {
+            if !(r0 > 0.0) {
+                return Err(invalid(
+                    file,
+                    &locator,
+                    "parameters",
+                    "r0",
+                    format!(
+                        "the tube radius must stay positive on [s1, sn], but its spline is \
+                         {r0:.6} at s = {s:.6}"
+                    ),
+                ));
+            }
         }
-        let (t1, t2) = (at(&splines[5], s), at(&splines[6], s));
+        let (t1, t2) = splines.edges(s);
         if !(t1 < t2) {
             return Err(invalid(
                 file,
@@ -313,7 +335,7 @@ pub fn check_metric(
     let mut jets = vec![0.0; surface.len()];
     for s in samples(&surface.config.parameters.s) {
         surface.fill(s, &mut jets);
-        let (t1, t2) = (surface.splines[5].value(s), surface.splines[6].value(s));
+        let (t1, t2) = surface.edges(s);
         let mut section = Vec::with_capacity(65);
         for k in 0..=64 {
             let theta = t1 + (t2 - t1) * k as f64 / 64.0;

@@ -7,7 +7,6 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::Context;
-use peristome::kernels::Peristome;
 use peristome::plot::{category_map, Category, Labels, OUTCOME_COLOURS};
 use peristome_runtime::{
     read_seeds_csv, seed_surface, summarise, Counts, Outcome, Seed, SurfaceKernels,
@@ -113,7 +112,7 @@ impl Summary {
 
 pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let loaded = load(args.config.as_deref())?;
-    let kernels = Peristome;
+    let kernels = loaded.kernels();
     let (surface, settings) = loaded.surface()?;
     let all: Vec<Seed> = match &args.seeds {
         Some(path) => {
@@ -121,7 +120,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
                 .with_context(|| format!("cannot read {}", path.display()))?;
             read_seeds_csv(&surface, &text, &path.display().to_string())?
         }
-        None => seed_surface(&surface, &kernels, args.delta, DEFAULT_SEED_LIMIT)?,
+        None => seed_surface(&surface, kernels, args.delta, DEFAULT_SEED_LIMIT)?,
     };
     // (index in the whole run, seed)
     let mine: Vec<(usize, Seed)> = all
@@ -133,9 +132,9 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let seeds: Vec<Seed> = mine.iter().map(|m| m.1).collect();
     let start = Instant::now();
     let bar = progress(seeds.len() as u64, "trajectories", quiet);
-    let trajectories = run_trajectories_interruptibly(&surface, &kernels, &seeds, &settings, &bar)?;
+    let trajectories = run_trajectories_interruptibly(&surface, kernels, &seeds, &settings, &bar)?;
     let seconds = start.elapsed().as_secs_f64();
-    let capture = summarise(&surface, &kernels, trajectories);
+    let capture = summarise(&surface, kernels, trajectories);
     let mut summary = Summary {
         config: loaded.file.clone(),
         name: surface.config.name.clone(),
@@ -180,7 +179,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
             .iter()
             .map(|t| (t.seed, t.outcome()))
             .collect();
-        draw_maps(&dir, &surface, &outcomes, &summary)?;
+        draw_maps(&dir, &surface, kernels, &outcomes, &summary)?;
     }
     if args.json {
         println!("{}", serde_json::to_string_pretty(&summary)?);
@@ -233,10 +232,10 @@ pub fn write_files(dir: &Path, rows: &[String], summary: &Summary) -> anyhow::Re
 pub fn draw_maps(
     dir: &Path,
     surface: &peristome_runtime::Surface,
+    kernels: &dyn SurfaceKernels,
     outcomes: &[(Seed, Outcome)],
     summary: &Summary,
 ) -> anyhow::Result<()> {
-    let kernels = Peristome;
     let mut jets = vec![0.0; surface.len()];
     let mut on_surface: [Vec<(f64, f64)>; 4] = Default::default();
     let mut top: [Vec<(f64, f64)>; 4] = Default::default();

@@ -1,6 +1,6 @@
-//! What the commands share: loading a model config (a file or the embedded default), the
-//! surface it makes with the peristome kernels, progress bars, a hash that identifies the model
-//! and config, and writing an output whole or not at all.
+//! What the commands share: loading a model config (a file or the embedded default) with the
+//! model it selects, progress bars, runs that stop at Ctrl-C, and writing an output whole or not
+//! at all.
 
 use std::io::{IsTerminal, Write};
 use std::path::{Path, PathBuf};
@@ -8,82 +8,18 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
-use peristome::kernels::Peristome;
-use peristome_runtime::{
-    check_metric, run_trajectories_with, ModelConfig, Seed, Settings, Surface, SurfaceKernels,
-    Trajectory,
-};
+use peristome_runtime::{run_trajectories_with, Seed, Settings, Surface, SurfaceKernels, Trajectory};
 
-/// A model config as loaded: the name it goes by, its text and the parsed config.
-pub struct Loaded {
-    pub file: String,
-    pub text: String,
-    pub config: ModelConfig,
-}
+pub use peristome::loaded::Loaded;
 
-/// The config at `path`, or the embedded default preset.
+/// The config at `path` (a file or a preset name), or the embedded default, with its model;
+/// its warnings are printed.
 pub fn load(path: Option<&Path>) -> anyhow::Result<Loaded> {
-    let (file, text) = match path {
-        // A bare preset name (`flared`) that is not a file picks the embedded preset.
-        Some(name)
-            if !name.exists() && peristome::presets::by_name(&name.to_string_lossy()).is_some() =>
-        {
-            let (file, text) =
-                peristome::presets::by_name(&name.to_string_lossy()).expect("checked");
-            (file.to_string(), text.to_string())
-        }
-        Some(path) => (
-            path.display().to_string(),
-            std::fs::read_to_string(path)
-                .with_context(|| format!("cannot read the model config {}", path.display()))?,
-        ),
-        None => {
-            let (file, text) = peristome::presets::DEFAULT;
-            (file.to_string(), text.to_string())
-        }
-    };
-    let (config, warnings) = ModelConfig::parse_with_warnings(&text, &file)?;
-    for warning in warnings {
+    let loaded = Loaded::from_path(path)?;
+    for warning in &loaded.warnings {
         eprintln!("warning: {warning}");
     }
-    Ok(Loaded { file, text, config })
-}
-
-/// The config at `path` (or the default), with the name to report it by.
-pub fn load_config(path: Option<&Path>) -> anyhow::Result<(String, ModelConfig)> {
-    let loaded = load(path)?;
-    Ok((loaded.file, loaded.config))
-}
-
-impl Loaded {
-    /// The surface of this config for the peristome kernels, and its integration settings.
-    pub fn surface(&self) -> anyhow::Result<(Surface, Settings)> {
-        let settings = Settings::from_dynamics(&self.config.dynamics);
-        let surface = Surface::new(self.config.clone(), &self.file, Peristome.inputs())
-            .with_context(|| format!("cannot use {} with the peristome model", self.file))?;
-        check_metric(&surface, &Peristome).with_context(|| self.file.clone())?;
-        Ok((surface, settings))
-    }
-
-    /// A hash of the surface model file and the config text (FNV-1a, 64 bits), to tell which
-    /// model produced an output.
-    pub fn model_hash(&self) -> String {
-        let model = peristome::models::EMBEDDED[0].source;
-        format!(
-            "{:016x}",
-            fnv1a(&[model.as_bytes(), b"\0", self.text.as_bytes()])
-        )
-    }
-}
-
-// Hand-written: a stable, documented 64-bit hash in a few lines (std's hasher may change).
-fn fnv1a(parts: &[&[u8]]) -> u64 {
-    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    for byte in parts.iter().flat_map(|p| p.iter()) {
-        hash ^= u64::from(*byte);
-        hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    hash
+    Ok(loaded)
 }
 
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);

@@ -179,7 +179,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         Ok(loaded) if loaded.model_hash() == merged.model_hash => {
             let (surface, _) = loaded.surface()?;
             let outcomes: Vec<(Seed, Outcome)> = rows.iter().map(|r| (r.2, r.3)).collect();
-            draw_maps(&dir, &surface, &outcomes, &merged)?;
+            draw_maps(&dir, &surface, loaded.kernels(), &outcomes, &merged)?;
         }
         _ => eprintln!(
             "note: {} is not here (or has changed), so the maps were not drawn",

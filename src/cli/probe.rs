@@ -1,13 +1,10 @@
-//! `peristome probe`: every kernel of the peristome model at one point of a model config.
+//! `peristome probe`: every kernel of the selected surface model at one point of a model config.
 
 use std::path::PathBuf;
 
-use anyhow::Context;
-use peristome::kernels::Peristome;
-use peristome_runtime::{Surface, SurfaceKernels};
 use serde::Serialize;
 
-use super::input::load_config;
+use super::input::load;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -35,6 +32,7 @@ pub struct Args {
 #[derive(Debug, Serialize)]
 struct Probe {
     config: String,
+    model: String,
     s: f64,
     theta: f64,
     sdot: f64,
@@ -58,10 +56,11 @@ struct Probe {
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
-    let (file, config) = load_config(args.config.as_deref())?;
-    let kernels = Peristome;
-    let surface = Surface::new(config, &file, kernels.inputs())
-        .with_context(|| format!("cannot use {file} with the peristome model"))?;
+    let loaded = load(args.config.as_deref())?;
+    let file = &loaded.file;
+    let kernels = loaded.kernels();
+    // Not checked for folds: a probe is how one looks at a doubtful surface.
+    let surface = loaded.surface_unchecked()?;
     let knots = &surface.config.parameters.s;
     let (lo, hi) = (knots[0], knots[knots.len() - 1]);
     anyhow::ensure!(
@@ -77,13 +76,14 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let n = kernels.normal(&jets, s, t);
     let [sdd, thetadd] = kernels.accel(&jets, s, t, args.sdot, args.thetadot);
     let probe = Probe {
-        config: file,
+        config: file.clone(),
+        model: loaded.model.name.to_string(),
         s,
         theta: t,
         sdot: args.sdot,
         thetadot: args.thetadot,
-        theta1: surface.splines[5].value(s),
-        theta2: surface.splines[6].value(s),
+        theta1: surface.edges(s).0,
+        theta2: surface.edges(s).1,
         p_frame: p.frame,
         p_cartesian: p.cartesian,
         g11: m.g11,

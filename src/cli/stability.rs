@@ -4,7 +4,6 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use peristome::kernels::Peristome;
 use peristome::mesh::Mesh;
 use peristome::plot::{value_map, Labels};
 use peristome_runtime::{area_converged, stable_area, AREA_MAX_PANELS, AREA_PANELS};
@@ -58,11 +57,11 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         (2..=2000).contains(&n_s) && (2..=2000).contains(&n_theta),
         "--grid wants two numbers between 2 and 2000, got {n_s} {n_theta}"
     );
-    let kernels = Peristome;
-    let a = area_converged(&surface, &kernels, 1e-9, AREA_MAX_PANELS);
-    let stable = stable_area(&surface, &kernels, mu, AREA_PANELS);
+    let kernels = loaded.kernels();
+    let a = area_converged(&surface, kernels, 1e-9, AREA_MAX_PANELS);
+    let stable = stable_area(&surface, kernels, mu, AREA_PANELS);
     // The mesh's grid of the right half: (s, theta, x y z, F/N).
-    let mesh = Mesh::new(&surface, &kernels, n_s, n_theta, mu);
+    let mesh = Mesh::new(&surface, kernels, n_s, n_theta, mu);
     let half = mesh.points.len() / 2;
     let friction = mesh.field("friction_ratio").expect("every mesh has F/N");
     let grid: Vec<(f64, f64, [f64; 3], f64)> = (0..half)

@@ -3,7 +3,6 @@
 
 use std::path::PathBuf;
 
-use peristome::kernels::Peristome;
 use peristome::mesh::{outcome_code, Mesh};
 use peristome_runtime::{
     area_converged, measures, stable_area, Measures, Seed, AREA_MAX_PANELS, AREA_PANELS,
@@ -64,18 +63,18 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         (2..=2000).contains(&n_s) && (2..=2000).contains(&n_theta),
         "--grid wants two numbers between 2 and 2000, got {n_s} {n_theta}"
     );
-    let kernels = Peristome;
-    let m = measures(&surface, &kernels, 257);
-    let a = area_converged(&surface, &kernels, 1e-9, AREA_MAX_PANELS);
-    let stable = stable_area(&surface, &kernels, mu, AREA_PANELS);
-    let mut mesh = Mesh::new(&surface, &kernels, n_s, n_theta, mu);
+    let kernels = loaded.kernels();
+    let m = measures(&surface, kernels, 257);
+    let a = area_converged(&surface, kernels, 1e-9, AREA_MAX_PANELS);
+    let stable = stable_area(&surface, kernels, mu, AREA_PANELS);
+    let mut mesh = Mesh::new(&surface, kernels, n_s, n_theta, mu);
     if args.capture {
         let seeds: Vec<Seed> = mesh.coordinates[..mesh.points.len() / 2]
             .par_iter()
             .map(|&(s, theta)| Seed { s, theta })
             .collect();
         let bar = progress(seeds.len() as u64, "trajectories", quiet);
-        let runs = run_trajectories_interruptibly(&surface, &kernels, &seeds, &settings, &bar)?;
+        let runs = run_trajectories_interruptibly(&surface, kernels, &seeds, &settings, &bar)?;
         let codes: Vec<f64> = runs.iter().map(|t| outcome_code(t.outcome())).collect();
         mesh.add_half_field("outcome", &codes);
     }

@@ -5,11 +5,10 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use peristome::kernels::Peristome;
 use peristome::plot::{line_plot, Labels};
 use peristome_runtime::{
-    area, area_converged, check_metric, measures, seed_surface, stable_area, summarise, Capture,
-    Outcome, Ribs, Surface, SurfaceKernels, AREA_MAX_PANELS, AREA_PANELS, DEFAULT_SEED_LIMIT,
+    area, area_converged, measures, seed_surface, stable_area, summarise, Capture,
+    Outcome, Ribs, AREA_MAX_PANELS, AREA_PANELS, DEFAULT_SEED_LIMIT,
 };
 use serde::{Deserialize, Serialize};
 
@@ -83,7 +82,7 @@ pub fn compute_step(
     value: f64,
     cache: &mut Option<Capture>,
 ) -> anyhow::Result<Row> {
-    let kernels = Peristome;
+    let kernels = loaded.kernels();
     let mut config = loaded.config.clone();
     let mut mu = spec.mu.unwrap_or(config.dynamics.friction);
     match spec.param {
@@ -110,26 +109,25 @@ pub fn compute_step(
             mu = value;
         }
     }
-    let settings = peristome_runtime::Settings::from_dynamics(&config.dynamics);
-    let surface = Surface::new(config, &loaded.file, kernels.inputs())?;
-    check_metric(&surface, &kernels)
-        .map_err(|e| anyhow::anyhow!("{} at {value}: {e}", loaded.file))?;
-    let m = measures(&surface, &kernels, 129);
+    let (surface, settings) = loaded
+        .surface_of(config)
+        .map_err(|e| anyhow::anyhow!("{} at {value}: {e:#}", loaded.file))?;
+    let m = measures(&surface, kernels, 129);
     let capture = match (cache.as_ref(), spec.param) {
         (Some(c), Param::Mu) => c.clone(),
         _ => {
-            let seeds = seed_surface(&surface, &kernels, spec.delta, DEFAULT_SEED_LIMIT)?;
+            let seeds = seed_surface(&surface, kernels, spec.delta, DEFAULT_SEED_LIMIT)?;
             // Ctrl-C stops the step too, not only the loop between steps.
             let hidden = indicatif::ProgressBar::hidden();
             let runs =
-                run_trajectories_interruptibly(&surface, &kernels, &seeds, &settings, &hidden)?;
-            summarise(&surface, &kernels, runs)
+                run_trajectories_interruptibly(&surface, kernels, &seeds, &settings, &hidden)?;
+            summarise(&surface, kernels, runs)
         }
     };
     // The stable share of the surface itself (ribbed if it has ribs), at equal panels.
-    let stable = stable_area(&surface, &kernels, mu, AREA_PANELS);
-    let whole = area(&surface, &kernels, AREA_PANELS);
-    let surface_area = area_converged(&surface, &kernels, 1e-7, AREA_MAX_PANELS);
+    let stable = stable_area(&surface, kernels, mu, AREA_PANELS);
+    let whole = area(&surface, kernels, AREA_PANELS);
+    let surface_area = area_converged(&surface, kernels, 1e-7, AREA_MAX_PANELS);
     let counts = capture.counts;
     let row = Row {
         value,

@@ -4,9 +4,8 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use peristome::kernels::Peristome;
 use peristome::plot::{line_plot, Labels};
-use peristome_runtime::{check_inputs, run_recorded, SurfaceKernels};
+use peristome_runtime::{check_inputs, run_recorded};
 use serde::Serialize;
 
 use super::input::{load, out_dir, write_atomically};
@@ -67,10 +66,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         "--s {} is outside the surface: it runs from s1 = {s1} to sn = {sn}",
         args.s
     );
-    let (t1, t2) = (
-        surface.splines[5].value(args.s),
-        surface.splines[6].value(args.s),
-    );
+    let (t1, t2) = surface.edges(args.s);
     anyhow::ensure!(
         (t1..=t2).contains(&args.theta),
         "--theta {} is outside the surface: at s = {} it runs from theta1 = {t1} to theta2 = {t2}",
@@ -82,9 +78,9 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         "--dt must be positive, got {}",
         args.dt
     );
-    let kernels = Peristome;
+    let kernels = loaded.kernels();
     let y0 = [args.s, args.theta, args.sdot, args.thetadot];
-    let (t, path) = run_recorded(&surface, &kernels, y0, &settings, args.dt);
+    let (t, path) = run_recorded(&surface, kernels, y0, &settings, args.dt);
     let mut files = Vec::new();
     if let Some(dir) = &args.out {
         let dir = out_dir(dir)?;
@@ -109,7 +105,8 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             (0..=200)
                 .map(|i| {
                     let s = s1 + (sn - s1) * i as f64 / 200.0;
-                    (s, surface.splines[k].value(s))
+                    let (t1, t2) = surface.edges(s);
+                    (s, if k == 0 { t1 } else { t2 })
                 })
                 .collect()
         };
@@ -127,8 +124,8 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         };
         let series = [
             ("path", on_surface),
-            ("theta1 (inside edge)", edges(5)),
-            ("theta2 (outside edge)", edges(6)),
+            ("theta1 (inside edge)", edges(0)),
+            ("theta2 (outside edge)", edges(1)),
         ];
         files.extend(
             line_plot(&dir.join("trajectory-s-theta"), &labels, &series)?

@@ -1,9 +1,8 @@
-//! `peristome verify`: re-checks the generated kernels of the peristome model against finite
+//! `peristome verify`: re-checks the generated kernels of the selected model against finite
 //! differences at random points of a model config, and fails when an error is too large.
 
 use std::path::PathBuf;
 
-use peristome::kernels::Peristome;
 use peristome::verify::verify;
 
 use super::input::load;
@@ -31,7 +30,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let loaded = load(args.config.as_deref())?;
     let (surface, _) = loaded.surface()?;
     anyhow::ensure!(args.points > 0, "--points must be at least 1");
-    let worst = verify(&surface, &Peristome, args.points, args.seed);
+    let worst = verify(&surface, loaded.kernels(), args.points, args.seed);
     if args.json {
         println!("{}", serde_json::to_string_pretty(&worst)?);
     } else {

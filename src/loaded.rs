@@ -1,0 +1,121 @@
+//! A model config as loaded, with the surface model it selects: the one way every front end
+//! (the CLI, the tests, the library's users) turns config text into a surface.
+
+use std::path::Path;
+
+use anyhow::Context;
+use peristome_runtime::{
+    check_against_model, check_metric, key_position, ModelConfig, Settings, Surface,
+    SurfaceKernels,
+};
+
+use crate::models::{self, Model};
+
+/// A model config as loaded: the name it goes by, its text, the parsed and checked config, the
+/// model it selects, and the warnings of a usable but doubtful config.
+#[derive(Clone, Debug)]
+pub struct Loaded {
+    pub file: String,
+    pub text: String,
+    pub config: ModelConfig,
+    pub model: &'static Model,
+    pub warnings: Vec<String>,
+}
+
+impl Loaded {
+    /// Parses `text` (named `file` in messages), selects its model and checks that the config
+    /// supplies exactly what the model declares.
+    pub fn from_text(text: &str, file: &str) -> anyhow::Result<Loaded> {
+        let (config, warnings) = ModelConfig::parse_with_warnings(text, file)?;
+        let model = models::by_name(&config.model).ok_or_else(|| {
+            let (line, column) = key_position(text, "model", None);
+            anyhow::anyhow!(
+                "{file}:{line}:{column}: model: no surface model `{}` is compiled into this \
+                 build; the models are {} (a new one is a file models/<name>.model and a \
+                 rebuild)",
+                config.model,
+                models::names().join(", ")
+            )
+        })?;
+        check_against_model(&config, text, file, model.kernels.interface())?;
+        Ok(Loaded {
+            file: file.to_string(),
+            text: text.to_string(),
+            config,
+            model,
+            warnings,
+        })
+    }
+
+    /// The config at `path`: a file, or, when no such file exists, an embedded preset of that
+    /// name; without a path, the embedded default.
+    pub fn from_path(path: Option<&Path>) -> anyhow::Result<Loaded> {
+        let (file, text) = match path {
+            // A bare preset name (`flared`) that is not a file picks the embedded preset.
+            Some(name)
+                if !name.exists() && crate::presets::by_name(&name.to_string_lossy()).is_some() =>
+            {
+                let (file, text) =
+                    crate::presets::by_name(&name.to_string_lossy()).expect("checked");
+                (file.to_string(), text.to_string())
+            }
+            Some(path) => (
+                path.display().to_string(),
+                std::fs::read_to_string(path)
+                    .with_context(|| format!("cannot read the model config {}", path.display()))?,
+            ),
+            None => {
+                let (file, text) = crate::presets::DEFAULT;
+                (file.to_string(), text.to_string())
+            }
+        };
+        Loaded::from_text(&text, &file)
+    }
+
+    /// The kernels of the selected model.
+    pub fn kernels(&self) -> &'static dyn SurfaceKernels {
+        self.model.kernels
+    }
+
+    /// The surface of this config, checked for folds, and its integration settings.
+    pub fn surface(&self) -> anyhow::Result<(Surface, Settings)> {
+        self.surface_of(self.config.clone())
+    }
+
+    /// The surface of `config` (this config changed, as by a sweep step) for this model.
+    pub fn surface_of(&self, config: ModelConfig) -> anyhow::Result<(Surface, Settings)> {
+        let settings = Settings::from_dynamics(&config.dynamics);
+        let surface = Surface::new(config, &self.file, self.kernels()).with_context(|| {
+            format!("cannot use {} with the model `{}`", self.file, self.model.name)
+        })?;
+        check_metric(&surface, self.kernels()).with_context(|| self.file.clone())?;
+        Ok((surface, settings))
+    }
+
+    /// The surface of this config without the check for folds (for looking at one point).
+    pub fn surface_unchecked(&self) -> anyhow::Result<Surface> {
+        Surface::new(self.config.clone(), &self.file, self.kernels()).with_context(|| {
+            format!("cannot use {} with the model `{}`", self.file, self.model.name)
+        })
+    }
+
+    /// A hash of the source of the model that runs (FNV-1a, 64 bits).
+    pub fn model_hash(&self) -> String {
+        format!("{:016x}", fnv1a(self.model.source.as_bytes()))
+    }
+
+    /// A hash of the config text (FNV-1a, 64 bits).
+    pub fn config_hash(&self) -> String {
+        format!("{:016x}", fnv1a(self.text.as_bytes()))
+    }
+}
+
+// Hand-written: a stable, documented 64-bit hash in a few lines (std's hasher may change).
+fn fnv1a(bytes: &[u8]) -> u64 {
+    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
+    for byte in bytes {
+        hash ^= u64::from(*byte);
+        hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    hash
+}
