@@ -79,7 +79,7 @@ fn kernels(c: &mut Criterion) {
 
     let (file, text) = peristome::presets::DEFAULT;
     let config = ModelConfig::parse(text, file).expect("preset parses");
-    let surface = Surface::new(config, file, k::INPUT_FIELDS).expect("preset feeds the model");
+    let surface = Surface::new(config, file, &Peristome).expect("preset feeds the model");
     let mut jets = vec![0.0; surface.len()];
     c.bench_function("jets", |b| {
         b.iter(|| surface.fill(black_box(1.1), black_box(&mut jets)))

@@ -253,6 +253,15 @@ macro_rules! surface_kernels {
                 }
             }
 
+            fn axes(&self, jets: &[f64], s: f64, theta: f64) -> [[f64; 3]; 3] {
+                let a = generated::$module::axes(&Self::jets(jets), s, theta);
+                [
+                    [a.ex_t, a.ex_n, a.ex_b],
+                    [a.ey_t, a.ey_n, a.ey_b],
+                    [a.ez_t, a.ez_n, a.ez_b],
+                ]
+            }
+
             fn metric(&self, jets: &[f64], s: f64, theta: f64) -> Metric {
                 let m = generated::$module::metric(&Self::jets(jets), s, theta);
                 Metric {

@@ -5,8 +5,7 @@ use std::path::Path;
 
 use anyhow::Context;
 use peristome_runtime::{
-    check_against_model, check_metric, key_position, ModelConfig, Settings, Surface,
-    SurfaceKernels,
+    check_against_model, check_metric, key_position, ModelConfig, Settings, Surface, SurfaceKernels,
 };
 
 use crate::models::{self, Model};
@@ -86,7 +85,10 @@ impl Loaded {
     pub fn surface_of(&self, config: ModelConfig) -> anyhow::Result<(Surface, Settings)> {
         let settings = Settings::from_dynamics(&config.dynamics);
         let surface = Surface::new(config, &self.file, self.kernels()).with_context(|| {
-            format!("cannot use {} with the model `{}`", self.file, self.model.name)
+            format!(
+                "cannot use {} with the model `{}`",
+                self.file, self.model.name
+            )
         })?;
         check_metric(&surface, self.kernels()).with_context(|| self.file.clone())?;
         Ok((surface, settings))
@@ -95,7 +97,10 @@ impl Loaded {
     /// The surface of this config without the check for folds (for looking at one point).
     pub fn surface_unchecked(&self) -> anyhow::Result<Surface> {
         Surface::new(self.config.clone(), &self.file, self.kernels()).with_context(|| {
-            format!("cannot use {} with the model `{}`", self.file, self.model.name)
+            format!(
+                "cannot use {} with the model `{}`",
+                self.file, self.model.name
+            )
         })
     }
 

@@ -40,6 +40,16 @@ pub const ALL: &[(&str, &str, &str)] = &[
         "presets/raised.toml",
         include_str!("../presets/raised.toml"),
     ),
+    (
+        "elliptic",
+        "presets/elliptic.toml",
+        include_str!("../presets/elliptic.toml"),
+    ),
+    (
+        "torus",
+        "presets/torus.toml",
+        include_str!("../presets/torus.toml"),
+    ),
 ];
 
 /// The embedded preset called `name` (or with that path, `presets/<name>.toml`), as (path,

@@ -1,5 +1,5 @@
 //! Re-checks a model's kernels against finite differences at random points of a surface: the
-//! tangents against central differences of the position, the metric against dot products of
+//! Cartesian axes for orthonormality, the tangents against central differences of the position, the metric against dot products of
 //! those, the normal against their cross product, the accelerations against the Euler-Lagrange
 //! equations built from central differences of the metric and the height, and the energy
 //! against its definition. For a user who has just edited a model file.
@@ -38,27 +38,10 @@ fn scale(a: V3, k: f64) -> V3 {
     [a[0] * k, a[1] * k, a[2] * k]
 }
 
-/// The frame {T, N, B} at s in Cartesian components (DESIGN.md's conventions).
-fn frame(surface: &Surface, s: f64) -> [V3; 3] {
-    let (x, y) = surface.curve.jets(s);
-    let phi = surface.config.orientation.tilt;
-    let (xs, ys) = (x[1], y[1]);
-    let alpha = xs.hypot(ys);
-    [
-        [xs / alpha, phi.cos() * ys / alpha, phi.sin() * ys / alpha],
-        [-ys / alpha, phi.cos() * xs / alpha, phi.sin() * xs / alpha],
-        [0.0, -phi.sin(), phi.cos()],
-    ]
-}
-
-fn to_cartesian(frame: &[V3; 3], c: V3) -> V3 {
-    let mut out = [0.0; 3];
-    for (k, e) in frame.iter().enumerate() {
-        for i in 0..3 {
-            out[i] += c[k] * e[i];
-        }
-    }
-    out
+/// A vector given by its frame components in Cartesian components, from the Cartesian axes
+/// by their frame components (the model's `axes` kernel).
+fn to_cartesian(axes: &[V3; 3], c: V3) -> V3 {
+    axes.map(|e| dot(c, e))
 }
 
 /// The central-difference step in s at `s`: `h`, or less on a ribbed surface, where the rib
@@ -90,7 +73,7 @@ pub fn verify(
         surface.fill(s, &mut jets);
         jets.clone()
     };
-    let names = ["tangents", "metric", "normal", "accel", "energy"];
+    let names = ["axes", "tangents", "metric", "normal", "accel", "energy"];
     let mut worst: Vec<Worst> = names
         .iter()
         .map(|k| Worst {
@@ -114,7 +97,7 @@ pub fn verify(
             sub(pos(&j0, s, theta + h_theta), pos(&j0, s, theta - h_theta)),
             0.5 / h_theta,
         );
-        let fr = frame(surface, s);
+        let fr = kernels.axes(&j0, s, theta);
         let tangents = kernels.tangents(&j0, s, theta);
         let mut record = |k: usize, error: f64| {
             if error.is_nan() || error > worst[k].relative_error {
@@ -126,9 +109,16 @@ pub fn verify(
                 };
             }
         };
+        // The axes are orthonormal and right-handed (e_x x e_y = e_z); whether they turn with
+        // the frame as the model says is what the tangents' check below sees.
+        let gram = (0..3)
+            .flat_map(|i| (0..3).map(move |k| (i, k)))
+            .map(|(i, k)| (dot(fr[i], fr[k]) - if i == k { 1.0 } else { 0.0 }).abs())
+            .fold(0.0, f64::max);
+        record(0, gram.max(norm(sub(cross(fr[0], fr[1]), fr[2]))));
         let e_s = norm(sub(to_cartesian(&fr, tangents.ps), ps)) / norm(ps);
         let e_t = norm(sub(to_cartesian(&fr, tangents.pt), pt)) / norm(pt);
-        record(0, e_s.max(e_t));
+        record(1, e_s.max(e_t));
         let m = kernels.metric(&j0, s, theta);
         let (g11, g12, g22) = (dot(ps, ps), dot(ps, pt), dot(pt, pt));
         let size = g11.max(g22);
@@ -142,11 +132,11 @@ pub fn verify(
         .map(|d| d.abs())
         .fold(0.0, f64::max)
             / size;
-        record(1, e_m);
+        record(2, e_m);
         let c = cross(ps, pt);
         let unit = scale(c, 1.0 / norm(c));
         let n = to_cartesian(&fr, kernels.normal(&j0, s, theta).n);
-        record(2, norm(sub(n, unit)));
+        record(3, norm(sub(n, unit)));
         // Euler-Lagrange from the metric and the height: G q'' = -(dG/dt) q' + (1/2) q'^T dG/dq q' - g dz/dq.
         let metric = |j: &[f64], s: f64, t: f64| {
             let m = kernels.metric(j, s, t);
@@ -190,12 +180,12 @@ pub fn verify(
         let a = kernels.accel(&j0, s, theta, sd, td);
         let size = expected[0].abs().max(expected[1].abs()).max(1.0);
         record(
-            3,
+            4,
             (a[0] - expected[0]).abs().max((a[1] - expected[1]).abs()) / size,
         );
         let e = kernels.energy(&j0, s, theta, sd, td);
         let expected = 0.5 * quad(gm) + g * pos(&j0, s, theta)[2];
-        record(4, (e - expected).abs() / expected.abs().max(1.0));
+        record(5, (e - expected).abs() / expected.abs().max(1.0));
     }
     worst
 }

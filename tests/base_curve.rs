@@ -4,15 +4,13 @@
 use std::f64::consts::PI;
 
 use peristome::kernels::Peristome;
-use peristome_runtime::{
-    capture, measures, seed_surface, ModelConfig, Outcome, Settings, Surface, SurfaceKernels,
-};
+use peristome_runtime::{capture, measures, seed_surface, ModelConfig, Outcome, Settings, Surface};
 
 fn surface(text: &str) -> (Surface, Settings) {
     let config = ModelConfig::parse(text, "example.toml").unwrap();
     let settings = Settings::from_dynamics(&config.dynamics);
     (
-        Surface::new(config, "example.toml", Peristome.inputs()).unwrap(),
+        Surface::new(config, "example.toml", &Peristome).unwrap(),
         settings,
     )
 }

@@ -388,7 +388,10 @@ fn verify_passes_on_the_generated_kernels_and_fails_at_an_impossible_tolerance()
         .iter()
         .map(|w| w["kernel"].as_str().unwrap())
         .collect();
-    assert_eq!(kernels, ["tangents", "metric", "normal", "accel", "energy"]);
+    assert_eq!(
+        kernels,
+        ["axes", "tangents", "metric", "normal", "accel", "energy"]
+    );
     let out = peristome()
         .args(["verify", "--points", "50", "--tolerance", "1e-20"])
         .output()

@@ -13,10 +13,7 @@ fn example(extra: &str) -> (Surface, Settings) {
     let (file, text) = peristome::presets::DEFAULT;
     let config = ModelConfig::parse(&format!("{text}\n{extra}"), file).unwrap();
     let settings = Settings::from_dynamics(&config.dynamics);
-    (
-        Surface::new(config, file, Peristome.inputs()).unwrap(),
-        settings,
-    )
+    (Surface::new(config, file, &Peristome).unwrap(), settings)
 }
 
 /// Relative energy drift on the scale of the larger of |E| and the kinetic energy at the end.
@@ -82,7 +79,7 @@ fn tilted_torus(knots: &[f64]) -> (Surface, Settings) {
     let config = ModelConfig::parse(&text, "tilted-torus.toml").unwrap();
     let settings = Settings::from_dynamics(&config.dynamics);
     (
-        Surface::new(config, "tilted-torus.toml", Peristome.inputs()).unwrap(),
+        Surface::new(config, "tilted-torus.toml", &Peristome).unwrap(),
         settings,
     )
 }

@@ -129,17 +129,22 @@ fn the_energy_command_writes_every_panel_and_gain() {
 
 #[test]
 fn flaring_widens_the_rim_monotonically() {
-    // W2/W1 against the flaring scale beta on every category preset: never decreasing.
-    use peristome::kernels::Peristome;
-    use peristome_runtime::{measures, ModelConfig, Surface, SurfaceKernels};
+    // W2/W1 against the flaring scale beta on every preset of a model that flares: never
+    // decreasing.
+    use peristome::loaded::Loaded;
+    use peristome_runtime::{measures, SurfaceKernels, FLARING};
     for (name, path, text) in peristome::presets::ALL {
+        let loaded = Loaded::from_text(text, path).unwrap();
+        if !loaded.kernels().interface().declares_function(FLARING) {
+            continue;
+        }
         let mut last = 0.0;
         for k in 0..=10 {
             let beta = 0.2 * k as f64;
-            let mut config = ModelConfig::parse(text, path).unwrap();
+            let mut config = loaded.config.clone();
             config.flaring.scale = beta;
-            let surface = Surface::new(config, path, Peristome.inputs()).unwrap();
-            let w = measures(&surface, &Peristome, 129).flaring;
+            let (surface, _) = loaded.surface_of(config).unwrap();
+            let w = measures(&surface, loaded.kernels(), 129).flaring;
             assert!(
                 w >= last - 1e-12,
                 "{name}: W2/W1 fell from {last} to {w} at beta = {beta}"

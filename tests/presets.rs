@@ -3,18 +3,17 @@
 
 mod support;
 
-use peristome::kernels::Peristome;
+use peristome::loaded::Loaded;
 use peristome_runtime::{
-    area_converged, check_metric, measures, run_trajectories, seed_surface, ModelConfig, Outcome,
-    Settings, Surface, SurfaceKernels, AREA_MAX_PANELS,
+    area_converged, check_metric, measures, run_trajectories, seed_surface, Outcome,
+    AREA_MAX_PANELS,
 };
 
 /// The ranges of a preset's `# measures: W2/L a..b, W2/W1 a..b, ...` line.
 fn stated_ranges(text: &str) -> Vec<(String, f64, f64)> {
-    let line = text
-        .lines()
-        .find_map(|l| l.strip_prefix("# measures:"))
-        .expect("each category preset states its measures");
+    let Some(line) = text.lines().find_map(|l| l.strip_prefix("# measures:")) else {
+        return Vec::new();
+    };
     line.split(',')
         .map(|item| {
             let (name, range) = item.trim().rsplit_once(' ').expect("`name a..b`");
@@ -27,12 +26,14 @@ fn stated_ranges(text: &str) -> Vec<(String, f64, f64)> {
 #[test]
 fn every_category_preset_has_the_measures_it_states() {
     let mut checked = 0;
-    for (name, path, text) in peristome::presets::ALL.iter().filter(|p| p.0 != "example") {
-        let config = ModelConfig::parse(text, path).unwrap();
-        let h2 = &config.parameters.h2;
+    // The category presets state their measures; the example and the other models' presets
+    // do not.
+    for (name, path, text) in peristome::presets::ALL {
+        let loaded = Loaded::from_text(text, path).unwrap();
+        let h2 = loaded.config.parameters.table("h2").unwrap_or(&[0.0]);
         let rise = h2[h2.len() - 1] - h2[0];
-        let surface = Surface::new(config, path, Peristome.inputs()).unwrap();
-        let m = measures(&surface, &Peristome, 129);
+        let (surface, _) = loaded.surface().unwrap();
+        let m = measures(&surface, loaded.kernels(), 129);
         for (measure, lo, hi) in stated_ranges(text) {
             let value = match measure.as_str() {
                 "W2/L" => m.relative_width,
@@ -56,19 +57,19 @@ fn every_category_preset_has_the_measures_it_states() {
 #[test]
 fn every_preset_runs_without_failures() {
     for (name, path, text) in peristome::presets::ALL {
-        let config = ModelConfig::parse(text, path).unwrap();
-        let settings = Settings::from_dynamics(&config.dynamics);
-        let surface = Surface::new(config, path, Peristome.inputs()).unwrap();
-        check_metric(&surface, &Peristome).unwrap_or_else(|e| panic!("{name}: {e}"));
-        let seeds = seed_surface(&surface, &Peristome, 0.2, 100_000).unwrap();
+        let loaded = Loaded::from_text(text, path).unwrap();
+        let kernels = loaded.kernels();
+        let (surface, settings) = loaded.surface().unwrap();
+        check_metric(&surface, kernels).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let seeds = seed_surface(&surface, kernels, 0.2, 100_000).unwrap();
         assert!(seeds.len() > 10, "{name}: {} seeds", seeds.len());
-        let runs = run_trajectories(&surface, &Peristome, &seeds, &settings).unwrap();
+        let runs = run_trajectories(&surface, kernels, &seeds, &settings).unwrap();
         let failed = runs
             .iter()
             .filter(|t| t.outcome() == Outcome::Failed)
             .count();
         assert_eq!(failed, 0, "{name}");
-        let area = area_converged(&surface, &Peristome, 1e-6, AREA_MAX_PANELS);
+        let area = area_converged(&surface, kernels, 1e-6, AREA_MAX_PANELS);
         assert!(
             area.value > 0.0 && area.error < 1e-3 * area.value,
             "{name}: {area:?}"

@@ -7,7 +7,7 @@ use peristome_runtime::{seed_surface, ModelConfig, Surface, SurfaceKernels};
 fn seeds_of_the_example_lie_on_the_surface_a_distance_delta_apart() {
     let (file, text) = peristome::presets::DEFAULT;
     let config = ModelConfig::parse(text, file).unwrap();
-    let surface = Surface::new(config, file, Peristome.inputs()).unwrap();
+    let surface = Surface::new(config, file, &Peristome).unwrap();
     let delta = 0.02;
     let seeds = seed_surface(&surface, &Peristome, delta, 1_000_000).unwrap();
     assert!(seeds.len() > 500, "{} seeds", seeds.len());
@@ -37,7 +37,7 @@ fn seeds_of_the_example_lie_on_the_surface_a_distance_delta_apart() {
 fn measures_of_the_example_bound_every_width() {
     let (file, text) = peristome::presets::DEFAULT;
     let config = ModelConfig::parse(text, file).unwrap();
-    let surface = Surface::new(config, file, Peristome.inputs()).unwrap();
+    let surface = Surface::new(config, file, &Peristome).unwrap();
     let m = peristome_runtime::measures(&surface, &Peristome, 65);
     let mut jets = vec![0.0; surface.len()];
     for i in 0..=500 {

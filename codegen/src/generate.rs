@@ -2,10 +2,7 @@
 //! script and by `peristome codegen`).
 
 use crate::emit::{emit, module_inputs, EmitError, Emitted, Kernel, Module};
-use crate::interface::{
-    declarations, input_kinds, interface_tokens, InputKind,
-    InterfaceError,
-};
+use crate::interface::{declarations, input_kinds, interface_tokens, InputKind, InterfaceError};
 use crate::lower::{OpCount, Program};
 use crate::mechanics::{Surface, SurfaceError};
 use crate::model::{BindingKind, Model, Value};

@@ -34,7 +34,9 @@ pub enum InterfaceError {
          integral(s, sqrt(diff(x, s)^2 + diff(y, s)^2)), the only integral the runtime supplies"
     )]
     Integral(String),
-    #[error("`{function}` is a function of `{of}`; the runtime supplies functions of `{first}` only")]
+    #[error(
+        "`{function}` is a function of `{of}`; the runtime supplies functions of `{first}` only"
+    )]
     Variable {
         function: String,
         of: String,

@@ -37,6 +37,9 @@ pub struct Surface {
     pub v_dot: SymId,
     pub position: Vector,
     pub cartesian: [Id; 3],
+    /// The Cartesian axes e_x, e_y, e_z by their frame components, as the model declares
+    /// them.
+    pub axes: [Vector; 3],
     pub p_u: Vector,
     pub p_v: Vector,
     pub g11: Id,
@@ -229,6 +232,7 @@ impl Surface {
             v_dot,
             position,
             cartesian,
+            axes,
             p_u,
             p_v,
             g11,
@@ -293,6 +297,17 @@ impl Surface {
                     "Tangent vectors P_s and P_theta in frame components.",
                     &pos,
                     tangents,
+                ),
+                kernel(
+                    "axes",
+                    "Axes",
+                    "The Cartesian axes e_x, e_y, e_z by their frame components (t, n, b).",
+                    &pos,
+                    ["x", "y", "z"]
+                        .iter()
+                        .zip(&self.axes)
+                        .flat_map(|(axis, e)| comps(&format!("e{axis}"), e))
+                        .collect(),
                 ),
                 kernel(
                     "metric",

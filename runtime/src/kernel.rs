@@ -99,6 +99,9 @@ pub trait SurfaceKernels: Sync {
     fn interface(&self) -> &'static Interface;
     fn position(&self, jets: &[f64], s: f64, theta: f64) -> Position;
     fn tangents(&self, jets: &[f64], s: f64, theta: f64) -> Tangents;
+    /// The Cartesian axes e_x, e_y, e_z by their components in the model's frame: a frame
+    /// vector `c` is `(c . e_x, c . e_y, c . e_z)` in Cartesian components.
+    fn axes(&self, jets: &[f64], s: f64, theta: f64) -> [[f64; 3]; 3];
     fn metric(&self, jets: &[f64], s: f64, theta: f64) -> Metric;
     fn normal(&self, jets: &[f64], s: f64, theta: f64) -> Normal;
     /// (s'', theta'') of a point mass on the frictionless surface.

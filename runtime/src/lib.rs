@@ -38,11 +38,11 @@ pub use config::{
 pub use crossing::{first_crossing, StepEnds};
 pub use curve::{ArcLength, BaseCurve};
 pub use dop853::{Dop853, Step, NON_FINITE_RETRIES};
-pub use jets::{Surface, SurfaceSetupError, UnknownInput};
 pub use inputs::{
     check_against_model, constant_names, constant_value, describe, parameter_tables, BASE_CURVE,
     FLARING, RIB_CONSTANTS,
 };
+pub use jets::{Surface, SurfaceSetupError, UnknownInput};
 pub use kernel::{Constant, Input, Interface, Metric, Normal, Position, SurfaceKernels, Tangents};
 pub use measures::{measures, width, Measures};
 pub use quintic::{Parity, QuinticSpline};

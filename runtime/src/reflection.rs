@@ -1,24 +1,21 @@
 //! Mirroring a trajectory at an end of the half-surface: both ends lie on the bilateral
-//! symmetry plane x = 0 of the base curve (the tilt turns about the x axis, so the plane stays
-//! x = 0). The 3-D velocity is reflected across that plane and mapped back to (s', theta').
+//! symmetry plane x = 0 (the tilt turns about the x axis, so the plane stays x = 0). The 3-D
+//! velocity is reflected across that plane, whose normal e_x the model's `axes` kernel gives in
+//! its frame, and mapped back to (s', theta').
 
 use crate::boundary::State;
-use crate::jets::Surface;
 use crate::kernel::SurfaceKernels;
 
 /// The state after reflecting the velocity of `y` across the plane x = 0. `jets` holds the
 /// kernels' inputs at y's s. On a surface that is mirror-symmetric about the plane the result
 /// is (s, theta, -s', theta') and the kinetic energy is unchanged; otherwise the reflected
 /// velocity is projected onto the tangent plane.
-pub fn reflect(surface: &Surface, kernels: &dyn SurfaceKernels, jets: &[f64], y: &State) -> State {
+pub fn reflect(kernels: &dyn SurfaceKernels, jets: &[f64], y: &State) -> State {
     let [s, theta, sdot, thetadot] = *y;
     let tangents = kernels.tangents(jets, s, theta);
     let (ps, pt) = (tangents.ps, tangents.pt);
     let v: [f64; 3] = std::array::from_fn(|i| ps[i] * sdot + pt[i] * thetadot);
-    // e_x in the frame {T, N, B}: (x' / alpha, -y' / alpha, 0).
-    let (x, yb) = surface.curve.jets(s);
-    let alpha = x[1].hypot(yb[1]);
-    let normal = [x[1] / alpha, -yb[1] / alpha, 0.0];
+    let normal = kernels.axes(jets, s, theta)[0];
     let vn = dot(&v, &normal);
     let mirrored: [f64; 3] = std::array::from_fn(|i| v[i] - 2.0 * vn * normal[i]);
     // G q' = (P_s . v', P_theta . v').

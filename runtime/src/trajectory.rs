@@ -263,7 +263,7 @@ fn integrate(
     for boundary in [Boundary::Distal, Boundary::Proximal] {
         let (gap, rate) = boundary.gap(surface, &y0);
         if gap <= 0.0 && rate < 0.0 {
-            y0 = with_jets(surface, y0[0], |jets| reflect(surface, kernels, jets, &y0));
+            y0 = with_jets(surface, y0[0], |jets| reflect(kernels, jets, &y0));
             run.reflections += 1;
         }
     }
@@ -375,7 +375,7 @@ fn integrate(
                 if let Some((_, path)) = record.as_mut() {
                     path.push((te, ye));
                 }
-                ye = with_jets(surface, ye[0], |jets| reflect(surface, kernels, jets, &ye));
+                ye = with_jets(surface, ye[0], |jets| reflect(kernels, jets, &ye));
                 solver.restart(&mut rhs, te, ye);
                 let index = Boundary::ALL.iter().position(|b| *b == boundary);
                 armed[index.expect("ALL lists every boundary")] = false;

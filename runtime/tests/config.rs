@@ -1,6 +1,9 @@
 //! Model configs: the example preset parses with its defaults; mistakes name file, key and line.
 
-use peristome_runtime::{ConfigError, EndCondition, ModelConfig, Surface};
+mod support;
+
+use peristome_runtime::{ConfigError, EndCondition, Input, Interface, ModelConfig, Surface};
+use support::reads::Reads;
 
 const EXAMPLE: &str = include_str!("../../presets/example.toml");
 
@@ -42,11 +45,44 @@ fn wrong_types_and_missing_tables_are_errors() {
     ));
 }
 
+/// An interface reading `inputs`, declaring the peristome's functions and `k`.
+fn reading(inputs: &'static [Input]) -> Reads {
+    Reads(Box::leak(Box::new(Interface {
+        name: "test",
+        inputs,
+        functions: &[
+            "x", "y", "h2", "r0", "f", "varphi", "Theta", "theta1", "theta2",
+        ],
+        constants: &[],
+    })))
+}
+
+fn jet(function: &'static str, order: usize) -> Input {
+    Input::Jet { function, order }
+}
+
 #[test]
 fn inputs_are_filled_from_the_config() {
     let c = ModelConfig::parse(EXAMPLE, "presets/example.toml").unwrap();
-    let names = ["x_d1", "r0", "f_d1", "lambda", "phi", "eps", "g"];
-    let surface = Surface::new(c, "presets/example.toml", &names).unwrap();
+    static INPUTS: [Input; 7] = [
+        Input::Jet {
+            function: "x",
+            order: 1,
+        },
+        Input::Jet {
+            function: "r0",
+            order: 0,
+        },
+        Input::Jet {
+            function: "f",
+            order: 1,
+        },
+        Input::ArcLength,
+        Input::Constant("phi"),
+        Input::Constant("eps"),
+        Input::Constant("g"),
+    ];
+    let surface = Surface::new(c, "presets/example.toml", &reading(&INPUTS)).unwrap();
     let mut v = [0.0; 7];
     surface.fill(0.0, &mut v);
     // x' = a cos(0) = 1; r0 at the first knot; clamped: f' = 0 at the end; lambda(s1) = 0.
@@ -54,26 +90,82 @@ fn inputs_are_filled_from_the_config() {
     for (got, want) in v.iter().zip(want) {
         assert!((got - want).abs() < 1e-15, "{v:?}");
     }
+    // At s = pi / 2 the arc length of the ellipse (a, b) = (1, 1.5) is its quarter perimeter,
+    // 1.9826 (Ramanujan's approximation of the whole perimeter, / 4, to 1e-4).
+    surface.fill(std::f64::consts::FRAC_PI_2, &mut v);
+    let (a, b) = (1.0f64, 1.5f64);
+    let h = ((a - b) / (a + b)).powi(2);
+    let quarter =
+        std::f64::consts::PI * (a + b) * (1.0 + 3.0 * h / (10.0 + (4.0 - 3.0 * h).sqrt())) / 4.0;
+    assert!((v[3] - quarter).abs() < 1e-6, "{} against {quarter}", v[3]);
     let c = ModelConfig::parse(EXAMPLE, "x").unwrap();
-    let e = Surface::new(c, "x", &["nope"]).unwrap_err().to_string();
+    static NOPE: [Input; 1] = [Input::Jet {
+        function: "nope",
+        order: 0,
+    }];
+    let e = Surface::new(c, "x", &reading(&NOPE))
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("`nope`"), "{e}");
 }
 
 #[test]
+fn the_flaring_scale_multiplies_f_and_only_f() {
+    let text = EXAMPLE.replace("scale = 1.0", "scale = 2.5");
+    let c = ModelConfig::parse(&text, "flared.toml").unwrap();
+    static INPUTS: [Input; 3] = [
+        Input::Jet {
+            function: "f",
+            order: 0,
+        },
+        Input::Jet {
+            function: "f",
+            order: 1,
+        },
+        Input::Jet {
+            function: "r0",
+            order: 0,
+        },
+    ];
+    let surface = Surface::new(c, "flared.toml", &reading(&INPUTS)).unwrap();
+    let mut v = [0.0; 3];
+    // At the knot s = pi / 2 the table gives f = 0.30 and r0 = 0.12.
+    surface.fill(std::f64::consts::FRAC_PI_2, &mut v);
+    assert!((v[0] - 2.5 * 0.30).abs() < 1e-15, "{v:?}");
+    assert!((v[2] - 0.12).abs() < 1e-15, "{v:?}");
+    let f_d1 = surface
+        .splines
+        .get("f")
+        .unwrap()
+        .jet(std::f64::consts::FRAC_PI_2)[1];
+    assert_eq!(v[1], 2.5 * f_d1);
+    let _ = jet("f", 0);
+}
+
+#[test]
 fn hoisted_sines_and_cosines_of_constants_are_filled_once() {
-    // The generator hoists sin(phi) and cos(phi) out of the kernels as `_sin_phi`, `_cos_phi`.
+    // The generator hoists sin(phi) and cos(phi) out of the kernels as inputs of their own.
     let c = ModelConfig::parse(EXAMPLE, "presets/example.toml").unwrap();
     let tilt = c.orientation.tilt;
-    let names = ["_sin_phi", "_cos_phi", "_cos_g"];
-    let surface = Surface::new(c, "presets/example.toml", &names).unwrap();
+    static INPUTS: [Input; 3] = [Input::Sin("phi"), Input::Cos("phi"), Input::Cos("g")];
+    let surface = Surface::new(c, "presets/example.toml", &reading(&INPUTS)).unwrap();
     let mut v = [f64::NAN; 3];
     surface.fill(1.0, &mut v);
     assert_eq!(v, [tilt.sin(), tilt.cos(), 1f64.cos()]);
-    // Only constants can be hoisted: x varies with s, and lambda, though filled with 0 when
-    // there are no ribs, is a function of s.
-    for name in ["_sin_x", "_cos_lambda"] {
-        let c = ModelConfig::parse(EXAMPLE, "x").unwrap();
-        let e = Surface::new(c, "x", &[name]).unwrap_err().to_string();
-        assert!(e.contains(&format!("`{name}`")), "{e}");
-    }
+    // A scalar the config does not have, and a derivative the splines do not give.
+    static MISSING: [Input; 1] = [Input::Sin("k")];
+    let c = ModelConfig::parse(EXAMPLE, "x").unwrap();
+    let e = Surface::new(c, "x", &reading(&MISSING))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("`k`"), "{e}");
+    static FOURTH: [Input; 1] = [Input::Jet {
+        function: "r0",
+        order: 4,
+    }];
+    let c = ModelConfig::parse(EXAMPLE, "x").unwrap();
+    let e = Surface::new(c, "x", &reading(&FOURTH))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("derivative 4 of `r0`"), "{e}");
 }

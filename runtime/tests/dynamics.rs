@@ -7,8 +7,8 @@ mod support;
 use std::f64::consts::{FRAC_PI_2, PI};
 
 use peristome_runtime::{
-    capture, run_from, run_trajectories, run_trajectory, Ending, Lcg, Metric, Normal, Outcome,
-    Position, Seed, Settings, State, Surface, SurfaceKernels, Tangents, Trajectory,
+    capture, run_from, run_trajectories, run_trajectory, Ending, Interface, Lcg, Metric, Normal,
+    Outcome, Position, Seed, Settings, State, Surface, SurfaceKernels, Tangents, Trajectory,
 };
 use support::torus::{config_with, Torus};
 
@@ -18,7 +18,7 @@ const TUBE: f64 = 1.0;
 fn torus(knots: &[f64], edges: (f64, f64), extra: &str) -> (Surface, Settings) {
     let config = config_with(BIG, TUBE, knots, edges, extra);
     let settings = Settings::from_dynamics(&config.dynamics);
-    let surface = Surface::new(config, "torus.toml", Torus.inputs()).unwrap();
+    let surface = Surface::new(config, "torus.toml", &Torus).unwrap();
     (surface, settings)
 }
 
@@ -253,8 +253,11 @@ struct Broken {
 }
 
 impl SurfaceKernels for Broken {
-    fn inputs(&self) -> &'static [&'static str] {
-        Torus.inputs()
+    fn interface(&self) -> &'static Interface {
+        Torus.interface()
+    }
+    fn axes(&self, jets: &[f64], s: f64, theta: f64) -> [[f64; 3]; 3] {
+        Torus.axes(jets, s, theta)
     }
     fn position(&self, jets: &[f64], s: f64, theta: f64) -> Position {
         Torus.position(jets, s, theta)
@@ -418,8 +421,11 @@ fn a_start_just_past_the_inside_edge_falls_in_at_once() {
 struct Push;
 
 impl SurfaceKernels for Push {
-    fn inputs(&self) -> &'static [&'static str] {
-        Torus.inputs()
+    fn interface(&self) -> &'static Interface {
+        Torus.interface()
+    }
+    fn axes(&self, jets: &[f64], s: f64, theta: f64) -> [[f64; 3]; 3] {
+        Torus.axes(jets, s, theta)
     }
     fn position(&self, j: &[f64], s: f64, t: f64) -> Position {
         Torus.position(j, s, t)

@@ -2,13 +2,13 @@
 
 mod support;
 
-use peristome_runtime::{read_seeds_csv, seed_surface, SeedingError, Surface, SurfaceKernels};
+use peristome_runtime::{read_seeds_csv, seed_surface, SeedingError, Surface};
 use support::torus::{config, Torus};
 
 #[test]
 fn spacing_follows_the_metric() {
     let (big, r, delta) = (1.3, 0.2, 0.01);
-    let surface = Surface::new(config(big, r, ""), "torus.toml", Torus.inputs()).unwrap();
+    let surface = Surface::new(config(big, r, ""), "torus.toml", &Torus).unwrap();
     let seeds = seed_surface(&surface, &Torus, delta, 1_000_000).unwrap();
     // Group by cross-section: theta starts at theta1, steps by delta / r, and stops at the
     // last value at or below theta2; the next section is delta / (R - r cos(theta_last)) on.
@@ -42,7 +42,7 @@ fn spacing_follows_the_metric() {
 fn ribbed_surfaces_are_seeded_in_the_valleys_only() {
     let (big, omega) = (1.3, 20.0);
     let ribs = format!("[ribs]\nheight = 0.01\nwavenumber = {omega}\nsharpness = 4\n");
-    let surface = Surface::new(config(big, 0.2, &ribs), "torus.toml", Torus.inputs()).unwrap();
+    let surface = Surface::new(config(big, 0.2, &ribs), "torus.toml", &Torus).unwrap();
     let seeds = seed_surface(&surface, &Torus, 0.02, 1_000_000).unwrap();
     let mut sections: Vec<f64> = seeds.iter().map(|p| p.s).collect();
     sections.dedup();
@@ -58,7 +58,7 @@ fn ribbed_surfaces_are_seeded_in_the_valleys_only() {
 
 #[test]
 fn bad_spacing_and_degenerate_surfaces_are_errors() {
-    let surface = Surface::new(config(1.3, 0.2, ""), "torus.toml", Torus.inputs()).unwrap();
+    let surface = Surface::new(config(1.3, 0.2, ""), "torus.toml", &Torus).unwrap();
     for delta in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         assert!(matches!(
             seed_surface(&surface, &Torus, delta, 10),
@@ -75,8 +75,11 @@ fn bad_spacing_and_degenerate_surfaces_are_errors() {
     // A zero tube radius is refused when the config is read; built directly, the collapsed
     // surface is still caught by seeding.
     let mut collapsed = config(1.3, 0.2, "");
-    collapsed.parameters.r0 = vec![0.0; 3];
-    let flat = Surface::new(collapsed, "torus.toml", Torus.inputs()).unwrap();
+    collapsed
+        .parameters
+        .tables
+        .insert("r0".into(), vec![0.0; 3]);
+    let flat = Surface::new(collapsed, "torus.toml", &Torus).unwrap();
     let e = seed_surface(&flat, &Torus, 0.01, 1000).unwrap_err();
     assert!(
         matches!(e, SeedingError::Degenerate { which: "G22", .. }),
@@ -86,7 +89,7 @@ fn bad_spacing_and_degenerate_surfaces_are_errors() {
 
 #[test]
 fn seeds_read_from_csv_with_line_numbers_in_errors() {
-    let surface = Surface::new(config(1.3, 0.2, ""), "torus.toml", Torus.inputs()).unwrap();
+    let surface = Surface::new(config(1.3, 0.2, ""), "torus.toml", &Torus).unwrap();
     let read = |text: &str| read_seeds_csv(&surface, text, "seeds.csv");
     let seeds = read("s,theta\n0.1, 0.2\n\n# a comment\n0.3,-0.4\n").unwrap();
     assert_eq!(seeds.len(), 2);

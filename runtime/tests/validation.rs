@@ -3,7 +3,7 @@
 
 mod support;
 
-use peristome_runtime::{check_metric, ModelConfig, Surface, SurfaceKernels};
+use peristome_runtime::{check_metric, ModelConfig, Surface};
 use support::torus::{config_with, Torus};
 
 const EXAMPLE: &str = include_str!("../../presets/example.toml");
@@ -160,14 +160,14 @@ fn a_stalling_base_curve_is_an_error_and_ends_off_the_plane_a_warning() {
 fn a_surface_that_folds_is_caught_before_integration() {
     // A torus whose tube is wider than its ring: det G = (R - r cos theta)^2 r^2 vanishes.
     let folded = config_with(1.0, 1.5, &[0.0, 1.5, std::f64::consts::PI], (-1.0, 1.0), "");
-    let surface = Surface::new(folded, "fold.toml", Torus.inputs()).unwrap();
+    let surface = Surface::new(folded, "fold.toml", &Torus).unwrap();
     let e = check_metric(&surface, &Torus).unwrap_err().to_string();
     assert!(
         e.contains("turns over around the cross-section") && e.contains("theta"),
         "{e}"
     );
     let fine = config_with(3.0, 1.0, &[0.0, 1.5, std::f64::consts::PI], (-1.0, 2.0), "");
-    let surface = Surface::new(fine, "ok.toml", Torus.inputs()).unwrap();
+    let surface = Surface::new(fine, "ok.toml", &Torus).unwrap();
     assert!(check_metric(&surface, &Torus).is_ok());
 }
 
@@ -199,8 +199,8 @@ fn random_edits_of_a_config_never_panic() {
             let text = format!("{}{value}{}", &EXAMPLE[..*start], &EXAMPLE[*end..]);
             let result = std::panic::catch_unwind(|| {
                 if let Ok(config) = ModelConfig::parse(&text, "edit.toml") {
-                    let _ = Surface::new(config, "edit.toml", Torus.inputs())
-                        .map(|s| check_metric(&s, &Torus));
+                    let _ =
+                        Surface::new(config, "edit.toml", &Torus).map(|s| check_metric(&s, &Torus));
                 }
             });
             assert!(result.is_ok(), "panicked on:\n{text}");

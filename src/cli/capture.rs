@@ -65,7 +65,12 @@ fn parse_shard(text: &str) -> Result<(usize, usize), String> {
 pub struct Summary {
     pub config: String,
     pub name: String,
+    /// The surface model that ran.
+    pub model: String,
+    /// The source of that model, hashed.
     pub model_hash: String,
+    /// The config text, hashed.
+    pub config_hash: String,
     pub version: String,
     /// "K/N" for one shard of a run, absent for a whole run.
     pub shard: Option<String>,
@@ -138,7 +143,9 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let mut summary = Summary {
         config: loaded.file.clone(),
         name: surface.config.name.clone(),
+        model: loaded.model.name.to_string(),
         model_hash: loaded.model_hash(),
+        config_hash: loaded.config_hash(),
         version: env!("CARGO_PKG_VERSION").to_string(),
         shard: args.shard.map(|(k, n)| format!("{k}/{n}")),
         seeds: seeds.len(),
@@ -285,7 +292,10 @@ pub fn draw_maps(
 }
 
 pub fn print_summary(s: &Summary) {
-    println!("{} ({}): {} seeds", s.config, s.name, s.seeds);
+    println!(
+        "{} ({}), model {}: {} seeds",
+        s.config, s.name, s.model, s.seeds
+    );
     println!("  fell in    {:>7}  {:6.2} %", s.fell_in, s.percent_in);
     println!("  fell out   {:>7}  {:6.2} %", s.fell_out, s.percent_out);
     println!(

@@ -8,7 +8,9 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
-use peristome_runtime::{run_trajectories_with, Seed, Settings, Surface, SurfaceKernels, Trajectory};
+use peristome_runtime::{
+    run_trajectories_with, Seed, Settings, Surface, SurfaceKernels, Trajectory,
+};
 
 pub use peristome::loaded::Loaded;
 

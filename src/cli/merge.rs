@@ -84,10 +84,14 @@ fn read_shard(dir: &Path) -> anyhow::Result<Shard> {
 /// The parts of a summary every shard of one run shares.
 fn run_identity(s: &Summary) -> impl PartialEq + std::fmt::Debug {
     (
-        s.config.clone(),
-        s.name.clone(),
-        s.model_hash.clone(),
-        s.version.clone(),
+        (
+            s.config.clone(),
+            s.name.clone(),
+            s.model.clone(),
+            s.model_hash.clone(),
+            s.config_hash.clone(),
+            s.version.clone(),
+        ),
         s.seeds_total,
         s.delta.map(f64::to_bits),
         s.area.to_bits(),
@@ -176,7 +180,10 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     write_files(&dir, &text, &merged)?;
     // The maps need the surface: from the config the shards name, if it is the same model.
     match load(Some(Path::new(&merged.config))) {
-        Ok(loaded) if loaded.model_hash() == merged.model_hash => {
+        Ok(loaded)
+            if loaded.model_hash() == merged.model_hash
+                && loaded.config_hash() == merged.config_hash =>
+        {
             let (surface, _) = loaded.surface()?;
             let outcomes: Vec<(Seed, Outcome)> = rows.iter().map(|r| (r.2, r.3)).collect();
             draw_maps(&dir, &surface, loaded.kernels(), &outcomes, &merged)?;

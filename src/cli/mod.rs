@@ -7,6 +7,7 @@ mod codegen;
 mod energy;
 mod input;
 mod merge;
+mod models;
 mod prey;
 mod probe;
 mod reproduce;
@@ -126,6 +127,14 @@ pub enum Command {
     ///   peristome codegen my.model --bindings    # every definition, for models that are not surfaces
     #[command(verbatim_doc_comment)]
     Codegen(codegen::Args),
+    /// List the surface models compiled into this build and what a config gives each: its
+    /// [parameters] tables, [constants] and whether it has [ribs].
+    ///
+    /// Examples:
+    ///   peristome models
+    ///   peristome models --json
+    #[command(verbatim_doc_comment)]
+    Models(models::Args),
     /// Print P, G_ij, the normal, F/N, the accelerations and the energy at one point.
     ///
     /// Examples:
@@ -153,5 +162,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Prey(args) => prey::run(&args),
         Command::Codegen(args) => codegen::run(&args),
         Command::Probe(args) => probe::run(&args),
+        Command::Models(args) => models::run(&args),
     }
 }

@@ -204,8 +204,10 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     timings.push(("finite-sized prey", started.elapsed().as_secs_f64()));
 
     let header = Header {
-        model: loaded.file.clone(),
-        hash: loaded.model_hash(),
+        config: loaded.file.clone(),
+        config_hash: loaded.config_hash(),
+        model: loaded.model.name.to_string(),
+        model_hash: loaded.model_hash(),
         command,
         timings,
     };
@@ -225,8 +227,10 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
 
 /// What the index says about the run as a whole.
 struct Header {
+    config: String,
+    config_hash: String,
     model: String,
-    hash: String,
+    model_hash: String,
     /// The command line of this run.
     command: String,
     timings: Vec<(&'static str, f64)>,
@@ -495,9 +499,12 @@ fn write_header(out: &mut String, header: &Header, code: impl Fn(&str) -> String
         .collect();
     writeln!(
         out,
-        "Model {} (hash {}), peristome {}. Made by {}. Wall time: {}.",
+        "Config {} (hash {}), surface model {} (hash {}), peristome {}. Made by {}. Wall \
+         time: {}.",
+        code(&header.config),
+        header.config_hash,
         code(&header.model),
-        header.hash,
+        header.model_hash,
         env!("CARGO_PKG_VERSION"),
         code(&header.command),
         timings.join(", ")

@@ -33,7 +33,9 @@ pub struct Args {
 #[derive(Debug, Serialize)]
 struct Report {
     config: String,
+    model: String,
     model_hash: String,
+    config_hash: String,
     mu: f64,
     area: f64,
     stable_area: f64,
@@ -126,7 +128,9 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     }
     let report = Report {
         config: loaded.file.clone(),
+        model: loaded.model.name.to_string(),
         model_hash: loaded.model_hash(),
+        config_hash: loaded.config_hash(),
         mu,
         area: a.value,
         stable_area: stable.value,
@@ -139,7 +143,10 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
-        println!("{}, model {}", report.config, report.model_hash);
+        println!(
+            "{}, model {} {}, config {}",
+            report.config, report.model, report.model_hash, report.config_hash
+        );
         println!("  area A                 {:.9}", report.area);
         println!(
             "  stable at mu = {:<7} {:.9} (+- {:.1e}), {:.2} % of A",

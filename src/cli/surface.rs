@@ -38,7 +38,9 @@ pub struct Args {
 struct Report {
     config: String,
     name: String,
+    model: String,
     model_hash: String,
+    config_hash: String,
     measures: Measures,
     area: f64,
     area_error: f64,
@@ -99,7 +101,9 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let report = Report {
         config: loaded.file.clone(),
         name: surface.config.name.clone(),
+        model: loaded.model.name.to_string(),
         model_hash: loaded.model_hash(),
+        config_hash: loaded.config_hash(),
         measures: m,
         area: a.value,
         area_error: a.error,
@@ -120,7 +124,10 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
 
 fn print_report(r: &Report) {
     let m = &r.measures;
-    println!("{} ({}), model {}", r.config, r.name, r.model_hash);
+    println!(
+        "{} ({}), model {} {}, config {}",
+        r.config, r.name, r.model, r.model_hash, r.config_hash
+    );
     println!("  length L            {:.6}", m.length);
     println!(
         "  widths W1, W2       {:.6} (s = {:.4}), {:.6} (s = {:.4})",

@@ -7,8 +7,8 @@ use std::path::PathBuf;
 
 use peristome::plot::{line_plot, Labels};
 use peristome_runtime::{
-    area, area_converged, measures, seed_surface, stable_area, summarise, Capture,
-    Outcome, Ribs, AREA_MAX_PANELS, AREA_PANELS, DEFAULT_SEED_LIMIT,
+    area, area_converged, measures, seed_surface, stable_area, summarise, Capture, Outcome, Ribs,
+    AREA_MAX_PANELS, AREA_PANELS, DEFAULT_SEED_LIMIT,
 };
 use serde::{Deserialize, Serialize};
 
@@ -156,7 +156,9 @@ pub const CHECKPOINT: &str = "sweep.checkpoint.jsonl";
 /// What identifies a sweep: a checkpoint resumes only the run it came from.
 #[derive(Debug, PartialEq, Serialize, Deserialize)]
 struct Identity {
+    model: String,
     model_hash: String,
+    config_hash: String,
     version: String,
     param: String,
     values: Vec<f64>,
@@ -207,7 +209,9 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Row>> {
         })
         .collect();
     let identity = Identity {
+        model: loaded.model.name.to_string(),
         model_hash: loaded.model_hash(),
+        config_hash: loaded.config_hash(),
         version: env!("CARGO_PKG_VERSION").to_string(),
         param: format!("{:?}", args.param),
         values: values.clone(),

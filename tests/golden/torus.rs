@@ -144,6 +144,58 @@ pub fn tangents_using<L: sincos::SinCos>(
         pt_b: v0,
     }
 }
+/// Outputs of [`axes`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_snake_case)]
+pub struct Axes {
+    pub ex_t: f64,
+    pub ex_n: f64,
+    pub ex_b: f64,
+    pub ey_t: f64,
+    pub ey_n: f64,
+    pub ey_b: f64,
+    pub ez_t: f64,
+    pub ez_n: f64,
+    pub ez_b: f64,
+}
+/// The inputs [`axes`] reads.
+pub const AXES_INPUTS: &[&str] = &["_cos_phi", "_sin_phi"];
+/// The Cartesian axes e_x, e_y, e_z by their frame components (t, n, b).
+///
+/// Cost: 8 ops: 0 add, 4 mul, 0 div, 2 neg, 0 pow, 1 cos, 1 sin.
+#[inline(always)]
+#[allow(non_snake_case)]
+pub fn axes(inp: &Jets, s: f64, _theta: f64) -> Axes {
+    axes_using(sincos::Baseline::default(), inp, s, _theta)
+}
+/// [`axes`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
+#[inline(always)]
+#[allow(
+    clippy::approx_constant,
+    clippy::too_many_lines,
+    clippy::let_and_return,
+    non_snake_case
+)]
+pub fn axes_using<L: sincos::SinCos>(lanes: L, inp: &Jets, s: f64, _theta: f64) -> Axes {
+    let (sin0, cos0) = lanes.sin_cos([s]);
+    let v0 = -sin0[0];
+    let v1 = sin0[0] * inp._cos_phi;
+    let v2 = cos0[0] * inp._cos_phi;
+    let v3 = -inp._sin_phi;
+    let v4 = sin0[0] * inp._sin_phi;
+    let v5 = cos0[0] * inp._sin_phi;
+    Axes {
+        ex_t: cos0[0],
+        ex_n: v0,
+        ex_b: 0.0,
+        ey_t: v1,
+        ey_n: v2,
+        ey_b: v3,
+        ez_t: v4,
+        ez_n: v5,
+        ez_b: inp._cos_phi,
+    }
+}
 /// Outputs of [`metric`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[allow(non_snake_case)]
@@ -1111,4 +1163,59 @@ pub mod powi {
         }
         if n < 0 { 1.0 / r } else { r }
     }
+}
+
+/// What the kernels read and what the model declares, as typed data: the runtime fills
+/// the inputs from [`interface::INPUTS`] and checks configs against the declarations.
+pub mod interface {
+    /// One input of the kernels.
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub enum Input {
+        /// Derivative `order` of the declared function `function` of s.
+        Jet { function: &'static str, order: u32 },
+        /// The arc length of the base curve (x(s), y(s)).
+        ArcLength,
+        /// A declared scalar.
+        Constant(&'static str),
+        /// The sine of a declared scalar, computed once per surface.
+        Sin(&'static str),
+        /// The cosine of a declared scalar, computed once per surface.
+        Cos(&'static str),
+    }
+    /// A scalar the model declares.
+    #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+    pub struct Constant {
+        pub name: &'static str,
+        /// Declared with `integer_parameter()`: a whole number.
+        pub integer: bool,
+    }
+    /// The inputs, in the order of `INPUT_FIELDS`.
+    pub const INPUTS: &[Input] = &[
+        Input::Constant("a"),
+        Input::Constant("r"),
+        Input::Constant("g"),
+        Input::Cos("phi"),
+        Input::Sin("phi"),
+    ];
+    /// The functions of s the model declares, in declaration order.
+    pub const FUNCTIONS: &[&str] = &[];
+    /// The scalars the model declares, in declaration order.
+    pub const CONSTANTS: &[Constant] = &[
+        Constant {
+            name: "a",
+            integer: false,
+        },
+        Constant {
+            name: "r",
+            integer: false,
+        },
+        Constant {
+            name: "phi",
+            integer: false,
+        },
+        Constant {
+            name: "g",
+            integer: false,
+        },
+    ];
 }

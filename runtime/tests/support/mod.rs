@@ -3,4 +3,5 @@
 // Each test binary uses part of the support code.
 #![allow(dead_code)]
 
+pub mod reads;
 pub mod torus;

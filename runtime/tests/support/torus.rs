@@ -1,7 +1,9 @@
 //! A hand-written torus kernel and its model config, for runtime tests that need a surface with
 //! a known metric: G11 = (R - r cos theta)^2, G12 = 0, G22 = r^2.
 
-use peristome_runtime::{Metric, ModelConfig, Normal, Position, SurfaceKernels, Tangents};
+use peristome_runtime::{
+    Input, Interface, Metric, ModelConfig, Normal, Position, SurfaceKernels, Tangents,
+};
 
 /// A hand-written torus kernel: the base curve is a circle of radius R = |(x, y)|, the tube
 /// radius is r0; no tilt, flare or rotation.
@@ -15,9 +17,42 @@ impl Torus {
     }
 }
 
+/// What the hand-written torus reads: r0, x and y at s. It declares the peristome's functions
+/// so that the peristome's configs fit it.
+pub static INTERFACE: Interface = Interface {
+    name: "hand-written torus",
+    inputs: &[
+        Input::Jet {
+            function: "r0",
+            order: 0,
+        },
+        Input::Jet {
+            function: "x",
+            order: 0,
+        },
+        Input::Jet {
+            function: "y",
+            order: 0,
+        },
+    ],
+    functions: &[
+        "x", "y", "h2", "r0", "f", "varphi", "Theta", "theta1", "theta2",
+    ],
+    constants: &[],
+};
+
 impl SurfaceKernels for Torus {
-    fn inputs(&self) -> &'static [&'static str] {
-        &["r0", "x", "y"]
+    fn interface(&self) -> &'static Interface {
+        &INTERFACE
+    }
+    fn axes(&self, jets: &[f64], s: f64, _theta: f64) -> [[f64; 3]; 3] {
+        // The circle (x, y) = R (sin s, -cos s) untilted: e_x = (x', -y', 0) / R.
+        let _ = jets;
+        [
+            [s.cos(), -s.sin(), 0.0],
+            [s.sin(), s.cos(), 0.0],
+            [0.0, 0.0, 1.0],
+        ]
     }
     fn position(&self, jets: &[f64], s: f64, theta: f64) -> Position {
         let (_, r, d) = Torus::parts(jets, theta);
