@@ -132,7 +132,7 @@ fn flaring_widens_the_rim_monotonically() {
     // W2/W1 against the flaring scale beta on every preset of a model that flares: never
     // decreasing.
     use peristome::loaded::Loaded;
-    use peristome_runtime::{measures, SurfaceKernels, FLARING};
+    use peristome_runtime::{measures, FLARING};
     for (name, path, text) in peristome::presets::ALL {
         let loaded = Loaded::from_text(text, path).unwrap();
         if !loaded.kernels().interface().declares_function(FLARING) {

@@ -169,3 +169,38 @@ fn hoisted_sines_and_cosines_of_constants_are_filled_once() {
         .to_string();
     assert!(e.contains("derivative 4 of `r0`"), "{e}");
 }
+
+#[test]
+fn a_scalar_declared_whole_takes_only_whole_numbers() {
+    static WHOLE: Interface = Interface {
+        name: "counting",
+        inputs: &[Input::Constant("n")],
+        functions: &["x", "y", "theta1", "theta2"],
+        constants: &[peristome_runtime::Constant {
+            name: "n",
+            integer: true,
+        }],
+    };
+    let base = "name = \"c\"\nmodel = \"counting\"\n[base_curve]\nkind = \"ellipse\"\na = 1.0\n\
+        b = 1.0\n[parameters]\ns = [0.0, 3.141592653589793]\ntheta1 = [-1.0, -1.0]\n\
+        theta2 = [1.0, 1.0]\n[constants]\n";
+    for (value, ok) in [("3", true), ("3.0", true), ("2.5", false)] {
+        let text = format!("{base}n = {value}\n");
+        let c = ModelConfig::parse(&text, "c.toml").unwrap();
+        let checked = peristome_runtime::check_against_model(&c, &text, "c.toml", &WHOLE);
+        match (checked, ok) {
+            (Ok(()), true) => {
+                let surface = Surface::new(c, "c.toml", &Reads(&WHOLE)).unwrap();
+                let mut v = [0.0];
+                surface.fill(0.0, &mut v);
+                assert_eq!(v[0], 3.0);
+            }
+            (Err(e), false) => {
+                let e = e.to_string();
+                assert!(e.starts_with("c.toml:12:5: constants.n:"), "{e}");
+                assert!(e.contains("whole number, got 2.5"), "{e}");
+            }
+            (got, _) => panic!("n = {value}: {got:?}"),
+        }
+    }
+}
