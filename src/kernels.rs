@@ -233,6 +233,7 @@ macro_rules! surface_kernels {
                     inputs: &INPUTS,
                     functions: generated_interface::FUNCTIONS,
                     constants: &CONSTANTS,
+                    idle_when_zero: generated_interface::IDLE_WHEN_ZERO,
                 };
                 &INTERFACE
             }

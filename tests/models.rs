@@ -308,3 +308,40 @@ fn capture_verify_and_probe_run_a_model_with_a_new_scalar_and_function() {
     assert!((ne - 0.8 * np).abs() < 1e-12, "{ne} against 0.8 x {np}");
     assert!((pe[2].as_f64().unwrap() - pp[2].as_f64().unwrap()).abs() < 1e-12);
 }
+
+#[test]
+fn an_input_the_generator_finds_idle_at_zero_changes_nothing_there() {
+    use peristome::kernels::Peristome;
+    use peristome_runtime::{Input, Lcg, SurfaceKernels};
+    let interface = Peristome.interface();
+    let lambda = interface
+        .inputs
+        .iter()
+        .position(|i| *i == Input::ArcLength)
+        .unwrap();
+    assert!(interface.idle_when_zero.contains(&(lambda, "eps")));
+    // The smooth example: lambda is filled with 0. With its true value every kernel gives the
+    // same bits.
+    let loaded = Loaded::from_text(EXAMPLE, "example.toml").unwrap();
+    let (surface, _) = loaded.surface().unwrap();
+    let mut rng = Lcg(7);
+    let (mut idle, mut real) = (vec![0.0; surface.len()], vec![0.0; surface.len()]);
+    for _ in 0..200 {
+        let s = surface.sn() * rng.next_f64();
+        let (t1, t2) = surface.edges(s);
+        let theta = t1 + (t2 - t1) * rng.next_f64();
+        surface.fill(s, &mut idle);
+        assert_eq!(idle[lambda], 0.0);
+        real.copy_from_slice(&idle);
+        real[lambda] = surface.arc_length.value(s);
+        assert!(s < 1e-3 || real[lambda] > 0.0);
+        let k = &Peristome;
+        assert_eq!(
+            k.accel(&idle, s, theta, 0.3, -0.2),
+            k.accel(&real, s, theta, 0.3, -0.2)
+        );
+        assert_eq!(k.position(&idle, s, theta), k.position(&real, s, theta));
+        assert_eq!(k.metric(&idle, s, theta), k.metric(&real, s, theta));
+        assert_eq!(k.normal(&idle, s, theta), k.normal(&real, s, theta));
+    }
+}

@@ -2,7 +2,9 @@
 //! script and by `peristome codegen`).
 
 use crate::emit::{emit, module_inputs, EmitError, Emitted, Kernel, Module};
-use crate::interface::{declarations, input_kinds, interface_tokens, InputKind, InterfaceError};
+use crate::interface::{
+    declarations, idle_when_zero, input_kinds, interface_tokens, InputKind, InterfaceError,
+};
 use crate::lower::{OpCount, Program};
 use crate::mechanics::{Surface, SurfaceError};
 use crate::model::{BindingKind, Model, Value};
@@ -65,7 +67,13 @@ pub fn surface_module(src: &str, file: &str) -> Result<Generated, GenerateError>
         }
     })?;
     let (functions, constants) = declarations(&model, surface.u);
-    let tokens = interface_tokens(&inputs, &functions, &constants);
+    let roots: Vec<_> = module
+        .kernels
+        .iter()
+        .flat_map(|k| k.outputs.iter().map(|(_, id)| *id))
+        .collect();
+    let idle = idle_when_zero(&mut model.graph, &roots, &fields, &inputs, &constants);
+    let tokens = interface_tokens(&inputs, &functions, &constants, &idle);
     let parsed = syn::parse_file(&tokens.to_string()).map_err(|e| GenerateError::Emit {
         file: file.to_string(),
         reason: EmitError::Unparsable(e.to_string()),

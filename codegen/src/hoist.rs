@@ -48,10 +48,8 @@ fn rewrite(
     memo: &mut HashMap<Id, Id>,
     hoisted: &mut Vec<(String, Func, String)>,
 ) -> Id {
-    if let Some(&done) = memo.get(&id) {
-        return done;
-    }
-    let new = if let Some((func, parameter)) = constant_call(g, id) {
+    let mut replace = |g: &mut Graph, id: Id| {
+        let (func, parameter) = constant_call(g, id)?;
         let name = hoisted_name(func, &parameter);
         let sym = match g.symbol_named(&format!("{}({parameter})", func.name())) {
             Some(sym) => sym,
@@ -64,10 +62,28 @@ fn rewrite(
                 })
             }
         };
-        g.sym(sym)
+        Some(g.sym(sym))
+    };
+    rewrite_with(g, id, memo, "hoisted", &mut replace)
+}
+
+/// `id` with every node for which `replace` gives a node replaced by it, bottom up and inside
+/// the values of defined symbols (which become new defined symbols named with `suffix`).
+pub(crate) fn rewrite_with(
+    g: &mut Graph,
+    id: Id,
+    memo: &mut HashMap<Id, Id>,
+    suffix: &str,
+    replace: &mut dyn FnMut(&mut Graph, Id) -> Option<Id>,
+) -> Id {
+    if let Some(&done) = memo.get(&id) {
+        return done;
+    }
+    let new = if let Some(new) = replace(g, id) {
+        new
     } else if let Some(sym) = g.as_sym(id).filter(|&sym| g.definition(sym).is_some()) {
-        // A defined symbol is emitted as its value: hoist inside that, into a new symbol (whose
-        // node comes after its value's, as evaluation in id order needs).
+        // A defined symbol is emitted as its value: rewrite inside that, into a new symbol
+        // (whose node comes after its value's, as evaluation in id order needs).
         let symbol = g.symbol(sym).clone();
         let SymbolKind::Defined {
             of,
@@ -77,17 +93,17 @@ fn rewrite(
         else {
             unreachable!("filtered on a definition");
         };
-        let new_value = rewrite(g, value, memo, hoisted);
+        let new_value = rewrite_with(g, value, memo, suffix, replace);
         if new_value == value {
             id
         } else {
             let new = g.add_symbol(Symbol {
-                name: format!("{} (hoisted)", symbol.name),
-                ident: format!("{}_hoisted", symbol.ident),
+                name: format!("{} ({suffix})", symbol.name),
+                ident: format!("{}_{suffix}", symbol.ident),
                 kind: SymbolKind::Defined {
                     of,
                     value: new_value,
-                    // Left as it was: kernels are not differentiated after hoisting, and a
+                    // Left as it was: kernels are not differentiated after rewriting, and a
                     // derivative may refer back to its own symbol.
                     derivative,
                 },
@@ -99,7 +115,7 @@ fn rewrite(
         let children: Vec<Id> = node
             .children()
             .iter()
-            .map(|&c| rewrite(g, c, memo, hoisted))
+            .map(|&c| rewrite_with(g, c, memo, suffix, replace))
             .collect();
         if children.as_slice() == node.children() {
             id

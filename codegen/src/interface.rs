@@ -7,6 +7,7 @@ use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 use crate::graph::Graph;
+use crate::hoist::rewrite_with;
 use crate::model::{BindingKind, Model, Value};
 use crate::node::{Func, SymId};
 use crate::symbol::SymbolKind;
@@ -122,6 +123,41 @@ fn base_curve_speed(g: &mut Graph, first: SymId) -> Option<crate::node::Id> {
     Some(g.pow(sum, half))
 }
 
+/// The inputs that no kernel reads once a scalar is zero, as (input index, scalar): for each
+/// arc-length input (the one costly to fill), each declared scalar `p` for which the outputs
+/// `roots` with `p = 0` substituted no longer contain it. The runtime then fills it with 0
+/// instead of looking it up (for the peristome: lambda, when the rib height eps is 0).
+pub fn idle_when_zero(
+    g: &mut Graph,
+    roots: &[crate::node::Id],
+    inputs: &[SymId],
+    kinds: &[InputKind],
+    constants: &[(String, bool)],
+) -> Vec<(usize, String)> {
+    let mut idle = Vec::new();
+    for (k, (&input, kind)) in inputs.iter().zip(kinds).enumerate() {
+        if *kind != InputKind::ArcLength {
+            continue;
+        }
+        for (name, _) in constants {
+            let Some(p) = g.symbol_named(name) else {
+                continue;
+            };
+            let zero = g.num(0.0);
+            let mut memo = std::collections::HashMap::new();
+            let mut replace = |g: &mut Graph, id| (g.as_sym(id) == Some(p)).then_some(zero);
+            let substituted: Vec<_> = roots
+                .iter()
+                .map(|&r| rewrite_with(g, r, &mut memo, "at_zero", &mut replace))
+                .collect();
+            if !g.free_symbols(&substituted).contains(&input) {
+                idle.push((k, name.clone()));
+            }
+        }
+    }
+    idle
+}
+
 /// The functions of `first` and the scalars (name, whole number or not) that the model's
 /// `let` statements declare, in file order.
 pub fn declarations(model: &Model, first: SymId) -> (Vec<String>, Vec<(String, bool)>) {
@@ -154,7 +190,12 @@ pub fn interface_tokens(
     kinds: &[InputKind],
     functions: &[String],
     constants: &[(String, bool)],
+    idle: &[(usize, String)],
 ) -> TokenStream {
+    let idle = idle.iter().map(|(k, p)| {
+        let k = Literal::usize_unsuffixed(*k);
+        quote!((#k, #p))
+    });
     let inputs = kinds.iter().map(|k| match k {
         InputKind::Jet { function, order } => {
             let order = Literal::u32_unsuffixed(*order);
@@ -203,6 +244,9 @@ pub fn interface_tokens(
 
             /// The scalars the model declares, in declaration order.
             pub const CONSTANTS: &[Constant] = &[#(#constants),*];
+
+            /// (input index, scalar): the input that no kernel reads while the scalar is 0.
+            pub const IDLE_WHEN_ZERO: &[(usize, &str)] = &[#(#idle),*];
         }
     }
 }

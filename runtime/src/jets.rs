@@ -4,7 +4,7 @@
 use crate::config::{ConfigError, ModelConfig, NamedSplines};
 use crate::curve::{ArcLength, BaseCurve};
 use crate::inputs::{constant_value, BASE_CURVE, FLARING};
-use crate::kernel::{Input, SurfaceKernels};
+use crate::kernel::{Input, Interface, SurfaceKernels};
 use crate::spline::interval;
 
 /// Where one input comes from.
@@ -33,8 +33,7 @@ pub struct Surface {
     pub curve: BaseCurve,
     pub splines: NamedSplines,
     pub arc_length: ArcLength,
-    model: &'static str,
-    inputs: &'static [Input],
+    interface: &'static Interface,
     plan: Vec<Source>,
     varying: Varying,
 }
@@ -59,15 +58,14 @@ impl Surface {
         let knots = &config.parameters.s;
         let arc_length = ArcLength::new(&curve, knots[0], knots[knots.len() - 1], ARC_CELLS);
         let interface = kernels.interface();
-        let plan = plan(&config, &splines, interface.name, interface.inputs)?;
+        let plan = plan(&config, &splines, interface)?;
         let varying = Varying::of(&plan, splines.len());
         Ok(Surface {
             config,
             curve,
             splines,
             arc_length,
-            model: interface.name,
-            inputs: interface.inputs,
+            interface,
             plan,
             varying,
         })
@@ -75,7 +73,7 @@ impl Surface {
 
     /// The name of the model the surface was prepared for.
     pub fn model(&self) -> &'static str {
-        self.model
+        self.interface.name
     }
 
     /// The distal end s1 (first knot).
@@ -98,7 +96,7 @@ impl Surface {
     pub fn without_ribs(&self) -> Surface {
         let mut smooth = self.clone();
         smooth.config.ribs = None;
-        smooth.plan = plan(&smooth.config, &smooth.splines, self.model, self.inputs)
+        smooth.plan = plan(&smooth.config, &smooth.splines, self.interface)
             .expect("the inputs were accepted before");
         smooth.varying = Varying::of(&smooth.plan, smooth.splines.len());
         smooth
@@ -157,9 +155,9 @@ impl Surface {
 fn plan(
     config: &ModelConfig,
     splines: &NamedSplines,
-    model: &str,
-    inputs: &[Input],
+    interface: &Interface,
 ) -> Result<Vec<Source>, UnknownInput> {
+    let model = interface.name;
     let unknown = |what: String| UnknownInput {
         model: model.to_string(),
         what,
@@ -167,9 +165,19 @@ fn plan(
     let constant = |name: &str| {
         constant_value(config, name).ok_or_else(|| unknown(format!("the scalar `{name}`")))
     };
-    inputs
+    // An input that no kernel reads while some scalar is 0 is filled with 0.
+    let idle = |slot: usize| {
+        interface
+            .idle_when_zero
+            .iter()
+            .any(|&(k, p)| k == slot && constant_value(config, p) == Some(0.0))
+    };
+    interface
+        .inputs
         .iter()
-        .map(|input| match *input {
+        .enumerate()
+        .map(|(slot, input)| match *input {
+            _ if idle(slot) => Ok(Source::Constant(0.0)),
             Input::Constant(name) => constant(name).map(Source::Constant),
             Input::Sin(name) => constant(name).map(|c| Source::Constant(c.sin())),
             Input::Cos(name) => constant(name).map(|c| Source::Constant(c.cos())),

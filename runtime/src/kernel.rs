@@ -70,6 +70,9 @@ pub struct Interface {
     pub functions: &'static [&'static str],
     /// The scalars, in declaration order.
     pub constants: &'static [Constant],
+    /// (index into `inputs`, scalar): an input that no kernel reads while the scalar is 0, so
+    /// that it need not be computed (the generator finds these by substituting 0).
+    pub idle_when_zero: &'static [(usize, &'static str)],
 }
 
 impl Interface {

@@ -48,7 +48,9 @@ pub use measures::{measures, width, Measures};
 pub use quintic::{Parity, QuinticSpline};
 pub use random::Lcg;
 pub use reflection::reflect;
-pub use seeding::{read_seeds_csv, seed_surface, Seed, SeedingError, DEFAULT_SEED_LIMIT};
+pub use seeding::{
+    read_seeds_csv, seed_surface, seed_surface_in, Seed, SeedingError, Valleys, DEFAULT_SEED_LIMIT,
+};
 pub use spline::{EndCondition, Spline, SplineError};
 pub use trajectory::{
     check_inputs, run_from, run_recorded, run_trajectory, Ending, Outcome, Settings, TooManyInputs,

@@ -1,8 +1,8 @@
 //! Seed points spread evenly over the surface (SI section 2A): along each cross-section theta
 //! advances by delta / sqrt(G22); the next cross-section is delta / sqrt(G11) further in s,
 //! measured at the last seed. Models with ribs (of any height, zero too) are seeded only in
-//! the valleys. Seeds can also be
-//! read from a CSV of (s, theta).
+//! the valleys of the rib profile ([`Valleys`]). Seeds can also be read from a CSV of
+//! (s, theta).
 
 use crate::jets::Surface;
 use crate::kernel::SurfaceKernels;
@@ -36,15 +36,60 @@ pub enum SeedingError {
     },
 }
 
+/// Which cross-sections of a ribbed surface are seeded: where the rib term
+/// eps cos(omega lambda)^m is smallest.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Valleys {
+    /// The true minima of cos(u)^m: u = (2n + 1) pi / 2 for even m, where it is 0, and
+    /// u = (2n + 1) pi for odd m, where it is -1 (m = 1 is the sinusoidal profile).
+    #[default]
+    True,
+    /// u = (2n + 1) pi / 2 for every m, as the reference prints it: for odd m these are the
+    /// profile's zeros, halfway up its flanks. For comparison with the reference only.
+    Reference,
+}
+
+impl Valleys {
+    /// How the outputs name the rule.
+    pub fn name(self) -> &'static str {
+        match self {
+            Valleys::True => "true",
+            Valleys::Reference => "reference",
+        }
+    }
+
+    /// The first valley and the spacing of the valleys in u = omega lambda, for sharpness `m`.
+    pub fn in_phase(self, m: u32) -> (f64, f64) {
+        use std::f64::consts::PI;
+        match self {
+            Valleys::True if m % 2 == 1 => (PI, 2.0 * PI),
+            Valleys::True | Valleys::Reference => (0.5 * PI, PI),
+        }
+    }
+}
+
 /// The most seeds a run may place unless the caller asks for more.
 pub const DEFAULT_SEED_LIMIT: usize = 2_000_000;
 
-/// Seeds the surface with spacing `delta` (at most `limit` seeds).
+/// Seeds the surface with spacing `delta` (at most `limit` seeds), a ribbed one in its true
+/// valleys.
 pub fn seed_surface(
     surface: &Surface,
     kernels: &dyn SurfaceKernels,
     delta: f64,
     limit: usize,
+) -> Result<Vec<Seed>, SeedingError> {
+    seed_surface_in(surface, kernels, delta, limit, Valleys::True)
+}
+
+/// Seeds the surface with spacing `delta` (at most `limit` seeds), a ribbed one in the
+/// valleys that `valleys` says.
+pub fn seed_surface_in(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    delta: f64,
+    limit: usize,
+    valleys: Valleys,
 ) -> Result<Vec<Seed>, SeedingError> {
     if !(delta > 0.0 && delta.is_finite()) {
         return Err(SeedingError::BadDelta(delta));
@@ -75,12 +120,12 @@ pub fn seed_surface(
         // A model with ribs, at zero height too: a study over the rib height then starts from
         // the same seeds as its other steps (SI 2A).
         Some(ribs) if ribs.wavenumber > 0.0 => {
-            // Valleys: omega lambda(s) = (2n + 1) pi / 2, with lambda(s1) = 0.
-            let half_period = std::f64::consts::PI / ribs.wavenumber;
-            let mut target = 0.5 * half_period;
+            // Valleys: omega lambda(s) at the rule's phases, with lambda(s1) = 0.
+            let (first, spacing) = valleys.in_phase(ribs.sharpness);
+            let (mut target, step) = (first / ribs.wavenumber, spacing / ribs.wavenumber);
             while let Some(s) = invert_arc_length(surface, target, s1, sn) {
                 cross_section(s, &mut seeds)?;
-                target += half_period;
+                target += step;
             }
         }
         _ => {

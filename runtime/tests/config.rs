@@ -54,6 +54,7 @@ fn reading(inputs: &'static [Input]) -> Reads {
             "x", "y", "h2", "r0", "f", "varphi", "Theta", "theta1", "theta2",
         ],
         constants: &[],
+        idle_when_zero: &[],
     })))
 }
 
@@ -180,6 +181,7 @@ fn a_scalar_declared_whole_takes_only_whole_numbers() {
             name: "n",
             integer: true,
         }],
+        idle_when_zero: &[],
     };
     let base = "name = \"c\"\nmodel = \"counting\"\n[base_curve]\nkind = \"ellipse\"\na = 1.0\n\
         b = 1.0\n[parameters]\ns = [0.0, 3.141592653589793]\ntheta1 = [-1.0, -1.0]\n\

@@ -1218,4 +1218,6 @@ pub mod interface {
             integer: false,
         },
     ];
+    /// (input index, scalar): the input that no kernel reads while the scalar is 0.
+    pub const IDLE_WHEN_ZERO: &[(usize, &str)] = &[];
 }

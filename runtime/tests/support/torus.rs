@@ -39,6 +39,7 @@ pub static INTERFACE: Interface = Interface {
         "x", "y", "h2", "r0", "f", "varphi", "Theta", "theta1", "theta2",
     ],
     constants: &[],
+    idle_when_zero: &[],
 };
 
 impl SurfaceKernels for Torus {
