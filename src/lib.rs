@@ -3,6 +3,7 @@
 //! The root crate joins the build-time generator (`peristome-codegen`, run by `build.rs`) and the
 //! runtime (`peristome-runtime`): it includes the kernels generated from `models/*.model`.
 
+pub mod atomic;
 pub mod energy;
 pub mod generated;
 pub mod kernels;
@@ -12,4 +13,5 @@ pub mod models;
 pub mod plot;
 pub mod presets;
 pub mod prey;
+pub mod study;
 pub mod verify;

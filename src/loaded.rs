@@ -83,13 +83,24 @@ impl Loaded {
 
     /// The surface of `config` (this config changed, as by a sweep step) for this model.
     pub fn surface_of(&self, config: ModelConfig) -> anyhow::Result<(Surface, Settings)> {
+        self.surface_like(config, None)
+    }
+
+    /// The surface of `config` for this model, reusing what `previous` (a surface of the
+    /// same model) shares with it: see [`Surface::reusing`].
+    pub fn surface_like(
+        &self,
+        config: ModelConfig,
+        previous: Option<&Surface>,
+    ) -> anyhow::Result<(Surface, Settings)> {
         let settings = Settings::from_dynamics(&config.dynamics);
-        let surface = Surface::new(config, &self.file, self.kernels()).with_context(|| {
-            format!(
-                "cannot use {} with the model `{}`",
-                self.file, self.model.name
-            )
-        })?;
+        let surface =
+            Surface::reusing(config, &self.file, self.kernels(), previous).with_context(|| {
+                format!(
+                    "cannot use {} with the model `{}`",
+                    self.file, self.model.name
+                )
+            })?;
         check_metric(&surface, self.kernels()).with_context(|| self.file.clone())?;
         Ok((surface, settings))
     }

@@ -193,12 +193,20 @@ fn the_ribs_study_covers_three_families_and_draws_them() {
     assert_eq!(steps.len(), 3 * 2);
     // At eps = 0 the three families are the same smooth surface; ribs add area.
     let area = |s: &serde_json::Value| s["row"]["surface_area"].as_f64().unwrap();
-    // Every step, eps = 0 included, starts from the same valley seeds (SI 2A).
+    // Every step, eps = 0 included, is seeded in the same valleys (SI 2A). For even m the
+    // profile cos^m is 0 there, so the valley cross-sections are the smooth ones and the seeds
+    // are the same; for m = 1 the valleys are eps deep (cos = -1), the cross-sections shorter,
+    // and the seeds along them fewer.
     let seeds = |s: &serde_json::Value| s["row"]["seeds"].as_u64().unwrap();
     for family in steps.chunks(2) {
         assert!((area(&family[0]) - area(&steps[0])).abs() < 1e-9);
         assert!(area(&family[1]) > area(&family[0]));
-        assert_eq!(seeds(&family[0]), seeds(&family[1]));
+        if family[0]["sharpness"].as_u64().unwrap() % 2 == 0 {
+            assert_eq!(seeds(&family[0]), seeds(&family[1]));
+        } else {
+            assert!(seeds(&family[1]) <= seeds(&family[0]));
+            assert!(seeds(&family[1]) * 10 >= seeds(&family[0]) * 9);
+        }
     }
     let csv = std::fs::read_to_string(dir.join("ribs.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1 + 6);

@@ -52,3 +52,38 @@ fn measures_of_the_example_bound_every_width() {
     assert!((m.length - 3.0).abs() < 1e-14);
     assert!(m.flaring > 1.0 && m.tilt == 0.5);
 }
+
+#[test]
+fn ribbed_surfaces_are_seeded_where_the_rib_profile_is_lowest() {
+    use peristome_runtime::{seed_surface_in, Valleys};
+    let (file, text) = peristome::presets::DEFAULT;
+    for (m, valleys, lowest) in [
+        (1, Valleys::True, -1.0),
+        (4, Valleys::True, 0.0),
+        (40, Valleys::True, 0.0),
+        (1, Valleys::Reference, 0.0),
+    ] {
+        let ribbed =
+            format!("{text}\n[ribs]\nheight = 0.004\nwavenumber = 30.0\nsharpness = {m}\n");
+        let config = ModelConfig::parse(&ribbed, file).unwrap();
+        let surface = Surface::new(config, file, &Peristome).unwrap();
+        let seeds = seed_surface_in(&surface, &Peristome, 0.1, 1_000_000, valleys).unwrap();
+        let mut sections: Vec<f64> = seeds.iter().map(|s| s.s).collect();
+        sections.dedup();
+        assert!(
+            sections.len() > 10,
+            "m = {m}: {} cross-sections",
+            sections.len()
+        );
+        for s in sections {
+            // The rib term's factor cos(omega lambda)^m at the seeded cross-section, lowest
+            // there: -1 for odd m, 0 for even m (the reference's rule puts odd m at 0).
+            let c = (30.0 * surface.arc_length.value(s)).cos();
+            let profile = c.powi(m);
+            assert!(
+                (profile - lowest).abs() < 1e-6,
+                "m = {m}, {valleys:?}: cos^m = {profile} at s = {s}"
+            );
+        }
+    }
+}

@@ -53,10 +53,36 @@ impl Surface {
         file: &str,
         kernels: &dyn SurfaceKernels,
     ) -> Result<Surface, SurfaceSetupError> {
-        let splines = config.splines(file)?;
-        let curve = config.base_curve(file)?;
+        Surface::reusing(config, file, kernels, None)
+    }
+
+    /// Prepares `config` for `kernels` like [`Surface::new`], taking from `previous` what is
+    /// the same: its splines when the `[parameters]` tables are, its base curve and arc-length
+    /// table when the base curve and the knots are (a flaring sweep changes neither).
+    pub fn reusing(
+        config: ModelConfig,
+        file: &str,
+        kernels: &dyn SurfaceKernels,
+        previous: Option<&Surface>,
+    ) -> Result<Surface, SurfaceSetupError> {
+        let same_tables = previous.filter(|p| p.config.parameters == config.parameters);
+        let splines = match same_tables {
+            Some(p) => p.splines.clone(),
+            None => config.splines(file)?,
+        };
         let knots = &config.parameters.s;
-        let arc_length = ArcLength::new(&curve, knots[0], knots[knots.len() - 1], ARC_CELLS);
+        let same_curve = previous.filter(|p| {
+            p.config.base_curve == config.base_curve && p.config.parameters.s == *knots
+        });
+        let (curve, arc_length) = match same_curve {
+            Some(p) => (p.curve.clone(), p.arc_length.clone()),
+            None => {
+                let curve = config.base_curve(file)?;
+                let arc_length =
+                    ArcLength::new(&curve, knots[0], knots[knots.len() - 1], ARC_CELLS);
+                (curve, arc_length)
+            }
+        };
         let interface = kernels.interface();
         let plan = plan(&config, &splines, interface)?;
         let varying = Varying::of(&plan, splines.len());

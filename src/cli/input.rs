@@ -2,15 +2,13 @@
 //! model it selects, progress bars, runs that stop at Ctrl-C, and writing an output whole or not
 //! at all.
 
-use std::io::{IsTerminal, Write};
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 use anyhow::Context;
 use indicatif::{ProgressBar, ProgressStyle};
-use peristome_runtime::{
-    run_trajectories_with, Seed, Settings, Surface, SurfaceKernels, Trajectory,
-};
+use peristome::study::control::{Stopped, Watch};
 
 pub use peristome::loaded::Loaded;
 
@@ -42,26 +40,40 @@ pub fn interrupted() -> bool {
     INTERRUPTED.load(Ordering::SeqCst)
 }
 
-/// Runs a trajectory from every seed in parallel, ticking `bar`. At Ctrl-C no further
-/// trajectory starts, and the run fails once those under way have finished.
-pub fn run_trajectories_interruptibly(
-    surface: &Surface,
-    kernels: &dyn SurfaceKernels,
-    seeds: &[Seed],
-    settings: &Settings,
-    bar: &ProgressBar,
-) -> anyhow::Result<Vec<Trajectory>> {
-    let runs = run_trajectories_with(
-        surface,
-        kernels,
-        seeds,
-        settings,
-        &|| bar.inc(1),
-        &interrupted,
-    )?;
-    bar.finish_and_clear();
-    anyhow::ensure!(!interrupted(), "interrupted by Ctrl-C: nothing written");
-    Ok(runs)
+/// A progress bar on stderr (hidden when stderr is not a terminal or `quiet` is set) that a
+/// study ticks and that stops it at Ctrl-C.
+pub struct Bar(ProgressBar);
+
+impl Bar {
+    pub fn new(what: &str, quiet: bool) -> Bar {
+        Bar(progress(0, what, quiet))
+    }
+
+    /// Removes the bar from the terminal.
+    pub fn finish(&self) {
+        self.0.finish_and_clear();
+    }
+}
+
+impl Watch for Bar {
+    fn more(&self, n: u64) {
+        self.0.inc_length(n);
+    }
+    fn tick(&self) {
+        self.0.inc(1);
+    }
+    fn stop(&self) -> bool {
+        interrupted()
+    }
+}
+
+/// The error of a study, with a study stopped by Ctrl-C said as such.
+pub fn stopped_by_user(e: anyhow::Error) -> anyhow::Error {
+    if e.is::<Stopped>() {
+        anyhow::anyhow!("interrupted by Ctrl-C: nothing written")
+    } else {
+        e
+    }
 }
 
 /// A progress bar on stderr, hidden when stderr is not a terminal or `quiet` is set.
@@ -85,18 +97,4 @@ pub fn out_dir(dir: &Path) -> anyhow::Result<PathBuf> {
     Ok(dir.to_path_buf())
 }
 
-/// Writes `bytes` to a temporary file beside `path`, syncs it and renames it over `path`, so a
-/// reader sees the old file or the whole new one.
-pub fn write_atomically(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
-    let name = path
-        .file_name()
-        .with_context(|| format!("{} is not a file path", path.display()))?;
-    let temporary = path.with_file_name(format!(".{}.partial", name.to_string_lossy()));
-    let mut file = std::fs::File::create(&temporary)
-        .with_context(|| format!("cannot create {}", temporary.display()))?;
-    file.write_all(bytes)
-        .and_then(|()| file.sync_all())
-        .with_context(|| format!("cannot write {}", temporary.display()))?;
-    std::fs::rename(&temporary, path)
-        .with_context(|| format!("cannot move {} to {}", temporary.display(), path.display()))
-}
+pub use peristome::atomic::write_atomically;

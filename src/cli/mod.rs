@@ -8,6 +8,7 @@ mod energy;
 mod input;
 mod merge;
 mod models;
+mod options;
 mod prey;
 mod probe;
 mod reproduce;

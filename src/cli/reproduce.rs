@@ -9,17 +9,19 @@ use std::time::Instant;
 
 use peristome::energy::{Shape, BETAS, GAINS};
 use peristome::prey::{gain, rho_star, Prey};
+use peristome::study::energy::{energetics, Verdict};
+use peristome::study::prey::{prey_report, write_figures};
+use peristome::study::ribs::{ribs_study, RibsPlan, Step, FAMILIES};
+use peristome::study::sweep::{sweep, values, Param, Row, Spec, StoppedAfter, CHECKPOINT};
 
-use super::energy::Verdict;
-use super::input::{load, out_dir, write_atomically};
-use super::ribs::{Step, FAMILIES};
-use super::sweep::{Param, Row};
-use super::{energy, prey, ribs, sweep};
+use super::input::{out_dir, stopped_by_user, write_atomically, Bar};
+use super::options::{ConfigArg, SeedArgs};
+use super::{energy, prey, ribs};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Model config (TOML) or a preset name; default: the embedded presets/example.toml.
-    pub config: Option<PathBuf>,
+    #[command(flatten)]
+    pub config: ConfigArg,
     /// The folder for the figures, their data and index.md / index.html.
     #[arg(long, default_value = "figures")]
     pub out: PathBuf,
@@ -38,9 +40,8 @@ pub struct Args {
     /// Rib wavenumber (per unit arc length of the base curve).
     #[arg(long, default_value_t = 40.0)]
     pub wavenumber: f64,
-    /// Seed spacing of every capture.
-    #[arg(long, default_value_t = 0.05)]
-    pub delta: f64,
+    #[command(flatten)]
+    pub seeding: SeedArgs,
     /// Friction coefficient for the stable fraction; default: the config's `friction`.
     #[arg(long)]
     pub mu: Option<f64>,
@@ -69,7 +70,7 @@ fn check(args: &Args) -> anyhow::Result<()> {
         ("--flaring-to", args.flaring_to),
         ("--ribs-to", args.ribs_to),
         ("--wavenumber", args.wavenumber),
-        ("--delta", args.delta),
+        ("--delta", args.seeding.delta),
     ] {
         anyhow::ensure!(
             value > 0.0 && value.is_finite(),
@@ -95,7 +96,7 @@ struct Figure {
 
 pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     check(args)?;
-    let loaded = load(args.config.as_deref())?;
+    let loaded = args.config.load()?;
     let dir = out_dir(&args.out)?;
     // An index from an earlier run must not stand beside the data of this one if it fails.
     for page in ["index.md", "index.html"] {
@@ -115,35 +116,37 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
 
     let started = Instant::now();
     println!("== flaring study ==");
-    let flaring_dir = dir.join("flaring");
-    let checkpoint = flaring_dir.join(sweep::CHECKPOINT);
+    let flaring_dir = out_dir(&dir.join("flaring"))?;
+    let checkpoint = flaring_dir.join(CHECKPOINT);
     if args.fresh && checkpoint.exists() {
         std::fs::remove_file(&checkpoint)?;
     }
-    let rows = sweep::run(
-        &sweep::Args {
-            config: args.config.clone(),
-            param: Param::Flaring,
-            from: 0.0,
-            to: args.flaring_to,
-            steps: args.flaring_steps,
-            delta: args.delta,
-            mu: args.mu,
-            // Rib settings do not enter a flaring study (the energy command uses the same).
-            wavenumber: 0.0,
-            sharpness: 1,
-            out: Some(flaring_dir.clone()),
-            json: false,
-            // A run cut short left its finished steps here: continue from them.
-            resume: checkpoint.exists(),
-        },
-        quiet,
+    let spec = Spec {
+        param: Param::Flaring,
+        delta: args.seeding.delta,
+        valleys: args.seeding.valleys(),
+        mu: args.mu,
+        // Rib settings do not enter a flaring study (the energy command uses the same).
+        wavenumber: 0.0,
+        sharpness: 1,
+    };
+    let flaring_values = values(0.0, args.flaring_to, args.flaring_steps);
+    let bar = Bar::new("flaring study", quiet);
+    // A run cut short left its finished steps in the checkpoint: continue from them.
+    let resume = checkpoint.exists();
+    let rows = sweep(
+        &loaded,
+        &spec,
+        &flaring_values,
+        Some(&checkpoint),
+        resume,
+        &bar,
     )
     .map_err(|e| {
-        if super::input::interrupted() {
+        if e.is::<StoppedAfter>() {
             anyhow::anyhow!(
-                "interrupted; the finished flaring steps are kept in {}: run the same command \
-                 again to continue from them",
+                "interrupted; the finished flaring steps are kept in {}: run the same \
+                     command again to continue from them",
                 checkpoint.display()
             )
         } else if checkpoint.exists() {
@@ -154,52 +157,43 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
             e
         }
     })?;
+    bar.finish();
+    peristome::study::sweep::write_files(&flaring_dir, Param::Flaring, &rows)?;
+    super::sweep::print_table(&loaded.file, Param::Flaring, &flaring_values, &rows);
     figures.push(flaring_figure(&rows, args));
     timings.push(("flaring study", started.elapsed().as_secs_f64()));
 
     let started = Instant::now();
     println!("\n== energetics of flaring ==");
-    let verdicts = energy::run(
-        &energy::Args {
-            config: None,
-            sweep: Some(flaring_dir),
-            to: args.flaring_to,
-            steps: args.flaring_steps,
-            delta: args.delta,
-            out: Some(dir.join("energy")),
-            json: false,
-        },
-        quiet,
-    )?;
+    let curves = energetics(&rows)?;
+    peristome::study::energy::write_files(&out_dir(&dir.join("energy"))?, &rows, &curves)?;
+    let verdicts: Vec<Verdict> = curves.into_iter().map(|c| c.verdict).collect();
+    energy::print_verdicts(&rows, &verdicts, started.elapsed().as_secs_f64());
     figures.push(energy_figure(&verdicts, &rows));
     timings.push(("energetics", started.elapsed().as_secs_f64()));
 
     let started = Instant::now();
     println!("\n== ribs and teeth ==");
-    let steps = ribs::run(
-        &ribs::Args {
-            config: args.config.clone(),
-            to: args.ribs_to,
-            steps: args.ribs_steps,
-            wavenumber: args.wavenumber,
-            delta: args.delta,
-            out: Some(dir.join("ribs")),
-            json: false,
-        },
-        quiet,
-    )?;
+    let plan = RibsPlan {
+        to: args.ribs_to,
+        steps: args.ribs_steps,
+        wavenumber: args.wavenumber,
+        delta: args.seeding.delta,
+        valleys: args.seeding.valleys(),
+    };
+    let bar = Bar::new("ribs study", quiet);
+    let steps = ribs_study(&loaded, &plan, &bar).map_err(stopped_by_user)?;
+    bar.finish();
+    peristome::study::ribs::write_files(&out_dir(&dir.join("ribs"))?, &steps)?;
+    ribs::print_steps(&loaded.file, &plan, &steps);
     figures.push(ribs_figure(&steps, args));
     timings.push(("ribs and teeth", started.elapsed().as_secs_f64()));
 
     let started = Instant::now();
     println!("\n== finite-sized prey ==");
-    prey::run(&prey::Args {
-        alpha: FRAC_PI_4,
-        rho: None,
-        mu: args.prey_mu,
-        out: Some(dir.join("prey")),
-        json: false,
-    })?;
+    let mut report = prey_report(FRAC_PI_4, None, args.prey_mu)?;
+    report.files = write_figures(&out_dir(&dir.join("prey"))?)?;
+    prey::print_report(&report);
     figures.extend(prey_figures()?);
     timings.push(("finite-sized prey", started.elapsed().as_secs_f64()));
 
@@ -252,7 +246,7 @@ fn flaring_figure(rows: &[Row], args: &Args) -> Figure {
              retained {:.2}% -> {:.2}%. Stable at rest (mu = {}): {:.2}% -> {:.2}% of the area.",
             args.flaring_to,
             rows.len(),
-            args.delta,
+            args.seeding.delta,
             a.flaring_w2_w1,
             b.flaring_w2_w1,
             a.area,

@@ -10,7 +10,9 @@ use peristome_runtime::{
 use rayon::prelude::*;
 use serde::Serialize;
 
-use super::input::{load, out_dir, progress, run_trajectories_interruptibly, write_atomically};
+use peristome::study::control::run_trajectories;
+
+use super::input::{load, out_dir, stopped_by_user, write_atomically, Bar};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -75,8 +77,10 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
             .par_iter()
             .map(|&(s, theta)| Seed { s, theta })
             .collect();
-        let bar = progress(seeds.len() as u64, "trajectories", quiet);
-        let runs = run_trajectories_interruptibly(&surface, kernels, &seeds, &settings, &bar)?;
+        let bar = Bar::new("trajectories", quiet);
+        let runs = run_trajectories(&surface, kernels, &seeds, &settings, &bar)
+            .map_err(stopped_by_user)?;
+        bar.finish();
         let codes: Vec<f64> = runs.iter().map(|t| outcome_code(t.outcome())).collect();
         mesh.add_half_field("outcome", &codes);
     }

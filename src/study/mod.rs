@@ -1,0 +1,12 @@
+//! The study library: every computation a command offers, as a function with a typed result,
+//! for any front end (the CLI, a notebook, an optimiser running captures in a loop). Nothing
+//! here parses arguments or prints; the writers put a study's files in a folder, each whole or
+//! not at all.
+
+pub mod capture;
+pub mod control;
+pub mod energy;
+pub mod merge;
+pub mod prey;
+pub mod ribs;
+pub mod sweep;

@@ -1,0 +1,178 @@
+//! The finite-sized prey (SI section 3) for one prey and friction, with the direct equilibrium
+//! solve beside the closed forms, and the data and figures of the reference's Fig. S7 layout:
+//! theta_c against mu, the efficiency f(alpha, rho) with the optimal path, and the gain
+//! G(alpha).
+
+use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
+use std::path::{Path, PathBuf};
+
+use anyhow::Context;
+use serde::Serialize;
+
+use crate::atomic::write_atomically;
+use crate::plot::{line_plot, value_map_with_path, Labels};
+use crate::prey::{gain, rho_star, theta_c_direct, Prey};
+
+/// Everything known of one prey at one friction coefficient.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct PreyReport {
+    pub alpha: f64,
+    pub rho: f64,
+    pub mu: f64,
+    pub efficiency_f: f64,
+    pub theta_c: f64,
+    pub theta_c_direct: f64,
+    pub regime: &'static str,
+    pub theta_c_small_mu: f64,
+    pub theta_c_as_printed_eq23: f64,
+    pub mu_c: f64,
+    pub mu_wedge: f64,
+    pub rho_star: f64,
+    pub gain: f64,
+    /// The figures written with the report, if any.
+    pub files: Vec<String>,
+}
+
+/// The prey of half-angle `alpha` and leg length `rho` (default: the optimal size rho*) at
+/// friction `mu`.
+pub fn prey_report(alpha: f64, rho: Option<f64>, mu: f64) -> anyhow::Result<PreyReport> {
+    anyhow::ensure!(
+        mu.is_finite() && mu >= 0.0,
+        "the friction coefficient must be a non-negative number, got {mu}"
+    );
+    let rho = rho.unwrap_or_else(|| rho_star(alpha));
+    let prey = Prey::new(alpha, rho)?;
+    let regime = if mu >= prey.mu_wedge() {
+        "wedged (holds at every inclination)"
+    } else if mu > prey.mu_c() {
+        "tumbles at theta = alpha"
+    } else {
+        "slips"
+    };
+    Ok(PreyReport {
+        alpha,
+        rho,
+        mu,
+        efficiency_f: prey.efficiency(),
+        theta_c: prey.theta_c(mu),
+        theta_c_direct: theta_c_direct(&prey, mu),
+        regime,
+        theta_c_small_mu: prey.theta_c_small_mu(mu),
+        theta_c_as_printed_eq23: prey.theta_c_as_printed(mu),
+        mu_c: prey.mu_c(),
+        mu_wedge: prey.mu_wedge(),
+        rho_star: rho_star(alpha),
+        gain: gain(alpha),
+        files: Vec::new(),
+    })
+}
+
+/// A table of numbers as CSV text, with the header `columns`.
+fn table<const N: usize>(columns: [&str; N], rows: &[[f64; N]]) -> anyhow::Result<Vec<u8>> {
+    let mut out = csv::Writer::from_writer(Vec::new());
+    out.write_record(columns)?;
+    for row in rows {
+        out.serialize(row.as_slice())?;
+    }
+    out.into_inner().context("a prey table")
+}
+
+/// The three panels of the reference's Fig. S7 in `dir`, each with its data as CSV; returns
+/// the figures' paths.
+pub fn write_figures(dir: &Path) -> anyhow::Result<Vec<String>> {
+    let mut files = Vec::new();
+    let mut keep = |paths: [PathBuf; 2]| files.extend(paths.map(|p| p.display().to_string()));
+    // (a) theta_c against mu at alpha = pi/4, rho = rho*.
+    let prey = Prey::new(FRAC_PI_4, rho_star(FRAC_PI_4))?;
+    let curve: Vec<(f64, f64)> = (0..=400)
+        .map(|i| {
+            let mu = 3.0 * i as f64 / 400.0;
+            (mu, prey.theta_c(mu))
+        })
+        .collect();
+    let point_mass: Vec<(f64, f64)> = curve
+        .iter()
+        .map(|(mu, _)| (*mu, mu.atan().min(FRAC_PI_2)))
+        .collect();
+    let rows: Vec<[f64; 3]> = curve
+        .iter()
+        .zip(&point_mass)
+        .map(|((mu, t), (_, p))| [*mu, *t, *p])
+        .collect();
+    write_atomically(
+        &dir.join("prey-theta-c.csv"),
+        &table(["mu", "theta_c", "theta_c_point_mass"], &rows)?,
+    )?;
+    let title = format!(
+        "theta_c against mu (alpha = pi/4, rho = rho* = {:.4}); mu_c = {:.3}",
+        prey.rho,
+        prey.mu_c()
+    );
+    keep(line_plot(
+        &dir.join("prey-theta-c"),
+        &Labels {
+            title: &title,
+            x: "friction coefficient mu",
+            y: "critical inclination theta_c (rad)",
+        },
+        &[
+            ("prey at rho*", curve),
+            ("point mass: tan(theta_c) = mu", point_mass),
+        ],
+    )?);
+    // (b) f(alpha, rho) over the domain rho tan(alpha) <= 1, with the path rho*(alpha).
+    let mut grid = Vec::new();
+    for i in 1..80 {
+        let alpha = FRAC_PI_2 * i as f64 / 80.0;
+        for j in 1..=60 {
+            let rho = (1.0 / alpha.tan()).min(2.0) * j as f64 / 60.0;
+            let f = Prey::new(alpha, rho)?.efficiency();
+            grid.push((alpha, rho, f));
+        }
+    }
+    let rows: Vec<[f64; 3]> = grid.iter().map(|&(a, r, f)| [a, r, f]).collect();
+    write_atomically(
+        &dir.join("prey-efficiency.csv"),
+        &table(["alpha", "rho", "f"], &rows)?,
+    )?;
+    let path: Vec<(f64, f64)> = (1..80)
+        .map(|i| FRAC_PI_2 * i as f64 / 80.0)
+        .map(|alpha| (alpha, rho_star(alpha)))
+        .filter(|(_, r)| *r <= 2.0)
+        .collect();
+    let top = grid.iter().map(|g| g.2).fold(0.0, f64::max);
+    keep(value_map_with_path(
+        &dir.join("prey-efficiency"),
+        &Labels {
+            title: "efficiency f(alpha, rho); larger f, less stable prey",
+            x: "alpha (rad)",
+            y: "rho (peristome radii)",
+        },
+        "f",
+        &grid,
+        (0.0, top),
+        ("optimal size rho*(alpha)", &path),
+    )?);
+    // (c) G(alpha).
+    let g: Vec<(f64, f64)> = (0..=200)
+        .map(|i| {
+            let alpha = FRAC_PI_2 * i as f64 / 200.0;
+            (alpha, gain(alpha))
+        })
+        .collect();
+    let rows: Vec<[f64; 2]> = g.iter().map(|&(a, v)| [a, v]).collect();
+    write_atomically(
+        &dir.join("prey-gain.csv"),
+        &table(["alpha", "gain"], &rows)?,
+    )?;
+    keep(line_plot(
+        &dir.join("prey-gain"),
+        &Labels {
+            title: "relative gain G(alpha) = (1 - sin alpha) / (1 + sin alpha), mu << 1",
+            x: "alpha (rad)",
+            y: "G",
+        },
+        &[("G(alpha)", g)],
+    )?);
+    Ok(files)
+}

@@ -1,0 +1,428 @@
+//! Sweeps: the study loop behind the reference's figures. One parameter (the flaring scale
+//! beta, the rib height eps, or the friction coefficient mu) takes a list of values; each step
+//! gives the measures, A, A_in, the capture fractions and the stable fraction. With a
+//! checkpoint file every finished step is kept on disk, so a killed sweep resumes to the same
+//! result.
+
+use std::path::Path;
+
+use anyhow::Context;
+use peristome_runtime::{
+    area, area_converged, measures, seed_surface_in, stable_area, summarise, Capture, Outcome,
+    Ribs, Surface, Valleys, AREA_MAX_PANELS, AREA_PANELS, DEFAULT_SEED_LIMIT,
+};
+use serde::{Deserialize, Serialize};
+
+use super::control::{run_trajectories, Stopped, Watch};
+use crate::atomic::write_atomically;
+use crate::loaded::Loaded;
+use crate::plot::{line_plot, Labels};
+
+/// The parameter a sweep steps.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Param {
+    /// The flaring scale beta (f -> beta f).
+    Flaring,
+    /// The rib height eps (seeds in the valleys).
+    Ribs,
+    /// The dry-friction coefficient mu (stability only; the dynamics are frictionless).
+    Mu,
+}
+
+impl Param {
+    /// The parameter in words, for tables and plots.
+    pub fn describe(self) -> &'static str {
+        match self {
+            Param::Flaring => "flaring scale beta",
+            Param::Ribs => "rib height eps",
+            Param::Mu => "friction coefficient mu",
+        }
+    }
+}
+
+/// What every step of a sweep shares.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Spec {
+    pub param: Param,
+    /// Seed spacing, and the valley rule on ribbed surfaces.
+    pub delta: f64,
+    pub valleys: Valleys,
+    /// Friction coefficient of the stable fraction; `None`: the config's.
+    pub mu: Option<f64>,
+    /// The ribs' wavenumber and sharpness when the config has no `[ribs]` (rib sweeps).
+    pub wavenumber: f64,
+    pub sharpness: u32,
+}
+
+/// One step of a sweep.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Row {
+    pub value: f64,
+    pub flaring_w2_w1: f64,
+    pub relative_width_w2_l: f64,
+    /// A of the smooth surface (the area A_in is measured on), and A_in.
+    pub area: f64,
+    pub area_in: f64,
+    /// The area of the surface itself, ribs included.
+    pub surface_area: f64,
+    pub seeds: usize,
+    pub percent_in: f64,
+    pub percent_out: f64,
+    pub percent_retained: f64,
+    pub percent_failed: f64,
+    pub mu: f64,
+    pub stable_fraction: f64,
+}
+
+/// `steps` values from `from` to `to`, both included (`from` alone for one step).
+pub fn values(from: f64, to: f64, steps: usize) -> Vec<f64> {
+    (0..steps)
+        .map(|i| {
+            if steps == 1 {
+                from
+            } else {
+                from + (to - from) * i as f64 / (steps - 1) as f64
+            }
+        })
+        .collect()
+}
+
+/// What a step keeps for the next: the surface it prepared (whose splines and arc-length
+/// table the next step reuses when they have not changed) and, for a mu sweep, the capture
+/// (friction does not enter the dynamics).
+#[derive(Default)]
+pub struct Carry {
+    surface: Option<Surface>,
+    capture: Option<Capture>,
+}
+
+/// One step of a sweep: the config with `value` set, its measures, capture and stability.
+pub fn step(
+    loaded: &Loaded,
+    spec: &Spec,
+    value: f64,
+    carry: &mut Carry,
+    watch: &dyn Watch,
+) -> anyhow::Result<Row> {
+    let kernels = loaded.kernels();
+    let mut config = loaded.config.clone();
+    let mut mu = spec.mu.unwrap_or(config.dynamics.friction);
+    match spec.param {
+        Param::Flaring => config.flaring.scale = value,
+        Param::Ribs => {
+            anyhow::ensure!(
+                kernels.interface().has_ribs(),
+                "the model `{}` has no ribs to sweep",
+                loaded.model.name
+            );
+            anyhow::ensure!(
+                value >= 0.0,
+                "rib heights must be non-negative, got {value}"
+            );
+            let (wavenumber, sharpness) = config
+                .ribs
+                .as_ref()
+                .map_or((spec.wavenumber, spec.sharpness), |r| {
+                    (r.wavenumber, r.sharpness)
+                });
+            config.ribs = Some(Ribs {
+                height: value,
+                wavenumber,
+                sharpness,
+            });
+        }
+        Param::Mu => {
+            anyhow::ensure!(value >= 0.0, "mu must be non-negative, got {value}");
+            mu = value;
+        }
+    }
+    let (surface, settings) = loaded
+        .surface_like(config, carry.surface.as_ref())
+        .map_err(|e| anyhow::anyhow!("{} at {value}: {e:#}", loaded.file))?;
+    let m = measures(&surface, kernels, 129);
+    let capture = match (carry.capture.take(), spec.param) {
+        (Some(c), Param::Mu) => c,
+        _ => {
+            let seeds = seed_surface_in(
+                &surface,
+                kernels,
+                spec.delta,
+                DEFAULT_SEED_LIMIT,
+                spec.valleys,
+            )?;
+            // The caller's stop request ends a step too, not only the loop between steps.
+            let runs = run_trajectories(&surface, kernels, &seeds, &settings, &StopOnly(watch))?;
+            summarise(&surface, kernels, runs)
+        }
+    };
+    // The stable share of the surface itself (ribbed if it has ribs), at equal panels.
+    let stable = stable_area(&surface, kernels, mu, AREA_PANELS);
+    let whole = area(&surface, kernels, AREA_PANELS);
+    let surface_area = area_converged(&surface, kernels, 1e-7, AREA_MAX_PANELS);
+    let counts = capture.counts;
+    let row = Row {
+        value,
+        flaring_w2_w1: m.flaring,
+        relative_width_w2_l: m.relative_width,
+        area: capture.area.value,
+        area_in: capture.area_in.value,
+        surface_area: surface_area.value,
+        seeds: counts.total(),
+        percent_in: counts.percent(Outcome::In),
+        percent_out: counts.percent(Outcome::Out),
+        percent_retained: counts.percent(Outcome::Retained),
+        percent_failed: counts.percent(Outcome::Failed),
+        mu,
+        stable_fraction: stable.value / whole.value,
+    };
+    if spec.param == Param::Mu {
+        carry.capture = Some(capture);
+    }
+    carry.surface = Some(surface);
+    Ok(row)
+}
+
+/// Passes on only the stop requests of a watch (a sweep counts steps, not trajectories).
+struct StopOnly<'a>(&'a dyn Watch);
+
+impl Watch for StopOnly<'_> {
+    fn stop(&self) -> bool {
+        self.0.stop()
+    }
+}
+
+/// A sweep stopped by its caller after `done` of `total` steps; a checkpoint keeps them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, thiserror::Error)]
+#[error("stopped after {done} of {total} steps")]
+pub struct StoppedAfter {
+    pub done: usize,
+    pub total: usize,
+}
+
+/// The file in a sweep's folder where finished steps are appended (and synced).
+pub const CHECKPOINT: &str = "sweep.checkpoint.jsonl";
+
+/// What identifies a sweep: a checkpoint resumes only the run it came from.
+#[derive(Debug, PartialEq, Serialize, Deserialize)]
+struct Identity {
+    model: String,
+    model_hash: String,
+    config_hash: String,
+    version: String,
+    param: String,
+    values: Vec<f64>,
+    delta: f64,
+    valleys: String,
+    mu: Option<f64>,
+    wavenumber: f64,
+    sharpness: u32,
+}
+
+/// Runs every step of `values`, in order. With `checkpoint` (a file path) each finished step is
+/// appended to it; with `resume` the steps it holds are taken as done.
+pub fn sweep(
+    loaded: &Loaded,
+    spec: &Spec,
+    values: &[f64],
+    checkpoint: Option<&Path>,
+    resume: bool,
+    watch: &dyn Watch,
+) -> anyhow::Result<Vec<Row>> {
+    let identity = Identity {
+        model: loaded.model.name.to_string(),
+        model_hash: loaded.model_hash(),
+        config_hash: loaded.config_hash(),
+        version: env!("CARGO_PKG_VERSION").to_string(),
+        param: format!("{:?}", spec.param),
+        values: values.to_vec(),
+        delta: spec.delta,
+        valleys: spec.valleys.name().to_string(),
+        mu: spec.mu,
+        wavenumber: spec.wavenumber,
+        sharpness: spec.sharpness,
+    };
+    let mut checkpoint = match checkpoint {
+        Some(path) => Some(Checkpoint::open(path, &identity, resume)?),
+        None => None,
+    };
+    let mut rows: Vec<Row> = checkpoint
+        .as_ref()
+        .map_or_else(Vec::new, |c| c.rows.clone());
+    watch.more(values.len() as u64);
+    for _ in 0..rows.len() {
+        watch.tick();
+    }
+    let mut carry = Carry::default();
+    for &value in &values[rows.len()..] {
+        // A step cut short by a stop request fails; the steps before it are kept.
+        match step(loaded, spec, value, &mut carry, watch) {
+            Ok(row) => {
+                if let Some(c) = checkpoint.as_mut() {
+                    c.append(&row)?;
+                }
+                rows.push(row);
+                watch.tick();
+            }
+            Err(e) if !e.is::<Stopped>() => return Err(e),
+            Err(_) => {}
+        }
+        if watch.stop() {
+            return Err(StoppedAfter {
+                done: rows.len(),
+                total: values.len(),
+            }
+            .into());
+        }
+    }
+    Ok(rows)
+}
+
+/// The header of sweep.csv.
+const CSV_HEADER: [&str; 13] = [
+    "value",
+    "w2_w1",
+    "w2_l",
+    "area",
+    "area_in",
+    "surface_area",
+    "seeds",
+    "percent_in",
+    "percent_out",
+    "percent_retained",
+    "percent_failed",
+    "mu",
+    "stable_fraction",
+];
+
+/// Writes sweep.csv, sweep.json and the plot of the sweep over `param` into `dir`, and
+/// removes the checkpoint there, which they replace.
+pub fn write_files(dir: &Path, param: Param, rows: &[Row]) -> anyhow::Result<()> {
+    let mut table = csv::Writer::from_writer(Vec::new());
+    table.write_record(CSV_HEADER)?;
+    for r in rows {
+        table.serialize((
+            r.value,
+            r.flaring_w2_w1,
+            r.relative_width_w2_l,
+            r.area,
+            r.area_in,
+            r.surface_area,
+            r.seeds,
+            r.percent_in,
+            r.percent_out,
+            r.percent_retained,
+            r.percent_failed,
+            r.mu,
+            r.stable_fraction,
+        ))?;
+    }
+    let csv = table.into_inner().context("the sweep table")?;
+    write_atomically(&dir.join("sweep.csv"), &csv)?;
+    write_atomically(
+        &dir.join("sweep.json"),
+        serde_json::to_string_pretty(rows)?.as_bytes(),
+    )?;
+    let name = param.describe();
+    let series = |f: fn(&Row) -> f64| rows.iter().map(|r| (r.value, f(r))).collect::<Vec<_>>();
+    let title = format!("capture and stability against the {name}");
+    let labels = Labels {
+        title: &title,
+        x: name,
+        y: "percent of seeds / of area",
+    };
+    line_plot(
+        &dir.join("sweep"),
+        &labels,
+        &[
+            ("fall in (% of seeds)", series(|r| r.percent_in)),
+            ("fall out (% of seeds)", series(|r| r.percent_out)),
+            (
+                "stable at rest (% of area)",
+                series(|r| 100.0 * r.stable_fraction),
+            ),
+        ],
+    )?;
+    // Everything is in sweep.csv and sweep.json now.
+    let _ = std::fs::remove_file(dir.join(CHECKPOINT));
+    Ok(())
+}
+
+/// The steps of a flaring sweep written to `dir` by [`write_files`].
+pub fn read_rows(dir: &Path) -> anyhow::Result<Vec<Row>> {
+    let path = dir.join("sweep.json");
+    let text = std::fs::read_to_string(&path)
+        .with_context(|| format!("cannot read {}", path.display()))?;
+    serde_json::from_str(&text)
+        .with_context(|| format!("{} is not the output of a sweep", path.display()))
+}
+
+/// Finished steps, appended one JSON line each and synced, after a first line that identifies
+/// the run.
+struct Checkpoint {
+    file: std::fs::File,
+    rows: Vec<Row>,
+}
+
+impl Checkpoint {
+    fn open(path: &Path, identity: &Identity, resume: bool) -> anyhow::Result<Checkpoint> {
+        use std::io::Write;
+        let shown = path.display();
+        if !resume {
+            anyhow::ensure!(
+                !path.exists(),
+                "{shown} holds the finished steps of an earlier run: continue it with --resume, \
+                 or remove the file to start again"
+            );
+            let mut file = std::fs::File::create(path)?;
+            writeln!(file, "{}", serde_json::to_string(identity)?)?;
+            file.sync_all()?;
+            return Ok(Checkpoint {
+                file,
+                rows: Vec::new(),
+            });
+        }
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| anyhow::anyhow!("--resume: cannot read {shown}: {e}"))?;
+        let mut lines = text.lines();
+        let first: Identity = serde_json::from_str(lines.next().unwrap_or(""))
+            .map_err(|e| anyhow::anyhow!("{shown}:1: not a sweep checkpoint: {e}"))?;
+        anyhow::ensure!(
+            first == *identity,
+            "{shown} is the checkpoint of another sweep (model, parameter, values or settings \
+             differ): it cannot be resumed with these arguments"
+        );
+        let mut rows = Vec::new();
+        // A line cut short by a kill is the step that did not finish: dropped.
+        let complete = text.ends_with('\n');
+        let lines: Vec<&str> = lines.collect();
+        for (i, line) in lines.iter().enumerate() {
+            match serde_json::from_str::<Row>(line) {
+                Ok(row) => rows.push(row),
+                Err(_) if i + 1 == lines.len() && !complete => break,
+                Err(e) => anyhow::bail!("{shown}:{}: not a sweep step: {e}", i + 2),
+            }
+        }
+        for (row, value) in rows.iter().zip(&identity.values) {
+            anyhow::ensure!(
+                row.value.to_bits() == value.to_bits(),
+                "{shown}: steps out of order"
+            );
+        }
+        // Rewrite without a cut-off last line, then append from there.
+        let mut kept = serde_json::to_string(identity)? + "\n";
+        for row in &rows {
+            kept.push_str(&(serde_json::to_string(row)? + "\n"));
+        }
+        std::fs::write(path, kept)?;
+        let file = std::fs::OpenOptions::new().append(true).open(path)?;
+        file.sync_all()?;
+        Ok(Checkpoint { file, rows })
+    }
+
+    fn append(&mut self, row: &Row) -> anyhow::Result<()> {
+        use std::io::Write;
+        writeln!(self.file, "{}", serde_json::to_string(row)?)?;
+        self.file.sync_all()?;
+        Ok(())
+    }
+}
