@@ -8,6 +8,7 @@ pub mod generated;
 pub mod kernels;
 pub mod mesh;
 pub mod models;
+pub mod output;
 pub mod plot;
 pub mod presets;
 pub mod prey;

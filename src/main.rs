@@ -6,13 +6,35 @@ use clap::Parser;
 
 mod cli;
 
+/// Lets go of the output folders' locks however `main` ends (a panic too).
+struct Release;
+
+impl Drop for Release {
+    fn drop(&mut self) {
+        peristome::output::release_all();
+    }
+}
+
 fn main() -> ExitCode {
     let args = cli::Cli::parse();
-    match cli::run(args) {
+    let release = Release;
+    let result = cli::run(args);
+    drop(release);
+    match result {
+        // Ctrl-C or SIGTERM while the outputs were being written: each file was finished
+        // whole, but the run does not report success.
+        Ok(()) if cli::interrupted() => {
+            eprintln!(
+                "interrupted (Ctrl-C or SIGTERM) at the end of the run: the outputs were \
+                 written whole before stopping, but the run is reported as interrupted"
+            );
+            ExitCode::from(130)
+        }
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
             eprintln!("error: {e:#}");
-            ExitCode::from(2)
+            // 128 + SIGINT, as shells report a run stopped by Ctrl-C.
+            ExitCode::from(if cli::interrupted() { 130 } else { 2 })
         }
     }
 }

@@ -53,25 +53,6 @@ trait Figure {
         DB::ErrorType: 'static;
 }
 
-/// A hidden temporary path beside `path` with the same extension (the backends pick the
-/// format from it), for writing a figure whole before renaming it into place.
-fn partial(path: &Path) -> PathBuf {
-    let name = path
-        .file_name()
-        .map_or_else(String::new, |n| n.to_string_lossy().into_owned());
-    path.with_file_name(format!(".partial-{name}"))
-}
-
-fn finish(temporary: &Path, path: &Path) -> anyhow::Result<()> {
-    std::fs::rename(temporary, path).map_err(|e| {
-        anyhow!(
-            "cannot move {} to {}: {e}",
-            temporary.display(),
-            path.display()
-        )
-    })
-}
-
 /// Draws `figure` at `size` into `<stem>.png` and `<stem>.svg`, each written whole (to a
 /// temporary file, then renamed) or not at all; returns their paths.
 fn render_sized(
@@ -82,21 +63,16 @@ fn render_sized(
     register_font();
     let png = stem.with_extension("png");
     let svg = stem.with_extension("svg");
-    let (png_part, svg_part) = (partial(&png), partial(&svg));
-    {
-        let root = BitMapBackend::new(&png_part, size).into_drawing_area();
+    crate::output::write_with(&png, |part| {
+        let root = BitMapBackend::new(part, size).into_drawing_area();
         figure.draw(&root)?;
-        root.present()
-            .map_err(|e| anyhow!("cannot write {}: {e}", png.display()))?;
-    }
-    finish(&png_part, &png)?;
-    {
-        let root = SVGBackend::new(&svg_part, size).into_drawing_area();
+        root.present().map_err(failed)
+    })?;
+    crate::output::write_with(&svg, |part| {
+        let root = SVGBackend::new(part, size).into_drawing_area();
         figure.draw(&root)?;
-        root.present()
-            .map_err(|e| anyhow!("cannot write {}: {e}", svg.display()))?;
-    }
-    finish(&svg_part, &svg)?;
+        root.present().map_err(failed)
+    })?;
     Ok([png, svg])
 }
 

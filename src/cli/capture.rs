@@ -39,6 +39,11 @@ pub struct Args {
     /// folders with `peristome merge`.
     #[arg(long, value_name = "K/N", value_parser = parse_shard)]
     pub shard: Option<(usize, usize)>,
+    /// Check the config, seeds and arguments (and that --out can be written), print the number
+    /// of seeds, and stop before integrating (scripts/slurm-capture.sh does this before
+    /// submitting).
+    #[arg(long)]
+    pub check: bool,
 }
 
 /// `K/N` with 1 <= K <= N.
@@ -113,6 +118,8 @@ impl Summary {
 
 pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let loaded = load(args.config.as_deref())?;
+    // Locked, and known to be writable, before any computing.
+    let out = args.out.as_deref().map(out_dir).transpose()?;
     let kernels = Peristome;
     let (surface, settings) = loaded.surface()?;
     let all: Vec<Seed> = match &args.seeds {
@@ -131,6 +138,15 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         .filter(|(i, _)| args.shard.is_none_or(|(k, n)| i % n == k - 1))
         .collect();
     let seeds: Vec<Seed> = mine.iter().map(|m| m.1).collect();
+    if args.check {
+        println!(
+            "{}: {} of {} seeds; nothing run",
+            loaded.file,
+            seeds.len(),
+            all.len()
+        );
+        return Ok(());
+    }
     let start = Instant::now();
     let bar = progress(seeds.len() as u64, "trajectories", quiet);
     let trajectories = run_trajectories_interruptibly(&surface, &kernels, &seeds, &settings, &bar)?;
@@ -167,8 +183,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         rhs_evaluations: capture.trajectories.iter().map(|t| t.rhs_evaluations).sum(),
     };
     summary.set_counts(&capture.counts);
-    if let Some(dir) = &args.out {
-        let dir = out_dir(dir)?;
+    if let Some(dir) = &out {
         let rows: Vec<String> = mine
             .iter()
             .zip(&capture.trajectories)

@@ -2,7 +2,7 @@
 //! surface it makes with the peristome kernels, progress bars, a hash that identifies the model
 //! and config, and writing an output whole or not at all.
 
-use std::io::{IsTerminal, Write};
+use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -88,18 +88,25 @@ fn fnv1a(parts: &[&[u8]]) -> u64 {
 
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
-/// Makes Ctrl-C set a flag that long runs poll (they stop launching work and write nothing
-/// unfinished); a second Ctrl-C ends the process at once.
+/// Makes Ctrl-C and SIGTERM (what Slurm sends on `scancel` and at the time limit; SIGHUP too)
+/// set a flag that long runs poll (they stop launching work and write nothing unfinished); a
+/// second one ends the process at once (exit status 130), removing the temporary files being
+/// written and the output folders' locks.
 pub fn catch_interrupts() {
     let _ = ctrlc::set_handler(|| {
         if INTERRUPTED.swap(true, Ordering::SeqCst) {
+            peristome::output::abandon();
+            eprintln!("\ninterrupted again: quitting now");
             std::process::exit(130);
         }
-        eprintln!("\ninterrupted: finishing the trajectories under way (Ctrl-C again to quit now)");
+        eprintln!(
+            "\ninterrupted (Ctrl-C or SIGTERM): finishing the trajectories under way (Ctrl-C \
+             again to quit now)"
+        );
     });
 }
 
-/// True once Ctrl-C was pressed.
+/// True once Ctrl-C was pressed (or SIGTERM came).
 pub fn interrupted() -> bool {
     INTERRUPTED.load(Ordering::SeqCst)
 }
@@ -122,7 +129,10 @@ pub fn run_trajectories_interruptibly(
         &interrupted,
     )?;
     bar.finish_and_clear();
-    anyhow::ensure!(!interrupted(), "interrupted by Ctrl-C: nothing written");
+    anyhow::ensure!(
+        !interrupted(),
+        "interrupted (Ctrl-C or SIGTERM): nothing written"
+    );
     Ok(runs)
 }
 
@@ -141,24 +151,15 @@ pub fn progress(len: u64, what: &str, quiet: bool) -> ProgressBar {
     bar
 }
 
-/// The output folder, created if needed.
+/// The output folder, created if needed and locked for the rest of the run (see
+/// `peristome::output`): a second run into it fails at once, and an unwritable folder fails
+/// before anything is computed.
 pub fn out_dir(dir: &Path) -> anyhow::Result<PathBuf> {
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    Ok(dir.to_path_buf())
+    peristome::output::hold(dir)
 }
 
 /// Writes `bytes` to a temporary file beside `path`, syncs it and renames it over `path`, so a
-/// reader sees the old file or the whole new one.
+/// reader sees the old file or the whole new one (`peristome::output::write_atomically`).
 pub fn write_atomically(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
-    let name = path
-        .file_name()
-        .with_context(|| format!("{} is not a file path", path.display()))?;
-    let temporary = path.with_file_name(format!(".{}.partial", name.to_string_lossy()));
-    let mut file = std::fs::File::create(&temporary)
-        .with_context(|| format!("cannot create {}", temporary.display()))?;
-    file.write_all(bytes)
-        .and_then(|()| file.sync_all())
-        .with_context(|| format!("cannot write {}", temporary.display()))?;
-    std::fs::rename(&temporary, path)
-        .with_context(|| format!("cannot move {} to {}", temporary.display(), path.display()))
+    peristome::output::write_atomically(path, bytes)
 }

@@ -17,6 +17,8 @@ mod sweep;
 mod trajectory;
 mod verify;
 
+pub use input::interrupted;
+
 /// Mechanics of prey capture on the peristome of Nepenthes pitcher plants.
 #[derive(Debug, Parser)]
 #[command(name = "peristome", version, about, long_about = None)]

@@ -62,6 +62,8 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Step>> {
         "--to must be a positive height"
     );
     let mut loaded = load(args.config.as_deref())?;
+    // Locked, and known to be writable, before any computing.
+    let out = args.out.as_deref().map(out_dir).transpose()?;
     // The study sets the ribs itself.
     loaded.config.ribs = None;
     let bar = progress((FAMILIES.len() * args.steps) as u64, "ribs study", quiet);
@@ -85,8 +87,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Step>> {
         }
     }
     bar.finish_and_clear();
-    if let Some(dir) = &args.out {
-        let dir = out_dir(dir)?;
+    if let Some(dir) = &out {
         let mut csv =
             String::from("sharpness,eps,percent_in,percent_out,area_smooth,area_in,surface_area");
         for g in GAINS {
