@@ -51,11 +51,11 @@ repo=$(cd "$(dirname "$0")/.." && pwd)
 bin=${PERISTOME_BIN:-$repo/target/release/peristome}
 [ -x "$bin" ] || die "no binary at $bin: build it first (cargo build --release) or set PERISTOME_BIN"
 case $bin in /*) ;; *) bin=$PWD/$bin ;; esac
-command -v sbatch >/dev/null || die "sbatch is not on PATH (a single-node cluster: bash scripts/slurm-up.sh)"
 
 # The config, the flags and the shard count, checked before anything is submitted.
 "$bin" --quiet capture "$config" "$@" --shard "$shards/$shards" --check >/dev/null \
     || die "the run would fail (see above); nothing submitted"
+command -v sbatch >/dev/null || die "sbatch is not on PATH (a single-node cluster: bash scripts/slurm-up.sh)"
 
 mkdir -p "$out/slurm" || die "cannot create $out"
 out=$(cd "$out" && pwd)

@@ -34,7 +34,16 @@ if [ -f "$dir/slurmctld.pid" ] && kill -0 "$(cat "$dir/slurmctld.pid")" 2>/dev/n
     echo "slurm-up: already running (node $host idle; config $conf)"
     exit 0
 fi
-[ ! -f "$dir/slurmctld.pid" ] || die "$dir holds the pid files of an earlier cluster: run scripts/slurm-down.sh first"
+# Pid files of daemons still running but not healthy: leave them to slurm-down.sh. Those of
+# daemons gone (a machine reused after a kill) are stale.
+for name in slurmctld slurmd; do
+    if [ -s "$dir/$name.pid" ]; then
+        if kill -0 "$(cat "$dir/$name.pid")" 2>/dev/null; then
+            die "$name from an earlier slurm-up.sh is running (pid $(cat "$dir/$name.pid")) but the node is not idle: run bash scripts/slurm-down.sh first"
+        fi
+        rm -f "$dir/$name.pid"
+    fi
+done
 
 mkdir -p "$dir/state" "$dir/spool"
 

@@ -12,10 +12,15 @@
 //!   process and the call (`.partial-PID-N-NAME`, created exclusively), sync it and rename it
 //!   over the file: a reader sees the earlier file or the whole new one. On any error the
 //!   temporary file is removed and the earlier file stays as it was.
+//! - [`one_set`] makes the files written inside it one set: each is written to its temporary
+//!   file, and only when all are complete (and the run was not interrupted) are they renamed
+//!   into place, one after the other; on any failure every temporary file is removed and the
+//!   earlier files stay as they were.
 //! - The command line holds its folders for the whole run with [`hold`] and lets them go with
 //!   [`release_all`]; [`abandon`] is for a forced exit (a second Ctrl-C): it removes the
 //!   temporary files under way too.
 
+use std::cell::RefCell;
 use std::fs::{File, OpenOptions};
 use std::io::{Read, Seek, Write};
 use std::path::{Path, PathBuf};
@@ -419,7 +424,67 @@ pub fn write_with(
     File::open(&temporary.path)
         .and_then(|f| f.sync_all())
         .map_err(|e| unchanged(e.into()))?;
-    temporary.commit(path).map_err(unchanged)
+    let temporary = STAGED.with_borrow_mut(|staged| match staged {
+        Some(set) => {
+            set.push((temporary, path.to_path_buf()));
+            None
+        }
+        None => Some(temporary),
+    });
+    match temporary {
+        Some(temporary) => temporary.commit(path).map_err(unchanged),
+        None => Ok(()),
+    }
+}
+
+thread_local! {
+    /// The files written inside [`one_set`] on this thread, waiting to be renamed into place.
+    static STAGED: RefCell<Option<Vec<(Temporary, PathBuf)>>> = const { RefCell::new(None) };
+}
+
+/// Runs `write`, in which every [`write_atomically`] and [`write_with`] on this thread (into
+/// any folder) only prepares its file; once `write` has succeeded, and unless `interrupted()`
+/// says the run was stopped meanwhile, the files are renamed into place. Otherwise every
+/// temporary file is removed and the earlier files are as they were. (Within `one_set`, a file
+/// written cannot be read back before it ends. Nested calls join the outer set.)
+pub fn one_set<T>(
+    interrupted: impl Fn() -> bool,
+    write: impl FnOnce() -> anyhow::Result<T>,
+) -> anyhow::Result<T> {
+    if STAGED.with_borrow(Option::is_some) {
+        return write();
+    }
+    STAGED.with_borrow_mut(|staged| *staged = Some(Vec::new()));
+    let result = write();
+    let set = STAGED.with_borrow_mut(Option::take).expect("set up above");
+    let value = result.context("nothing was written: the earlier files are unchanged")?;
+    if interrupted() {
+        drop(set);
+        bail!("interrupted (Ctrl-C or SIGTERM) while writing: nothing was written, the earlier files are unchanged");
+    }
+    let mut done: Vec<String> = Vec::new();
+    let mut set = set.into_iter();
+    for (temporary, path) in set.by_ref() {
+        if let Err(e) = temporary.commit(&path) {
+            // The rest are removed as `set` drops.
+            let not: Vec<String> = set.map(|(_, p)| p.display().to_string()).collect();
+            return Err(e.context(format!(
+                "only part of the new files were put in place, so the folder now mixes two \
+                 runs: new {}; earlier {}",
+                if done.is_empty() {
+                    "none".to_string()
+                } else {
+                    done.join(", ")
+                },
+                std::iter::once(path.display().to_string())
+                    .chain(not)
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )));
+        }
+        done.push(path.display().to_string());
+    }
+    Ok(value)
 }
 
 #[cfg(test)]
@@ -499,6 +564,49 @@ mod tests {
         assert_ne!(a.path, b.path);
         drop((a, b));
         assert_eq!(names(&dir), ["data.csv"]);
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_set_lands_whole_or_not_at_all() {
+        let dir = scratch("set");
+        std::fs::create_dir_all(&dir).unwrap();
+        let (a, b) = (dir.join("a.csv"), dir.join("b.json"));
+        one_set(
+            || false,
+            || {
+                write_atomically(&a, b"a1")?;
+                // Not in place before the set is complete.
+                assert!(!a.exists());
+                write_atomically(&b, b"b1")
+            },
+        )
+        .unwrap();
+        assert_eq!(std::fs::read(&a).unwrap(), b"a1");
+        assert_eq!(names(&dir), ["a.csv", "b.json"]);
+        // The second file fails: the first is not replaced either.
+        let err = one_set(
+            || false,
+            || {
+                write_atomically(&a, b"a2")?;
+                write_with(&b, |_| bail!("no space left"))
+            },
+        )
+        .unwrap_err();
+        assert!(format!("{err:#}").contains("earlier files are unchanged"));
+        // Interrupted after writing: nothing replaced.
+        let err = one_set(
+            || true,
+            || {
+                write_atomically(&a, b"a3")?;
+                write_atomically(&b, b"b3")
+            },
+        )
+        .unwrap_err();
+        assert!(format!("{err:#}").contains("interrupted"));
+        assert_eq!(std::fs::read(&a).unwrap(), b"a1");
+        assert_eq!(std::fs::read(&b).unwrap(), b"b1");
+        assert_eq!(names(&dir), ["a.csv", "b.json"]);
         std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -189,13 +189,16 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
             .zip(&capture.trajectories)
             .map(|((index, _), t)| csv_row(*index, t))
             .collect();
-        write_files(&dir, &rows, &summary)?;
         let outcomes: Vec<(Seed, Outcome)> = capture
             .trajectories
             .iter()
             .map(|t| (t.seed, t.outcome()))
             .collect();
-        draw_maps(&dir, &surface, &outcomes, &summary)?;
+        // One set: the CSV, the summary and the maps replace the earlier ones together.
+        peristome::output::one_set(super::input::interrupted, || {
+            write_files(dir, &rows, &summary)?;
+            draw_maps(dir, &surface, &outcomes, &summary)
+        })?;
     }
     if args.json {
         println!("{}", serde_json::to_string_pretty(&summary)?);
