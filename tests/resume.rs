@@ -116,9 +116,13 @@ fn a_killed_sweep_resumes_to_the_result_of_a_clean_run() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-#[test]
-fn ctrl_c_stops_a_capture_cleanly_and_writes_nothing() {
-    let dir = std::env::temp_dir().join(format!("peristome-interrupt-{}", std::process::id()));
+/// Sends `signal` to a capture at work and checks that it stops cleanly: exit status 130, no
+/// output and no lock or temporary file left.
+fn signal_stops_a_capture_cleanly(signal: &str) {
+    let dir = std::env::temp_dir().join(format!(
+        "peristome-interrupt-{signal}-{}",
+        std::process::id()
+    ));
     let _ = std::fs::remove_dir_all(&dir);
     // About 160,000 seeds: seconds of trajectories even in a release build, so the signal
     // lands while they run (at delta 0.008 a release build had finished them by then).
@@ -131,7 +135,7 @@ fn ctrl_c_stops_a_capture_cleanly_and_writes_nothing() {
         .unwrap();
     std::thread::sleep(Duration::from_millis(1500));
     let sent = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
+        .args([&format!("-{signal}"), &child.id().to_string()])
         .status()
         .unwrap();
     assert!(sent.success());
@@ -141,10 +145,27 @@ fn ctrl_c_stops_a_capture_cleanly_and_writes_nothing() {
         !out.status.success(),
         "an interrupted run must not report success: {err}"
     );
+    assert_eq!(out.status.code(), Some(130), "{err}");
     assert!(
-        err.contains("interrupted by Ctrl-C: nothing written"),
+        err.contains("interrupted (Ctrl-C or SIGTERM): nothing written"),
         "{err}"
     );
-    assert!(!dir.join("capture.csv").exists() && !dir.join("capture.json").exists());
+    // The folder was made (and locked) before the work; nothing is left in it.
+    let left: Vec<_> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert!(left.is_empty(), "{left:?}");
     let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn ctrl_c_stops_a_capture_cleanly_and_writes_nothing() {
+    signal_stops_a_capture_cleanly("INT");
+}
+
+/// What Slurm sends on `scancel` and at the time limit.
+#[test]
+fn sigterm_stops_a_capture_like_ctrl_c() {
+    signal_stops_a_capture_cleanly("TERM");
 }
