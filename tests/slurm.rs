@@ -59,12 +59,17 @@ fn submit(command: &str) -> Output {
 
 /// The merge job's id from the script's last line.
 fn merge_job(out: &Output) -> String {
+    job_after(out, "merge job ")
+}
+
+/// The id after `label` in the script's last line.
+fn job_after(out: &Output, label: &str) -> String {
     let text = String::from_utf8_lossy(&out.stdout);
-    text.split("merge job ")
+    text.split(label)
         .nth(1)
         .and_then(|rest| rest.split(|c: char| !c.is_ascii_digit()).next())
         .filter(|id| !id.is_empty())
-        .unwrap_or_else(|| panic!("no merge job in the script's output: {text}"))
+        .unwrap_or_else(|| panic!("no `{label}` in the script's output: {text}"))
         .to_string()
 }
 
@@ -226,4 +231,43 @@ fn the_script_checks_the_run_before_submitting_anything() {
         .unwrap();
     assert!(!run.status.success());
     assert!(String::from_utf8_lossy(&run.stderr).contains("PERISTOME_BIN"));
+}
+
+#[test]
+fn scancel_stops_a_shard_cleanly_and_cancels_the_merge() {
+    if !have_slurm("scancel_stops_a_shard_cleanly_and_cancels_the_merge") {
+        return;
+    }
+    let out = support::cli::scratch("slurm cancelled");
+    // One shard of about 160,000 seeds: minutes in a debug build.
+    let submitted = submit(&format!(
+        "scripts/slurm-capture.sh example '{}' 1 --delta 0.004",
+        out.display()
+    ));
+    assert_success(&submitted);
+    let (array, merge) = (job_after(&submitted, "array job "), merge_job(&submitted));
+    let shard = out.join("shard-1");
+    let start = Instant::now();
+    while !shard.join(".peristome.lock").exists() {
+        assert!(
+            start.elapsed() < Duration::from_secs(300),
+            "the shard did not start: {}",
+            logs(&out)
+        );
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    std::thread::sleep(Duration::from_millis(500));
+    // What Slurm does at the time limit too: SIGTERM, then SIGKILL after KillWait.
+    let cancelled = Command::new("scancel").arg(&array).status().unwrap();
+    assert!(cancelled.success());
+    assert_eq!(wait_for(&array, Duration::from_secs(120)), "CANCELLED");
+    assert_eq!(wait_for(&merge, Duration::from_secs(120)), "CANCELLED");
+    let log = std::fs::read_to_string(out.join("shard-1.log")).unwrap();
+    assert!(
+        log.contains("interrupted (Ctrl-C or SIGTERM): nothing written"),
+        "{log}"
+    );
+    // Stopped cleanly: no output, no lock, no temporary file.
+    assert_eq!(names(&shard), Vec::<String>::new());
+    std::fs::remove_dir_all(&out).unwrap();
 }
