@@ -411,12 +411,15 @@ pub fn write_with(
     fill: impl FnOnce(&Path) -> anyhow::Result<()>,
 ) -> anyhow::Result<()> {
     let unchanged = |e: anyhow::Error| {
-        let kept = if path.exists() {
-            format!("{} is unchanged", path.display())
+        // Inside a set, the set says what became of the earlier files.
+        let kept = if STAGED.with_borrow(Option::is_some) {
+            ""
+        } else if path.exists() {
+            " (the earlier file is unchanged)"
         } else {
-            format!("{} was not written", path.display())
+            ""
         };
-        e.context(format!("cannot write {} ({kept})", path.display()))
+        e.context(format!("cannot write {}{kept}", path.display()))
     };
     let (temporary, file) = Temporary::create(path)?;
     drop(file);
@@ -457,10 +460,16 @@ pub fn one_set<T>(
     STAGED.with_borrow_mut(|staged| *staged = Some(Vec::new()));
     let result = write();
     let set = STAGED.with_borrow_mut(Option::take).expect("set up above");
-    let value = result.context("nothing was written: the earlier files are unchanged")?;
+    let value = result.context(
+        "none of the run's files were put in place (the earlier files are unchanged, and no \
+         temporary file is left)",
+    )?;
     if interrupted() {
         drop(set);
-        bail!("interrupted (Ctrl-C or SIGTERM) while writing: nothing was written, the earlier files are unchanged");
+        bail!(
+            "interrupted (Ctrl-C or SIGTERM) while writing: none of the run's files were put in \
+             place (the earlier files are unchanged)"
+        );
     }
     let mut done: Vec<String> = Vec::new();
     let mut set = set.into_iter();
@@ -552,7 +561,7 @@ mod tests {
         .unwrap_err();
         let err = format!("{err:#}");
         assert!(
-            err.contains("is unchanged") && err.contains("disk full"),
+            err.contains("(the earlier file is unchanged)") && err.contains("disk full"),
             "{err}"
         );
         assert_eq!(std::fs::read(&path).unwrap(), b"old\n");
