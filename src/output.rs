@@ -12,10 +12,10 @@
 //!   process and the call (`.partial-PID-N-NAME`, created exclusively), sync it and rename it
 //!   over the file: a reader sees the earlier file or the whole new one. On any error the
 //!   temporary file is removed and the earlier file stays as it was.
-//! - [`one_set`] makes the files written inside it one set: each is written to its temporary
-//!   file, and only when all are complete (and the run was not interrupted) are they renamed
-//!   into place, one after the other; on any failure every temporary file is removed and the
-//!   earlier files stay as they were.
+//! - [`OneSet`] (or [`one_set`]) makes the files written while it lasts one set: each is
+//!   written to its temporary file, and only when all are complete (and the run was not
+//!   interrupted) are they renamed into place, one after the other; on any failure every
+//!   temporary file is removed and the earlier files stay as they were.
 //! - The command line holds its folders for the whole run with [`hold`] and lets them go with
 //!   [`release_all`]; [`abandon`] is for a forced exit (a second Ctrl-C): it removes the
 //!   temporary files under way too.
@@ -411,9 +411,9 @@ pub fn write_with(
     fill: impl FnOnce(&Path) -> anyhow::Result<()>,
 ) -> anyhow::Result<()> {
     let unchanged = |e: anyhow::Error| {
-        // Inside a set, the set says what became of the earlier files.
         let kept = if STAGED.with_borrow(Option::is_some) {
-            ""
+            " (none of the run's files are put in place: the earlier files are unchanged, and no \
+             temporary file is left)"
         } else if path.exists() {
             " (the earlier file is unchanged)"
         } else {
@@ -441,58 +441,92 @@ pub fn write_with(
 }
 
 thread_local! {
-    /// The files written inside [`one_set`] on this thread, waiting to be renamed into place.
+    /// The files written inside a [`OneSet`] on this thread, waiting to be renamed into place.
     static STAGED: RefCell<Option<Vec<(Temporary, PathBuf)>>> = const { RefCell::new(None) };
 }
 
-/// Runs `write`, in which every [`write_atomically`] and [`write_with`] on this thread (into
-/// any folder) only prepares its file; once `write` has succeeded, and unless `interrupted()`
-/// says the run was stopped meanwhile, the files are renamed into place. Otherwise every
-/// temporary file is removed and the earlier files are as they were. (Within `one_set`, a file
-/// written cannot be read back before it ends. Nested calls join the outer set.)
+/// Makes the files written from now on, on this thread, one set: each [`write_atomically`] and
+/// [`write_with`] (into any folder) only prepares its file, and [`OneSet::commit`] renames them
+/// all into place, unless the run was interrupted meanwhile. Dropped without a commit (an
+/// error returned with `?` in between), it removes every temporary file and the earlier files
+/// stay as they were. A file written in a set cannot be read back before the commit. A set
+/// begun inside another joins it (its commit does nothing; the outer one decides).
+#[must_use = "the files are put in place only by `commit`"]
+pub struct OneSet {
+    outer: bool,
+}
+
+impl OneSet {
+    pub fn begin() -> OneSet {
+        let outer = STAGED.with_borrow_mut(|staged| {
+            if staged.is_some() {
+                false
+            } else {
+                *staged = Some(Vec::new());
+                true
+            }
+        });
+        OneSet { outer }
+    }
+
+    /// Renames the set's files into place, one after the other; if `interrupted()`, removes
+    /// them instead and fails.
+    pub fn commit(mut self, interrupted: impl Fn() -> bool) -> anyhow::Result<()> {
+        if !std::mem::take(&mut self.outer) {
+            return Ok(());
+        }
+        let set = STAGED.with_borrow_mut(Option::take).unwrap_or_default();
+        if interrupted() {
+            drop(set);
+            bail!(
+                "interrupted (Ctrl-C or SIGTERM) while writing: none of the run's files were put in \
+                 place (the earlier files are unchanged)"
+            );
+        }
+        let mut done: Vec<String> = Vec::new();
+        let mut set = set.into_iter();
+        for (temporary, path) in set.by_ref() {
+            if let Err(e) = temporary.commit(&path) {
+                // The rest are removed as `set` drops.
+                let not: Vec<String> = set.map(|(_, p)| p.display().to_string()).collect();
+                return Err(e.context(format!(
+                    "only part of the new files were put in place, so the folder now mixes two \
+                     runs: new {}; earlier {}",
+                    if done.is_empty() {
+                        "none".to_string()
+                    } else {
+                        done.join(", ")
+                    },
+                    std::iter::once(path.display().to_string())
+                        .chain(not)
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )));
+            }
+            done.push(path.display().to_string());
+        }
+        Ok(())
+    }
+}
+
+impl Drop for OneSet {
+    fn drop(&mut self) {
+        if self.outer {
+            // Not committed: the temporary files go as they drop.
+            drop(STAGED.with_borrow_mut(Option::take));
+        }
+    }
+}
+
+/// [`OneSet`] around `write`: its files are put in place together once it has succeeded (and
+/// unless `interrupted()`), or none of them.
 pub fn one_set<T>(
     interrupted: impl Fn() -> bool,
     write: impl FnOnce() -> anyhow::Result<T>,
 ) -> anyhow::Result<T> {
-    if STAGED.with_borrow(Option::is_some) {
-        return write();
-    }
-    STAGED.with_borrow_mut(|staged| *staged = Some(Vec::new()));
-    let result = write();
-    let set = STAGED.with_borrow_mut(Option::take).expect("set up above");
-    let value = result.context(
-        "none of the run's files were put in place (the earlier files are unchanged, and no \
-         temporary file is left)",
-    )?;
-    if interrupted() {
-        drop(set);
-        bail!(
-            "interrupted (Ctrl-C or SIGTERM) while writing: none of the run's files were put in \
-             place (the earlier files are unchanged)"
-        );
-    }
-    let mut done: Vec<String> = Vec::new();
-    let mut set = set.into_iter();
-    for (temporary, path) in set.by_ref() {
-        if let Err(e) = temporary.commit(&path) {
-            // The rest are removed as `set` drops.
-            let not: Vec<String> = set.map(|(_, p)| p.display().to_string()).collect();
-            return Err(e.context(format!(
-                "only part of the new files were put in place, so the folder now mixes two \
-                 runs: new {}; earlier {}",
-                if done.is_empty() {
-                    "none".to_string()
-                } else {
-                    done.join(", ")
-                },
-                std::iter::once(path.display().to_string())
-                    .chain(not)
-                    .collect::<Vec<_>>()
-                    .join(", ")
-            )));
-        }
-        done.push(path.display().to_string());
-    }
+    let set = OneSet::begin();
+    let value = write()?;
+    set.commit(interrupted)?;
     Ok(value)
 }
 

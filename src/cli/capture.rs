@@ -118,8 +118,6 @@ impl Summary {
 
 pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let loaded = load(args.config.as_deref())?;
-    // Locked, and known to be writable, before any computing.
-    let out = args.out.as_deref().map(out_dir).transpose()?;
     let kernels = Peristome;
     let (surface, settings) = loaded.surface()?;
     let all: Vec<Seed> = match &args.seeds {
@@ -138,6 +136,10 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         .filter(|(i, _)| args.shard.is_none_or(|(k, n)| i % n == k - 1))
         .collect();
     let seeds: Vec<Seed> = mine.iter().map(|m| m.1).collect();
+    // Locked, and known to be writable, before the trajectories.
+    if let Some(dir) = &args.out {
+        out_dir(dir)?;
+    }
     if args.check {
         println!(
             "{}: {} of {} seeds; nothing run",
@@ -183,23 +185,24 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         rhs_evaluations: capture.trajectories.iter().map(|t| t.rhs_evaluations).sum(),
     };
     summary.set_counts(&capture.counts);
-    if let Some(dir) = &out {
+    // One set: the CSV, the summary and the maps replace the earlier ones together.
+    let set = peristome::output::OneSet::begin();
+    if let Some(dir) = &args.out {
+        let dir = out_dir(dir)?;
         let rows: Vec<String> = mine
             .iter()
             .zip(&capture.trajectories)
             .map(|((index, _), t)| csv_row(*index, t))
             .collect();
+        write_files(&dir, &rows, &summary)?;
         let outcomes: Vec<(Seed, Outcome)> = capture
             .trajectories
             .iter()
             .map(|t| (t.seed, t.outcome()))
             .collect();
-        // One set: the CSV, the summary and the maps replace the earlier ones together.
-        peristome::output::one_set(super::input::interrupted, || {
-            write_files(dir, &rows, &summary)?;
-            draw_maps(dir, &surface, &outcomes, &summary)
-        })?;
+        draw_maps(&dir, &surface, &outcomes, &summary)?;
     }
+    set.commit(super::input::interrupted)?;
     if args.json {
         println!("{}", serde_json::to_string_pretty(&summary)?);
     } else {

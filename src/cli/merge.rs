@@ -174,22 +174,21 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let dir = out_dir(&args.out)?;
     let text: Vec<String> = rows.iter().map(|r| r.1.clone()).collect();
     // One set: the CSV, the summary and the maps replace the earlier ones together.
-    peristome::output::one_set(super::input::interrupted, || {
-        write_files(&dir, &text, &merged)?;
-        // The maps need the surface: from the config the shards name, if it is the same model.
-        match load(Some(Path::new(&merged.config))) {
-            Ok(loaded) if loaded.model_hash() == merged.model_hash => {
-                let (surface, _) = loaded.surface()?;
-                let outcomes: Vec<(Seed, Outcome)> = rows.iter().map(|r| (r.2, r.3)).collect();
-                draw_maps(&dir, &surface, &outcomes, &merged)?;
-            }
-            _ => eprintln!(
-                "note: {} is not here (or has changed), so the maps were not drawn",
-                merged.config
-            ),
+    let set = peristome::output::OneSet::begin();
+    write_files(&dir, &text, &merged)?;
+    // The maps need the surface: from the config the shards name, if it is the same model.
+    match load(Some(Path::new(&merged.config))) {
+        Ok(loaded) if loaded.model_hash() == merged.model_hash => {
+            let (surface, _) = loaded.surface()?;
+            let outcomes: Vec<(Seed, Outcome)> = rows.iter().map(|r| (r.2, r.3)).collect();
+            draw_maps(&dir, &surface, &outcomes, &merged)?;
         }
-        Ok(())
-    })?;
+        _ => eprintln!(
+            "note: {} is not here (or has changed), so the maps were not drawn",
+            merged.config
+        ),
+    }
+    set.commit(super::input::interrupted)?;
     if args.json {
         println!("{}", serde_json::to_string_pretty(&merged)?);
     } else {

@@ -63,7 +63,9 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Step>> {
     );
     let mut loaded = load(args.config.as_deref())?;
     // Locked, and known to be writable, before any computing.
-    let out = args.out.as_deref().map(out_dir).transpose()?;
+    if let Some(dir) = &args.out {
+        out_dir(dir)?;
+    }
     // The study sets the ribs itself.
     loaded.config.ribs = None;
     let bar = progress((FAMILIES.len() * args.steps) as u64, "ribs study", quiet);
@@ -87,7 +89,8 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Step>> {
         }
     }
     bar.finish_and_clear();
-    if let Some(dir) = &out {
+    if let Some(dir) = &args.out {
+        let dir = out_dir(dir)?;
         let mut csv =
             String::from("sharpness,eps,percent_in,percent_out,area_smooth,area_in,surface_area");
         for g in GAINS {
