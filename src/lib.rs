@@ -3,13 +3,13 @@
 //! The root crate joins the build-time generator (`peristome-codegen`, run by `build.rs`) and the
 //! runtime (`peristome-runtime`): it includes the kernels generated from `models/*.model`.
 
-pub mod atomic;
 pub mod energy;
 pub mod generated;
 pub mod kernels;
 pub mod loaded;
 pub mod mesh;
 pub mod models;
+pub mod output;
 pub mod plot;
 pub mod presets;
 pub mod prey;

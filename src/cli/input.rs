@@ -24,18 +24,25 @@ pub fn load(path: Option<&Path>) -> anyhow::Result<Loaded> {
 
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
-/// Makes Ctrl-C set a flag that long runs poll (they stop launching work and write nothing
-/// unfinished); a second Ctrl-C ends the process at once.
+/// Makes Ctrl-C and SIGTERM (what Slurm sends on `scancel` and at the time limit; SIGHUP too)
+/// set a flag that long runs poll (they stop launching work and write nothing unfinished); a
+/// second one ends the process at once (exit status 130), removing the temporary files being
+/// written and the output folders' locks.
 pub fn catch_interrupts() {
     let _ = ctrlc::set_handler(|| {
         if INTERRUPTED.swap(true, Ordering::SeqCst) {
+            peristome::output::abandon();
+            eprintln!("\ninterrupted again: quitting now");
             std::process::exit(130);
         }
-        eprintln!("\ninterrupted: finishing the trajectories under way (Ctrl-C again to quit now)");
+        eprintln!(
+            "\ninterrupted (Ctrl-C or SIGTERM): finishing the trajectories under way (Ctrl-C \
+             again to quit now)"
+        );
     });
 }
 
-/// True once Ctrl-C was pressed.
+/// True once Ctrl-C was pressed (or SIGTERM came).
 pub fn interrupted() -> bool {
     INTERRUPTED.load(Ordering::SeqCst)
 }
@@ -70,7 +77,7 @@ impl Watch for Bar {
 /// The error of a study, with a study stopped by Ctrl-C said as such.
 pub fn stopped_by_user(e: anyhow::Error) -> anyhow::Error {
     if e.is::<Stopped>() {
-        anyhow::anyhow!("interrupted by Ctrl-C: nothing written")
+        anyhow::anyhow!("interrupted (Ctrl-C or SIGTERM): nothing written")
     } else {
         e
     }
@@ -91,10 +98,13 @@ pub fn progress(len: u64, what: &str, quiet: bool) -> ProgressBar {
     bar
 }
 
-/// The output folder, created if needed.
+/// The output folder, created if needed and locked for the rest of the run (see
+/// `peristome::output`): a second run into it fails at once, and an unwritable folder fails
+/// before anything is computed.
 pub fn out_dir(dir: &Path) -> anyhow::Result<PathBuf> {
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create {}", dir.display()))?;
-    Ok(dir.to_path_buf())
+    peristome::output::hold(dir)
 }
 
-pub use peristome::atomic::write_atomically;
+/// Writes `bytes` to a temporary file beside `path`, syncs it and renames it over `path`, so a
+/// reader sees the old file or the whole new one (`peristome::output::write_atomically`).
+pub use peristome::output::write_atomically;

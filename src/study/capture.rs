@@ -13,7 +13,7 @@ use peristome_runtime::{
 use serde::{Deserialize, Serialize};
 
 use super::control::{run_trajectories, Watch};
-use crate::atomic::write_atomically;
+use crate::output::write_atomically;
 use crate::loaded::Loaded;
 use crate::plot::{category_map, Category, Labels, OUTCOME_COLOURS};
 

@@ -9,7 +9,7 @@ use std::path::{Path, PathBuf};
 use anyhow::Context;
 use serde::Serialize;
 
-use crate::atomic::write_atomically;
+use crate::output::write_atomically;
 use crate::plot::{line_plot, value_map_with_path, Labels};
 use crate::prey::{gain, rho_star, theta_c_direct, Prey};
 

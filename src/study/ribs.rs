@@ -10,7 +10,7 @@ use serde::Serialize;
 
 use super::control::Watch;
 use super::sweep::{sweep, Param, Row, Spec};
-use crate::atomic::write_atomically;
+use crate::output::write_atomically;
 use crate::energy::{net_energy, GAINS};
 use crate::loaded::Loaded;
 use crate::plot::{panel_grid, Panel};

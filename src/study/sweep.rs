@@ -14,7 +14,7 @@ use peristome_runtime::{
 use serde::{Deserialize, Serialize};
 
 use super::control::{run_trajectories, Stopped, Watch};
-use crate::atomic::write_atomically;
+use crate::output::write_atomically;
 use crate::loaded::Loaded;
 use crate::plot::{line_plot, Labels};
 
