@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 use peristome::study::capture::{
-    capture, draw_maps, write_files, CaptureOptions, Seeding, Summary,
+    capture, draw_maps, seed_counts, write_files, CaptureOptions, Seeding, Summary,
 };
 
 use super::input::{out_dir, stopped_by_user, Bar};
@@ -32,6 +32,11 @@ pub struct Args {
     /// folders with `peristome merge`.
     #[arg(long, value_name = "K/N", value_parser = parse_shard)]
     pub shard: Option<(usize, usize)>,
+    /// Check the config, seeds and arguments (and that --out can be written), print the number
+    /// of seeds, and stop before integrating (scripts/slurm-capture.sh does this before
+    /// submitting).
+    #[arg(long)]
+    pub check: bool,
 }
 
 /// `K/N` with 1 <= K <= N.
@@ -70,14 +75,23 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         seeding,
         shard: args.shard,
     };
+    // Locked, and known to be writable, before the trajectories.
+    let dir = args.out.as_deref().map(out_dir).transpose()?;
+    if args.check {
+        let (mine, all) = seed_counts(&loaded, &options)?;
+        println!("{}: {mine} of {all} seeds; nothing run", loaded.file);
+        return Ok(());
+    }
     let bar = Bar::new("trajectories", quiet);
     let run = capture(&loaded, &options, &bar).map_err(stopped_by_user)?;
     bar.finish();
-    if let Some(dir) = &args.out {
-        let dir = out_dir(dir)?;
-        write_files(&dir, &run.summary, &run.rows)?;
+    if let Some(dir) = &dir {
+        // One set: the CSV, the summary and the maps replace the earlier ones together.
+        let set = peristome::output::OneSet::begin();
+        write_files(dir, &run.summary, &run.rows)?;
         let (surface, _) = loaded.surface()?;
-        draw_maps(&dir, &surface, loaded.kernels(), &run.rows, &run.summary)?;
+        draw_maps(dir, &surface, loaded.kernels(), &run.rows, &run.summary)?;
+        set.commit(super::input::interrupted)?;
     }
     if args.json {
         println!("{}", serde_json::to_string_pretty(&run.summary)?);

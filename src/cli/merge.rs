@@ -30,6 +30,8 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         .collect::<Result<_, _>>()?;
     let (merged, rows) = merge(&shards)?;
     let dir = out_dir(&args.out)?;
+    // One set: the CSV, the summary and the maps replace the earlier ones together.
+    let set = peristome::output::OneSet::begin();
     write_files(&dir, &merged, &rows)?;
     // The maps need the surface: from the config the shards name, if it is the same model.
     match load(Some(Path::new(&merged.config))) {
@@ -45,6 +47,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             merged.config
         ),
     }
+    set.commit(super::input::interrupted)?;
     if args.json {
         println!("{}", serde_json::to_string_pretty(&merged)?);
     } else {

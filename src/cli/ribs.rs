@@ -34,6 +34,8 @@ pub struct Args {
 /// Runs the study, writes the outputs and returns the steps.
 pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Step>> {
     let loaded = args.config.load()?;
+    // Locked, and known to be writable, before any computing.
+    let dir = args.out.as_deref().map(out_dir).transpose()?;
     let plan = RibsPlan {
         to: args.to,
         steps: args.steps,
@@ -41,7 +43,6 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Step>> {
         delta: args.seeding.delta,
         valleys: args.seeding.valleys(),
     };
-    let dir = args.out.as_deref().map(out_dir).transpose()?;
     let bar = Bar::new("ribs study", quiet);
     let steps = ribs_study(&loaded, &plan, &bar).map_err(stopped_by_user)?;
     bar.finish();

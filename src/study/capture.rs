@@ -13,8 +13,8 @@ use peristome_runtime::{
 use serde::{Deserialize, Serialize};
 
 use super::control::{run_trajectories, Watch};
-use crate::output::write_atomically;
 use crate::loaded::Loaded;
+use crate::output::write_atomically;
 use crate::plot::{category_map, Category, Labels, OUTCOME_COLOURS};
 
 /// Where the seeds come from.
@@ -182,6 +182,44 @@ pub struct CaptureRun {
     pub seconds: f64,
 }
 
+/// Every seed of the run, the spacing they were spread with, and the valley rule of a ribbed
+/// model.
+fn all_seeds(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    seeding: &Seeding,
+) -> anyhow::Result<(Vec<Seed>, Option<f64>, Option<String>)> {
+    Ok(match seeding {
+        Seeding::Csv { text, file } => (read_seeds_csv(surface, text, file)?, None, None),
+        Seeding::Spread { delta, valleys } => (
+            seed_surface_in(surface, kernels, *delta, DEFAULT_SEED_LIMIT, *valleys)?,
+            Some(*delta),
+            surface
+                .config
+                .ribs
+                .is_some()
+                .then(|| valleys.name().to_string()),
+        ),
+    })
+}
+
+/// The seeds of shard (K, N) with their indices in the whole run (all of them without a shard).
+fn shard_of(all: &[Seed], shard: Option<(usize, usize)>) -> Vec<(usize, Seed)> {
+    all.iter()
+        .copied()
+        .enumerate()
+        .filter(|(i, _)| shard.is_none_or(|(k, n)| i % n == k - 1))
+        .collect()
+}
+
+/// How many seeds a run with `options` would integrate, and how many the whole run has,
+/// without integrating any (the config and seeds are checked on the way).
+pub fn seed_counts(loaded: &Loaded, options: &CaptureOptions) -> anyhow::Result<(usize, usize)> {
+    let (surface, _) = loaded.surface()?;
+    let (all, _, _) = all_seeds(&surface, loaded.kernels(), &options.seeding)?;
+    Ok((shard_of(&all, options.shard).len(), all.len()))
+}
+
 /// Runs a capture of `loaded` as `options` say.
 pub fn capture(
     loaded: &Loaded,
@@ -190,22 +228,9 @@ pub fn capture(
 ) -> anyhow::Result<CaptureRun> {
     let kernels = loaded.kernels();
     let (surface, settings) = loaded.surface()?;
-    let ribbed_model = surface.config.ribs.is_some();
-    let (all, delta, valleys) = match &options.seeding {
-        Seeding::Csv { text, file } => (read_seeds_csv(&surface, text, file)?, None, None),
-        Seeding::Spread { delta, valleys } => (
-            seed_surface_in(&surface, kernels, *delta, DEFAULT_SEED_LIMIT, *valleys)?,
-            Some(*delta),
-            ribbed_model.then(|| valleys.name().to_string()),
-        ),
-    };
+    let (all, delta, valleys) = all_seeds(&surface, kernels, &options.seeding)?;
     // (index in the whole run, seed)
-    let mine: Vec<(usize, Seed)> = all
-        .iter()
-        .copied()
-        .enumerate()
-        .filter(|(i, _)| options.shard.is_none_or(|(k, n)| i % n == k - 1))
-        .collect();
+    let mine = shard_of(&all, options.shard);
     let seeds: Vec<Seed> = mine.iter().map(|m| m.1).collect();
     let start = Instant::now();
     let trajectories = run_trajectories(&surface, kernels, &seeds, &settings, watch)?;

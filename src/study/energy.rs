@@ -9,9 +9,9 @@ use serde::Serialize;
 
 use super::control::Watch;
 use super::sweep::{sweep, Param, Row, Spec};
-use crate::output::write_atomically;
 use crate::energy::{net_energy, Shape, BETAS, GAINS};
 use crate::loaded::Loaded;
+use crate::output::write_atomically;
 use crate::plot::{panel_grid, Panel};
 
 /// The shape of dE against W2/W1 for one panel and gain: `shape` is the trend (a least-squares

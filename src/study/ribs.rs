@@ -10,9 +10,9 @@ use serde::Serialize;
 
 use super::control::Watch;
 use super::sweep::{sweep, Param, Row, Spec};
-use crate::output::write_atomically;
 use crate::energy::{net_energy, GAINS};
 use crate::loaded::Loaded;
+use crate::output::write_atomically;
 use crate::plot::{panel_grid, Panel};
 
 /// The rib sharpness of each family.

@@ -14,8 +14,8 @@ use peristome_runtime::{
 use serde::{Deserialize, Serialize};
 
 use super::control::{run_trajectories, Stopped, Watch};
-use crate::output::write_atomically;
 use crate::loaded::Loaded;
+use crate::output::write_atomically;
 use crate::plot::{line_plot, Labels};
 
 /// The parameter a sweep steps.
