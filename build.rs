@@ -5,6 +5,8 @@
 
 use std::path::{Path, PathBuf};
 
+use peristome_codegen::{surface_module_with, MathSource};
+
 fn main() {
     if let Err(message) = run() {
         eprintln!("error: {message}");
@@ -35,13 +37,17 @@ fn run() -> Result<(), String> {
         let name = module_name(path)?;
         let file = format!("models/{name}.model");
         let src = std::fs::read_to_string(path).map_err(|e| format!("{file}: {e}"))?;
-        let generated =
-            peristome_codegen::surface_module(&src, &file).map_err(|e| e.to_string())?;
+        // The crate's copy: one compiled sincos, exp and powi for every model.
+        let shared = MathSource::Path("::peristome_codegen::math".to_string());
+        let generated = surface_module_with(&src, &file, &shared).map_err(|e| e.to_string())?;
         let target = out_dir.join(format!("{name}.rs"));
         write_if_changed(&target, &generated.emitted.code)?;
         if let Some(dir) = &dump {
+            // The dump stands alone: the same kernels with the functions copied in.
+            let alone =
+                peristome_codegen::surface_module(&src, &file).map_err(|e| e.to_string())?;
             std::fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
-            write_if_changed(&dir.join(format!("{name}.rs")), &generated.emitted.code)?;
+            write_if_changed(&dir.join(format!("{name}.rs")), &alone.emitted.code)?;
         }
         index.push_str(&format!(
             "#[doc = \"Kernels generated from `{file}`.\"]\npub mod {name} {{\n    include!(concat!(env!(\"OUT_DIR\"), \"/{name}.rs\"));\n}}\n"

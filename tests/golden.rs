@@ -40,3 +40,34 @@ fn peristome_target_set_stays_within_400_operations() {
         .expect("surface models report the target set");
     assert!(target.total() <= 400, "target set grew to {target}");
 }
+
+#[test]
+fn the_built_modules_share_one_copy_of_the_elementary_functions() {
+    // What build.rs compiles: the same kernels, with sincos, exp and powi taken from
+    // peristome_codegen::math instead of copied in.
+    use peristome_codegen::{surface_module_with, MathSource};
+    let src = include_str!("../models/peristome.model");
+    let alone = peristome_codegen::surface_module(src, "models/peristome.model").unwrap();
+    let shared = surface_module_with(
+        src,
+        "models/peristome.model",
+        &MathSource::Path("::peristome_codegen::math".into()),
+    )
+    .unwrap();
+    let (alone, shared) = (&alone.emitted.code, &shared.emitted.code);
+    assert!(alone.contains("pub mod sincos {") && alone.contains("pub mod exp {"));
+    assert!(!shared.contains("pub mod sincos {") && !shared.contains("pub mod exp {"));
+    assert!(shared.contains("pub use ::peristome_codegen::math::{exp, powi, sincos};"));
+    // Everything before the functions' modules is the same text.
+    let kernels = |code: &str| {
+        code[..code
+            .find("pub mod sincos")
+            .or(code.find("pub use ::"))
+            .unwrap()]
+            .to_string()
+    };
+    assert_eq!(kernels(alone), kernels(shared));
+    // And so is the interface after them.
+    let interface = |code: &str| code[code.find("pub mod interface").unwrap()..].to_string();
+    assert_eq!(interface(alone), interface(shared));
+}

@@ -1,14 +1,16 @@
 //! One-call entry points: model text in, formatted Rust and op counts out (used by the build
 //! script and by `peristome codegen`).
 
-use crate::emit::{emit, module_inputs, EmitError, Emitted, Kernel, Module};
-use crate::interface::{
+use crate::back::emit::{
+    emit, emit_with, module_inputs, EmitError, Emitted, Kernel, MathSource, Module,
+};
+use crate::back::interface::{
     declarations, idle_when_zero, input_kinds, interface_tokens, InputKind, InterfaceError,
 };
-use crate::lower::{OpCount, Program};
+use crate::back::lower::{OpCount, Program};
+use crate::front::model::{BindingKind, Model, Value};
+use crate::front::parse::ParseError;
 use crate::mechanics::{Surface, SurfaceError};
-use crate::model::{BindingKind, Model, Value};
-use crate::parse::ParseError;
 
 /// Why a model file could not be turned into code.
 #[derive(Debug, thiserror::Error)]
@@ -43,8 +45,17 @@ fn header(file: &str) -> String {
     format!("Generated from {file} by peristome-codegen.")
 }
 
-/// The surface kernels of a model file (see [`Surface`]).
+/// The surface kernels of a model file (see [`Surface`]), self-contained.
 pub fn surface_module(src: &str, file: &str) -> Result<Generated, GenerateError> {
+    surface_module_with(src, file, &MathSource::Inline)
+}
+
+/// The surface kernels of a model file, taking the elementary functions from `math`.
+pub fn surface_module_with(
+    src: &str,
+    file: &str,
+    math: &MathSource,
+) -> Result<Generated, GenerateError> {
     let mut model = Model::parse(src, file)?;
     let surface = Surface::derive(&mut model).map_err(|reason| GenerateError::Surface {
         file: file.to_string(),
@@ -54,11 +65,12 @@ pub fn surface_module(src: &str, file: &str) -> Result<Generated, GenerateError>
     // The op-count target is measured before hoisting, as SymPy would count it.
     let target = count(&model, &surface.target_kernel());
     let nodes = model.graph.len();
-    let hoisted = crate::hoist::hoist_constant_calls(&mut model.graph, &mut module);
-    let mut emitted = emit(&model.graph, &module).map_err(|reason| GenerateError::Emit {
-        file: file.to_string(),
-        reason,
-    })?;
+    let hoisted = crate::expr::hoist::hoist_constant_calls(&mut model.graph, &mut module);
+    let mut emitted =
+        emit_with(&model.graph, &module, math).map_err(|reason| GenerateError::Emit {
+            file: file.to_string(),
+            reason,
+        })?;
     let fields = module_inputs(&model.graph, &module);
     let inputs = input_kinds(&mut model.graph, &fields, &hoisted, surface.u).map_err(|reason| {
         GenerateError::Interface {

@@ -4,40 +4,67 @@
 //! It knows nothing of peristomes: a model file declares variables, functions, a frame and
 //! formulas; callers pick the outputs they want emitted.
 
-mod canon;
-mod diff;
-mod display;
-mod emit;
-pub mod exp;
-mod frame;
-mod generate;
-mod graph;
-mod hoist;
-mod interface;
-mod interp;
-mod lower;
-mod mechanics;
-mod model;
-mod node;
-mod parse;
-pub mod powi;
-mod schedule;
-mod simplify;
-pub mod sincos;
-mod symbol;
+/// The front end: the model language, parsed with `syn`, into named bindings over a graph.
+mod front {
+    pub mod model;
+    pub mod parse;
+}
 
-pub use display::Show;
-pub use emit::{emit, EmitError, Emitted, Kernel, Module};
-pub use frame::{Frame, Vector};
-pub use generate::{bindings_module, surface_module, GenerateError, Generated};
-pub use graph::Graph;
-pub use hoist::{hoist_constant_calls, hoisted_name};
-pub use interface::{InputKind, InterfaceError, MAX_ORDER};
-pub use interp::Env;
-pub use lower::{Checkpoint, OpCount, Program};
+/// The expression graph: hash-consed nodes and symbols, canonical constructors,
+/// differentiation (through jets, declared derivatives and a moving frame), simplification by
+/// op count, rewriting, the interpreter and the text form.
+mod expr {
+    pub mod canon;
+    pub mod diff;
+    pub mod display;
+    pub mod frame;
+    pub mod graph;
+    pub mod hoist;
+    pub mod interp;
+    pub mod node;
+    pub mod simplify;
+    pub mod symbol;
+}
+
+/// From P to the surface kernels: generic differential geometry and the Euler-Lagrange
+/// equations.
+mod mechanics;
+
+/// The back end: lowering to SSA, scheduling, emitting Rust, and the typed interface of a
+/// generated module.
+mod back {
+    pub mod emit;
+    pub mod interface;
+    pub mod lower;
+    pub mod schedule;
+}
+
+/// The elementary functions generated code calls instead of libm's: batched sines and
+/// cosines, a table-driven exponential and integer powers.
+pub mod math {
+    pub mod exp;
+    pub mod powi;
+    pub mod sincos;
+}
+
+mod generate;
+
+pub use math::{exp, powi, sincos};
+
+pub use back::emit::{emit, emit_with, EmitError, Emitted, Kernel, MathSource, Module};
+pub use back::interface::{InputKind, InterfaceError, MAX_ORDER};
+pub use back::lower::{Checkpoint, OpCount, Program};
+pub use expr::display::Show;
+pub use expr::frame::{Frame, Vector};
+pub use expr::graph::Graph;
+pub use expr::hoist::{hoist_constant_calls, hoisted_name};
+pub use expr::interp::Env;
+pub use expr::node::{Func, Id, Node, Num, SymId};
+pub use expr::simplify::{expand_one_level, factor_sum, Simplifier};
+pub use expr::symbol::{Symbol, SymbolKind};
+pub use front::model::{Binding, BindingKind, Model, Value};
+pub use front::parse::ParseError;
+pub use generate::{
+    bindings_module, surface_module, surface_module_with, GenerateError, Generated,
+};
 pub use mechanics::{Surface, SurfaceError};
-pub use model::{Binding, BindingKind, Model, Value};
-pub use node::{Func, Id, Node, Num, SymId};
-pub use parse::ParseError;
-pub use simplify::{expand_one_level, factor_sum, Simplifier};
-pub use symbol::{Symbol, SymbolKind};

@@ -6,11 +6,11 @@
 //! The Christoffel terms come from derivatives of the simplified metric
 //! (`P_u . P_uu = G11_u / 2` and so on), so that simplifications found in G carry over.
 
-use crate::emit::{Kernel, Module};
-use crate::frame::Vector;
-use crate::model::Model;
-use crate::node::{Id, SymId};
-use crate::simplify::Simplifier;
+use crate::back::emit::{Kernel, Module};
+use crate::expr::frame::Vector;
+use crate::expr::node::{Id, SymId};
+use crate::expr::simplify::Simplifier;
+use crate::front::model::Model;
 
 /// A model that lacks what the mechanics needs.
 #[derive(Debug, thiserror::Error, PartialEq)]

@@ -42,7 +42,7 @@ impl Curve {
         [x, y, q, r]
     }
 
-    /// The frame of DESIGN.md (with -y' in the first slot of N), in Cartesian coordinates.
+    /// The frame of docs/configs.md (with -y' in the first slot of N), in Cartesian coordinates.
     fn frame(&self, s: f64) -> [[f64; 3]; 3] {
         let [x, y, _, _] = self.jets(s);
         let al = x[1].hypot(y[1]);

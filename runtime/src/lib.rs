@@ -5,55 +5,79 @@
 //! Trajectories of a point mass with boundary events and reflections, seeding, capture
 //! statistics, areas and surface measures.
 
-mod area;
-mod boundary;
-mod capture;
-mod config;
-mod crossing;
-mod curve;
-mod dop853;
-mod dop853_tableau;
-mod inputs;
-mod jets;
-mod kernel;
-mod measures;
-mod quintic;
-mod random;
-mod reflection;
-mod seeding;
-mod spline;
-mod trajectory;
-mod validate;
+/// A surface: its model's kernel interface, the config that feeds it (parsed, validated and
+/// checked against the model), and the splines, base curve and arc length that fill the
+/// kernels' inputs at any s.
+mod surface {
+    pub mod config;
+    pub mod curve;
+    pub mod inputs;
+    pub mod jets;
+    pub mod kernel;
+    pub mod quintic;
+    pub mod spline;
+    pub mod validate;
+}
 
-pub use area::{area, area_converged, stable_area, Estimate};
-pub use boundary::{Boundary, State};
-pub use capture::{
-    capture, guarded, run_trajectories, run_trajectories_with, summarise, Capture, Counts,
-    AREA_MAX_PANELS, AREA_PANELS,
-};
-pub use config::{
-    BaseCurveConfig, ConfigError, CurveKind, Dynamics, Flaring, ModelConfig, NamedSplines,
-    Orientation, Parameters, Ribs, DEFAULT_MODEL, EDGES,
-};
-pub use crossing::{first_crossing, StepEnds};
-pub use curve::{ArcLength, BaseCurve};
-pub use dop853::{Dop853, Step, NON_FINITE_RETRIES};
-pub use inputs::{
-    check_against_model, constant_names, constant_value, describe, parameter_tables, BASE_CURVE,
-    FLARING, RIB_CONSTANTS,
-};
-pub use jets::{Surface, SurfaceSetupError, UnknownInput};
-pub use kernel::{Constant, Input, Interface, Metric, Normal, Position, SurfaceKernels, Tangents};
-pub use measures::{measures, width, Measures};
-pub use quintic::{Parity, QuinticSpline};
-pub use random::Lcg;
-pub use reflection::reflect;
-pub use seeding::{
-    read_seeds_csv, seed_surface, seed_surface_in, Seed, SeedingError, Valleys, DEFAULT_SEED_LIMIT,
-};
-pub use spline::{EndCondition, Spline, SplineError};
-pub use trajectory::{
+/// The integrator: DOP853 with its step control and dense output.
+mod ode {
+    pub mod dop853;
+    pub mod dop853_tableau;
+}
+
+/// Motion on the surface: trajectories, the boundaries as gap functions, crossings located on
+/// the dense output, reflections at the symmetry plane.
+mod motion {
+    pub mod boundary;
+    pub mod crossing;
+    pub mod reflection;
+    pub mod trajectory;
+}
+
+/// Statistics over the surface: seeding, capture counts, areas, measures.
+mod statistics {
+    pub mod area;
+    pub mod capture;
+    pub mod measures;
+    pub mod seeding;
+}
+
+/// Small numerical tools.
+mod numerics {
+    pub mod random;
+}
+
+pub use motion::boundary::{Boundary, State};
+pub use motion::crossing::{first_crossing, StepEnds};
+pub use motion::reflection::reflect;
+pub use motion::trajectory::{
     check_inputs, run_from, run_recorded, run_trajectory, Ending, Outcome, Settings, TooManyInputs,
     Trajectory, MAX_INPUTS,
 };
-pub use validate::{check_metric, key_position, DegenerateSurface};
+pub use numerics::random::Lcg;
+pub use ode::dop853::{Dop853, Step, NON_FINITE_RETRIES};
+pub use statistics::area::{area, area_converged, stable_area, Estimate};
+pub use statistics::capture::{
+    capture, guarded, run_trajectories, run_trajectories_with, summarise, Capture, Counts,
+    AREA_MAX_PANELS, AREA_PANELS,
+};
+pub use statistics::measures::{measures, width, Measures};
+pub use statistics::seeding::{
+    read_seeds_csv, seed_surface, seed_surface_in, Seed, SeedingError, Valleys, DEFAULT_SEED_LIMIT,
+};
+pub use surface::config::{
+    BaseCurveConfig, ConfigError, CurveKind, Dynamics, Flaring, ModelConfig, NamedSplines,
+    Orientation, Parameters, Ribs, DEFAULT_MODEL, EDGES,
+};
+pub use surface::curve::{ArcLength, BaseCurve};
+pub use surface::inputs::{
+    check_against_model, constant_names, constant_value, describe, parameter_tables, BASE_CURVE,
+    FLARING, RIB_CONSTANTS,
+};
+pub use surface::jets::{Surface, SurfaceSetupError, UnknownInput};
+pub use surface::kernel::{
+    Constant, Input, Interface, Metric, Normal, Position, SurfaceKernels, Tangents,
+};
+pub use surface::quintic::{Parity, QuinticSpline};
+pub use surface::spline::{EndCondition, Spline, SplineError};
+pub use surface::validate::{check_metric, key_position, DegenerateSurface};

@@ -142,7 +142,7 @@ impl Surface {
         }
     }
 
-    /// The frame {T, N, B} at `s` in Cartesian coordinates, from DESIGN.md's formulas.
+    /// The frame {T, N, B} at `s` in Cartesian coordinates, from the formulas of docs/configs.md.
     pub fn frame(&self, s: f64) -> [[f64; 3]; 3] {
         let (x, y) = self.curve(s);
         let al = x[1].hypot(y[1]);

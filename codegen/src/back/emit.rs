@@ -1,0 +1,442 @@
+//! The emitter: kernels (named outputs over a shared DAG) become Rust functions of straight-line
+//! SSA `let` bindings, built with `quote`, checked with `syn` and formatted with `prettyplease`.
+
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::{format_ident, quote};
+
+use crate::back::lower::{Op, OpCount, Program, Value};
+use crate::back::schedule::{schedule, Step};
+use crate::expr::graph::Graph;
+use crate::expr::node::{Func, Id, SymId};
+
+/// The elementary functions generated code calls instead of libm's, by module name: copied
+/// into every generated file ([`crate::math::sincos`], [`crate::math::exp`], [`crate::math::powi`]).
+const INLINE_MATH: [(&str, &str); 3] = [
+    ("sincos", include_str!("../math/sincos.rs")),
+    ("exp", include_str!("../math/exp.rs")),
+    ("powi", include_str!("../math/powi.rs")),
+];
+
+/// One generated function.
+#[derive(Clone, Debug)]
+pub struct Kernel {
+    /// Function name (snake case).
+    pub name: String,
+    /// Name of the struct it returns (camel case).
+    pub output_type: String,
+    /// One-line description for the doc comment.
+    pub doc: String,
+    /// Symbols passed as plain `f64` arguments (such as `s`, `theta`); every other symbol is read
+    /// from the inputs struct.
+    pub args: Vec<SymId>,
+    /// Output field names and their expressions.
+    pub outputs: Vec<(String, Id)>,
+}
+
+/// A generated source file: one inputs struct shared by its kernels.
+#[derive(Clone, Debug)]
+pub struct Module {
+    /// First comment line, such as `Generated from models/torus.model by peristome-codegen.`
+    pub header: String,
+    /// Name of the inputs struct.
+    pub input_type: String,
+    pub kernels: Vec<Kernel>,
+}
+
+/// The emitted source and an op-count report per kernel.
+#[derive(Clone, Debug)]
+pub struct Emitted {
+    pub code: String,
+    pub reports: Vec<(String, OpCount)>,
+}
+
+/// Errors of the emitter: names that are not Rust identifiers, or a bug caught by `syn`.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum EmitError {
+    #[error("`{0}` is not a valid Rust identifier")]
+    BadIdent(String),
+    #[error("two outputs of kernel `{kernel}` are both named `{name}`")]
+    Duplicate { kernel: String, name: String },
+    #[error("generated code does not parse ({0}); this is a bug in the emitter")]
+    Unparsable(String),
+}
+
+fn ident(name: &str) -> Result<Ident, EmitError> {
+    match syn::parse_str::<Ident>(name) {
+        Ok(i) if !name.starts_with("r#") => Ok(i),
+        _ => Err(EmitError::BadIdent(name.to_string())),
+    }
+}
+
+fn literal(c: f64) -> TokenStream {
+    let lit = Literal::f64_unsuffixed(c);
+    quote!(#lit)
+}
+
+/// The symbols each kernel of `module` reads from the inputs struct (its arguments excluded).
+fn kernel_inputs(g: &Graph, module: &Module) -> Vec<Vec<SymId>> {
+    module
+        .kernels
+        .iter()
+        .map(|k| {
+            let roots: Vec<Id> = k.outputs.iter().map(|(_, id)| *id).collect();
+            g.free_symbols(&roots)
+                .into_iter()
+                .filter(|s| !k.args.contains(s))
+                .collect()
+        })
+        .collect()
+}
+
+/// The fields of the inputs struct of `module`, in their order (`INPUT_FIELDS`).
+pub fn module_inputs(g: &Graph, module: &Module) -> Vec<SymId> {
+    let mut used: Vec<SymId> = kernel_inputs(g, module).into_iter().flatten().collect();
+    used.sort();
+    used.dedup();
+    used
+}
+
+/// Where a generated file takes its elementary functions (`sincos`, `exp`, `powi`) from.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum MathSource {
+    /// Copies of the modules in the file: it needs nothing but `std` (for reading, for a dump,
+    /// for compiling it on its own).
+    Inline,
+    /// `pub use PATH::{exp, powi, sincos};`: one compiled copy, such as
+    /// `::peristome_codegen::math`, shared by every generated module of a crate.
+    Path(String),
+}
+
+/// Emits a module of kernels over `g`, self-contained ([`MathSource::Inline`]).
+pub fn emit(g: &Graph, module: &Module) -> Result<Emitted, EmitError> {
+    emit_with(g, module, &MathSource::Inline)
+}
+
+/// Emits a module of kernels over `g`, taking its elementary functions from `math`.
+pub fn emit_with(g: &Graph, module: &Module, math: &MathSource) -> Result<Emitted, EmitError> {
+    let input_type = ident(&module.input_type)?;
+    let mut kernels = Vec::new();
+    let per_kernel = kernel_inputs(g, module);
+    let used_inputs = module_inputs(g, module);
+    let mut reports = Vec::new();
+    for (k, needs) in module.kernels.iter().zip(&per_kernel) {
+        let (tokens, count) = emit_kernel(g, k, &input_type, needs)?;
+        reports.push((k.name.clone(), count));
+        kernels.push(tokens);
+    }
+    let inline_math = match math {
+        MathSource::Inline => inline_math_modules()?,
+        MathSource::Path(path) => {
+            let path: syn::Path =
+                syn::parse_str(path).map_err(|_| EmitError::BadIdent(path.clone()))?;
+            quote!(pub use #path::{exp, powi, sincos};)
+        }
+    };
+    let fields = used_inputs
+        .iter()
+        .map(|&s| {
+            let sym = g.symbol(s);
+            let name = ident(&sym.ident)?;
+            let doc = format!(" `{}`", sym.name);
+            Ok(quote!(#[doc = #doc] pub #name: f64,))
+        })
+        .collect::<Result<Vec<_>, EmitError>>()?;
+    let field_names: Vec<&str> = used_inputs
+        .iter()
+        .map(|&s| g.symbol(s).ident.as_str())
+        .collect();
+    let count = Literal::usize_unsuffixed(used_inputs.len());
+    let field_idents = used_inputs
+        .iter()
+        .map(|&s| ident(&g.symbol(s).ident))
+        .collect::<Result<Vec<_>, EmitError>>()?;
+    let v_name = if used_inputs.is_empty() {
+        format_ident!("_v")
+    } else {
+        format_ident!("v")
+    };
+    let from_fields = used_inputs
+        .iter()
+        .enumerate()
+        .map(|(i, &s)| {
+            let name = ident(&g.symbol(s).ident)?;
+            let i = Literal::usize_unsuffixed(i);
+            Ok(quote!(#name: v[#i],))
+        })
+        .collect::<Result<Vec<_>, EmitError>>()?;
+    let file = quote! {
+        /// Values of the symbols the kernels read (variables passed as arguments excluded).
+        #[derive(Clone, Copy, Debug, Default, PartialEq)]
+        #[allow(non_snake_case)] // Model names such as `Theta` are kept as written.
+        pub struct #input_type { #(#fields)* }
+
+        /// The fields of the inputs struct, in declaration order.
+        pub const INPUT_FIELDS: &[&str] = &[#(#field_names),*];
+
+        impl #input_type {
+            /// The inputs from values in [`INPUT_FIELDS`] order.
+            #[inline]
+            pub fn from_fields(#v_name: &[f64; #count]) -> #input_type {
+                #input_type { #(#from_fields)* }
+            }
+
+            /// The values in [`INPUT_FIELDS`] order.
+            #[inline]
+            pub fn to_fields(&self) -> [f64; #count] {
+                [#(self.#field_idents),*]
+            }
+        }
+
+        #(#kernels)*
+
+        #inline_math
+    };
+    let parsed =
+        syn::parse_file(&file.to_string()).map_err(|e| EmitError::Unparsable(e.to_string()))?;
+    let mut code = format!("// {}\n// Do not edit by hand.\n\n", module.header);
+    code.push_str(&prettyplease::unparse(&parsed));
+    Ok(Emitted { code, reports })
+}
+
+fn emit_kernel(
+    g: &Graph,
+    k: &Kernel,
+    input_type: &Ident,
+    needs: &[SymId],
+) -> Result<(TokenStream, OpCount), EmitError> {
+    let mut seen = std::collections::BTreeSet::new();
+    for (name, _) in &k.outputs {
+        if !seen.insert(name) {
+            return Err(EmitError::Duplicate {
+                kernel: k.name.clone(),
+                name: name.clone(),
+            });
+        }
+    }
+    let mut program = Program::new();
+    let roots: Vec<Id> = k.outputs.iter().map(|(_, id)| *id).collect();
+    program.prepare(g, &roots);
+    let outputs: Vec<Value> = k
+        .outputs
+        .iter()
+        .map(|(_, id)| program.lower(g, *id))
+        .collect();
+    let count = program.count(&outputs);
+    let live = crate::back::schedule::pressure_order(&program, &outputs);
+    let mut names: Vec<Option<TokenStream>> = vec![None; program.ops().len()];
+    let mut lets = Vec::new();
+    let mut next = 0usize;
+    let mut uses_sincos = false;
+    let mut fresh = || {
+        let i = format_ident!("v{}", next);
+        next += 1;
+        i
+    };
+    let (steps, lanes) = schedule(&program, &live);
+    for step in steps {
+        let v = match step {
+            Step::Op(v) => v,
+            Step::SinCos { batch, args } => {
+                let batch_lanes = || lanes.iter().flatten().filter(|l| l.batch == batch);
+                let sin = format_ident!("sin{}", batch);
+                let cos = format_ident!("cos{}", batch);
+                let bind = |used: bool, id: &Ident| if used { quote!(#id) } else { quote!(_) };
+                let sin_pat = bind(batch_lanes().any(|l| l.sine), &sin);
+                let cos_pat = bind(batch_lanes().any(|l| !l.sine), &cos);
+                let args = args
+                    .iter()
+                    .map(|&a| names[a.0 as usize].clone().expect("arguments come first"));
+                lets.push(quote!(let (#sin_pat, #cos_pat) = lanes.sin_cos([#(#args),*]);));
+                for (i, lane) in lanes.iter().enumerate() {
+                    if let Some(l) = lane.filter(|l| l.batch == batch) {
+                        let index = Literal::usize_unsuffixed(l.lane);
+                        let array = if l.sine { &sin } else { &cos };
+                        names[i] = Some(quote!(#array[#index]));
+                    }
+                }
+                uses_sincos = true;
+                continue;
+            }
+        };
+        let name = |v: Value, names: &[Option<TokenStream>]| {
+            names[v.0 as usize].clone().expect("operands come first")
+        };
+        // A method receiver or a negated constant needs a typed literal (`2.0_f64.ln()`).
+        let typed = |v: Value, names: &[Option<TokenStream>]| match program.op(v) {
+            Op::Const(c) => {
+                let lit = Literal::f64_suffixed(c.get());
+                quote!(#lit)
+            }
+            _ => name(v, names),
+        };
+        let rhs = match program.op(v) {
+            Op::Input(s) => {
+                let id = ident(&g.symbol(s).ident)?;
+                names[v.0 as usize] = Some(if k.args.contains(&s) {
+                    quote!(#id)
+                } else {
+                    quote!(inp.#id)
+                });
+                continue;
+            }
+            Op::Const(c) => {
+                names[v.0 as usize] = Some(literal(c.get()));
+                continue;
+            }
+            Op::Add(a, b) => binary(&names, a, b, quote!(+)),
+            Op::Sub(a, b) => binary(&names, a, b, quote!(-)),
+            Op::Mul(a, b) => binary(&names, a, b, quote!(*)),
+            Op::Div(a, b) => binary(&names, a, b, quote!(/)),
+            Op::Neg(a) => {
+                let a = typed(a, &names);
+                quote!(-#a)
+            }
+            Op::Powi(a, n) => {
+                let a = typed(a, &names);
+                match n {
+                    2 => quote!(#a * #a),
+                    3 => quote!(#a * #a * #a),
+                    4 => {
+                        let sq = fresh();
+                        lets.push(quote!(let #sq = #a * #a;));
+                        quote!(#sq * #sq)
+                    }
+                    n => {
+                        let n = Literal::i32_unsuffixed(n as i32);
+                        quote!(#a.powi(#n))
+                    }
+                }
+            }
+            Op::Sqrt(a) => {
+                let a = typed(a, &names);
+                quote!(#a.sqrt())
+            }
+            Op::Powf(a, b) => {
+                let (a, b) = (typed(a, &names), name(b, &names));
+                quote!(#a.powf(#b))
+            }
+            Op::PowiDyn(a, b) => {
+                let (a, b) = (name(a, &names), name(b, &names));
+                quote!(powi::powi(#a, #b as i32))
+            }
+            Op::Call(Func::Exp, a) => {
+                let a = name(a, &names);
+                quote!(exp::exp(#a))
+            }
+            Op::Call(f, a) => {
+                let a = typed(a, &names);
+                let m = method(f);
+                quote!(#a.#m())
+            }
+            Op::Call2(f, a, b) => {
+                let (a, b) = (typed(a, &names), name(b, &names));
+                let m = method(f);
+                quote!(#a.#m(#b))
+            }
+        };
+        let var = fresh();
+        lets.push(quote!(let #var = #rhs;));
+        names[v.0 as usize] = Some(quote!(#var));
+    }
+    let fn_name = ident(&k.name)?;
+    let out_type = ident(&k.output_type)?;
+    let mut fields = Vec::new();
+    let mut inits = Vec::new();
+    for ((field, _), v) in k.outputs.iter().zip(&outputs) {
+        let f = ident(field)?;
+        let value = names[v.0 as usize].clone().expect("outputs are live");
+        fields.push(quote!(pub #f: f64,));
+        inits.push(quote!(#f: #value,));
+    }
+    // Arguments the outputs do not read keep a leading underscore.
+    let arg_names = k
+        .args
+        .iter()
+        .map(|&s| {
+            let base = &g.symbol(s).ident;
+            if needs_arg(&program, &outputs, s) {
+                ident(base)
+            } else {
+                ident(&format!("_{base}"))
+            }
+        })
+        .collect::<Result<Vec<_>, EmitError>>()?;
+    let args: Vec<TokenStream> = arg_names.iter().map(|id| quote!(#id: f64)).collect();
+    let inp = if needs.is_empty() {
+        format_ident!("_inp")
+    } else {
+        format_ident!("inp")
+    };
+    let lanes = if uses_sincos {
+        format_ident!("lanes")
+    } else {
+        format_ident!("_lanes")
+    };
+    let doc = format!(" {}", k.doc);
+    let counts = format!(" Cost: {count}.");
+    let using_name = format_ident!("{}_using", k.name);
+    let using_doc = format!(
+        " [`{}`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).",
+        k.name
+    );
+    let struct_doc = format!(" Outputs of [`{}`].", k.name);
+    let needs_const = format_ident!("{}_INPUTS", k.name.to_uppercase());
+    let needs_doc = format!(" The inputs [`{}`] reads.", k.name);
+    let need_names: Vec<&str> = needs.iter().map(|&s| g.symbol(s).ident.as_str()).collect();
+    let tokens = quote! {
+        #[doc = #struct_doc]
+        #[derive(Clone, Copy, Debug, Default, PartialEq)]
+        #[allow(non_snake_case)]
+        pub struct #out_type { #(#fields)* }
+
+        #[doc = #needs_doc]
+        pub const #needs_const: &[&str] = &[#(#need_names),*];
+
+        #[doc = #doc]
+        #[doc = ""]
+        #[doc = #counts]
+        #[inline(always)]
+        #[allow(non_snake_case)]
+        pub fn #fn_name(inp: &#input_type, #(#args),*) -> #out_type {
+            #using_name(sincos::Baseline::default(), inp, #(#arg_names),*)
+        }
+
+        #[doc = #using_doc]
+        #[inline(always)]
+        #[allow(clippy::approx_constant, clippy::too_many_lines, clippy::let_and_return, non_snake_case)]
+        pub fn #using_name<L: sincos::SinCos>(#lanes: L, #inp: &#input_type, #(#args),*) -> #out_type {
+            #(#lets)*
+            #out_type { #(#inits)* }
+        }
+    };
+    Ok((tokens, count))
+}
+
+/// [`INLINE_MATH`] as modules of the generated file (public: callers pick a
+/// [`crate::math::sincos::SinCos`] for the `_using` kernels, and nothing is dead code).
+fn inline_math_modules() -> Result<TokenStream, EmitError> {
+    let mut modules = TokenStream::new();
+    for (name, source) in INLINE_MATH {
+        let file = syn::parse_file(source).map_err(|e| EmitError::Unparsable(e.to_string()))?;
+        let (name, attrs, items) = (format_ident!("{}", name), file.attrs, file.items);
+        modules.extend(quote!(pub mod #name { #(#attrs)* #(#items)* }));
+    }
+    Ok(modules)
+}
+
+fn needs_arg(program: &Program, outputs: &[Value], s: SymId) -> bool {
+    program
+        .live(outputs)
+        .into_iter()
+        .any(|v| program.op(v) == Op::Input(s))
+}
+
+fn binary(names: &[Option<TokenStream>], a: Value, b: Value, op: TokenStream) -> TokenStream {
+    let a = names[a.0 as usize].clone().expect("operands come first");
+    let b = names[b.0 as usize].clone().expect("operands come first");
+    quote!(#a #op #b)
+}
+
+fn method(f: Func) -> Ident {
+    Ident::new(f.name(), Span::call_site())
+}

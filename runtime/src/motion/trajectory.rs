@@ -1,0 +1,451 @@
+//! One trajectory of a point mass released at rest on the frictionless surface: DOP853 steps,
+//! boundary crossings located on each step's dense
+//! output, reflections at the ends, and an ending that says why it stopped.
+
+use crate::motion::boundary::{Boundary, State};
+use crate::motion::crossing::{first_crossing, StepEnds};
+use crate::motion::reflection::reflect;
+use crate::ode::dop853::{Dop853, Step};
+use crate::statistics::seeding::Seed;
+use crate::surface::config::Dynamics;
+use crate::surface::jets::Surface;
+use crate::surface::kernel::SurfaceKernels;
+
+/// The most kernel inputs a model may read (the jets live on the stack in the step loop).
+pub const MAX_INPUTS: usize = 96;
+
+/// Integration settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Settings {
+    pub rtol: f64,
+    pub atol: f64,
+    /// A trajectory still on the surface at t_max is retained.
+    pub t_max: f64,
+    /// A trajectory reflected more often than this is retained.
+    pub max_reflections: u32,
+    /// A trajectory needing more accepted steps than this fails.
+    pub max_steps: u32,
+}
+
+impl Settings {
+    /// The settings of a model config's `[dynamics]` table.
+    pub fn from_dynamics(dynamics: &Dynamics) -> Settings {
+        Settings {
+            rtol: dynamics.rtol,
+            atol: dynamics.atol,
+            t_max: dynamics.t_max,
+            max_reflections: dynamics.max_reflections,
+            max_steps: dynamics.max_steps,
+        }
+    }
+}
+
+/// The four outcomes of SI 2C.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Outcome {
+    In,
+    Out,
+    Retained,
+    Failed,
+}
+
+impl Outcome {
+    pub const ALL: [Outcome; 4] = [
+        Outcome::In,
+        Outcome::Out,
+        Outcome::Retained,
+        Outcome::Failed,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Outcome::In => "in",
+            Outcome::Out => "out",
+            Outcome::Retained => "retained",
+            Outcome::Failed => "failed",
+        }
+    }
+}
+
+/// Why a trajectory stopped.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Ending {
+    /// Reached theta = theta1(s).
+    FellIn,
+    /// Reached theta = theta2(s).
+    FellOut,
+    /// Still on the surface at t_max.
+    TimeLimit,
+    /// Reflected more than `max_reflections` times.
+    ReflectionLimit,
+    /// More than `max_steps` accepted steps.
+    StepLimit,
+    /// The step size fell below what f64 resolves at this t.
+    StepUnderflow,
+    /// The state or its derivative stopped being finite (or steps shrank to nothing against a
+    /// region where they are not).
+    NonFinite,
+    /// A panic inside the trajectory (caught by the batch runner).
+    Panic(String),
+    /// Not run: the batch was interrupted first.
+    Interrupted,
+}
+
+impl Ending {
+    pub fn outcome(&self) -> Outcome {
+        match self {
+            Ending::FellIn => Outcome::In,
+            Ending::FellOut => Outcome::Out,
+            Ending::TimeLimit | Ending::ReflectionLimit => Outcome::Retained,
+            _ => Outcome::Failed,
+        }
+    }
+
+    /// A short human-readable reason.
+    pub fn reason(&self) -> String {
+        match self {
+            Ending::FellIn => "reached the inside edge theta1".into(),
+            Ending::FellOut => "reached the outside edge theta2".into(),
+            Ending::TimeLimit => "still on the surface at t_max".into(),
+            Ending::ReflectionLimit => "too many reflections at the symmetry plane".into(),
+            Ending::StepLimit => "too many integrator steps".into(),
+            Ending::StepUnderflow => "step size underflow".into(),
+            Ending::NonFinite => "non-finite state".into(),
+            Ending::Panic(msg) => format!("panic: {msg}"),
+            Ending::Interrupted => "not run: interrupted".into(),
+        }
+    }
+}
+
+/// What happened to one seed.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Trajectory {
+    pub seed: Seed,
+    pub ending: Ending,
+    /// The time of the ending.
+    pub time: f64,
+    /// The state at the ending.
+    pub end: State,
+    /// The end point in Cartesian coordinates.
+    pub end_point: [f64; 3],
+    /// The energy at release and at the ending.
+    pub energy_start: f64,
+    pub energy_end: f64,
+    pub reflections: u32,
+    pub accepted_steps: u32,
+    pub rejected_steps: u32,
+    pub rhs_evaluations: u64,
+}
+
+impl Trajectory {
+    pub fn outcome(&self) -> Outcome {
+        self.ending.outcome()
+    }
+}
+
+/// The right-hand side y' = (s', theta', s'', theta''); `jets` holds the constant inputs.
+fn point_mass(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    jets: &mut [f64],
+    y: &State,
+) -> State {
+    surface.fill_varying(y[0], jets);
+    let [sdd, thetadd] = kernels.accel(jets, y[0], y[1], y[2], y[3]);
+    [y[2], y[3], sdd, thetadd]
+}
+
+/// A model whose kernels read more inputs than the step loop holds.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("the surface model reads {0} inputs; the integrator holds at most {MAX_INPUTS}")]
+pub struct TooManyInputs(pub usize);
+
+/// Checks that `surface` fits the integrator's step loop.
+pub fn check_inputs(surface: &Surface) -> Result<(), TooManyInputs> {
+    if surface.len() > MAX_INPUTS {
+        return Err(TooManyInputs(surface.len()));
+    }
+    Ok(())
+}
+
+/// Fills the jets at s and calls `f` with them.
+fn with_jets<R>(surface: &Surface, s: f64, f: impl FnOnce(&[f64]) -> R) -> R {
+    let mut jets = [0.0; MAX_INPUTS];
+    let jets = &mut jets[..surface.len()];
+    surface.fill(s, jets);
+    f(jets)
+}
+
+fn energy(surface: &Surface, kernels: &dyn SurfaceKernels, y: &State) -> f64 {
+    with_jets(surface, y[0], |jets| {
+        kernels.energy(jets, y[0], y[1], y[2], y[3])
+    })
+}
+
+/// Integrates the mass released at rest at `seed` until it leaves the surface or a limit is
+/// reached. `surface` must pass [`check_inputs`].
+pub fn run_trajectory(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    seed: Seed,
+    settings: &Settings,
+) -> Trajectory {
+    run_from(surface, kernels, [seed.s, seed.theta, 0.0, 0.0], settings)
+}
+
+/// [`run_trajectory`] from any state (s, theta, s', theta').
+pub fn run_from(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    y0: State,
+    settings: &Settings,
+) -> Trajectory {
+    integrate(surface, kernels, y0, settings, None)
+}
+
+/// [`run_from`], also returning the path sampled every `dt` on the dense output (with the
+/// start, every reflection and the end), for plots and CSV output.
+pub fn run_recorded(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    y0: State,
+    settings: &Settings,
+    dt: f64,
+) -> (Trajectory, Vec<(f64, State)>) {
+    let mut path = vec![(0.0, y0)];
+    let dt = if dt > 0.0 { dt } else { settings.t_max };
+    let trajectory = integrate(surface, kernels, y0, settings, Some((dt, &mut path)));
+    path.push((trajectory.time, trajectory.end));
+    (trajectory, path)
+}
+
+fn integrate(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    y0: State,
+    settings: &Settings,
+    mut record: Option<(f64, &mut Vec<(f64, State)>)>,
+) -> Trajectory {
+    let seed = Seed {
+        s: y0[0],
+        theta: y0[1],
+    };
+    assert!(
+        surface.len() <= MAX_INPUTS,
+        "check_inputs must accept the surface before integration"
+    );
+    let mut jet_buffer = [0.0; MAX_INPUTS];
+    let jets = &mut jet_buffer[..surface.len()];
+    surface.fill_constants(jets);
+    let mut rhs = |y: &State| point_mass(surface, kernels, jets, y);
+    let mut run = Run {
+        surface,
+        kernels,
+        seed,
+        energy_start: energy(surface, kernels, &y0),
+        reflections: 0,
+        accepted: 0,
+        rejected: 0,
+    };
+    let mut solver = Dop853::new(
+        &mut rhs,
+        0.0,
+        y0,
+        settings.t_max,
+        settings.rtol,
+        settings.atol,
+    );
+    // A reflecting end is armed once the mass has been strictly inside it at a step end, so a
+    // seed on the plane, or a mass just reflected there, does not trigger it again at once.
+    let mut armed = Boundary::ALL.map(|b| !b.reflects() || b.gap(surface, &y0).0 > 0.0);
+    // A start on the plane moving outward is reflected before the first step.
+    let mut y0 = y0;
+    for boundary in [Boundary::Distal, Boundary::Proximal] {
+        let (gap, rate) = boundary.gap(surface, &y0);
+        if gap <= 0.0 && rate < 0.0 {
+            y0 = with_jets(surface, y0[0], |jets| reflect(kernels, jets, &y0));
+            run.reflections += 1;
+        }
+    }
+    if run.reflections > 0 {
+        solver.restart(&mut rhs, 0.0, y0);
+    }
+    let knots = &surface.config.parameters.s;
+    let interior_knots = &knots[1..knots.len() - 1];
+    // How far past a disarmed end the mass may drift (rounding) before it is reflected.
+    let plane_slack = 1e-12 * (surface.sn() - surface.s1());
+    loop {
+        let (t0, y_start) = (solver.t(), *solver.y());
+        if t0 >= settings.t_max {
+            return run.finish(&solver, Ending::TimeLimit, t0, y_start);
+        }
+        if run.accepted >= settings.max_steps {
+            return run.finish(&solver, Ending::StepLimit, t0, y_start);
+        }
+        let h = solver.h();
+        if h.is_nan() || h <= 4.0 * f64::EPSILON * t0.abs().max(1.0) {
+            // Steps shrunk by non-finite trials mean the solution runs into a region where
+            // the right-hand side is not finite.
+            let ending = if solver.non_finite_retries() > 0 {
+                Ending::NonFinite
+            } else {
+                Ending::StepUnderflow
+            };
+            return run.finish(&solver, ending, t0, y_start);
+        }
+        if t0 + h > settings.t_max {
+            solver.set_h(settings.t_max - t0);
+        }
+        // The parameter splines' second derivatives, which the equations of motion read, kink
+        // at the knots: a step that ends near a knot keeps the kink out of the next steps'
+        // interiors, where it would make the error estimate reject them.
+        let proposed = solver.h();
+        let to_knot = time_to_knot(interior_knots, &y_start, solver.derivative(), proposed);
+        if let Some(tau) = to_knot {
+            solver.set_h(tau);
+        }
+        match solver.step(&mut rhs) {
+            Step::Accepted if to_knot.is_some() => {
+                run.accepted += 1;
+                // Resume the step size the controller wanted before the shortened step.
+                solver.set_h(solver.h().max(proposed));
+            }
+            Step::Accepted => run.accepted += 1,
+            Step::Rejected => {
+                run.rejected += 1;
+                continue;
+            }
+            Step::NonFinite => return run.finish(&solver, Ending::NonFinite, t0, y_start),
+        }
+        let (t1, y_end) = (solver.t(), *solver.y());
+        // The earliest crossing of an armed boundary inside the step.
+        let mut first: Option<(f64, Boundary)> = None;
+        for (i, boundary) in Boundary::ALL.into_iter().enumerate() {
+            // A disarmed end (just reflected from, or started on) fires only once the mass is
+            // past it by more than the slack, which rounding on the plane never reaches.
+            let shift = if armed[i] { 0.0 } else { plane_slack };
+            let (g0, rate0) = boundary.gap(surface, &y_start);
+            let (g1, rate1) = boundary.gap(surface, &y_end);
+            let ends = StepEnds {
+                t0,
+                t1,
+                g0: g0 + shift,
+                rate0,
+                g1: g1 + shift,
+                rate1,
+            };
+            let hit = first_crossing(&ends, |t| {
+                boundary.gap(surface, &solver.interpolate(&mut rhs, t)).0 + shift
+            });
+            if let Some(t) = hit {
+                if first.is_none_or(|(earliest, _)| t < earliest) {
+                    first = Some((t, boundary));
+                }
+            }
+        }
+        if let Some((dt, path)) = record.as_mut() {
+            // Samples at multiples of dt inside the step, up to the crossing if there is one.
+            let until = first.map_or(t1, |(t, _)| t);
+            let mut k = (t0 / *dt).floor() + 1.0;
+            while k * *dt < until {
+                path.push((k * *dt, solver.interpolate(&mut rhs, k * *dt)));
+                k += 1.0;
+            }
+        }
+        let Some((te, boundary)) = first else {
+            for (i, boundary) in Boundary::ALL.into_iter().enumerate() {
+                armed[i] = armed[i] || boundary.gap(surface, &y_end).0 > 0.0;
+            }
+            continue;
+        };
+        let mut ye = solver.interpolate(&mut rhs, te);
+        match boundary {
+            Boundary::Inside => return run.finish(&solver, Ending::FellIn, te, ye),
+            Boundary::Outside => return run.finish(&solver, Ending::FellOut, te, ye),
+            Boundary::Distal | Boundary::Proximal => {
+                run.reflections += 1;
+                if run.reflections > settings.max_reflections {
+                    return run.finish(&solver, Ending::ReflectionLimit, te, ye);
+                }
+                ye[0] = if boundary == Boundary::Distal {
+                    surface.s1()
+                } else {
+                    surface.sn()
+                };
+                if let Some((_, path)) = record.as_mut() {
+                    path.push((te, ye));
+                }
+                ye = with_jets(surface, ye[0], |jets| reflect(kernels, jets, &ye));
+                solver.restart(&mut rhs, te, ye);
+                let index = Boundary::ALL.iter().position(|b| *b == boundary);
+                armed[index.expect("ALL lists every boundary")] = false;
+            }
+        }
+    }
+}
+
+/// The time within `h` at which s, predicted to second order from the state and its
+/// derivative, first reaches an interior knot (not one it starts on), or None.
+fn time_to_knot(knots: &[f64], y: &State, f: &State, h: f64) -> Option<f64> {
+    let (s, v, a) = (y[0], y[2], f[2]);
+    let mut first: Option<f64> = None;
+    for &k in knots {
+        let d = k - s;
+        if d.abs() <= 1e-12 * (1.0 + k.abs()) {
+            continue;
+        }
+        // The smallest tau in (0, h] with v tau + a tau^2 / 2 = d, by tau = 2d / (v +- root),
+        // which does not cancel when a is tiny.
+        let disc = v * v + 2.0 * a * d;
+        if disc < 0.0 {
+            continue;
+        }
+        let root = disc.sqrt();
+        let candidates = [2.0 * d / (v + root), 2.0 * d / (v - root)];
+        for tau in candidates {
+            if tau > 0.0 && tau <= h && first.is_none_or(|t| tau < t) {
+                first = Some(tau);
+            }
+        }
+    }
+    first
+}
+
+/// Counters kept while a trajectory runs.
+struct Run<'a> {
+    surface: &'a Surface,
+    kernels: &'a dyn SurfaceKernels,
+    seed: Seed,
+    energy_start: f64,
+    reflections: u32,
+    accepted: u32,
+    rejected: u32,
+}
+
+impl Run<'_> {
+    fn finish(self, solver: &Dop853, ending: Ending, time: f64, end: State) -> Trajectory {
+        let (end_point, energy_end) = if end.iter().all(|v| v.is_finite()) {
+            with_jets(self.surface, end[0], |jets| {
+                (
+                    self.kernels.position(jets, end[0], end[1]).cartesian,
+                    self.kernels.energy(jets, end[0], end[1], end[2], end[3]),
+                )
+            })
+        } else {
+            ([f64::NAN; 3], f64::NAN)
+        };
+        Trajectory {
+            seed: self.seed,
+            ending,
+            time,
+            end,
+            end_point,
+            energy_start: self.energy_start,
+            energy_end,
+            reflections: self.reflections,
+            accepted_steps: self.accepted,
+            rejected_steps: self.rejected,
+            rhs_evaluations: solver.evaluations(),
+        }
+    }
+}

@@ -1,0 +1,232 @@
+//! Seed points spread evenly over the surface (SI section 2A): along each cross-section theta
+//! advances by delta / sqrt(G22); the next cross-section is delta / sqrt(G11) further in s,
+//! measured at the last seed. Models with ribs (of any height, zero too) are seeded only in
+//! the valleys of the rib profile ([`Valleys`]). Seeds can also be read from a CSV of
+//! (s, theta).
+
+use crate::surface::jets::Surface;
+use crate::surface::kernel::SurfaceKernels;
+
+/// A starting point on the surface.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Seed {
+    pub s: f64,
+    pub theta: f64,
+}
+
+/// Why seeding failed.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum SeedingError {
+    #[error("the seed spacing delta must be a positive number, got {0}")]
+    BadDelta(f64),
+    #[error("delta = {delta} would place more than {limit} seeds; choose a larger delta")]
+    TooMany { delta: f64, limit: usize },
+    #[error("the metric is degenerate at s = {s}, theta = {theta} ({which} = {value}): the surface folds or collapses there")]
+    Degenerate {
+        s: f64,
+        theta: f64,
+        which: &'static str,
+        value: f64,
+    },
+    #[error("{file}:{line}: {reason}")]
+    Csv {
+        file: String,
+        line: usize,
+        reason: String,
+    },
+}
+
+/// Which cross-sections of a ribbed surface are seeded: where the rib term
+/// eps cos(omega lambda)^m is smallest.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Valleys {
+    /// The true minima of cos(u)^m: u = (2n + 1) pi / 2 for even m, where it is 0, and
+    /// u = (2n + 1) pi for odd m, where it is -1 (m = 1 is the sinusoidal profile).
+    #[default]
+    True,
+    /// u = (2n + 1) pi / 2 for every m, as the reference prints it: for odd m these are the
+    /// profile's zeros, halfway up its flanks. For comparison with the reference only.
+    Reference,
+}
+
+impl Valleys {
+    /// How the outputs name the rule.
+    pub fn name(self) -> &'static str {
+        match self {
+            Valleys::True => "true",
+            Valleys::Reference => "reference",
+        }
+    }
+
+    /// The first valley and the spacing of the valleys in u = omega lambda, for sharpness `m`.
+    pub fn in_phase(self, m: u32) -> (f64, f64) {
+        use std::f64::consts::PI;
+        match self {
+            Valleys::True if m % 2 == 1 => (PI, 2.0 * PI),
+            Valleys::True | Valleys::Reference => (0.5 * PI, PI),
+        }
+    }
+}
+
+/// The most seeds a run may place unless the caller asks for more.
+pub const DEFAULT_SEED_LIMIT: usize = 2_000_000;
+
+/// Seeds the surface with spacing `delta` (at most `limit` seeds), a ribbed one in its true
+/// valleys.
+pub fn seed_surface(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    delta: f64,
+    limit: usize,
+) -> Result<Vec<Seed>, SeedingError> {
+    seed_surface_in(surface, kernels, delta, limit, Valleys::True)
+}
+
+/// Seeds the surface with spacing `delta` (at most `limit` seeds), a ribbed one in the
+/// valleys that `valleys` says.
+pub fn seed_surface_in(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    delta: f64,
+    limit: usize,
+    valleys: Valleys,
+) -> Result<Vec<Seed>, SeedingError> {
+    if !(delta > 0.0 && delta.is_finite()) {
+        return Err(SeedingError::BadDelta(delta));
+    }
+    let knots = &surface.config.parameters.s;
+    let (s1, sn) = (knots[0], knots[knots.len() - 1]);
+    let mut jets = vec![0.0; surface.len()];
+    let mut seeds = Vec::new();
+    // Seeds one cross-section and returns the step in s to the next.
+    let mut cross_section = |s: f64, seeds: &mut Vec<Seed>| -> Result<f64, SeedingError> {
+        surface.fill(s, &mut jets);
+        let (t1, t2) = surface.edges(s);
+        let mut theta = t1;
+        while theta <= t2 {
+            seeds.push(Seed { s, theta });
+            if seeds.len() > limit {
+                return Err(SeedingError::TooMany { delta, limit });
+            }
+            let g22 = kernels.metric(&jets, s, theta).g22;
+            theta += delta / positive_root(g22, s, theta, "G22")?;
+        }
+        // The step to the next cross-section, from G11 at this one's last seed.
+        let last = seeds.last().map_or(t1, |seed| seed.theta);
+        let g11 = kernels.metric(&jets, s, last).g11;
+        Ok(delta / positive_root(g11, s, last, "G11")?)
+    };
+    match &surface.config.ribs {
+        // A model with ribs, at zero height too: a study over the rib height then starts from
+        // the same seeds as its other steps (SI 2A).
+        Some(ribs) if ribs.wavenumber > 0.0 => {
+            // Valleys: omega lambda(s) at the rule's phases, with lambda(s1) = 0.
+            let (first, spacing) = valleys.in_phase(ribs.sharpness);
+            let (mut target, step) = (first / ribs.wavenumber, spacing / ribs.wavenumber);
+            while let Some(s) = invert_arc_length(surface, target, s1, sn) {
+                cross_section(s, &mut seeds)?;
+                target += step;
+            }
+        }
+        _ => {
+            let mut s = s1;
+            while s <= sn {
+                s += cross_section(s, &mut seeds)?;
+            }
+        }
+    }
+    Ok(seeds)
+}
+
+fn positive_root(g: f64, s: f64, theta: f64, which: &'static str) -> Result<f64, SeedingError> {
+    if g > 0.0 && g.is_finite() {
+        Ok(g.sqrt())
+    } else {
+        Err(SeedingError::Degenerate {
+            s,
+            theta,
+            which,
+            value: g,
+        })
+    }
+}
+
+/// The s in [s1, sn] with lambda(s) = target, by bisection (lambda increases), or `None` past
+/// the end.
+fn invert_arc_length(surface: &Surface, target: f64, s1: f64, sn: f64) -> Option<f64> {
+    if target > surface.arc_length.value(sn) {
+        return None;
+    }
+    let (mut lo, mut hi) = (s1, sn);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if surface.arc_length.value(mid) < target {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+        if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(1.0) {
+            break;
+        }
+    }
+    Some(0.5 * (lo + hi))
+}
+
+/// Reads seeds from CSV text: one `s,theta` pair per line; an optional header line and blank
+/// lines or `#` comments are skipped. Each seed must lie on `surface`: s1 <= s <= sn and
+/// theta1(s) <= theta <= theta2(s).
+pub fn read_seeds_csv(
+    surface: &Surface,
+    text: &str,
+    file: &str,
+) -> Result<Vec<Seed>, SeedingError> {
+    let mut seeds = Vec::new();
+    for (i, raw) in text.lines().enumerate() {
+        let line = raw.trim();
+        if line.is_empty()
+            || line.starts_with('#')
+            || (i == 0 && line.to_ascii_lowercase().starts_with('s'))
+        {
+            continue;
+        }
+        let bad = |reason: String| SeedingError::Csv {
+            file: file.to_string(),
+            line: i + 1,
+            reason,
+        };
+        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        if fields.len() != 2 {
+            return Err(bad(format!(
+                "expected two fields `s,theta`, found {}",
+                fields.len()
+            )));
+        }
+        let parse = |name: &str, v: &str| {
+            v.parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| bad(format!("{name} `{v}` is not a finite number")))
+        };
+        let seed = Seed {
+            s: parse("s", fields[0])?,
+            theta: parse("theta", fields[1])?,
+        };
+        let (s1, sn) = (surface.s1(), surface.sn());
+        if !(s1..=sn).contains(&seed.s) {
+            return Err(bad(format!(
+                "s = {} is off the surface, which runs from s1 = {s1} to sn = {sn}",
+                seed.s
+            )));
+        }
+        let (t1, t2) = surface.edges(seed.s);
+        if !(t1..=t2).contains(&seed.theta) {
+            return Err(bad(format!(
+                "theta = {} is off the surface, which at s = {} runs from theta1 = {t1} to \
+                 theta2 = {t2}",
+                seed.theta, seed.s
+            )));
+        }
+        seeds.push(seed);
+    }
+    Ok(seeds)
+}

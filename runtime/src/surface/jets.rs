@@ -1,0 +1,279 @@
+//! Filling the kernels' inputs from a model config: a plan made once from the model's typed
+//! inputs, then one pass per s with no allocation.
+
+use crate::surface::config::{ConfigError, ModelConfig, NamedSplines};
+use crate::surface::curve::{ArcLength, BaseCurve};
+use crate::surface::inputs::{constant_value, BASE_CURVE, FLARING};
+use crate::surface::kernel::{Input, Interface, SurfaceKernels};
+use crate::surface::spline::interval;
+
+/// Where one input comes from.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Source {
+    /// Base curve x (0) or y (1), derivative `order`.
+    Curve(usize, usize),
+    /// Parameter spline `index` (see [`NamedSplines::index`]), derivative `order`, times `scale`.
+    Spline(usize, usize, f64),
+    ArcLength,
+    Constant(f64),
+}
+
+/// An input the config cannot provide.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("the surface model `{model}` reads {what}, which this config does not provide")]
+pub struct UnknownInput {
+    pub model: String,
+    pub what: String,
+}
+
+/// The model config made ready for evaluation at any s.
+#[derive(Clone, Debug)]
+pub struct Surface {
+    pub config: ModelConfig,
+    pub curve: BaseCurve,
+    pub splines: NamedSplines,
+    pub arc_length: ArcLength,
+    interface: &'static Interface,
+    plan: Vec<Source>,
+    varying: Varying,
+}
+
+/// Cells of the arc-length table: Hermite interpolation error ~ (length / cells)^4.
+const ARC_CELLS: usize = 4096;
+
+/// Highest derivative the splines and base curves give.
+const MAX_ORDER: usize = 3;
+
+impl Surface {
+    /// Prepares `config` for `kernels`. The config should have passed
+    /// [`crate::check_against_model`] (which places its errors in the file); this checks only
+    /// that every input has a source.
+    pub fn new(
+        config: ModelConfig,
+        file: &str,
+        kernels: &dyn SurfaceKernels,
+    ) -> Result<Surface, SurfaceSetupError> {
+        Surface::reusing(config, file, kernels, None)
+    }
+
+    /// Prepares `config` for `kernels` like [`Surface::new`], taking from `previous` what is
+    /// the same: its splines when the `[parameters]` tables are, its base curve and arc-length
+    /// table when the base curve and the knots are (a flaring sweep changes neither).
+    pub fn reusing(
+        config: ModelConfig,
+        file: &str,
+        kernels: &dyn SurfaceKernels,
+        previous: Option<&Surface>,
+    ) -> Result<Surface, SurfaceSetupError> {
+        let same_tables = previous.filter(|p| p.config.parameters == config.parameters);
+        let splines = match same_tables {
+            Some(p) => p.splines.clone(),
+            None => config.splines(file)?,
+        };
+        let knots = &config.parameters.s;
+        let same_curve = previous.filter(|p| {
+            p.config.base_curve == config.base_curve && p.config.parameters.s == *knots
+        });
+        let (curve, arc_length) = match same_curve {
+            Some(p) => (p.curve.clone(), p.arc_length.clone()),
+            None => {
+                let curve = config.base_curve(file)?;
+                let arc_length =
+                    ArcLength::new(&curve, knots[0], knots[knots.len() - 1], ARC_CELLS);
+                (curve, arc_length)
+            }
+        };
+        let interface = kernels.interface();
+        let plan = plan(&config, &splines, interface)?;
+        let varying = Varying::of(&plan, splines.len());
+        Ok(Surface {
+            config,
+            curve,
+            splines,
+            arc_length,
+            interface,
+            plan,
+            varying,
+        })
+    }
+
+    /// The name of the model the surface was prepared for.
+    pub fn model(&self) -> &'static str {
+        self.interface.name
+    }
+
+    /// The distal end s1 (first knot).
+    pub fn s1(&self) -> f64 {
+        self.config.parameters.s[0]
+    }
+
+    /// The proximal end sn (last knot).
+    pub fn sn(&self) -> f64 {
+        let knots = &self.config.parameters.s;
+        knots[knots.len() - 1]
+    }
+
+    /// (theta1, theta2), the edges, at `s`.
+    pub fn edges(&self, s: f64) -> (f64, f64) {
+        self.splines.edges(s)
+    }
+
+    /// The same surface without ribs (eps = 0), for the smooth area that A_in is measured on.
+    pub fn without_ribs(&self) -> Surface {
+        let mut smooth = self.clone();
+        smooth.config.ribs = None;
+        smooth.plan = plan(&smooth.config, &smooth.splines, self.interface)
+            .expect("the inputs were accepted before");
+        smooth.varying = Varying::of(&smooth.plan, smooth.splines.len());
+        smooth
+    }
+
+    /// Number of inputs per point.
+    pub fn len(&self) -> usize {
+        self.plan.len()
+    }
+
+    /// True when the kernels read nothing.
+    pub fn is_empty(&self) -> bool {
+        self.plan.is_empty()
+    }
+
+    /// Fills `out` (one slot per input) at `s`; each spline is evaluated once.
+    pub fn fill(&self, s: f64, out: &mut [f64]) {
+        self.fill_constants(out);
+        self.fill_varying(s, out);
+    }
+
+    /// Fills only the inputs that do not depend on s (tilt, rib constants, gravity).
+    pub fn fill_constants(&self, out: &mut [f64]) {
+        for (slot, src) in out.iter_mut().zip(&self.plan) {
+            if let Source::Constant(c) = *src {
+                *slot = c;
+            }
+        }
+    }
+
+    /// Fills only the inputs that depend on s; the constant slots of `out` are left as they
+    /// are (see [`Surface::fill_constants`]).
+    pub fn fill_varying(&self, s: f64, out: &mut [f64]) {
+        if !self.varying.curve.is_empty() {
+            let (x, y) = self.curve.jets(s);
+            let curve = [x, y];
+            for &(slot, which, k) in &self.varying.curve {
+                out[slot] = curve[which][k];
+            }
+        }
+        // The splines share their knots: one search finds the piece for all.
+        let piece = interval(&self.config.parameters.s, s);
+        for &(index, first) in &self.varying.splines {
+            let jet = self.splines.at(index).jet_in(piece, s);
+            for &(slot, k, scale) in &self.varying.spline_slots[first.0..first.1] {
+                out[slot] = scale * jet[k];
+            }
+        }
+        for &slot in &self.varying.arc_length {
+            out[slot] = self.arc_length.value(s);
+        }
+    }
+}
+
+/// The source of every input of `model`, or the first that `config` cannot give.
+fn plan(
+    config: &ModelConfig,
+    splines: &NamedSplines,
+    interface: &Interface,
+) -> Result<Vec<Source>, UnknownInput> {
+    let model = interface.name;
+    let unknown = |what: String| UnknownInput {
+        model: model.to_string(),
+        what,
+    };
+    let constant = |name: &str| {
+        constant_value(config, name).ok_or_else(|| unknown(format!("the scalar `{name}`")))
+    };
+    // An input that no kernel reads while some scalar is 0 is filled with 0.
+    let idle = |slot: usize| {
+        interface
+            .idle_when_zero
+            .iter()
+            .any(|&(k, p)| k == slot && constant_value(config, p) == Some(0.0))
+    };
+    interface
+        .inputs
+        .iter()
+        .enumerate()
+        .map(|(slot, input)| match *input {
+            _ if idle(slot) => Ok(Source::Constant(0.0)),
+            Input::Constant(name) => constant(name).map(Source::Constant),
+            Input::Sin(name) => constant(name).map(|c| Source::Constant(c.sin())),
+            Input::Cos(name) => constant(name).map(|c| Source::Constant(c.cos())),
+            Input::ArcLength => Ok(Source::ArcLength),
+            Input::Jet { order, function } if order > MAX_ORDER => Err(unknown(format!(
+                "derivative {order} of `{function}` (splines give {MAX_ORDER})"
+            ))),
+            Input::Jet { function, order } => {
+                if let Some(which) = BASE_CURVE.iter().position(|c| *c == function) {
+                    return Ok(Source::Curve(which, order));
+                }
+                let index = splines
+                    .index(function)
+                    .ok_or_else(|| unknown(format!("the function `{function}` of s")))?;
+                let scale = if function == FLARING {
+                    config.flaring.scale
+                } else {
+                    1.0
+                };
+                Ok(Source::Spline(index, order, scale))
+            }
+        })
+        .collect()
+}
+
+/// The s-dependent part of the plan, grouped by source so that filling does not branch.
+#[derive(Clone, Debug, Default)]
+struct Varying {
+    /// (slot, 0 for x or 1 for y, derivative order).
+    curve: Vec<(usize, usize, usize)>,
+    /// (spline index, range of `spline_slots`) for each spline that is read.
+    splines: Vec<(usize, (usize, usize))>,
+    /// (slot, derivative order, scale).
+    spline_slots: Vec<(usize, usize, f64)>,
+    arc_length: Vec<usize>,
+}
+
+impl Varying {
+    fn of(plan: &[Source], splines: usize) -> Varying {
+        let mut varying = Varying::default();
+        for (slot, src) in plan.iter().enumerate() {
+            match *src {
+                Source::Curve(which, k) => varying.curve.push((slot, which, k)),
+                Source::ArcLength => varying.arc_length.push(slot),
+                Source::Spline(..) | Source::Constant(_) => {}
+            }
+        }
+        for index in 0..splines {
+            let start = varying.spline_slots.len();
+            for (slot, src) in plan.iter().enumerate() {
+                if let Source::Spline(i, k, scale) = *src {
+                    if i == index {
+                        varying.spline_slots.push((slot, k, scale));
+                    }
+                }
+            }
+            let end = varying.spline_slots.len();
+            if end > start {
+                varying.splines.push((index, (start, end)));
+            }
+        }
+        varying
+    }
+}
+
+/// A config that cannot feed the kernels.
+#[derive(Debug, thiserror::Error)]
+pub enum SurfaceSetupError {
+    #[error(transparent)]
+    Config(#[from] ConfigError),
+    #[error(transparent)]
+    Input(#[from] UnknownInput),
+}

@@ -1,0 +1,114 @@
+//! The kernel trait: what the runtime needs from a generated surface model. Generated code
+//! implements it (in the root crate); the runtime never sees generated code.
+
+/// Position on the surface: components in the frame {T, N, B} and Cartesian (x, y, z).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Position {
+    pub frame: [f64; 3],
+    pub cartesian: [f64; 3],
+}
+
+/// The tangent vectors P_s and P_theta (frame components).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tangents {
+    pub ps: [f64; 3],
+    pub pt: [f64; 3],
+}
+
+/// The metric G_ij and the area element sqrt(det G).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Metric {
+    pub g11: f64,
+    pub g12: f64,
+    pub g22: f64,
+    pub sqrt_det: f64,
+}
+
+/// The unit normal (frame components), e_z . n and the dry-friction ratio F/N.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Normal {
+    pub n: [f64; 3],
+    pub ez_n: f64,
+    pub friction: f64,
+}
+
+/// One input of a model's kernels, as the generator describes it: the runtime fills each from
+/// the config by what it is, never by its name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Input {
+    /// Derivative `order` of the declared function `function` of s.
+    Jet {
+        function: &'static str,
+        order: usize,
+    },
+    /// The arc length lambda of the base curve (x(s), y(s)) from s1.
+    ArcLength,
+    /// A declared scalar.
+    Constant(&'static str),
+    /// The sine of a declared scalar, computed once per surface.
+    Sin(&'static str),
+    /// The cosine of a declared scalar, computed once per surface.
+    Cos(&'static str),
+}
+
+/// A scalar a model declares.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Constant {
+    pub name: &'static str,
+    /// Declared with `integer_parameter()`: only whole numbers.
+    pub integer: bool,
+}
+
+/// What a model's kernels read ([`Interface::inputs`], in the order of the `jets` slices) and
+/// what its file declares.
+#[derive(Clone, Copy, Debug)]
+pub struct Interface {
+    /// The model's name: the stem of its file.
+    pub name: &'static str,
+    pub inputs: &'static [Input],
+    /// The functions of s, in declaration order.
+    pub functions: &'static [&'static str],
+    /// The scalars, in declaration order.
+    pub constants: &'static [Constant],
+    /// (index into `inputs`, scalar): an input that no kernel reads while the scalar is 0, so
+    /// that it need not be computed (the generator finds these by substituting 0).
+    pub idle_when_zero: &'static [(usize, &'static str)],
+}
+
+impl Interface {
+    /// Whether the model declares the function of s `name`.
+    pub fn declares_function(&self, name: &str) -> bool {
+        self.functions.contains(&name)
+    }
+
+    /// The declared scalar `name`.
+    pub fn constant(&self, name: &str) -> Option<Constant> {
+        self.constants.iter().copied().find(|c| c.name == name)
+    }
+
+    /// A model has ribs when it declares their height, wavenumber and sharpness (`eps`,
+    /// `omega`, `m`, filled from a config's `[ribs]`).
+    pub fn has_ribs(&self) -> bool {
+        crate::surface::inputs::RIB_CONSTANTS
+            .iter()
+            .all(|name| self.constant(name).is_some())
+    }
+}
+
+/// A generated surface model. `jets` holds the values of [`Interface::inputs`], in that order,
+/// at the point's s.
+pub trait SurfaceKernels: Sync {
+    /// What the kernels read and what the model declares.
+    fn interface(&self) -> &'static Interface;
+    fn position(&self, jets: &[f64], s: f64, theta: f64) -> Position;
+    fn tangents(&self, jets: &[f64], s: f64, theta: f64) -> Tangents;
+    /// The Cartesian axes e_x, e_y, e_z by their components in the model's frame: a frame
+    /// vector `c` is `(c . e_x, c . e_y, c . e_z)` in Cartesian components.
+    fn axes(&self, jets: &[f64], s: f64, theta: f64) -> [[f64; 3]; 3];
+    fn metric(&self, jets: &[f64], s: f64, theta: f64) -> Metric;
+    fn normal(&self, jets: &[f64], s: f64, theta: f64) -> Normal;
+    /// (s'', theta'') of a point mass on the frictionless surface.
+    fn accel(&self, jets: &[f64], s: f64, theta: f64, sdot: f64, thetadot: f64) -> [f64; 2];
+    /// The energy E = (1/2) q'^T G q' + g P_z.
+    fn energy(&self, jets: &[f64], s: f64, theta: f64, sdot: f64, thetadot: f64) -> f64;
+}

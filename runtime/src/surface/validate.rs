@@ -1,0 +1,362 @@
+//! Checks of a parsed model config that serde cannot make: values in range, splines that stay
+//! valid between the knots (r0 > 0, theta1 < theta2), a base curve that does not stall, sane
+//! integrator settings. Each error names the file, the line and column of the key (found with
+//! toml_edit's spans), the key and what was expected. Doubtful but usable inputs (ends off the
+//! symmetry plane) are warnings.
+
+// `!(x > 0.0)` is how these checks reject NaN along with the out-of-range values.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+use std::f64::consts::FRAC_PI_2;
+
+use crate::surface::config::{ConfigError, ModelConfig};
+
+/// Points per spline piece at which the between-knot checks sample.
+const SAMPLES_PER_PIECE: usize = 64;
+
+/// Where keys are in the text.
+pub(crate) struct Locator {
+    document: Option<toml_edit::ImDocument<String>>,
+    text: String,
+}
+
+impl Locator {
+    pub(crate) fn new(text: &str) -> Locator {
+        Locator {
+            document: toml_edit::ImDocument::parse(text.to_string()).ok(),
+            text: text.to_string(),
+        }
+    }
+
+    /// The 1-based line and column of `table.key` (or of the table, or the file start).
+    pub(crate) fn position(&self, table: &str, key: Option<&str>) -> (usize, usize) {
+        let span = self.document.as_ref().and_then(|doc| {
+            let table_item = doc.get(table)?;
+            let item = match key {
+                Some(k) => table_item.get(k).or(Some(table_item))?,
+                None => table_item,
+            };
+            item.span()
+                .or_else(|| table_item.as_table().and_then(|t| t.span()))
+        });
+        let offset = span.map_or(0, |s| s.start).min(self.text.len());
+        let before = &self.text[..offset];
+        let line = before.matches('\n').count() + 1;
+        let column = before.rfind('\n').map_or(offset, |i| offset - i - 1) + 1;
+        (line, column)
+    }
+}
+
+/// The 1-based line and column of `table.key` in the config `text` (of `table` when `key` is
+/// `None`; a top-level key is a `table` without a key), or 1:1 when it is absent.
+pub fn key_position(text: &str, table: &str, key: Option<&str>) -> (usize, usize) {
+    Locator::new(text).position(table, key)
+}
+
+/// The error for `table.key`.
+fn invalid(file: &str, locator: &Locator, table: &str, key: &str, message: String) -> ConfigError {
+    let (line, column) = locator.position(table, Some(key));
+    ConfigError::Invalid {
+        file: file.to_string(),
+        line,
+        column,
+        key: format!("{table}.{key}"),
+        message,
+    }
+}
+
+/// Samples of s over [s1, sn]: the knots and `SAMPLES_PER_PIECE` points inside each piece.
+fn samples(knots: &[f64]) -> Vec<f64> {
+    let mut out = Vec::with_capacity(knots.len() * SAMPLES_PER_PIECE);
+    for w in knots.windows(2) {
+        for k in 0..SAMPLES_PER_PIECE {
+            out.push(w[0] + (w[1] - w[0]) * k as f64 / SAMPLES_PER_PIECE as f64);
+        }
+    }
+    out.push(knots[knots.len() - 1]);
+    out
+}
+
+fn check_finite(
+    file: &str,
+    locator: &Locator,
+    table: &str,
+    key: &str,
+    value: f64,
+) -> Result<(), ConfigError> {
+    if value.is_finite() {
+        Ok(())
+    } else {
+        Err(invalid(
+            file,
+            locator,
+            table,
+            key,
+            format!("must be a finite number, got {value}"),
+        ))
+    }
+}
+
+/// Validates `config` (parsed from `text`); returns the warnings of a usable config.
+pub fn validate(config: &ModelConfig, text: &str, file: &str) -> Result<Vec<String>, ConfigError> {
+    let locator = Locator::new(text);
+    let mut warnings = Vec::new();
+    // Orientation.
+    let tilt = config.orientation.tilt;
+    check_finite(file, &locator, "orientation", "tilt", tilt)?;
+    if !(0.0..=FRAC_PI_2).contains(&tilt) {
+        return Err(invalid(
+            file,
+            &locator,
+            "orientation",
+            "tilt",
+            format!("the tilt phi must lie in [0, pi/2] radians, got {tilt}"),
+        ));
+    }
+    // Parameter tables: lengths, knots, finiteness (the spline constructor's checks).
+    if let Some(edge) = crate::surface::config::EDGES
+        .iter()
+        .find(|edge| config.parameters.table(edge).is_none())
+    {
+        let (line, column) = locator.position("parameters", None);
+        return Err(ConfigError::Invalid {
+            file: file.to_string(),
+            line,
+            column,
+            key: "parameters".to_string(),
+            message: format!(
+                "missing the table `{edge}`: every config has the edges theta1 and theta2 (one \
+                 value per knot)"
+            ),
+        });
+    }
+    let splines = config.splines(file).map_err(|e| match e {
+        ConfigError::Table { key, reason, .. } => {
+            let key = if matches!(
+                reason,
+                crate::surface::spline::SplineError::NotIncreasing { .. }
+            ) {
+                "s".to_string()
+            } else {
+                key
+            };
+            invalid(file, &locator, "parameters", &key, reason.to_string())
+        }
+        other => other,
+    })?;
+    // Between the knots: r0 > 0 (where the model has a tube radius) and theta1 < theta2.
+    let knots = &config.parameters.s;
+    let radius = splines.get("r0");
+    for s in samples(knots) {
+        if let Some(r0) = radius.map(|spline| spline.value(s)) {
+            if !(r0 > 0.0) {
+                return Err(invalid(
+                    file,
+                    &locator,
+                    "parameters",
+                    "r0",
+                    format!(
+                        "the tube radius must stay positive on [s1, sn], but its spline is \
+                         {r0:.6} at s = {s:.6}"
+                    ),
+                ));
+            }
+        }
+        let (t1, t2) = splines.edges(s);
+        if !(t1 < t2) {
+            return Err(invalid(
+                file,
+                &locator,
+                "parameters",
+                "theta1",
+                format!(
+                    "the inside edge theta1 must stay below the outside edge theta2, but at s = \
+                     {s:.6} theta1 = {t1:.6} and theta2 = {t2:.6}"
+                ),
+            ));
+        }
+    }
+    // Base curve: valid, and never stalling (alpha > 0).
+    let curve = config.base_curve(file).map_err(|e| match e {
+        ConfigError::BaseCurve { key, reason, .. } => {
+            invalid(file, &locator, "base_curve", key, reason)
+        }
+        other => other,
+    })?;
+    let speeds: Vec<(f64, f64)> = samples(knots)
+        .into_iter()
+        .map(|s| (s, curve.speed(s)))
+        .collect();
+    let fastest = speeds.iter().map(|p| p.1).fold(0.0, f64::max);
+    if let Some(&(s, alpha)) = speeds.iter().find(|p| !(p.1 > 1e-9 * fastest)) {
+        return Err(invalid(
+            file,
+            &locator,
+            "base_curve",
+            "kind",
+            format!(
+                "the base curve stalls (its speed |(x', y')| is {alpha:e} at s = {s:.6}), so the \
+                 frame is undefined there"
+            ),
+        ));
+    }
+    // Ribs and flaring.
+    if let Some(ribs) = &config.ribs {
+        check_finite(file, &locator, "ribs", "height", ribs.height)?;
+        check_finite(file, &locator, "ribs", "wavenumber", ribs.wavenumber)?;
+        if ribs.height < 0.0 {
+            return Err(invalid(
+                file,
+                &locator,
+                "ribs",
+                "height",
+                format!("the rib height must not be negative, got {}", ribs.height),
+            ));
+        }
+        if ribs.wavenumber < 0.0 {
+            return Err(invalid(
+                file,
+                &locator,
+                "ribs",
+                "wavenumber",
+                format!(
+                    "the wavenumber must not be negative, got {}",
+                    ribs.wavenumber
+                ),
+            ));
+        }
+        if ribs.sharpness < 1 {
+            return Err(invalid(
+                file,
+                &locator,
+                "ribs",
+                "sharpness",
+                "the sharpness m must be a whole number of at least 1 (1 sinusoidal, 4 ridges, \
+                 40 teeth), got 0"
+                    .to_string(),
+            ));
+        }
+    }
+    check_finite(file, &locator, "flaring", "scale", config.flaring.scale)?;
+    // Dynamics.
+    let d = &config.dynamics;
+    let positive = |key: &str, v: f64| -> Result<(), ConfigError> {
+        if v.is_finite() && v > 0.0 {
+            Ok(())
+        } else {
+            Err(invalid(
+                file,
+                &locator,
+                "dynamics",
+                key,
+                format!("must be a positive number, got {v}"),
+            ))
+        }
+    };
+    positive("gravity", d.gravity)?;
+    positive("rtol", d.rtol)?;
+    positive("atol", d.atol)?;
+    positive("t_max", d.t_max)?;
+    if !(d.friction.is_finite() && d.friction >= 0.0) {
+        return Err(invalid(
+            file,
+            &locator,
+            "dynamics",
+            "friction",
+            format!(
+                "the friction coefficient must be a non-negative number, got {}",
+                d.friction
+            ),
+        ));
+    }
+    if d.rtol > 0.01 {
+        return Err(invalid(
+            file,
+            &locator,
+            "dynamics",
+            "rtol",
+            format!(
+                "a relative tolerance above 0.01 gives meaningless outcomes, got {}",
+                d.rtol
+            ),
+        ));
+    }
+    if d.max_steps == 0 {
+        return Err(invalid(
+            file,
+            &locator,
+            "dynamics",
+            "max_steps",
+            "must be at least 1".into(),
+        ));
+    }
+    // Warnings: ends off the symmetry plane.
+    let (s1, sn) = (knots[0], knots[knots.len() - 1]);
+    for (end, s) in [("s1", s1), ("sn", sn)] {
+        let (x, _) = curve.jets(s);
+        if x[0].abs() > 1e-9 * fastest.max(1.0) {
+            let (line, column) = locator.position("base_curve", None);
+            warnings.push(format!(
+                "{file}:{line}:{column}: base_curve: the end {end} = {s} is not on the symmetry \
+                 plane (x = {:e}, not 0): reflections there assume a mirror-symmetric surface",
+                x[0]
+            ));
+        }
+    }
+    Ok(warnings)
+}
+
+/// A surface whose metric is degenerate somewhere.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error(
+    "the surface is degenerate near s = {s:.6}, theta = {theta:.6} ({what}): the cross-section \
+     folds onto itself or collapses there; change r0, f or the edges theta1, theta2"
+)]
+pub struct DegenerateSurface {
+    pub s: f64,
+    pub theta: f64,
+    pub what: String,
+}
+
+/// Checks, before any integration, that the surface is regular on a grid (64 points per
+/// spline piece along s, 64 around each cross-section): det G = |P_s x P_theta|^2 is never
+/// near 0 and the normal P_s x P_theta never turns over between neighbouring points of a
+/// cross-section, as it does where the cross-section folds (det G touches 0 there without
+/// going negative). Along s the normal may turn fast on teeth, so it is not compared there.
+pub fn check_metric(
+    surface: &crate::surface::jets::Surface,
+    kernels: &dyn crate::surface::kernel::SurfaceKernels,
+) -> Result<(), DegenerateSurface> {
+    let cross = |a: [f64; 3], b: [f64; 3]| {
+        [
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]
+    };
+    let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let mut jets = vec![0.0; surface.len()];
+    for s in samples(&surface.config.parameters.s) {
+        surface.fill(s, &mut jets);
+        let (t1, t2) = surface.edges(s);
+        let mut section = Vec::with_capacity(65);
+        for k in 0..=64 {
+            let theta = t1 + (t2 - t1) * k as f64 / 64.0;
+            let t = kernels.tangents(&jets, s, theta);
+            let n = cross(t.ps, t.pt);
+            let m = kernels.metric(&jets, s, theta);
+            let det = m.g11 * m.g22 - m.g12 * m.g12;
+            let fail = |what: String| Err(DegenerateSurface { s, theta, what });
+            if !(det.is_finite() && det > 1e-12 * (m.g11 * m.g22).abs()) {
+                return fail(format!("det G = {det:e}"));
+            }
+            if let Some(&before) = section.last() {
+                if dot(before, n) <= 0.0 {
+                    return fail("the normal turns over around the cross-section".into());
+                }
+            }
+            section.push(n);
+        }
+    }
+    Ok(())
+}
