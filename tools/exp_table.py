@@ -1,6 +1,6 @@
 # Prints the tables of codegen/src/exp.rs: 2^(k/128) = SCALE[k] * (1 + TAIL[k]) for k in 0..128,
 # SCALE[k] the double nearest 2^(k/128), TAIL[k] the double nearest the relative rest, from
-# 300-bit arithmetic (mpmath). Checked independently by codegen/tests/exp.rs.
+# 300-bit arithmetic (mpmath). Checked independently by codegen/tests/it/exp.rs.
 import mpmath
 
 mpmath.mp.prec = 300

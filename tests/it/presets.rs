@@ -1,7 +1,7 @@
 //! Each preset's surface measures fall in the ranges its file states (`# measures:` line), and
 //! every preset runs: seeds, trajectories with no failure, a converged area.
 
-mod support;
+use crate::support;
 
 use peristome::loaded::Loaded;
 use peristome_runtime::{

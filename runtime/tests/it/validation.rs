@@ -1,12 +1,12 @@
 //! Every kind of bad model config is an error that names the file, the line and column of the
 //! key, the key and what was expected; doubtful ones give warnings. None panics.
 
-mod support;
+use crate::support;
 
 use peristome_runtime::{check_metric, ModelConfig, Surface};
 use support::torus::{config_with, Torus};
 
-const EXAMPLE: &str = include_str!("../../presets/example.toml");
+const EXAMPLE: &str = include_str!("../../../presets/example.toml");
 
 /// The 1-based line of the first line of `text` that starts with `prefix`.
 fn line_of(text: &str, prefix: &str) -> usize {

@@ -2,13 +2,13 @@
 //! selects one and gives exactly what it declares (or gets an error at its line), and the same
 //! surface written as different models ends every seed alike.
 
-mod support;
+use crate::support;
 
 use peristome::loaded::Loaded;
 use peristome_runtime::{run_trajectories, seed_surface, Outcome, Seed};
 use support::cli::{assert_success, json_of, peristome};
 
-const EXAMPLE: &str = include_str!("../presets/example.toml");
+const EXAMPLE: &str = include_str!("../../presets/example.toml");
 
 /// The model files in models/, read from the folder (not from the registry).
 fn model_files() -> Vec<String> {
@@ -90,8 +90,8 @@ fn a_config_selects_a_model_by_name_and_an_unknown_name_lists_the_models() {
 
 #[test]
 fn a_config_gives_exactly_what_its_model_declares_or_the_error_says_where() {
-    let elliptic = include_str!("../presets/elliptic.toml");
-    let torus = include_str!("../presets/torus.toml");
+    let elliptic = include_str!("../../presets/elliptic.toml");
+    let torus = include_str!("../../presets/torus.toml");
     // (config text, the line the error is at, words the message has)
     let cases: Vec<(String, usize, Vec<&str>)> = vec![
         {
@@ -221,7 +221,7 @@ fn a_cross_section_stretched_by_one_ends_every_seed_as_the_peristome() {
         assert_same_outcomes(name, &outcomes(text, 0.1), &outcomes(&unstretched, 0.1));
     }
     // And a real stretch changes the surface: the elliptic preset is not the example.
-    let stretched = outcomes(include_str!("../presets/elliptic.toml"), 0.1);
+    let stretched = outcomes(include_str!("../../presets/elliptic.toml"), 0.1);
     assert_ne!(stretched.len(), outcomes(EXAMPLE, 0.1).len());
 }
 
@@ -234,7 +234,7 @@ fn the_torus_model_ends_every_seed_as_the_peristome_with_a_round_tube() {
         h2 = [0.0, 0.0, 0.0]\nr0 = [0.25, 0.25, 0.25]\nf = [0.0, 0.0, 0.0]\n\
         varphi = [0.0, 0.0, 0.0]\nTheta = [0.0, 0.0, 0.0]\ntheta1 = [-1.4, -1.4, -1.4]\n\
         theta2 = [2.6, 2.6, 2.6]\n";
-    let torus = include_str!("../presets/torus.toml");
+    let torus = include_str!("../../presets/torus.toml");
     assert_same_outcomes("torus", &outcomes(peristome, 0.1), &outcomes(torus, 0.1));
 }
 

@@ -1,6 +1,6 @@
 //! Runs the `peristome` binary as a user would.
 
-mod support;
+use crate::support;
 
 use support::cli::{assert_success, check_png, json_of, peristome, scratch};
 

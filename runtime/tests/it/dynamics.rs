@@ -2,7 +2,7 @@
 //! against an independent quadrature, energy through reflections, reflection against the
 //! unfolded full ring, limits and failures, and thread-count independence.
 
-mod support;
+use crate::support;
 
 use std::f64::consts::{FRAC_PI_2, PI};
 

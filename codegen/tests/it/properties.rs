@@ -1,7 +1,7 @@
 //! Property tests over random expressions: canonical forms and simplification preserve values,
 //! derivatives agree with central finite differences of the interpreter.
 
-mod random_expr;
+use crate::random_expr;
 
 use peristome_codegen::{Env, Model};
 use proptest::prelude::*;

@@ -1,6 +1,6 @@
 //! Seeding (SI 2A) on a torus, whose metric is known: G11 = (R - r cos theta)^2, G22 = r^2.
 
-mod support;
+use crate::support;
 
 use peristome_runtime::{read_seeds_csv, seed_surface, SeedingError, Surface};
 use support::torus::{config, Torus};

@@ -1,6 +1,6 @@
 //! Table-driven checks of canonical forms, derivatives and simplification, in text form.
 
-mod common;
+use crate::common;
 use common::{check_same, check_text};
 
 macro_rules! same {

@@ -2,7 +2,7 @@
 //! Rust, compiled with rustc, run, and compared with the interpreter; plus emitter properties.
 
 #[allow(dead_code)] // Not every test binary uses every helper.
-mod random_expr;
+use crate::random_expr;
 
 use std::process::Command;
 

@@ -5,7 +5,7 @@
 
 use peristome_codegen::sincos::sin_cos;
 
-mod against_libm;
+use crate::against_libm;
 use against_libm::{ulps, worse, Uniform};
 
 /// The largest error over `n` arguments drawn by `draw`, as (ulps of the value, absolute).

@@ -2,7 +2,7 @@
 //! position kernel (P_s, P_theta, G_ij, n), of the Lagrangian built from the metric and position
 //! kernels (the accelerations), and the torus special case in closed form.
 
-mod support;
+use crate::support;
 
 use peristome::generated::peristome as k;
 use proptest::prelude::*;

@@ -1,7 +1,7 @@
 //! The energetics helpers: dE's formula and the shape classifier, and the energy command's
 //! outputs (9 panels x 6 gains, a figure that decodes).
 
-mod support;
+use crate::support;
 
 use peristome::energy::{net_energy, Shape, BETAS, GAINS};
 use support::cli::{assert_success, peristome, scratch};

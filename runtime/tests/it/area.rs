@@ -1,6 +1,6 @@
 //! Area and stable area on a torus, where both are known in closed form.
 
-mod support;
+use crate::support;
 
 use peristome_runtime::{area, stable_area, Surface};
 use support::torus::{config, Torus};

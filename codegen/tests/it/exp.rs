@@ -4,7 +4,7 @@
 
 use peristome_codegen::exp::exp;
 
-mod against_libm;
+use crate::against_libm;
 use against_libm::{ulps, worse, Uniform};
 
 #[test]

@@ -1,5 +1,5 @@
 //! Golden copy of the generated code of the torus model: fails when the committed snapshot is
-//! stale; `PERISTOME_BLESS=1 cargo test --test golden` rewrites it after an intended change.
+//! stale; `PERISTOME_BLESS=1 cargo test --test it golden` rewrites it after an intended change.
 
 use std::path::Path;
 
@@ -23,7 +23,7 @@ fn torus_kernels_match_the_committed_snapshot() {
 
 #[test]
 fn generation_is_byte_identical_across_runs() {
-    let src = include_str!("../models/peristome.model");
+    let src = include_str!("../../models/peristome.model");
     let a = peristome_codegen::surface_module(src, "models/peristome.model").unwrap();
     let b = peristome_codegen::surface_module(src, "models/peristome.model").unwrap();
     assert_eq!(a.emitted.code, b.emitted.code);
@@ -33,7 +33,7 @@ fn generation_is_byte_identical_across_runs() {
 fn peristome_target_set_stays_within_400_operations() {
     // G11, G12, G22, P_s x P_theta and the two Euler-Lagrange right-hand sides, after CSE,
     // counted as sympy.count_ops counts. The target; a regression here is a real one.
-    let src = include_str!("../models/peristome.model");
+    let src = include_str!("../../models/peristome.model");
     let generated = peristome_codegen::surface_module(src, "models/peristome.model").unwrap();
     let target = generated
         .target
@@ -46,7 +46,7 @@ fn the_built_modules_share_one_copy_of_the_elementary_functions() {
     // What build.rs compiles: the same kernels, with sincos, exp and powi taken from
     // peristome_codegen::math instead of copied in.
     use peristome_codegen::{surface_module_with, MathSource};
-    let src = include_str!("../models/peristome.model");
+    let src = include_str!("../../models/peristome.model");
     let alone = peristome_codegen::surface_module(src, "models/peristome.model").unwrap();
     let shared = surface_module_with(
         src,

@@ -1,11 +1,11 @@
 //! Model configs: the example preset parses with its defaults; mistakes name file, key and line.
 
-mod support;
+use crate::support;
 
 use peristome_runtime::{ConfigError, EndCondition, Input, Interface, ModelConfig, Surface};
 use support::reads::Reads;
 
-const EXAMPLE: &str = include_str!("../../presets/example.toml");
+const EXAMPLE: &str = include_str!("../../../presets/example.toml");
 
 #[test]
 fn example_preset_parses_with_defaults() {
