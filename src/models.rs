@@ -1,8 +1,9 @@
 //! The registry of surface models: every `models/<name>.model` is compiled by `build.rs` and
 //! listed here by name, with its source, so that commands find a model by a config's `model`
-//! key. Nothing here is written by hand.
+//! key. The list is written by `build.rs`; [`ModelInfo`] says what a config gives each model.
 
-use peristome_runtime::SurfaceKernels;
+use peristome_runtime::{constant_names, parameter_tables, Input, SurfaceKernels, BASE_CURVE};
+use serde::Serialize;
 
 /// A surface model compiled into the binary.
 #[derive(Clone, Copy)]
@@ -41,4 +42,49 @@ pub fn default_model() -> &'static Model {
 /// The names of every model, for messages.
 pub fn names() -> Vec<&'static str> {
     MODELS.iter().map(|m| m.name).collect()
+}
+
+/// What a config gives one model.
+#[derive(Debug, Serialize)]
+pub struct ModelInfo {
+    pub name: &'static str,
+    pub file: &'static str,
+    /// `[parameters]` tables: the model's functions of s beside the base curve, and the edges.
+    pub parameters: Vec<&'static str>,
+    /// `[constants]` entries: the model's scalars without a fixed home.
+    pub constants: Vec<&'static str>,
+    /// Scalars declared whole numbers.
+    pub integers: Vec<&'static str>,
+    /// Whether the model reads `[ribs]` (it declares eps, omega and m).
+    pub ribs: bool,
+    /// Whether the kernels read the base curve (x, y) or its arc length.
+    pub base_curve: bool,
+    /// Number of inputs the kernels read at each point.
+    pub inputs: usize,
+}
+
+impl ModelInfo {
+    /// What a config gives `model` (`peristome models`).
+    pub fn of(model: &Model) -> ModelInfo {
+        let interface = model.kernels.interface();
+        ModelInfo {
+            name: model.name,
+            file: model.path,
+            parameters: parameter_tables(interface),
+            constants: constant_names(interface),
+            integers: interface
+                .constants
+                .iter()
+                .filter(|c| c.integer)
+                .map(|c| c.name)
+                .collect(),
+            ribs: interface.has_ribs(),
+            base_curve: interface.inputs.iter().any(|i| match i {
+                Input::Jet { function, .. } => BASE_CURVE.contains(function),
+                Input::ArcLength => true,
+                _ => false,
+            }),
+            inputs: interface.inputs.len(),
+        }
+    }
 }

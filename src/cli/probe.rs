@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use serde::Serialize;
+use peristome::study::probe::{probe, Probe};
 
 use super::input::load;
 
@@ -28,75 +28,18 @@ pub struct Args {
     pub json: bool,
 }
 
-/// Everything probe prints.
-#[derive(Debug, Serialize)]
-struct Probe {
-    config: String,
-    model: String,
-    s: f64,
-    theta: f64,
-    sdot: f64,
-    thetadot: f64,
-    theta1: f64,
-    theta2: f64,
-    /// P in frame components (T, N, B) and Cartesian (x, y, z).
-    p_frame: [f64; 3],
-    p_cartesian: [f64; 3],
-    g11: f64,
-    g12: f64,
-    g22: f64,
-    sqrt_det_g: f64,
-    /// Unit normal in frame components.
-    normal: [f64; 3],
-    ez_dot_n: f64,
-    friction_ratio: f64,
-    sdd: f64,
-    thetadd: f64,
-    energy: f64,
-}
-
 pub fn run(args: &Args) -> anyhow::Result<()> {
     let loaded = load(args.config.as_deref())?;
-    let file = &loaded.file;
-    let kernels = loaded.kernels();
     // Not checked for folds: a probe is how one looks at a doubtful surface.
     let surface = loaded.surface_unchecked()?;
-    let knots = &surface.config.parameters.s;
-    let (lo, hi) = (knots[0], knots[knots.len() - 1]);
-    anyhow::ensure!(
-        (lo..=hi).contains(&args.s),
-        "--s {} is outside the surface: the knots of {file} run from {lo} to {hi}",
-        args.s
-    );
-    let mut jets = vec![0.0; surface.len()];
-    surface.fill(args.s, &mut jets);
-    let (s, t) = (args.s, args.theta);
-    let p = kernels.position(&jets, s, t);
-    let m = kernels.metric(&jets, s, t);
-    let n = kernels.normal(&jets, s, t);
-    let [sdd, thetadd] = kernels.accel(&jets, s, t, args.sdot, args.thetadot);
-    let probe = Probe {
-        config: file.clone(),
-        model: loaded.model.name.to_string(),
-        s,
-        theta: t,
-        sdot: args.sdot,
-        thetadot: args.thetadot,
-        theta1: surface.edges(s).0,
-        theta2: surface.edges(s).1,
-        p_frame: p.frame,
-        p_cartesian: p.cartesian,
-        g11: m.g11,
-        g12: m.g12,
-        g22: m.g22,
-        sqrt_det_g: m.sqrt_det,
-        normal: n.n,
-        ez_dot_n: n.ez_n,
-        friction_ratio: n.friction,
-        sdd,
-        thetadd,
-        energy: kernels.energy(&jets, s, t, args.sdot, args.thetadot),
-    };
+    let probe = probe(
+        &loaded,
+        &surface,
+        args.s,
+        args.theta,
+        args.sdot,
+        args.thetadot,
+    )?;
     if args.json {
         println!("{}", serde_json::to_string_pretty(&probe)?);
     } else {

@@ -4,9 +4,8 @@
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use peristome::mesh::Mesh;
 use peristome::plot::{value_map, Labels};
-use peristome_runtime::{area_converged, stable_area, AREA_MAX_PANELS, AREA_PANELS};
+use peristome::study::stability::{stability, StabilityReport};
 use serde::Serialize;
 
 use super::input::{load, out_dir, write_atomically};
@@ -30,62 +29,29 @@ pub struct Args {
     pub json: bool,
 }
 
+/// The map's numbers and the files written.
 #[derive(Debug, Serialize)]
 struct Report {
-    config: String,
-    model: String,
-    model_hash: String,
-    config_hash: String,
-    mu: f64,
-    area: f64,
-    stable_area: f64,
-    stable_area_error: f64,
-    stable_fraction: f64,
-    grid_points: usize,
-    grid_stable: usize,
+    #[serde(flatten)]
+    map: StabilityReport,
     files: Vec<String>,
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
     let loaded = load(args.config.as_deref())?;
-    let (surface, _) = loaded.surface()?;
-    let mu = args.mu.unwrap_or(surface.config.dynamics.friction);
-    anyhow::ensure!(
-        mu >= 0.0 && mu.is_finite(),
-        "--mu must be a non-negative number, got {mu}"
-    );
-    let (n_s, n_theta) = (args.grid[0], args.grid[1]);
-    anyhow::ensure!(
-        (2..=2000).contains(&n_s) && (2..=2000).contains(&n_theta),
-        "--grid wants two numbers between 2 and 2000, got {n_s} {n_theta}"
-    );
-    let kernels = loaded.kernels();
-    let a = area_converged(&surface, kernels, 1e-9, AREA_MAX_PANELS);
-    let stable = stable_area(&surface, kernels, mu, AREA_PANELS);
-    // The mesh's grid of the right half: (s, theta, x y z, F/N).
-    let mesh = Mesh::new(&surface, kernels, n_s, n_theta, mu);
-    let half = mesh.points.len() / 2;
+    let map = stability(&loaded, args.mu, args.grid[0], args.grid[1])?;
+    let (mesh, grid, mu) = (&map.mesh, &map.grid, map.report.mu);
     let friction = mesh.field("friction_ratio").expect("every mesh has F/N");
-    let grid: Vec<(f64, f64, [f64; 3], f64)> = (0..half)
-        .map(|k| {
-            (
-                mesh.coordinates[k].0,
-                mesh.coordinates[k].1,
-                mesh.points[k],
-                friction[k],
-            )
-        })
-        .collect();
-    let grid_stable = grid.iter().filter(|g| g.3 < mu).count();
     let mut files = Vec::new();
     if let Some(dir) = &args.out {
         let dir = out_dir(dir)?;
         let mut csv = String::from("s,theta,x,y,z,friction_ratio,stable\n");
-        for (s, theta, [x, y, z], f) in &grid {
+        for g in grid {
+            let (s, theta, [x, y, z], f) = (g.s, g.theta, g.point, g.friction_ratio);
             writeln!(
                 csv,
                 "{s:?},{theta:?},{x:?},{y:?},{z:?},{f:?},{}",
-                u8::from(*f < mu)
+                u8::from(f < mu)
             )?;
         }
         let path = dir.join("stability.csv");
@@ -93,7 +59,10 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         files.push(path.display().to_string());
         let bounds = (0.0, 2.0 * mu.max(0.05));
         let title = format!("F/N on the surface; stable below mu = {mu}");
-        let on_grid: Vec<(f64, f64, f64)> = grid.iter().map(|g| (g.0, g.1, g.3)).collect();
+        let on_grid: Vec<(f64, f64, f64)> = grid
+            .iter()
+            .map(|g| (g.s, g.theta, g.friction_ratio))
+            .collect();
         let labels = Labels {
             title: &title,
             x: "s",
@@ -127,37 +96,28 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         );
     }
     let report = Report {
-        config: loaded.file.clone(),
-        model: loaded.model.name.to_string(),
-        model_hash: loaded.model_hash(),
-        config_hash: loaded.config_hash(),
-        mu,
-        area: a.value,
-        stable_area: stable.value,
-        stable_area_error: stable.error,
-        stable_fraction: stable.value / a.value,
-        grid_points: grid.len(),
-        grid_stable,
+        map: map.report,
         files,
     };
     if args.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
+        let r = &report.map;
         println!(
             "{}, model {} {}, config {}",
-            report.config, report.model, report.model_hash, report.config_hash
+            r.config, r.model, r.model_hash, r.config_hash
         );
-        println!("  area A                 {:.9}", report.area);
+        println!("  area A                 {:.9}", r.area);
         println!(
             "  stable at mu = {:<7} {:.9} (+- {:.1e}), {:.2} % of A",
-            report.mu,
-            report.stable_area,
-            report.stable_area_error,
-            100.0 * report.stable_fraction
+            r.mu,
+            r.stable_area,
+            r.stable_area_error,
+            100.0 * r.stable_fraction
         );
         println!(
             "  grid                   {} of {} points stable",
-            report.grid_stable, report.grid_points
+            r.grid_stable, r.grid_points
         );
         for f in &report.files {
             println!("  wrote                  {f}");

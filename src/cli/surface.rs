@@ -68,7 +68,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         "--grid wants two numbers between 2 and 2000, got {n_s} {n_theta}"
     );
     let kernels = loaded.kernels();
-    let m = measures(&surface, kernels, 257);
+    let m = measures(&surface, kernels, peristome::study::MEASURE_SAMPLES);
     let a = area_converged(&surface, kernels, 1e-9, AREA_MAX_PANELS);
     let stable = stable_area(&surface, kernels, mu, AREA_PANELS);
     let mut mesh = Mesh::new(&surface, kernels, n_s, n_theta, mu);

@@ -5,7 +5,7 @@ use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use peristome::plot::{line_plot, Labels};
-use peristome_runtime::{check_inputs, run_recorded};
+use peristome::study::trajectory::record;
 use serde::Serialize;
 
 use super::input::{load, out_dir, write_atomically};
@@ -58,39 +58,24 @@ struct Report {
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
     let loaded = load(args.config.as_deref())?;
-    let (surface, settings) = loaded.surface()?;
-    check_inputs(&surface)?;
-    let (s1, sn) = (surface.s1(), surface.sn());
-    anyhow::ensure!(
-        (s1..=sn).contains(&args.s),
-        "--s {} is outside the surface: it runs from s1 = {s1} to sn = {sn}",
-        args.s
-    );
-    let (t1, t2) = surface.edges(args.s);
-    anyhow::ensure!(
-        (t1..=t2).contains(&args.theta),
-        "--theta {} is outside the surface: at s = {} it runs from theta1 = {t1} to theta2 = {t2}",
-        args.theta,
-        args.s
-    );
-    anyhow::ensure!(
-        args.dt > 0.0 && args.dt.is_finite(),
-        "--dt must be positive, got {}",
-        args.dt
-    );
-    let kernels = loaded.kernels();
-    let y0 = [args.s, args.theta, args.sdot, args.thetadot];
-    let (t, path) = run_recorded(&surface, kernels, y0, &settings, args.dt);
+    let recorded = record(
+        &loaded,
+        [args.s, args.theta, args.sdot, args.thetadot],
+        args.dt,
+    )?;
+    let t = &recorded.trajectory;
     let mut files = Vec::new();
     if let Some(dir) = &args.out {
         let dir = out_dir(dir)?;
-        let mut jets = vec![0.0; surface.len()];
+        let (surface, _) = loaded.surface()?;
+        let (s1, sn) = (surface.s1(), surface.sn());
         let mut csv = String::from("t,s,theta,sdot,thetadot,x,y,z,energy\n");
-        let mut top = Vec::with_capacity(path.len());
-        for (time, [s, theta, sd, td]) in &path {
-            surface.fill(*s, &mut jets);
-            let [x, y, z] = kernels.position(&jets, *s, *theta).cartesian;
-            let e = kernels.energy(&jets, *s, *theta, *sd, *td);
+        let mut top = Vec::with_capacity(recorded.samples.len());
+        for sample in &recorded.samples {
+            let time = sample.t;
+            let [s, theta, sd, td] = sample.state;
+            let [x, y, z] = sample.point;
+            let e = sample.energy;
             writeln!(
                 csv,
                 "{time:?},{s:?},{theta:?},{sd:?},{td:?},{x:?},{y:?},{z:?},{e:?}"
@@ -110,7 +95,11 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
                 })
                 .collect()
         };
-        let on_surface: Vec<(f64, f64)> = path.iter().map(|(_, y)| (y[0], y[1])).collect();
+        let on_surface: Vec<(f64, f64)> = recorded
+            .samples
+            .iter()
+            .map(|p| (p.state[0], p.state[1]))
+            .collect();
         let title = format!(
             "trajectory from (s, theta) = ({}, {}): {}",
             args.s,
@@ -158,7 +147,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         accepted_steps: t.accepted_steps,
         rejected_steps: t.rejected_steps,
         rhs_evaluations: t.rhs_evaluations,
-        samples: path.len(),
+        samples: recorded.samples.len(),
         files,
     };
     if args.json {

@@ -8,5 +8,12 @@ pub mod control;
 pub mod energy;
 pub mod merge;
 pub mod prey;
+pub mod probe;
 pub mod ribs;
+pub mod stability;
 pub mod sweep;
+pub mod trajectory;
+
+/// Samples of W(s) behind the measures that `peristome surface` reports (refined by
+/// golden-section search).
+pub const MEASURE_SAMPLES: usize = 257;

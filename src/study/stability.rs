@@ -1,0 +1,98 @@
+//! The dry-friction map (SI 2B): a point is stable at rest where
+//! F/N = sqrt(1 - (e_z.n)^2) / |e_z.n| < mu; the stable fraction is area-weighted (what
+//! `peristome stability` reports, and the Python package's `Surface.stability`).
+
+use peristome_runtime::{area_converged, stable_area, AREA_MAX_PANELS, AREA_PANELS};
+use serde::Serialize;
+
+use crate::loaded::Loaded;
+use crate::mesh::Mesh;
+
+/// The numbers of a stability map.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StabilityReport {
+    pub config: String,
+    pub model: String,
+    pub model_hash: String,
+    pub config_hash: String,
+    pub mu: f64,
+    pub area: f64,
+    pub stable_area: f64,
+    pub stable_area_error: f64,
+    pub stable_fraction: f64,
+    pub grid_points: usize,
+    pub grid_stable: usize,
+}
+
+/// One point of the map's grid (the right half of the mesh).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GridPoint {
+    pub s: f64,
+    pub theta: f64,
+    pub point: [f64; 3],
+    pub friction_ratio: f64,
+}
+
+/// A stability map: its numbers, its grid, and the mesh of both halves it was read from.
+#[derive(Clone, Debug)]
+pub struct Stability {
+    pub report: StabilityReport,
+    pub grid: Vec<GridPoint>,
+    pub mesh: Mesh,
+}
+
+/// Checks a friction coefficient and a grid of n_s x n_theta points.
+pub fn check_mu_and_grid(mu: f64, n_s: usize, n_theta: usize) -> anyhow::Result<()> {
+    anyhow::ensure!(
+        mu >= 0.0 && mu.is_finite(),
+        "--mu must be a non-negative number, got {mu}"
+    );
+    anyhow::ensure!(
+        (2..=2000).contains(&n_s) && (2..=2000).contains(&n_theta),
+        "--grid wants two numbers between 2 and 2000, got {n_s} {n_theta}"
+    );
+    Ok(())
+}
+
+/// The stability map of `loaded` at `mu` (default: the config's `friction`) on a grid of
+/// n_s x n_theta points.
+pub fn stability(
+    loaded: &Loaded,
+    mu: Option<f64>,
+    n_s: usize,
+    n_theta: usize,
+) -> anyhow::Result<Stability> {
+    let (surface, _) = loaded.surface()?;
+    let mu = mu.unwrap_or(surface.config.dynamics.friction);
+    check_mu_and_grid(mu, n_s, n_theta)?;
+    let kernels = loaded.kernels();
+    let a = area_converged(&surface, kernels, 1e-9, AREA_MAX_PANELS);
+    let stable = stable_area(&surface, kernels, mu, AREA_PANELS);
+    // The mesh's grid of the right half: (s, theta, x y z, F/N).
+    let mesh = Mesh::new(&surface, kernels, n_s, n_theta, mu);
+    let half = mesh.points.len() / 2;
+    let friction = mesh.field("friction_ratio").expect("every mesh has F/N");
+    let grid: Vec<GridPoint> = (0..half)
+        .map(|k| GridPoint {
+            s: mesh.coordinates[k].0,
+            theta: mesh.coordinates[k].1,
+            point: mesh.points[k],
+            friction_ratio: friction[k],
+        })
+        .collect();
+    let grid_stable = grid.iter().filter(|g| g.friction_ratio < mu).count();
+    let report = StabilityReport {
+        config: loaded.file.clone(),
+        model: loaded.model.name.to_string(),
+        model_hash: loaded.model_hash(),
+        config_hash: loaded.config_hash(),
+        mu,
+        area: a.value,
+        stable_area: stable.value,
+        stable_area_error: stable.error,
+        stable_fraction: stable.value / a.value,
+        grid_points: grid.len(),
+        grid_stable,
+    };
+    Ok(Stability { report, grid, mesh })
+}
