@@ -181,25 +181,24 @@ def test_ctrl_c_interrupts_a_long_capture():
 
 def test_long_calls_release_the_gil():
     surface = peristome.load("example")
-    counts = []
+    stamps = []
     done = threading.Event()
 
-    def count():
-        n = 0
+    def tick():
         while not done.is_set():
-            n += 1
-        counts.append(n)
+            stamps.append(time.monotonic())
+            time.sleep(0.001)
 
-    counter = threading.Thread(target=count)
-    counter.start()
+    ticker = threading.Thread(target=tick)
+    ticker.start()
     try:
         start = time.monotonic()
-        surface.capture(delta=0.02)
-        elapsed = time.monotonic() - start
+        surface.capture(delta=0.01)
+        end = time.monotonic()
     finally:
         done.set()
-        counter.join()
-    # The counting thread ran during the capture (with the GIL held it would count only in
-    # the switch intervals before the call).
-    assert elapsed > 0.05
-    assert counts[0] > 10_000
+        ticker.join()
+    assert end - start > 0.2
+    # The other thread ran during the capture: with the GIL held it could not have.
+    during = [s for s in stamps if start + 0.05 < s < end - 0.05]
+    assert len(during) > 10, (len(during), end - start)
