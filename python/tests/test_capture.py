@@ -164,6 +164,9 @@ def test_with_changes_of_tilt_ribs_constants_and_parameters(cli, tmp_path):
 
 def test_ctrl_c_interrupts_a_long_capture():
     surface = peristome.load("example")
+    # Python's own handler, which raises KeyboardInterrupt: a process started in the background
+    # by a non-interactive shell inherits SIGINT ignored, and Python then installs none.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     # About 400,000 seeds: many seconds even in a release build.
     timer = threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT))
     start = time.monotonic()
@@ -173,6 +176,7 @@ def test_ctrl_c_interrupts_a_long_capture():
             surface.capture(delta=0.0025)
     finally:
         timer.cancel()
+        signal.signal(signal.SIGINT, previous)
     elapsed = time.monotonic() - start
     assert elapsed < 6.0, f"the capture stopped {elapsed:.1f} s after it started"
     # and the next capture runs as usual
