@@ -11,10 +11,10 @@ use peristome::energy::{Shape, BETAS, GAINS};
 use peristome::prey::{gain, rho_star, Prey};
 use peristome::study::energy::{energetics, Verdict};
 use peristome::study::prey::{prey_report, write_figures};
-use peristome::study::ribs::{ribs_study, RibsPlan, Step, FAMILIES};
+use peristome::study::ribs::{RibsPlan, Step, FAMILIES};
 use peristome::study::sweep::{sweep, values, Param, Row, Spec, StoppedAfter, CHECKPOINT};
 
-use super::input::{out_dir, stopped_by_user, write_atomically, Bar};
+use super::input::{out_dir, write_atomically, Bar};
 use super::options::{ConfigArg, SeedArgs};
 use super::{energy, prey, ribs};
 
@@ -184,9 +184,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         delta: args.seeding.delta,
         valleys: args.seeding.valleys(),
     };
-    let bar = Bar::new("ribs study", quiet);
-    let steps = ribs_study(&loaded, &plan, &bar).map_err(stopped_by_user)?;
-    bar.finish();
+    let steps = ribs::study(&loaded, &plan, quiet)?;
     peristome::study::ribs::write_files(&out_dir(&dir.join("ribs"))?, &steps)?;
     ribs::print_steps(&loaded.file, &plan, &steps);
     figures.push(ribs_figure(&steps, args));

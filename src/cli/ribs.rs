@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use peristome::study::ribs::{net_energy_of, ribs_study, write_files, RibsPlan, Step};
 
-use super::input::{out_dir, stopped_by_user, Bar};
+use super::input::{out_dir, stopped_by_user, Bar, Loaded};
 use super::options::{ConfigArg, SeedArgs};
 
 #[derive(Debug, clap::Args)]
@@ -43,9 +43,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Step>> {
         delta: args.seeding.delta,
         valleys: args.seeding.valleys(),
     };
-    let bar = Bar::new("ribs study", quiet);
-    let steps = ribs_study(&loaded, &plan, &bar).map_err(stopped_by_user)?;
-    bar.finish();
+    let steps = study(&loaded, &plan, quiet)?;
     if let Some(dir) = &dir {
         write_files(dir, &steps)?;
     }
@@ -54,6 +52,14 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Step>> {
     } else {
         print_steps(&loaded.file, &plan, &steps);
     }
+    Ok(steps)
+}
+
+/// The ribs study with a progress bar, stopped by Ctrl-C.
+pub fn study(loaded: &Loaded, plan: &RibsPlan, quiet: bool) -> anyhow::Result<Vec<Step>> {
+    let bar = Bar::new("ribs study", quiet);
+    let steps = ribs_study(loaded, plan, &bar).map_err(stopped_by_user)?;
+    bar.finish();
     Ok(steps)
 }
 
