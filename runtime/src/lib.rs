@@ -42,9 +42,13 @@ mod statistics {
     pub mod seeding;
 }
 
-/// Small numerical tools.
+/// Numerical tools, one home each: Gauss-Legendre quadrature, cubic Hermite interpolation,
+/// scalar searches (Illinois, bisection, golden section) and a reproducible generator.
 mod numerics {
+    pub mod hermite;
+    pub mod quadrature;
     pub mod random;
+    pub mod roots;
 }
 
 pub use motion::boundary::{Boundary, State};
@@ -54,7 +58,10 @@ pub use motion::trajectory::{
     check_inputs, run_from, run_recorded, run_trajectory, Ending, Outcome, Settings, TooManyInputs,
     Trajectory, MAX_INPUTS,
 };
+pub use numerics::hermite::cubic_hermite;
+pub use numerics::quadrature::{Rule, GAUSS_LEGENDRE_4, GAUSS_LEGENDRE_8};
 pub use numerics::random::Lcg;
+pub use numerics::roots::{bisect_increasing, golden_section, illinois};
 pub use ode::dop853::{Dop853, Step, NON_FINITE_RETRIES};
 pub use statistics::area::{area, area_converged, stable_area, Estimate};
 pub use statistics::capture::{

@@ -3,6 +3,9 @@
 //! (out and back in) are caught: a cubic Hermite model of g from its values and rates at the
 //! step ends flags steps where g may dip below zero, and those steps are sampled densely.
 
+use crate::numerics::hermite::cubic_hermite;
+use crate::numerics::roots::{golden_section, illinois};
+
 /// Values and rates of a gap function at the two ends of a step.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StepEnds {
@@ -22,11 +25,7 @@ impl StepEnds {
     /// The cubic Hermite model of g at `tau` in [0, 1].
     fn hermite(&self, tau: f64) -> f64 {
         let h = self.t1 - self.t0;
-        let (t2, t3) = (tau * tau, tau * tau * tau);
-        (2.0 * t3 - 3.0 * t2 + 1.0) * self.g0
-            + (t3 - 2.0 * t2 + tau) * h * self.rate0
-            + (-2.0 * t3 + 3.0 * t2) * self.g1
-            + (t3 - t2) * h * self.rate1
+        cubic_hermite(self.g0, h * self.rate0, self.g1, h * self.rate1, tau)
     }
 
     /// The stationary points of the Hermite model in (0, 1), NaN where there is none. The roots
@@ -121,72 +120,11 @@ pub fn first_crossing(ends: &StepEnds, mut g: impl FnMut(f64) -> f64) -> Option<
 /// Golden-section search for a point below zero of g on (a.0, b), whose left end a is on the
 /// surface; the first crossing before that point, if one is found.
 fn dip_below_zero(a: (f64, f64), b: f64, g: &mut impl FnMut(f64) -> f64) -> Option<f64> {
-    let r = 0.5 * (5f64.sqrt() - 1.0);
-    let (mut lo, mut hi) = (a.0, b);
-    let (mut x1, mut x2) = (hi - r * (hi - lo), lo + r * (hi - lo));
-    let (mut f1, mut f2) = (g(x1), g(x2));
-    for _ in 0..100 {
-        for (x, f) in [(x1, f1), (x2, f2)] {
-            if f < 0.0 {
-                return Some(root_in(a, (x, f), g));
-            }
-        }
-        if f1 <= f2 {
-            hi = x2;
-            x2 = x1;
-            f2 = f1;
-            x1 = hi - r * (hi - lo);
-            f1 = g(x1);
-        } else {
-            lo = x1;
-            x1 = x2;
-            f1 = f2;
-            x2 = lo + r * (hi - lo);
-            f2 = g(x2);
-        }
-        if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(lo.abs()).max(1e-300) {
-            break;
-        }
-    }
-    None
+    let below = golden_section(a.0, b, 100, &mut *g, |_, f| f < 0.0).err()?;
+    Some(root_in(a, below, g))
 }
 
-/// A root of g bracketed by a = (ta, ga >= 0) and b = (tb, gb < 0): the Illinois variant of
-/// regula falsi. The result is the left end of a bracket no wider than a few ulps of t, so it
-/// is never past the crossing by more than that.
-// Hand-written: a bracketed scalar root on a polynomial does not warrant a dependency.
+/// A root of g bracketed by a = (ta, ga >= 0) and b = (tb, gb < 0) (see [`illinois`]).
 fn root_in(a: (f64, f64), b: (f64, f64), g: &mut impl FnMut(f64) -> f64) -> f64 {
-    let ((mut ta, mut ga), (mut tb, mut gb)) = (a, b);
-    if ga == 0.0 {
-        return ta;
-    }
-    let mut side = 0i8;
-    for _ in 0..200 {
-        let width = tb - ta;
-        if width <= 4.0 * f64::EPSILON * ta.abs().max(tb.abs()).max(1e-300) {
-            break;
-        }
-        let mut t = (ta * gb - tb * ga) / (gb - ga);
-        if !(t > ta && t < tb) {
-            t = 0.5 * (ta + tb);
-        }
-        let gt = g(t);
-        if gt >= 0.0 {
-            (ta, ga) = (t, gt);
-            if side == 1 {
-                gb *= 0.5;
-            }
-            side = 1;
-        } else {
-            (tb, gb) = (t, gt);
-            if side == -1 {
-                ga *= 0.5;
-            }
-            side = -1;
-        }
-        if ga == 0.0 {
-            break;
-        }
-    }
-    ta
+    illinois(a, b, g)
 }

@@ -4,6 +4,7 @@
 
 use std::f64::consts::PI;
 
+use crate::numerics::quadrature::GAUSS_LEGENDRE_8;
 use crate::surface::jets::Surface;
 use crate::surface::kernel::SurfaceKernels;
 
@@ -14,39 +15,9 @@ pub struct Estimate {
     pub error: f64,
 }
 
-/// 8-point Gauss-Legendre nodes and weights on [-1, 1].
-const NODES: [f64; 8] = [
-    -0.960_289_856_497_536_3,
-    -0.796_666_477_413_626_7,
-    -0.525_532_409_916_329,
-    -0.183_434_642_495_649_8,
-    0.183_434_642_495_649_8,
-    0.525_532_409_916_329,
-    0.796_666_477_413_626_7,
-    0.960_289_856_497_536_3,
-];
-const WEIGHTS: [f64; 8] = [
-    0.101_228_536_290_376_26,
-    0.222_381_034_453_374_47,
-    0.313_706_645_877_887_3,
-    0.362_683_783_378_362,
-    0.362_683_783_378_362,
-    0.313_706_645_877_887_3,
-    0.222_381_034_453_374_47,
-    0.101_228_536_290_376_26,
-];
-
-/// Composite Gauss-Legendre of `f` on [a, b] with `panels` panels.
-fn integrate(a: f64, b: f64, panels: usize, mut f: impl FnMut(f64) -> f64) -> f64 {
-    let h = (b - a) / panels as f64;
-    let mut total = 0.0;
-    for p in 0..panels {
-        let mid = a + (p as f64 + 0.5) * h;
-        for (x, w) in NODES.iter().zip(WEIGHTS) {
-            total += w * f(mid + 0.5 * h * x);
-        }
-    }
-    0.5 * h * total
+/// Composite 8-point Gauss-Legendre of `f` on [a, b] with `panels` panels.
+fn integrate(a: f64, b: f64, panels: usize, f: impl FnMut(f64) -> f64) -> f64 {
+    GAUSS_LEGENDRE_8.integrate(a, b, panels, f)
 }
 
 /// Panels along s: `panels`, times a factor on a ribbed surface so that 16 panels already give

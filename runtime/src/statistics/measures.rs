@@ -3,6 +3,7 @@
 
 use serde::Serialize;
 
+use crate::numerics::roots::golden_section;
 use crate::surface::jets::Surface;
 use crate::surface::kernel::SurfaceKernels;
 
@@ -57,18 +58,15 @@ pub fn measures(surface: &Surface, kernels: &dyn SurfaceKernels, samples: usize)
             .copied()
             .max_by(|a, b| (sign * a.1).total_cmp(&(sign * b.1)))
             .expect("samples");
-        let (mut lo, mut hi) = ((best.0 - h).max(s1), (best.0 + h).min(sn));
-        let phi = 0.5 * (5f64.sqrt() - 1.0);
-        for _ in 0..80 {
-            let (a, b) = (hi - phi * (hi - lo), lo + phi * (hi - lo));
-            if sign * width(surface, kernels, a, &mut jets)
-                > sign * width(surface, kernels, b, &mut jets)
-            {
-                hi = b;
-            } else {
-                lo = a;
-            }
-        }
+        let (lo, hi) = ((best.0 - h).max(s1), (best.0 + h).min(sn));
+        let (lo, hi) = golden_section(
+            lo,
+            hi,
+            200,
+            |s| -sign * width(surface, kernels, s, &mut jets),
+            |_, _| false,
+        )
+        .unwrap_or_else(|never| (never.0, never.0));
         let s = 0.5 * (lo + hi);
         let w = width(surface, kernels, s, &mut jets);
         if sign * w >= sign * best.1 {

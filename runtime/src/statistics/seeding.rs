@@ -4,6 +4,7 @@
 //! the valleys of the rib profile ([`Valleys`]). Seeds can also be read from a CSV of
 //! (s, theta).
 
+use crate::numerics::roots::bisect_increasing;
 use crate::surface::jets::Surface;
 use crate::surface::kernel::SurfaceKernels;
 
@@ -157,19 +158,12 @@ fn invert_arc_length(surface: &Surface, target: f64, s1: f64, sn: f64) -> Option
     if target > surface.arc_length.value(sn) {
         return None;
     }
-    let (mut lo, mut hi) = (s1, sn);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if surface.arc_length.value(mid) < target {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-        if hi - lo <= 4.0 * f64::EPSILON * hi.abs().max(1.0) {
-            break;
-        }
-    }
-    Some(0.5 * (lo + hi))
+    Some(bisect_increasing(
+        |s| surface.arc_length.value(s),
+        target,
+        s1,
+        sn,
+    ))
 }
 
 /// Reads seeds from CSV text: one `s,theta` pair per line; an optional header line and blank

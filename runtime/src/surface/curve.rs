@@ -1,6 +1,8 @@
 //! Base curves (x(s), y(s)) with jets to the third derivative, and their arc length lambda(s)
 //! measured from the first knot.
 
+use crate::numerics::hermite::cubic_hermite;
+use crate::numerics::quadrature::GAUSS_LEGENDRE_4;
 use crate::surface::quintic::QuinticSpline;
 
 /// A plane base curve.
@@ -45,19 +47,6 @@ pub struct ArcLength {
     speeds: Vec<f64>,
 }
 
-const GAUSS_X: [f64; 4] = [
-    -0.861_136_311_594_052_6,
-    -0.339_981_043_584_856_3,
-    0.339_981_043_584_856_3,
-    0.861_136_311_594_052_6,
-];
-const GAUSS_W: [f64; 4] = [
-    0.347_854_845_137_453_85,
-    0.652_145_154_862_546_1,
-    0.652_145_154_862_546_1,
-    0.347_854_845_137_453_85,
-];
-
 impl ArcLength {
     /// Tabulates lambda on `[start, end]` with `cells` cells.
     pub fn new(curve: &BaseCurve, start: f64, end: f64, cells: usize) -> ArcLength {
@@ -71,11 +60,7 @@ impl ArcLength {
             values.push(total);
             speeds.push(curve.speed(s));
             let mid = s + 0.5 * step;
-            let cell: f64 = GAUSS_X
-                .iter()
-                .zip(GAUSS_W)
-                .map(|(x, w)| w * curve.speed(mid + 0.5 * step * x))
-                .sum();
+            let cell = GAUSS_LEGENDRE_4.cell(mid, step, |s| curve.speed(s));
             total += 0.5 * step * cell;
         }
         ArcLength {
@@ -96,11 +81,6 @@ impl ArcLength {
         let t = u - i as f64;
         let (p0, p1) = (self.values[i], self.values[i + 1]);
         let (m0, m1) = (self.speeds[i] * self.step, self.speeds[i + 1] * self.step);
-        let t2 = t * t;
-        let t3 = t2 * t;
-        (2.0 * t3 - 3.0 * t2 + 1.0) * p0
-            + (t3 - 2.0 * t2 + t) * m0
-            + (-2.0 * t3 + 3.0 * t2) * p1
-            + (t3 - t2) * m1
+        cubic_hermite(p0, m0, p1, m1, t)
     }
 }

@@ -6,6 +6,7 @@ mod config;
 mod crossing;
 mod dop853;
 mod dynamics;
+mod numerics;
 mod quintic;
 mod seeding;
 mod spline;

@@ -1,0 +1,73 @@
+//! Gauss-Legendre quadrature: the 4- and 8-point rules on [-1, 1] and their composite sums.
+
+/// A Gauss-Legendre rule on [-1, 1].
+#[derive(Clone, Copy, Debug)]
+pub struct Rule<const N: usize> {
+    pub nodes: [f64; N],
+    pub weights: [f64; N],
+}
+
+/// The 4-point rule (exact for polynomials of degree 7).
+pub const GAUSS_LEGENDRE_4: Rule<4> = Rule {
+    nodes: [
+        -0.861_136_311_594_052_6,
+        -0.339_981_043_584_856_3,
+        0.339_981_043_584_856_3,
+        0.861_136_311_594_052_6,
+    ],
+    weights: [
+        0.347_854_845_137_453_85,
+        0.652_145_154_862_546_1,
+        0.652_145_154_862_546_1,
+        0.347_854_845_137_453_85,
+    ],
+};
+
+/// The 8-point rule (exact for polynomials of degree 15).
+pub const GAUSS_LEGENDRE_8: Rule<8> = Rule {
+    nodes: [
+        -0.960_289_856_497_536_3,
+        -0.796_666_477_413_626_7,
+        -0.525_532_409_916_329,
+        -0.183_434_642_495_649_8,
+        0.183_434_642_495_649_8,
+        0.525_532_409_916_329,
+        0.796_666_477_413_626_7,
+        0.960_289_856_497_536_3,
+    ],
+    weights: [
+        0.101_228_536_290_376_26,
+        0.222_381_034_453_374_47,
+        0.313_706_645_877_887_3,
+        0.362_683_783_378_362,
+        0.362_683_783_378_362,
+        0.313_706_645_877_887_3,
+        0.222_381_034_453_374_47,
+        0.101_228_536_290_376_26,
+    ],
+};
+
+impl<const N: usize> Rule<N> {
+    /// The weighted sum of `f` at the nodes mapped to the cell of width `h` about `mid`; the
+    /// cell's integral is `0.5 * h` times it.
+    pub fn cell(&self, mid: f64, h: f64, mut f: impl FnMut(f64) -> f64) -> f64 {
+        self.nodes
+            .iter()
+            .zip(self.weights)
+            .map(|(x, w)| w * f(mid + 0.5 * h * x))
+            .sum()
+    }
+
+    /// The composite rule: the integral of `f` on [a, b] over `panels` equal panels.
+    pub fn integrate(&self, a: f64, b: f64, panels: usize, mut f: impl FnMut(f64) -> f64) -> f64 {
+        let h = (b - a) / panels as f64;
+        let mut total = 0.0;
+        for p in 0..panels {
+            let mid = a + (p as f64 + 0.5) * h;
+            for (x, w) in self.nodes.iter().zip(self.weights) {
+                total += w * f(mid + 0.5 * h * x);
+            }
+        }
+        0.5 * h * total
+    }
+}
