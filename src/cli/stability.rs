@@ -1,7 +1,6 @@
 //! `peristome stability`: the dry-friction map (SI 2B). A point is stable at rest where
 //! F/N = sqrt(1 - (e_z.n)^2) / |e_z.n| < mu; the stable fraction is area-weighted.
 
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use peristome::plot::{value_map, Labels};
@@ -45,17 +44,14 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let mut files = Vec::new();
     if let Some(dir) = &args.out {
         let dir = out_dir(dir)?;
-        let mut csv = String::from("s,theta,x,y,z,friction_ratio,stable\n");
+        let mut table = csv::Writer::from_writer(Vec::new());
+        table.write_record(["s", "theta", "x", "y", "z", "friction_ratio", "stable"])?;
         for g in grid {
             let (s, theta, [x, y, z], f) = (g.s, g.theta, g.point, g.friction_ratio);
-            writeln!(
-                csv,
-                "{s:?},{theta:?},{x:?},{y:?},{z:?},{f:?},{}",
-                u8::from(f < mu)
-            )?;
+            table.serialize((s, theta, x, y, z, f, u8::from(f < mu)))?;
         }
         let path = dir.join("stability.csv");
-        write_atomically(&path, csv.as_bytes())?;
+        write_atomically(&path, &table.into_inner()?)?;
         files.push(path.display().to_string());
         let bounds = (0.0, 2.0 * mu.max(0.05));
         let title = format!("F/N on the surface; stable below mu = {mu}");

@@ -1,7 +1,6 @@
 //! `peristome trajectory`: one trajectory from rest (or a given velocity), sampled evenly on the
 //! integrator's dense output, as CSV and plots on (s, theta) and seen from above.
 
-use std::fmt::Write as _;
 use std::path::PathBuf;
 
 use peristome::plot::{line_plot, Labels};
@@ -69,21 +68,19 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         let dir = out_dir(dir)?;
         let (surface, _) = loaded.surface()?;
         let (s1, sn) = (surface.s1(), surface.sn());
-        let mut csv = String::from("t,s,theta,sdot,thetadot,x,y,z,energy\n");
+        let mut table = csv::Writer::from_writer(Vec::new());
+        table.write_record([
+            "t", "s", "theta", "sdot", "thetadot", "x", "y", "z", "energy",
+        ])?;
         let mut top = Vec::with_capacity(recorded.samples.len());
         for sample in &recorded.samples {
-            let time = sample.t;
             let [s, theta, sd, td] = sample.state;
             let [x, y, z] = sample.point;
-            let e = sample.energy;
-            writeln!(
-                csv,
-                "{time:?},{s:?},{theta:?},{sd:?},{td:?},{x:?},{y:?},{z:?},{e:?}"
-            )?;
+            table.serialize((sample.t, s, theta, sd, td, x, y, z, sample.energy))?;
             top.push((x, y));
         }
         let file = dir.join("trajectory.csv");
-        write_atomically(&file, csv.as_bytes())?;
+        write_atomically(&file, &table.into_inner()?)?;
         files.push(file.display().to_string());
         // The edges theta1(s), theta2(s) frame the path on (s, theta).
         let edges = |k: usize| -> Vec<(f64, f64)> {

@@ -175,20 +175,30 @@ pub fn read_seeds_csv(
     file: &str,
 ) -> Result<Vec<Seed>, SeedingError> {
     let mut seeds = Vec::new();
-    for (i, raw) in text.lines().enumerate() {
-        let line = raw.trim();
-        if line.is_empty()
-            || line.starts_with('#')
-            || (i == 0 && line.to_ascii_lowercase().starts_with('s'))
-        {
+    let mut table = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .comment(Some(b'#'))
+        .trim(csv::Trim::All)
+        .from_reader(text.as_bytes());
+    for (k, record) in table.records().enumerate() {
+        let record = record.map_err(|e| SeedingError::Csv {
+            file: file.to_string(),
+            line: e.position().map_or(0, |p| p.line() as usize),
+            reason: e.to_string(),
+        })?;
+        let line = record.position().map_or(k + 1, |p| p.line() as usize);
+        let first = record.get(0).unwrap_or("");
+        // A header line (`s,theta`) may open the file.
+        if k == 0 && first.to_ascii_lowercase().starts_with('s') {
             continue;
         }
         let bad = |reason: String| SeedingError::Csv {
             file: file.to_string(),
-            line: i + 1,
+            line,
             reason,
         };
-        let fields: Vec<&str> = line.split(',').map(str::trim).collect();
+        let fields: Vec<&str> = record.iter().collect();
         if fields.len() != 2 {
             return Err(bad(format!(
                 "expected two fields `s,theta`, found {}",
