@@ -71,6 +71,12 @@ impl Loaded {
         Loaded::from_text(&text, &file)
     }
 
+    /// The config and its model, as printed tables name them: `presets/example.toml, model
+    /// peristome`.
+    pub fn label(&self) -> String {
+        format!("{}, model {}", self.file, self.model.name)
+    }
+
     /// The kernels of the selected model.
     pub fn kernels(&self) -> &'static dyn SurfaceKernels {
         self.model.kernels

@@ -434,6 +434,7 @@ impl Surface {
         let t = &recorded.trajectory;
         let out = PyDict::new(py);
         out.set_item("config", &loaded.file)?;
+        out.set_item("model", loaded.model.name)?;
         out.set_item("outcome", t.outcome().name())?;
         out.set_item("reason", t.ending.reason())?;
         out.set_item("time", t.time)?;

@@ -162,7 +162,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     })?;
     bar.finish();
     peristome::study::sweep::write_files(&flaring_dir, Param::Flaring, &rows)?;
-    super::sweep::print_table(&loaded.file, Param::Flaring, &flaring_values, &rows);
+    super::sweep::print_table(&loaded.label(), Param::Flaring, &flaring_values, &rows);
     figures.push(flaring_figure(&rows, args));
     timings.push(("flaring study", started.elapsed().as_secs_f64()));
 
@@ -186,7 +186,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     };
     let steps = ribs::study(&loaded, &plan, quiet)?;
     peristome::study::ribs::write_files(&out_dir(&dir.join("ribs"))?, &steps)?;
-    ribs::print_steps(&loaded.file, &plan, &steps);
+    ribs::print_steps(&loaded.label(), &plan, &steps);
     figures.push(ribs_figure(&steps, args));
     timings.push(("ribs and teeth", started.elapsed().as_secs_f64()));
 

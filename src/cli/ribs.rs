@@ -50,7 +50,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Step>> {
     if args.json {
         println!("{}", serde_json::to_string_pretty(&steps)?);
     } else {
-        print_steps(&loaded.file, &plan, &steps);
+        print_steps(&loaded.label(), &plan, &steps);
     }
     Ok(steps)
 }

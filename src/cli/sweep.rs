@@ -116,7 +116,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Row>> {
     if args.json {
         println!("{}", serde_json::to_string_pretty(&rows)?);
     } else {
-        print_table(&loaded.file, param, &values, &rows);
+        print_table(&loaded.label(), param, &values, &rows);
     }
     Ok(rows)
 }

@@ -40,6 +40,7 @@ pub struct Args {
 #[derive(Debug, Serialize)]
 struct Report {
     config: String,
+    model: String,
     outcome: &'static str,
     reason: String,
     time: f64,
@@ -133,6 +134,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     }
     let report = Report {
         config: loaded.file.clone(),
+        model: loaded.model.name.to_string(),
         outcome: t.outcome().name(),
         reason: t.ending.reason(),
         time: t.time,
@@ -151,8 +153,8 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
         println!(
-            "{} from (s, theta) = ({}, {})",
-            report.config, args.s, args.theta
+            "{}, model {} from (s, theta) = ({}, {})",
+            report.config, report.model, args.s, args.theta
         );
         println!(
             "  outcome        {} ({}) at t = {:.6}",

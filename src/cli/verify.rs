@@ -36,7 +36,8 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     } else {
         println!(
             "{}: worst relative errors at {} random points",
-            loaded.file, args.points
+            loaded.label(),
+            args.points
         );
         for w in &worst {
             let flag = if w.relative_error <= args.tolerance {

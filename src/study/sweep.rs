@@ -9,7 +9,7 @@ use std::path::Path;
 use anyhow::Context;
 use peristome_runtime::{
     area, area_converged, measures, seed_surface_in, stable_area, summarise, Capture, Outcome,
-    Ribs, Surface, Valleys, AREA_MAX_PANELS, AREA_PANELS, DEFAULT_SEED_LIMIT,
+    Ribs, Surface, Valleys, AREA_MAX_PANELS, AREA_PANELS, DEFAULT_SEED_LIMIT, FLARING,
 };
 use serde::{Deserialize, Serialize};
 
@@ -108,7 +108,14 @@ pub fn step(
     let mut config = loaded.config.clone();
     let mut mu = spec.mu.unwrap_or(config.dynamics.friction);
     match spec.param {
-        Param::Flaring => config.flaring.scale = value,
+        Param::Flaring => {
+            anyhow::ensure!(
+                kernels.interface().declares_function(FLARING),
+                "the model `{}` has no flaring function `f` to scale",
+                loaded.model.name
+            );
+            config.flaring.scale = value;
+        }
         Param::Ribs => {
             anyhow::ensure!(
                 kernels.interface().has_ribs(),
