@@ -10,7 +10,7 @@ use peristome::study::capture::{
 };
 
 use super::input::{out_dir, stopped_by_user, Bar};
-use super::options::{ConfigArg, SeedArgs};
+use super::options::{ConfigArg, Format, SeedArgs};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -25,9 +25,8 @@ pub struct Args {
     /// outcomes (PNG and SVG) into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Print the summary as JSON on stdout.
-    #[arg(long)]
-    pub json: bool,
+    #[command(flatten)]
+    pub format: Format,
     /// Run only shard K of N (seeds K, K + N, K + 2N, ... counting from 1); join the shards'
     /// folders with `peristome merge`.
     #[arg(long, value_name = "K/N", value_parser = parse_shard)]
@@ -93,7 +92,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         draw_maps(dir, &surface, loaded.kernels(), &run.rows, &run.summary)?;
         set.commit(super::input::interrupted)?;
     }
-    if args.json {
+    if args.format.json {
         println!("{}", serde_json::to_string_pretty(&run.summary)?);
     } else {
         print_summary(&run.summary);

@@ -10,7 +10,7 @@ use peristome::study::energy::{energetics, flaring_study, write_files, Verdict};
 use peristome::study::sweep::{read_rows, Row};
 
 use super::input::{out_dir, stopped_by_user, Bar};
-use super::options::{ConfigArg, SeedArgs};
+use super::options::{ConfigArg, Format, SeedArgs};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -31,9 +31,8 @@ pub struct Args {
     /// Write energy.csv, energy.json and the 3 x 3 figure into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Print JSON instead of a table.
-    #[arg(long)]
-    pub json: bool,
+    #[command(flatten)]
+    pub format: Format,
 }
 
 /// Runs the study (or reads it), writes the outputs and returns the verdicts.
@@ -56,7 +55,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Verdict>> {
         write_files(&out_dir(dir)?, &rows, &curves)?;
     }
     let verdicts: Vec<Verdict> = curves.into_iter().map(|c| c.verdict).collect();
-    if args.json {
+    if args.format.json {
         println!("{}", serde_json::to_string_pretty(&verdicts)?);
     } else {
         print_verdicts(&rows, &verdicts, start.elapsed().as_secs_f64());

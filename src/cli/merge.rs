@@ -8,6 +8,7 @@ use peristome::study::merge::{merge, read_shard, Shard};
 
 use super::capture::print_summary;
 use super::input::{load, out_dir};
+use super::options::Format;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -17,9 +18,8 @@ pub struct Args {
     /// Where to write the merged capture.csv, capture.json and maps.
     #[arg(long)]
     pub out: PathBuf,
-    /// Print the merged summary as JSON on stdout.
-    #[arg(long)]
-    pub json: bool,
+    #[command(flatten)]
+    pub format: Format,
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
@@ -48,7 +48,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         ),
     }
     set.commit(super::input::interrupted)?;
-    if args.json {
+    if args.format.json {
         println!("{}", serde_json::to_string_pretty(&merged)?);
     } else {
         print_summary(&merged);

@@ -1,18 +1,18 @@
 //! `peristome models`: the surface models compiled into this build, with what a config gives
 //! each of them.
 
+use super::options::Format;
 use peristome::models::{ModelInfo, MODELS};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Print JSON instead of a table.
-    #[arg(long)]
-    pub json: bool,
+    #[command(flatten)]
+    pub format: Format,
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
     let entries: Vec<ModelInfo> = MODELS.iter().map(ModelInfo::of).collect();
-    if args.json {
+    if args.format.json {
         println!("{}", serde_json::to_string_pretty(&entries)?);
         return Ok(());
     }

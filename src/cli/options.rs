@@ -50,3 +50,39 @@ impl SeedArgs {
         }
     }
 }
+
+/// A point of the surface and a velocity there.
+#[derive(Debug, clap::Args)]
+pub struct PointArgs {
+    /// Position along the rim, between the first and last knots.
+    #[arg(long, allow_hyphen_values = true)]
+    pub s: f64,
+    /// Position around the cross-section, between the edges theta1(s) and theta2(s).
+    #[arg(long, allow_hyphen_values = true)]
+    pub theta: f64,
+    /// Velocity ds/dt.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub sdot: f64,
+    /// Velocity dtheta/dt.
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
+    pub thetadot: f64,
+}
+
+/// A map of the surface: its grid and the friction coefficient of its stable set.
+#[derive(Debug, clap::Args)]
+pub struct MapArgs {
+    /// Dry-friction coefficient of the stable set; default: the config's `friction`.
+    #[arg(long)]
+    pub mu: Option<f64>,
+    /// Points along s and around theta (per half, for meshes).
+    #[arg(long, num_args = 2, value_names = ["N_S", "N_THETA"], default_values_t = [121, 41])]
+    pub grid: Vec<usize>,
+}
+
+/// How a command prints its result.
+#[derive(Debug, clap::Args)]
+pub struct Format {
+    /// Print the result as JSON on stdout instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}

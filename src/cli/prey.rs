@@ -6,6 +6,7 @@ use std::path::PathBuf;
 use peristome::study::prey::{prey_report, write_figures, PreyReport};
 
 use super::input::out_dir;
+use super::options::Format;
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -21,9 +22,8 @@ pub struct Args {
     /// Write the figures (PNG and SVG) and their data (CSV) into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Print JSON instead of a table.
-    #[arg(long)]
-    pub json: bool,
+    #[command(flatten)]
+    pub format: Format,
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
@@ -31,7 +31,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     if let Some(dir) = &args.out {
         report.files = write_figures(&out_dir(dir)?)?;
     }
-    if args.json {
+    if args.format.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
         print_report(&report);

@@ -1,46 +1,32 @@
 //! `peristome probe`: every kernel of the selected surface model at one point of a model config.
 
-use std::path::PathBuf;
-
 use peristome::study::probe::{probe, Probe};
 
-use super::input::load;
+use super::options::{ConfigArg, Format, PointArgs};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Model config (TOML) or a preset name (example, cylindrical, flared, ribbed, toothed,
-    /// steep, raised); default: the embedded presets/example.toml.
-    pub config: Option<PathBuf>,
-    /// Position along the rim, between the first and last knots.
-    #[arg(long, allow_hyphen_values = true)]
-    pub s: f64,
-    /// Position around the cross-section.
-    #[arg(long, allow_hyphen_values = true)]
-    pub theta: f64,
-    /// Velocity ds/dt.
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
-    pub sdot: f64,
-    /// Velocity dtheta/dt.
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
-    pub thetadot: f64,
-    /// Print JSON instead of a table.
-    #[arg(long)]
-    pub json: bool,
+    #[command(flatten)]
+    pub config: ConfigArg,
+    #[command(flatten)]
+    pub point: PointArgs,
+    #[command(flatten)]
+    pub format: Format,
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
-    let loaded = load(args.config.as_deref())?;
+    let loaded = args.config.load()?;
     // Not checked for folds: a probe is how one looks at a doubtful surface.
     let surface = loaded.surface_unchecked()?;
     let probe = probe(
         &loaded,
         &surface,
-        args.s,
-        args.theta,
-        args.sdot,
-        args.thetadot,
+        args.point.s,
+        args.point.theta,
+        args.point.sdot,
+        args.point.thetadot,
     )?;
-    if args.json {
+    if args.format.json {
         println!("{}", serde_json::to_string_pretty(&probe)?);
     } else {
         print_table(&probe);

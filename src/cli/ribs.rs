@@ -5,7 +5,7 @@ use std::path::PathBuf;
 use peristome::study::ribs::{net_energy_of, ribs_study, write_files, RibsPlan, Step};
 
 use super::input::{out_dir, stopped_by_user, Bar, Loaded};
-use super::options::{ConfigArg, SeedArgs};
+use super::options::{ConfigArg, Format, SeedArgs};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -26,9 +26,8 @@ pub struct Args {
     /// Write ribs.csv, ribs.json and the figure into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Print JSON instead of a table.
-    #[arg(long)]
-    pub json: bool,
+    #[command(flatten)]
+    pub format: Format,
 }
 
 /// Runs the study, writes the outputs and returns the steps.
@@ -47,7 +46,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Step>> {
     if let Some(dir) = &dir {
         write_files(dir, &steps)?;
     }
-    if args.json {
+    if args.format.json {
         println!("{}", serde_json::to_string_pretty(&steps)?);
     } else {
         print_steps(&loaded.label(), &plan, &steps);

@@ -7,25 +7,20 @@ use peristome::plot::{value_map, Labels};
 use peristome::study::stability::{stability, StabilityReport};
 use serde::Serialize;
 
-use super::input::{load, out_dir, write_atomically};
+use super::input::{out_dir, write_atomically};
+use super::options::{ConfigArg, Format, MapArgs};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Model config (TOML) or a preset name (example, cylindrical, flared, ribbed, toothed,
-    /// steep, raised); default: the embedded presets/example.toml.
-    pub config: Option<PathBuf>,
-    /// Dry-friction coefficient; default: the config's `friction`.
-    #[arg(long)]
-    pub mu: Option<f64>,
-    /// Grid points along s and around theta for the map.
-    #[arg(long, num_args = 2, value_names = ["N_S", "N_THETA"], default_values_t = [121, 41])]
-    pub grid: Vec<usize>,
+    #[command(flatten)]
+    pub config: ConfigArg,
+    #[command(flatten)]
+    pub map: MapArgs,
     /// Write stability.csv and the maps (PNG and SVG) into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Print JSON instead of a table.
-    #[arg(long)]
-    pub json: bool,
+    #[command(flatten)]
+    pub format: Format,
 }
 
 /// The map's numbers and the files written.
@@ -37,8 +32,8 @@ struct Report {
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
-    let loaded = load(args.config.as_deref())?;
-    let map = stability(&loaded, args.mu, args.grid[0], args.grid[1])?;
+    let loaded = args.config.load()?;
+    let map = stability(&loaded, args.map.mu, args.map.grid[0], args.map.grid[1])?;
     let (mesh, grid, mu) = (&map.mesh, &map.grid, map.report.mu);
     let friction = mesh.field("friction_ratio").expect("every mesh has F/N");
     let mut files = Vec::new();
@@ -95,7 +90,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         map: map.report,
         files,
     };
-    if args.json {
+    if args.format.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
         let r = &report.map;

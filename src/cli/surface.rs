@@ -12,28 +12,23 @@ use serde::Serialize;
 
 use peristome::study::control::run_trajectories;
 
-use super::input::{load, out_dir, stopped_by_user, write_atomically, Bar};
+use super::input::{out_dir, stopped_by_user, write_atomically, Bar};
+use super::options::{ConfigArg, Format, MapArgs};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Model config (TOML) or a preset name (example, cylindrical, flared, ribbed, toothed,
-    /// steep, raised); default: the embedded presets/example.toml.
-    pub config: Option<PathBuf>,
-    /// Dry-friction coefficient for the stable set; default: the config's `friction`.
-    #[arg(long)]
-    pub mu: Option<f64>,
-    /// Mesh vertices along s and around theta, per half.
-    #[arg(long, num_args = 2, value_names = ["N_S", "N_THETA"], default_values_t = [121, 41])]
-    pub grid: Vec<usize>,
+    #[command(flatten)]
+    pub config: ConfigArg,
+    #[command(flatten)]
+    pub map: MapArgs,
     /// Also run a trajectory from every vertex and add its outcome to the meshes.
     #[arg(long)]
     pub capture: bool,
     /// Write surface.obj, surface.ply and surface.vtk into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Print JSON instead of a table.
-    #[arg(long)]
-    pub json: bool,
+    #[command(flatten)]
+    pub format: Format,
 }
 
 #[derive(Debug, Serialize)]
@@ -55,14 +50,14 @@ struct Report {
 }
 
 pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
-    let loaded = load(args.config.as_deref())?;
+    let loaded = args.config.load()?;
     let (surface, settings) = loaded.surface()?;
-    let mu = args.mu.unwrap_or(surface.config.dynamics.friction);
+    let mu = args.map.mu.unwrap_or(surface.config.dynamics.friction);
     anyhow::ensure!(
         mu >= 0.0 && mu.is_finite(),
         "--mu must be a non-negative number, got {mu}"
     );
-    let (n_s, n_theta) = (args.grid[0], args.grid[1]);
+    let (n_s, n_theta) = (args.map.grid[0], args.map.grid[1]);
     anyhow::ensure!(
         (2..=2000).contains(&n_s) && (2..=2000).contains(&n_theta),
         "--grid wants two numbers between 2 and 2000, got {n_s} {n_theta}"
@@ -118,7 +113,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         triangles: mesh.triangles.len(),
         files,
     };
-    if args.json {
+    if args.format.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
         print_report(&report);

@@ -8,7 +8,7 @@ use peristome::study::sweep::{
 };
 
 use super::input::{out_dir, stopped_by_user, Bar};
-use super::options::{ConfigArg, SeedArgs};
+use super::options::{ConfigArg, Format, SeedArgs};
 
 /// The parameters a sweep steps, as the command line names them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
@@ -59,9 +59,8 @@ pub struct Args {
     /// Write sweep.csv, sweep.json and a plot into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Print JSON instead of a table.
-    #[arg(long)]
-    pub json: bool,
+    #[command(flatten)]
+    pub format: Format,
     /// Continue the run whose checkpoint is in --out (after a kill or Ctrl-C); the result is
     /// the same as an uninterrupted run.
     #[arg(long, requires = "out")]
@@ -113,7 +112,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Row>> {
     if let Some(dir) = &dir {
         write_files(dir, param, &rows)?;
     }
-    if args.json {
+    if args.format.json {
         println!("{}", serde_json::to_string_pretty(&rows)?);
     } else {
         print_table(&loaded.label(), param, &values, &rows);

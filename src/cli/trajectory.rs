@@ -7,34 +7,23 @@ use peristome::plot::{line_plot, Labels};
 use peristome::study::trajectory::record;
 use serde::Serialize;
 
-use super::input::{load, out_dir, write_atomically};
+use super::input::{out_dir, write_atomically};
+use super::options::{ConfigArg, Format, PointArgs};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Model config (TOML) or a preset name (example, cylindrical, flared, ribbed, toothed,
-    /// steep, raised); default: the embedded presets/example.toml.
-    pub config: Option<PathBuf>,
-    /// Start position along the rim.
-    #[arg(long, allow_hyphen_values = true)]
-    pub s: f64,
-    /// Start position around the cross-section.
-    #[arg(long, allow_hyphen_values = true)]
-    pub theta: f64,
-    /// Start velocity ds/dt.
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
-    pub sdot: f64,
-    /// Start velocity dtheta/dt.
-    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
-    pub thetadot: f64,
+    #[command(flatten)]
+    pub config: ConfigArg,
+    #[command(flatten)]
+    pub point: PointArgs,
     /// Time between samples.
     #[arg(long, default_value_t = 0.01)]
     pub dt: f64,
     /// Write trajectory.csv and the plots into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Print JSON instead of a table.
-    #[arg(long)]
-    pub json: bool,
+    #[command(flatten)]
+    pub format: Format,
 }
 
 #[derive(Debug, Serialize)]
@@ -57,10 +46,15 @@ struct Report {
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
-    let loaded = load(args.config.as_deref())?;
+    let loaded = args.config.load()?;
     let recorded = record(
         &loaded,
-        [args.s, args.theta, args.sdot, args.thetadot],
+        [
+            args.point.s,
+            args.point.theta,
+            args.point.sdot,
+            args.point.thetadot,
+        ],
         args.dt,
     )?;
     let t = &recorded.trajectory;
@@ -100,8 +94,8 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             .collect();
         let title = format!(
             "trajectory from (s, theta) = ({}, {}): {}",
-            args.s,
-            args.theta,
+            args.point.s,
+            args.point.theta,
             t.outcome().name()
         );
         let labels = Labels {
@@ -149,12 +143,12 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         samples: recorded.samples.len(),
         files,
     };
-    if args.json {
+    if args.format.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
         println!(
             "{}, model {} from (s, theta) = ({}, {})",
-            report.config, report.model, args.s, args.theta
+            report.config, report.model, args.point.s, args.point.theta
         );
         println!(
             "  outcome        {} ({}) at t = {:.6}",

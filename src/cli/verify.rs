@@ -1,17 +1,14 @@
 //! `peristome verify`: re-checks the generated kernels of the selected model against finite
 //! differences at random points of a model config, and fails when an error is too large.
 
-use std::path::PathBuf;
-
 use peristome::verify::verify;
 
-use super::input::load;
+use super::options::{ConfigArg, Format};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Model config (TOML) or a preset name (example, cylindrical, flared, ribbed, toothed,
-    /// steep, raised); default: the embedded presets/example.toml.
-    pub config: Option<PathBuf>,
+    #[command(flatten)]
+    pub config: ConfigArg,
     /// Random points to check.
     #[arg(long, default_value_t = 200)]
     pub points: usize,
@@ -21,17 +18,16 @@ pub struct Args {
     /// Largest relative error accepted (central differences with step 1e-5 reach about 1e-9).
     #[arg(long, default_value_t = 1e-6)]
     pub tolerance: f64,
-    /// Print JSON instead of a table.
-    #[arg(long)]
-    pub json: bool,
+    #[command(flatten)]
+    pub format: Format,
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
-    let loaded = load(args.config.as_deref())?;
+    let loaded = args.config.load()?;
     let (surface, _) = loaded.surface()?;
     anyhow::ensure!(args.points > 0, "--points must be at least 1");
     let worst = verify(&surface, loaded.kernels(), args.points, args.seed);
-    if args.json {
+    if args.format.json {
         println!("{}", serde_json::to_string_pretty(&worst)?);
     } else {
         println!(
