@@ -5,7 +5,7 @@ use std::path::Path;
 
 use anyhow::Context;
 use peristome_runtime::{
-    check_against_model, check_metric, key_position, ModelConfig, Settings, Surface, SurfaceKernels,
+    check_metric, ModelConfig, ParsedConfig, Settings, Surface, SurfaceKernels,
 };
 
 use crate::models::{self, Model};
@@ -25,18 +25,21 @@ impl Loaded {
     /// Parses `text` (named `file` in messages), selects its model and checks that the config
     /// supplies exactly what the model declares.
     pub fn from_text(text: &str, file: &str) -> anyhow::Result<Loaded> {
-        let (config, warnings) = ModelConfig::parse_with_warnings(text, file)?;
-        let model = models::by_name(&config.model).ok_or_else(|| {
-            let (line, column) = key_position(text, "model", None);
+        let parsed = ParsedConfig::parse(text, file)?;
+        let model = models::by_name(&parsed.config.model).ok_or_else(|| {
+            let (line, column) = parsed.position("model", None);
             anyhow::anyhow!(
                 "{file}:{line}:{column}: model: no surface model `{}` is compiled into this \
                  build; the models are {} (a new one is a file models/<name>.model and a \
                  rebuild)",
-                config.model,
+                parsed.config.model,
                 models::names().join(", ")
             )
         })?;
-        check_against_model(&config, text, file, model.kernels.interface())?;
+        parsed.check_against_model(model.kernels.interface())?;
+        let ParsedConfig {
+            config, warnings, ..
+        } = parsed;
         Ok(Loaded {
             file: file.to_string(),
             text: text.to_string(),

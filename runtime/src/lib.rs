@@ -74,7 +74,7 @@ pub use statistics::seeding::{
 };
 pub use surface::config::{
     BaseCurveConfig, ConfigError, CurveKind, Dynamics, Flaring, ModelConfig, NamedSplines,
-    Orientation, Parameters, Ribs, DEFAULT_MODEL, EDGES,
+    Orientation, Parameters, ParsedConfig, Ribs, DEFAULT_MODEL, EDGES,
 };
 pub use surface::curve::{ArcLength, BaseCurve};
 pub use surface::inputs::{
@@ -87,4 +87,4 @@ pub use surface::kernel::{
 };
 pub use surface::quintic::{Parity, QuinticSpline};
 pub use surface::spline::{EndCondition, Spline, SplineError};
-pub use surface::validate::{check_metric, key_position, DegenerateSurface};
+pub use surface::validate::{check_metric, key_position, validate, DegenerateSurface};

@@ -32,6 +32,50 @@ pub struct ModelConfig {
     pub constants: BTreeMap<String, f64>,
 }
 
+/// A config parsed once: the values, the warnings of a usable but doubtful config, and the
+/// positions of its keys, which later checks (against the model) use for their messages.
+pub struct ParsedConfig {
+    pub config: ModelConfig,
+    pub warnings: Vec<String>,
+    file: String,
+    locator: crate::surface::validate::Locator,
+}
+
+impl ParsedConfig {
+    /// Parses `text` (named `file` in messages) with the positions of its keys, and validates
+    /// it.
+    pub fn parse(text: &str, file: &str) -> Result<ParsedConfig, ConfigError> {
+        let syntax = |message: String| ConfigError::Syntax {
+            file: file.to_string(),
+            message: message.trim_end().to_string(),
+        };
+        let document = toml_edit::ImDocument::parse(text.to_string())
+            .map_err(|e| syntax(toml_edit::de::Error::from(e).to_string()))?;
+        let config: ModelConfig =
+            serde::Deserialize::deserialize(toml_edit::de::Deserializer::from(document.clone()))
+                .map_err(|e| syntax(e.to_string()))?;
+        let locator = crate::surface::validate::Locator::of(document);
+        let warnings = crate::surface::validate::validate_at(&config, &locator, file)?;
+        Ok(ParsedConfig {
+            config,
+            warnings,
+            file: file.to_string(),
+            locator,
+        })
+    }
+
+    /// Checks that the config supplies exactly what `model` declares (see
+    /// [`crate::check_against_model`]), with positions from this parse.
+    pub fn check_against_model(&self, model: &crate::Interface) -> Result<(), ConfigError> {
+        crate::surface::inputs::check_with(&self.config, &self.locator, &self.file, model)
+    }
+
+    /// The 1-based line and column of `table.key` (of `table` when `key` is `None`).
+    pub fn position(&self, table: &str, key: Option<&str>) -> (usize, usize) {
+        self.locator.position(table, key)
+    }
+}
+
 /// The model a config without a `model` key selects.
 pub const DEFAULT_MODEL: &str = "peristome";
 
@@ -247,12 +291,8 @@ impl ModelConfig {
         text: &str,
         file: &str,
     ) -> Result<(ModelConfig, Vec<String>), ConfigError> {
-        let config: ModelConfig = toml::from_str(text).map_err(|e| ConfigError::Syntax {
-            file: file.to_string(),
-            message: e.to_string().trim_end().to_string(),
-        })?;
-        let warnings = crate::surface::validate::validate(&config, text, file)?;
-        Ok((config, warnings))
+        let parsed = ParsedConfig::parse(text, file)?;
+        Ok((parsed.config, parsed.warnings))
     }
 
     /// Reads and parses a config file.

@@ -103,7 +103,16 @@ pub fn check_against_model(
     file: &str,
     model: &Interface,
 ) -> Result<(), ConfigError> {
-    let locator = Locator::new(text);
+    check_with(config, &Locator::new(text), file, model)
+}
+
+/// [`check_against_model`] with the positions of the parsed text.
+pub(crate) fn check_with(
+    config: &ModelConfig,
+    locator: &Locator,
+    file: &str,
+    model: &Interface,
+) -> Result<(), ConfigError> {
     let tables = parameter_tables(model);
     let error = |table: &str, key: Option<&str>, message: String| {
         let (line, column) = locator.position(table, key);

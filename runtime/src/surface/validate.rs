@@ -28,6 +28,14 @@ impl Locator {
         }
     }
 
+    /// The positions of a document already parsed.
+    pub(crate) fn of(document: toml_edit::ImDocument<String>) -> Locator {
+        Locator {
+            text: document.raw().to_string(),
+            document: Some(document),
+        }
+    }
+
     /// The 1-based line and column of `table.key` (or of the table, or the file start).
     pub(crate) fn position(&self, table: &str, key: Option<&str>) -> (usize, usize) {
         let span = self.document.as_ref().and_then(|doc| {
@@ -99,15 +107,23 @@ fn check_finite(
 
 /// Validates `config` (parsed from `text`); returns the warnings of a usable config.
 pub fn validate(config: &ModelConfig, text: &str, file: &str) -> Result<Vec<String>, ConfigError> {
-    let locator = Locator::new(text);
+    validate_at(config, &Locator::new(text), file)
+}
+
+/// [`validate`] with the positions of the parsed text.
+pub(crate) fn validate_at(
+    config: &ModelConfig,
+    locator: &Locator,
+    file: &str,
+) -> Result<Vec<String>, ConfigError> {
     let mut warnings = Vec::new();
     // Orientation.
     let tilt = config.orientation.tilt;
-    check_finite(file, &locator, "orientation", "tilt", tilt)?;
+    check_finite(file, locator, "orientation", "tilt", tilt)?;
     if !(0.0..=FRAC_PI_2).contains(&tilt) {
         return Err(invalid(
             file,
-            &locator,
+            locator,
             "orientation",
             "tilt",
             format!("the tilt phi must lie in [0, pi/2] radians, got {tilt}"),
@@ -140,7 +156,7 @@ pub fn validate(config: &ModelConfig, text: &str, file: &str) -> Result<Vec<Stri
             } else {
                 key
             };
-            invalid(file, &locator, "parameters", &key, reason.to_string())
+            invalid(file, locator, "parameters", &key, reason.to_string())
         }
         other => other,
     })?;
@@ -152,7 +168,7 @@ pub fn validate(config: &ModelConfig, text: &str, file: &str) -> Result<Vec<Stri
             if !(r0 > 0.0) {
                 return Err(invalid(
                     file,
-                    &locator,
+                    locator,
                     "parameters",
                     "r0",
                     format!(
@@ -166,7 +182,7 @@ pub fn validate(config: &ModelConfig, text: &str, file: &str) -> Result<Vec<Stri
         if !(t1 < t2) {
             return Err(invalid(
                 file,
-                &locator,
+                locator,
                 "parameters",
                 "theta1",
                 format!(
@@ -179,7 +195,7 @@ pub fn validate(config: &ModelConfig, text: &str, file: &str) -> Result<Vec<Stri
     // Base curve: valid, and never stalling (alpha > 0).
     let curve = config.base_curve(file).map_err(|e| match e {
         ConfigError::BaseCurve { key, reason, .. } => {
-            invalid(file, &locator, "base_curve", key, reason)
+            invalid(file, locator, "base_curve", key, reason)
         }
         other => other,
     })?;
@@ -191,7 +207,7 @@ pub fn validate(config: &ModelConfig, text: &str, file: &str) -> Result<Vec<Stri
     if let Some(&(s, alpha)) = speeds.iter().find(|p| !(p.1 > 1e-9 * fastest)) {
         return Err(invalid(
             file,
-            &locator,
+            locator,
             "base_curve",
             "kind",
             format!(
@@ -202,12 +218,12 @@ pub fn validate(config: &ModelConfig, text: &str, file: &str) -> Result<Vec<Stri
     }
     // Ribs and flaring.
     if let Some(ribs) = &config.ribs {
-        check_finite(file, &locator, "ribs", "height", ribs.height)?;
-        check_finite(file, &locator, "ribs", "wavenumber", ribs.wavenumber)?;
+        check_finite(file, locator, "ribs", "height", ribs.height)?;
+        check_finite(file, locator, "ribs", "wavenumber", ribs.wavenumber)?;
         if ribs.height < 0.0 {
             return Err(invalid(
                 file,
-                &locator,
+                locator,
                 "ribs",
                 "height",
                 format!("the rib height must not be negative, got {}", ribs.height),
@@ -216,7 +232,7 @@ pub fn validate(config: &ModelConfig, text: &str, file: &str) -> Result<Vec<Stri
         if ribs.wavenumber < 0.0 {
             return Err(invalid(
                 file,
-                &locator,
+                locator,
                 "ribs",
                 "wavenumber",
                 format!(
@@ -228,7 +244,7 @@ pub fn validate(config: &ModelConfig, text: &str, file: &str) -> Result<Vec<Stri
         if ribs.sharpness < 1 {
             return Err(invalid(
                 file,
-                &locator,
+                locator,
                 "ribs",
                 "sharpness",
                 "the sharpness m must be a whole number of at least 1 (1 sinusoidal, 4 ridges, \
@@ -237,7 +253,7 @@ pub fn validate(config: &ModelConfig, text: &str, file: &str) -> Result<Vec<Stri
             ));
         }
     }
-    check_finite(file, &locator, "flaring", "scale", config.flaring.scale)?;
+    check_finite(file, locator, "flaring", "scale", config.flaring.scale)?;
     // Dynamics.
     let d = &config.dynamics;
     let positive = |key: &str, v: f64| -> Result<(), ConfigError> {
@@ -246,7 +262,7 @@ pub fn validate(config: &ModelConfig, text: &str, file: &str) -> Result<Vec<Stri
         } else {
             Err(invalid(
                 file,
-                &locator,
+                locator,
                 "dynamics",
                 key,
                 format!("must be a positive number, got {v}"),
@@ -260,7 +276,7 @@ pub fn validate(config: &ModelConfig, text: &str, file: &str) -> Result<Vec<Stri
     if !(d.friction.is_finite() && d.friction >= 0.0) {
         return Err(invalid(
             file,
-            &locator,
+            locator,
             "dynamics",
             "friction",
             format!(
@@ -272,7 +288,7 @@ pub fn validate(config: &ModelConfig, text: &str, file: &str) -> Result<Vec<Stri
     if d.rtol > 0.01 {
         return Err(invalid(
             file,
-            &locator,
+            locator,
             "dynamics",
             "rtol",
             format!(
@@ -284,7 +300,7 @@ pub fn validate(config: &ModelConfig, text: &str, file: &str) -> Result<Vec<Stri
     if d.max_steps == 0 {
         return Err(invalid(
             file,
-            &locator,
+            locator,
             "dynamics",
             "max_steps",
             "must be at least 1".into(),
