@@ -86,6 +86,14 @@ impl Loaded {
         self.surface_like(config, None)
     }
 
+    /// The surface of `config` (this config changed in memory) after every check its text
+    /// would get: the validation of values and of the splines between the knots (r0 > 0,
+    /// theta1 < theta2; errors located in this config's text), then the folds.
+    pub fn checked_surface_of(&self, config: ModelConfig) -> anyhow::Result<(Surface, Settings)> {
+        peristome_runtime::validate(&config, &self.text, &self.file)?;
+        self.surface_of(config)
+    }
+
     /// The surface of `config` for this model, reusing what `previous` (a surface of the
     /// same model) shares with it: see [`Surface::reusing`].
     pub fn surface_like(

@@ -31,6 +31,11 @@ fn main() -> ExitCode {
             ExitCode::from(130)
         }
         Ok(()) => ExitCode::SUCCESS,
+        // A fit that ended short of its targets: the report was printed.
+        Err(e) if e.downcast_ref::<peristome::study::fit::NotMet>().is_some() => {
+            eprintln!("error: {e:#}");
+            ExitCode::from(1)
+        }
         Err(e) => {
             eprintln!("error: {e:#}");
             // 128 + SIGINT, as shells report a run stopped by Ctrl-C.

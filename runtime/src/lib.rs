@@ -13,6 +13,7 @@ mod crossing;
 mod curve;
 mod dop853;
 mod dop853_tableau;
+mod edit;
 mod inputs;
 mod jets;
 mod kernel;
@@ -37,6 +38,7 @@ pub use config::{
 };
 pub use crossing::{first_crossing, StepEnds};
 pub use curve::{ArcLength, BaseCurve};
+pub use edit::rewrite_config;
 pub use dop853::{Dop853, Step, NON_FINITE_RETRIES};
 pub use inputs::{
     check_against_model, constant_names, constant_value, describe, parameter_tables, BASE_CURVE,
@@ -56,4 +58,4 @@ pub use trajectory::{
     check_inputs, run_from, run_recorded, run_trajectory, Ending, Outcome, Settings, TooManyInputs,
     Trajectory, MAX_INPUTS,
 };
-pub use validate::{check_metric, key_position, DegenerateSurface};
+pub use validate::{check_metric, key_position, validate, DegenerateSurface};

@@ -97,7 +97,9 @@ fn check_finite(
     }
 }
 
-/// Validates `config` (parsed from `text`); returns the warnings of a usable config.
+/// Validates `config` (parsed from `text`); returns the warnings of a usable config. `text`
+/// only locates keys for the messages: a config changed in memory (a sweep step, a fit's
+/// candidate) passes the text it was changed from, or `""` for positions of 1:1.
 pub fn validate(config: &ModelConfig, text: &str, file: &str) -> Result<Vec<String>, ConfigError> {
     let locator = Locator::new(text);
     let mut warnings = Vec::new();

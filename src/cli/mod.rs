@@ -5,6 +5,7 @@ use clap::{Parser, Subcommand};
 mod capture;
 mod codegen;
 mod energy;
+mod fit;
 mod input;
 mod merge;
 mod models;
@@ -77,6 +78,16 @@ pub enum Command {
     ///   peristome reproduce flared --out flared-figures/ --delta 0.03
     #[command(verbatim_doc_comment)]
     Reproduce(reproduce::Args),
+    /// Adjust free parameters (r0, f, tilt, ...) until the surface's measures reach targets,
+    /// staying as close to the start as the targets allow; writes the fitted config with the
+    /// original's comments. Exits with 1 if the targets are out of reach.
+    ///
+    /// Examples:
+    ///   peristome fit example --target "W2/L=0.21,W2/W1=3.1,phi=0.6"
+    ///   peristome fit flared --target "W2/W1=2.5,H/W1=0" --free r0,f:scale --out fitted.toml
+    ///   peristome fit ribbed --target "H/W1=0.05,L=3.2" --json
+    #[command(verbatim_doc_comment)]
+    Fit(fit::Args),
     /// Join the folders of `capture --shard K/N` runs into the result of one whole run.
     ///
     /// Examples:
@@ -156,6 +167,7 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Surface(args) => surface::run(&args, cli.quiet),
         Command::Reproduce(args) => reproduce::run(&args, cli.quiet),
         Command::Merge(args) => merge::run(&args),
+        Command::Fit(args) => fit::run(&args),
         Command::Energy(args) => energy::run(&args, cli.quiet).map(drop),
         Command::Ribs(args) => ribs::run(&args, cli.quiet).map(drop),
         Command::Stability(args) => stability::run(&args),

@@ -6,6 +6,7 @@
 pub mod capture;
 pub mod control;
 pub mod energy;
+pub mod fit;
 pub mod merge;
 pub mod prey;
 pub mod ribs;
