@@ -302,6 +302,16 @@ impl Knob {
         }
     }
 
+    /// The range a valid config allows it (candidates are clamped into it, so a target at a
+    /// bound, such as H/W1 = 0, is reached exactly rather than by an invalid step past it).
+    fn bounds(&self) -> (f64, f64) {
+        match self {
+            Knob::Tilt => (0.0, FRAC_PI_2),
+            Knob::RibHeight | Knob::RibWavenumber => (0.0, f64::INFINITY),
+            _ => (f64::NEG_INFINITY, f64::INFINITY),
+        }
+    }
+
     /// The unit of its change in the distance from the start.
     fn scale(&self, config: &ModelConfig) -> f64 {
         let nonzero = |v: f64| if v.abs() > 1e-12 { v.abs() } else { 1.0 };
@@ -594,6 +604,18 @@ struct Problem<'a> {
 }
 
 impl Problem<'_> {
+    /// x with every free parameter clamped into its bounds.
+    fn clamp(&self, mut x: DVector<f64>) -> DVector<f64> {
+        for (j, knob) in self.knobs.iter().enumerate() {
+            let (lo, hi) = knob.bounds();
+            let value = (self.starts[j] + self.scales[j] * x[j]).clamp(lo, hi);
+            if value == lo || value == hi {
+                x[j] = (value - self.starts[j]) / self.scales[j];
+            }
+        }
+        x
+    }
+
     fn config_at(&self, x: &[f64]) -> ModelConfig {
         let mut config = self.loaded.config.clone();
         for (j, knob) in self.knobs.iter().enumerate() {
@@ -713,7 +735,7 @@ fn reach(
         let mut accepted = false;
         while lambda < 1e12 && !p.exhausted() {
             let step = damped_step(&j, &r, lambda * scale);
-            let candidate = &x + &step;
+            let candidate = p.clamp(&x + &step);
             if let Some(m) = p.measures_at(candidate.as_slice(), true) {
                 let rc = p.residuals(&m);
                 if rc.norm() < r.norm() {
@@ -746,9 +768,10 @@ impl CostFunction for SumOfSquares<'_, '_> {
         if self.0.exhausted() {
             return Ok(f64::INFINITY);
         }
+        let x = self.0.clamp(DVector::from_column_slice(x));
         Ok(self
             .0
-            .measures_at(x, true)
+            .measures_at(x.as_slice(), true)
             .map_or(f64::INFINITY, |m| self.0.residuals(&m).norm_squared()))
     }
 }
@@ -777,10 +800,12 @@ fn nelder_mead(p: &Problem, x: &DVector<f64>, work: &mut Work) -> anyhow::Result
         .run()
         .map_err(|e| anyhow::anyhow!("Nelder-Mead: {e}"))?;
     work.nelder_mead_iterations = result.state.iter;
-    Ok(result
-        .state
-        .best_param
-        .map_or_else(|| x.clone(), DVector::from_vec))
+    Ok(p.clamp(
+        result
+            .state
+            .best_param
+            .map_or_else(|| x.clone(), DVector::from_vec),
+    ))
 }
 
 /// Stage 3: from a point meeting the targets, towards the closest such point to the start.
@@ -805,7 +830,7 @@ fn tie_break(
         let mut t = 1.0;
         let mut moved = false;
         while t > 1e-3 && !p.exhausted() {
-            let mut candidate = &x + &direction * t;
+            let mut candidate = p.clamp(&x + &direction * t);
             // Chord steps back onto the targets, with this J.
             let mut met = None;
             for _ in 0..6 {
@@ -817,7 +842,7 @@ fn tie_break(
                     met = Some(rc);
                     break;
                 }
-                candidate += pseudo_solve(&j, &(-rc));
+                candidate = p.clamp(candidate + pseudo_solve(&j, &(-rc)));
             }
             if let Some(rc) = met {
                 if candidate.norm() < x.norm() * (1.0 - 1e-12) {
@@ -925,7 +950,8 @@ pub fn fit(loaded: &Loaded, options: &FitOptions) -> anyhow::Result<FitReport> {
     }
     let tolerance = options.tolerance;
     let mut work = Work::default();
-    let (mut x, mut r) = reach(&problem, x0.clone(), r0, tolerance, &mut work);
+    // Reach deeper than the tolerance, so the tie-break has room to move.
+    let (mut x, mut r) = reach(&problem, x0.clone(), r0, tolerance * 1e-3, &mut work);
     if worst(&r) > tolerance && !problem.exhausted() {
         let y = nelder_mead(&problem, &x, &mut work)?;
         if let Some(m) = problem.measures_at(y.as_slice(), true) {
@@ -934,7 +960,7 @@ pub fn fit(loaded: &Loaded, options: &FitOptions) -> anyhow::Result<FitReport> {
                 (x, r) = (y, ry);
             }
         }
-        (x, r) = reach(&problem, x, r, tolerance, &mut work);
+        (x, r) = reach(&problem, x, r, tolerance * 1e-3, &mut work);
     }
     let met = worst(&r) <= tolerance;
     if met {
