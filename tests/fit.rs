@@ -24,7 +24,11 @@ fn preset(name: &str) -> Loaded {
 
 fn measures_of(loaded: &Loaded) -> peristome_runtime::Measures {
     let (surface, _) = loaded.surface().unwrap();
-    measures(&surface, loaded.kernels(), peristome::study::fit::MEASURE_SAMPLES)
+    measures(
+        &surface,
+        loaded.kernels(),
+        peristome::study::fit::MEASURE_SAMPLES,
+    )
 }
 
 /// The five measures of the reference (W2/L, W2/W1, H/W1, phi, L) of `loaded` as targets.
@@ -123,10 +127,7 @@ fn the_tie_break_keeps_the_fit_closest_to_the_start() {
     let rival = fit(&start, &scaled).unwrap();
     assert!(rival.met);
     let distance = |report: &peristome::study::fit::FitReport| {
-        report
-            .fitted
-            .parameters
-            .tables["r0"]
+        report.fitted.parameters.tables["r0"]
             .iter()
             .zip(&start.config.parameters.tables["r0"])
             .map(|(a, b)| (a - b).powi(2))
@@ -140,24 +141,28 @@ fn the_tie_break_keeps_the_fit_closest_to_the_start() {
         distance(&rival)
     );
     // The knots that hardly touch W2 barely move.
-    let moved: Vec<f64> = report.free.iter().map(|f| (f.end - f.start).abs()).collect();
+    let moved: Vec<f64> = report
+        .free
+        .iter()
+        .map(|f| (f.end - f.start).abs())
+        .collect();
     let largest = moved.iter().cloned().fold(0.0, f64::max);
     assert!(moved.iter().any(|&d| d < 0.5 * largest), "{moved:?}");
 }
 
 #[test]
 fn every_preset_fits_every_other_presets_measures_or_says_why() {
-    let mut met = 0;
-    let mut refused = 0;
-    let mut unmet = Vec::new();
-    for a in PRESETS {
-        let start = preset(a);
-        for b in PRESETS {
-            if a == b {
-                continue;
-            }
-            let targets = five_targets(&preset(b));
-            let mut options = FitOptions::new(targets.clone());
+    use rayon::prelude::*;
+    let pairs: Vec<(&str, &str)> = PRESETS
+        .iter()
+        .flat_map(|a| PRESETS.iter().map(move |b| (*a, *b)))
+        .filter(|(a, b)| a != b)
+        .collect();
+    let outcomes: Vec<Result<(), String>> = pairs
+        .par_iter()
+        .map(|&(a, b)| {
+            let start = preset(a);
+            let mut options = FitOptions::new(five_targets(&preset(b)));
             let mut free = "r0,f,tilt,base_curve.b".to_string();
             if start.config.ribs.is_some() {
                 free.push_str(",ribs.height");
@@ -168,27 +173,32 @@ fn every_preset_fits_every_other_presets_measures_or_says_why() {
                     for row in &report.measures {
                         assert!(row.relative_residual.abs() <= 1e-9, "{a} -> {b}: {row:?}");
                     }
-                    met += 1;
+                    Ok(())
                 }
                 Ok(report) => {
                     assert!(report.worst_residual > report.tolerance);
-                    unmet.push(format!("{a} -> {b}: {:.2e}", report.worst_residual));
+                    panic!("{a} -> {b}: not met, {:.2e}", report.worst_residual)
                 }
-                Err(e) => {
-                    // Only a ribbed target from a start without ribs is refused.
-                    let message = format!("{e:#}");
-                    assert!(
-                        start.config.ribs.is_none() && message.contains("[ribs]"),
-                        "{a} -> {b}: {message}"
-                    );
-                    refused += 1;
-                }
+                Err(e) => Err(format!("{e:#}")),
             }
+        })
+        .collect();
+    let mut refused = 0;
+    for ((a, b), outcome) in pairs.iter().zip(&outcomes) {
+        if let Err(message) = outcome {
+            // Only a ribbed target from a start without ribs is refused, and it says so.
+            assert!(
+                preset(a).config.ribs.is_none()
+                    && preset(b).config.ribs.is_some()
+                    && message.contains("no [ribs] table"),
+                "{a} -> {b}: {message}"
+            );
+            refused += 1;
         }
     }
-    eprintln!("met {met}, refused {refused}, not met {unmet:?}");
-    assert!(unmet.is_empty(), "{unmet:?}");
-    assert!(met >= 30, "met {met}");
+    // Five starts without ribs, two ribbed targets each.
+    assert_eq!(refused, 10);
+    assert_eq!(outcomes.len() - refused, 32);
 }
 
 #[test]

@@ -21,12 +21,12 @@ pub fn rewrite_config(
         key: key.to_string(),
         message: message.to_string(),
     };
-    let mut doc: toml_edit::DocumentMut = text.parse().map_err(|e: toml_edit::TomlError| {
-        ConfigError::Syntax {
-            file: file.to_string(),
-            message: e.to_string().trim_end().to_string(),
-        }
-    })?;
+    let mut doc: toml_edit::DocumentMut =
+        text.parse()
+            .map_err(|e: toml_edit::TomlError| ConfigError::Syntax {
+                file: file.to_string(),
+                message: e.to_string().trim_end().to_string(),
+            })?;
     let mut set = |table: &str, key: &str, old: f64, new: f64| {
         if old.to_bits() == new.to_bits() {
             return;
@@ -58,7 +58,12 @@ pub fn rewrite_config(
         match (old, new) {
             (Some(old), Some(new)) => set("base_curve", key, old, new),
             (None, None) => {}
-            _ => return Err(refuse(&format!("base_curve.{key}"), "cannot add or remove it")),
+            _ => {
+                return Err(refuse(
+                    &format!("base_curve.{key}"),
+                    "cannot add or remove it",
+                ))
+            }
         }
     }
     match (&from.ribs, &to.ribs) {

@@ -38,8 +38,8 @@ pub use config::{
 };
 pub use crossing::{first_crossing, StepEnds};
 pub use curve::{ArcLength, BaseCurve};
-pub use edit::rewrite_config;
 pub use dop853::{Dop853, Step, NON_FINITE_RETRIES};
+pub use edit::rewrite_config;
 pub use inputs::{
     check_against_model, constant_names, constant_value, describe, parameter_tables, BASE_CURVE,
     FLARING, RIB_CONSTANTS,

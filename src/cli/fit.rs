@@ -97,8 +97,15 @@ fn print_table(report: &FitReport, written: Option<&str>) {
     }
     if report.met {
         println!(
-            "  met: every target within {:e} (relative); distance from the start {:.6} (scaled)",
-            report.tolerance, report.distance
+            "  met: every target within {:e} (relative); distance from the start {:.6} \
+             (scaled), {}",
+            report.tolerance,
+            report.distance,
+            if report.work.closest {
+                "the closest such point (locally)"
+            } else {
+                "no step both met the targets and came closer (a validity limit such as a fold, or a kink of W1 or W2, in the way)"
+            }
         );
     } else {
         println!(

@@ -154,7 +154,10 @@ pub fn parse_targets(spec: &str) -> anyhow::Result<Vec<Target>> {
             );
         }
         let measure = Measure::parse(name).with_context(|| {
-            format!("target `{item}`: no measure `{name}`; the measures are {}", names())
+            format!(
+                "target `{item}`: no measure `{name}`; the measures are {}",
+                names()
+            )
         })?;
         let value: f64 = value
             .parse()
@@ -172,7 +175,10 @@ pub fn parse_targets(spec: &str) -> anyhow::Result<Vec<Target>> {
         targets.push(target);
     }
     if targets.is_empty() {
-        bail!("no targets: give --target NAME=VALUE,..., the measures are {}", names());
+        bail!(
+            "no targets: give --target NAME=VALUE,..., the measures are {}",
+            names()
+        );
     }
     check_consistent(&targets)?;
     Ok(targets)
@@ -331,7 +337,12 @@ impl Knob {
 /// `base_curve.b`, a constant): a table's name frees every knot value of it.
 pub fn parse_free(spec: &str, loaded: &Loaded) -> anyhow::Result<Vec<Knob>> {
     let config = &loaded.config;
-    let tables: Vec<&str> = config.parameters.tables.keys().map(String::as_str).collect();
+    let tables: Vec<&str> = config
+        .parameters
+        .tables
+        .keys()
+        .map(String::as_str)
+        .collect();
     let available = || {
         let mut names = vec!["tilt".to_string(), "flaring".to_string()];
         if config.ribs.is_some() {
@@ -438,7 +449,10 @@ pub fn parse_free(spec: &str, loaded: &Loaded) -> anyhow::Result<Vec<Knob>> {
         }
     }
     if knobs.is_empty() {
-        bail!("no free parameters; the free parameters are {}", available());
+        bail!(
+            "no free parameters; the free parameters are {}",
+            available()
+        );
     }
     Ok(knobs)
 }
@@ -551,6 +565,11 @@ pub struct Work {
     pub reach_steps: usize,
     pub nelder_mead_iterations: u64,
     pub tie_break_steps: usize,
+    /// Whether the tie-break ended at a point where the closest point of the linearised
+    /// target set is the point itself: the fitted surface is the closest to the start among
+    /// those meeting the targets, to first order (locally). False when it stopped because no
+    /// step could both meet the targets and come closer, or the targets were not met.
+    pub closest: bool,
 }
 
 /// A fit's result.
@@ -643,7 +662,13 @@ impl Problem<'_> {
                 })
                 .map(|(surface, _)| surface)
         } else {
-            Surface::reusing(config, &self.loaded.file, kernels, Some(&self.start_surface)).ok()
+            Surface::reusing(
+                config,
+                &self.loaded.file,
+                kernels,
+                Some(&self.start_surface),
+            )
+            .ok()
         };
         let Some(surface) = surface else {
             if checked {
@@ -724,11 +749,13 @@ fn reach(
     mut x: DVector<f64>,
     mut r: DVector<f64>,
     tolerance: f64,
+    steps: usize,
     work: &mut Work,
 ) -> (DVector<f64>, DVector<f64>) {
     let mut lambda = 1e-8;
     let mut stalls = 0;
-    while worst(&r) > tolerance && !p.exhausted() && stalls < 3 && work.reach_steps < 200 {
+    let limit = work.reach_steps + steps;
+    while worst(&r) > tolerance && !p.exhausted() && stalls < 3 && work.reach_steps < limit {
         work.reach_steps += 1;
         let j = p.jacobian(&x, &r);
         let scale = j.norm_squared().max(1e-300);
@@ -741,7 +768,11 @@ fn reach(
                 if rc.norm() < r.norm() {
                     let gain = r.norm() - rc.norm();
                     x = candidate;
-                    stalls = if gain < 1e-12 * r.norm() { stalls + 1 } else { 0 };
+                    stalls = if gain < 1e-12 * r.norm() {
+                        stalls + 1
+                    } else {
+                        0
+                    };
                     r = rc;
                     lambda = (lambda / 10.0).max(1e-12);
                     accepted = true;
@@ -824,7 +855,8 @@ fn tie_break(
         // The closest point to 0 of the linearised set {y: r + J (y - x) = 0}.
         let closest = pseudo_solve(&j, &(&j * &x - &r));
         let direction = closest - &x;
-        if direction.norm() <= 1e-10 * (1.0 + x.norm()) {
+        if direction.norm() <= 1e-6 * (1.0 + x.norm()) {
+            work.closest = true;
             break;
         }
         let mut t = 1.0;
@@ -951,7 +983,7 @@ pub fn fit(loaded: &Loaded, options: &FitOptions) -> anyhow::Result<FitReport> {
     let tolerance = options.tolerance;
     let mut work = Work::default();
     // Reach deeper than the tolerance, so the tie-break has room to move.
-    let (mut x, mut r) = reach(&problem, x0.clone(), r0, tolerance * 1e-3, &mut work);
+    let (mut x, mut r) = reach(&problem, x0.clone(), r0, tolerance * 1e-3, 200, &mut work);
     if worst(&r) > tolerance && !problem.exhausted() {
         let y = nelder_mead(&problem, &x, &mut work)?;
         if let Some(m) = problem.measures_at(y.as_slice(), true) {
@@ -960,14 +992,14 @@ pub fn fit(loaded: &Loaded, options: &FitOptions) -> anyhow::Result<FitReport> {
                 (x, r) = (y, ry);
             }
         }
-        (x, r) = reach(&problem, x, r, tolerance * 1e-3, &mut work);
+        (x, r) = reach(&problem, x, r, tolerance * 1e-3, 200, &mut work);
     }
     let met = worst(&r) <= tolerance;
     if met {
         (x, r) = tie_break(&problem, x, r, tolerance, &mut work);
         // The tie-break takes steps whose residuals are within the tolerance; a last
         // Gauss-Newton polish brings them down again where it can (it moves very little).
-        (x, r) = reach(&problem, x, r, tolerance * 1e-3, &mut work);
+        (x, r) = reach(&problem, x, r, tolerance * 1e-3, 3, &mut work);
     }
     let fitted = problem.config_at(x.as_slice());
     let reached = problem
