@@ -909,7 +909,7 @@ pub fn fit(loaded: &Loaded, options: &FitOptions) -> anyhow::Result<FitReport> {
         })?;
     }
     check_consistent(&options.targets)?;
-    if !(options.tolerance > 0.0) {
+    if options.tolerance.is_nan() || options.tolerance <= 0.0 {
         bail!("the tolerance must be positive, got {}", options.tolerance);
     }
     let knobs = match &options.free {
