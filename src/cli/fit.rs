@@ -102,9 +102,13 @@ fn print_table(report: &FitReport, written: Option<&str>) {
             report.tolerance,
             report.distance,
             if report.work.closest {
-                "the closest such point (locally)"
+                "the closest such point (locally)".to_string()
             } else {
-                "no step both met the targets and came closer (a validity limit such as a fold, or a kink of W1 or W2, in the way)"
+                format!(
+                    "the tie-break stopped {:.1e} short of the closest point of the linearised \
+                     targets (a validity limit such as a fold, or a kink of W1 or W2, in the way)",
+                    report.work.gap
+                )
             }
         );
     } else {

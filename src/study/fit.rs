@@ -565,10 +565,13 @@ pub struct Work {
     pub reach_steps: usize,
     pub nelder_mead_iterations: u64,
     pub tie_break_steps: usize,
-    /// Whether the tie-break ended at a point where the closest point of the linearised
-    /// target set is the point itself: the fitted surface is the closest to the start among
-    /// those meeting the targets, to first order (locally). False when it stopped because no
-    /// step could both meet the targets and come closer, or the targets were not met.
+    /// At the end of the tie-break, how far (scaled) the closest point to the start of the
+    /// linearised target set is from the fitted point (0 if there was no tie-break).
+    pub gap: f64,
+    /// Whether that gap is below 1e-4 (1 + distance): the fitted surface is then the closest
+    /// to the start among those meeting the targets (locally), its distance within about
+    /// gap^2 / 2 of the optimum. False when the tie-break stopped short of it (no step could
+    /// both meet the targets and come closer, as at a fold) or the targets were not met.
     pub closest: bool,
 }
 
@@ -855,8 +858,10 @@ fn tie_break(
         // The closest point to 0 of the linearised set {y: r + J (y - x) = 0}.
         let closest = pseudo_solve(&j, &(&j * &x - &r));
         let direction = closest - &x;
-        if direction.norm() <= 1e-6 * (1.0 + x.norm()) {
-            work.closest = true;
+        work.gap = direction.norm();
+        // The excess distance over the local optimum is about gap^2 / (2 |x|).
+        work.closest = work.gap <= 1e-4 * (1.0 + x.norm());
+        if work.gap <= 1e-6 * (1.0 + x.norm()) {
             break;
         }
         let mut t = 1.0;
