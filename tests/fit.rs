@@ -202,6 +202,25 @@ fn every_preset_fits_every_other_presets_measures_or_says_why() {
 }
 
 #[test]
+fn unreachable_targets_end_at_the_least_squares_point_flagged() {
+    // r0:scale multiplies both widths alike (W is proportional to r0 here), so W1 = 0.1 and
+    // W2 = 0.5 cannot both be met; the nearest point in relative residuals is the factor
+    // k = sum(a_i / t_i) / sum((a_i / t_i)^2), a_i the start widths, t_i the targets.
+    let start = preset("example");
+    let m = measures_of(&start);
+    let mut options = FitOptions::new(parse_targets("W1=0.1,W2=0.5").unwrap());
+    options.free = Some(parse_free("r0:scale", &start).unwrap());
+    let report = fit(&start, &options).unwrap();
+    assert!(!report.met);
+    assert!(report.worst_residual > 0.1);
+    assert!(report.work.nelder_mead_iterations > 0, "{:?}", report.work);
+    let (u, v) = (m.min_width / 0.1, m.max_width / 0.5);
+    let k = (u + v) / (u * u + v * v);
+    let end = report.free[0].end;
+    assert!((end - k).abs() < 1e-6, "factor {end}, least squares {k}");
+}
+
+#[test]
 fn impossible_targets_are_refused_up_front() {
     for (spec, says) in [
         ("W2/W1=0.8", "below 1"),
@@ -236,23 +255,32 @@ fn impossible_targets_are_refused_up_front() {
 fn the_command_writes_a_fitted_config_that_keeps_comments_and_measures_as_reported() {
     let dir = scratch("fit");
     std::fs::create_dir_all(&dir).unwrap();
-    let out = dir.join("fitted.toml");
-    let run = peristome()
-        .args([
-            "fit",
-            "example",
-            "--target",
-            "W2/L=0.15,W2/W1=2.2,phi=0.6",
-            "--out",
-            out.to_str().unwrap(),
-            "--json",
-        ])
-        .output()
-        .unwrap();
-    let report = json_of(&run);
+    // A smooth rim, and a ribbed one, whose W(s) oscillates with every rib.
+    for (config, targets) in [
+        ("example", "W2/L=0.15,W2/W1=2.2,phi=0.6"),
+        ("ribbed", "W2/L=0.21,W2/W1=3.1,H/W1=0.05,phi=0.6"),
+    ] {
+        let out = dir.join(format!("{config}-fitted.toml"));
+        let run = peristome()
+            .args([
+                "fit",
+                config,
+                "--target",
+                targets,
+                "--out",
+                out.to_str().unwrap(),
+                "--json",
+            ])
+            .output()
+            .unwrap();
+        check_written(&json_of(&run), &out, &preset(config).text);
+    }
+    std::fs::remove_dir_all(&dir).ok();
+}
+
+fn check_written(report: &serde_json::Value, out: &std::path::Path, original: &str) {
     assert_eq!(report["met"], true, "{report:#}");
-    let text = std::fs::read_to_string(&out).unwrap();
-    let original = preset("example").text;
+    let text = std::fs::read_to_string(out).unwrap();
     for comment in original.lines().filter(|l| l.trim_start().starts_with('#')) {
         assert!(text.contains(comment), "lost the comment {comment}");
     }
@@ -279,7 +307,6 @@ fn the_command_writes_a_fitted_config_that_keeps_comments_and_measures_as_report
         );
         assert!((reached - row["target"].as_f64().unwrap()).abs() <= 1e-8 * reached.abs());
     }
-    std::fs::remove_dir_all(&dir).ok();
 }
 
 #[test]

@@ -75,7 +75,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
 
 fn print_table(report: &FitReport, written: Option<&str>) {
     println!(
-        "{} ({}): {} targets, {} free parameters",
+        "{} ({}): {} target(s), {} free parameter(s)",
         report.config,
         report.name,
         report.measures.len(),
@@ -97,30 +97,31 @@ fn print_table(report: &FitReport, written: Option<&str>) {
     }
     if report.met {
         println!(
-            "  met: every target within {:e} (relative); distance from the start {:.6} \
-             (scaled), {}",
-            report.tolerance,
-            report.distance,
-            if report.work.closest {
-                "the closest such point (locally)".to_string()
-            } else {
-                format!(
-                    "the tie-break stopped {:.1e} short of the closest point of the linearised \
-                     targets (a validity limit such as a fold, or a kink of W1 or W2, in the way)",
-                    report.work.gap
-                )
-            }
+            "  met: every target within {:e} (relative to the target)",
+            report.tolerance
         );
+        if report.work.closest {
+            println!(
+                "  distance from the start {:.6} (scaled): the closest such point (locally)",
+                report.distance
+            );
+        } else {
+            println!(
+                "  distance from the start {:.6} (scaled); the tie-break stopped {:.1e} short of\n    \
+                 the closest point of the linearised targets (a fold or a kink of W1 or W2 in the way)",
+                report.distance, report.work.gap
+            );
+        }
     } else {
         println!(
-            "  NOT MET: worst relative residual {:.3e} > {:e}; shown is the nearest point found \
-             (distance from the start {:.6}, scaled)",
+            "  NOT MET: worst relative residual {:.3e} > {:e}; shown is the nearest point found\n    \
+             (least squares of the relative residuals; distance from the start {:.6}, scaled)",
             report.worst_residual, report.tolerance, report.distance
         );
     }
     let w = &report.work;
     println!(
-        "  {} surfaces ({} candidates rejected as invalid); reach {} steps, Nelder-Mead {} \
+        "  {} surfaces ({} candidates rejected as invalid); reach {} steps, Nelder-Mead {}\n    \
          iterations, tie-break {} steps; {:.3} s",
         w.evaluations,
         w.rejected,

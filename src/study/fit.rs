@@ -32,8 +32,10 @@ use serde::Serialize;
 
 use crate::loaded::Loaded;
 
-/// Samples of W(s) before the golden-section refinement, as `surface --json` uses for a fit.
-pub const MEASURE_SAMPLES: usize = 129;
+/// Samples of W(s) before the golden-section refinement: as `surface` measures, so a fitted
+/// config measures there to what the fit reports. (On ribbed surfaces W(s) oscillates with
+/// every rib, and a coarser grid can miss the narrowest valley: W1 then differs.)
+pub const MEASURE_SAMPLES: usize = 257;
 
 /// Default tolerance: the largest relative residual of a target that counts as met.
 pub const DEFAULT_TOLERANCE: f64 = 1e-9;
