@@ -31,12 +31,18 @@ fn changed_values_are_replaced_in_place_and_missing_keys_added() {
     let text = rewrite_config(TEXT, "edit.toml", &from, &to).unwrap();
     assert_eq!(ModelConfig::parse(&text, "edit.toml").unwrap(), to);
     assert!(text.contains("# A comment that must survive."));
-    assert!(text.contains("r0     = [0.10, 0.15, 0.10]   # tube radius"), "{text}");
+    assert!(
+        text.contains("r0     = [0.10, 0.15, 0.10]   # tube radius"),
+        "{text}"
+    );
     assert!(text.contains("b = 1.75   # semi-axis along y"), "{text}");
     assert!(text.contains("f      = [0.0, 0.3, 0.1]"));
     assert!(text.contains("[orientation]\ntilt = 0.6"), "{text}");
     // Unchanged: the same bytes.
-    assert_eq!(rewrite_config(TEXT, "edit.toml", &from, &from).unwrap(), TEXT);
+    assert_eq!(
+        rewrite_config(TEXT, "edit.toml", &from, &from).unwrap(),
+        TEXT
+    );
 }
 
 #[test]
