@@ -11,6 +11,7 @@
 mod surface {
     pub mod config;
     pub mod curve;
+    pub mod edit;
     pub mod inputs;
     pub mod jets;
     pub mod kernel;
@@ -77,6 +78,7 @@ pub use surface::config::{
     Orientation, Parameters, ParsedConfig, Ribs, DEFAULT_MODEL, EDGES,
 };
 pub use surface::curve::{ArcLength, BaseCurve};
+pub use surface::edit::rewrite_config;
 pub use surface::inputs::{
     check_against_model, constant_names, constant_value, describe, parameter_tables, BASE_CURVE,
     FLARING, RIB_CONSTANTS,
