@@ -4,8 +4,7 @@
 
 use crate::surface::jets::Surface;
 
-/// The state of a point mass: (s, theta, s', theta').
-pub type State = [f64; 4];
+pub use crate::ode::dop853::State;
 
 /// One boundary of the half-surface.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

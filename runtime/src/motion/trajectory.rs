@@ -6,10 +6,16 @@ use crate::motion::boundary::{Boundary, State};
 use crate::motion::crossing::{first_crossing, StepEnds};
 use crate::motion::reflection::reflect;
 use crate::ode::dop853::{Dop853, Step};
-use crate::statistics::seeding::Seed;
 use crate::surface::config::Dynamics;
 use crate::surface::jets::Surface;
 use crate::surface::kernel::SurfaceKernels;
+
+/// A starting point on the surface.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Seed {
+    pub s: f64,
+    pub theta: f64,
+}
 
 /// The most kernel inputs a model may read (the jets live on the stack in the step loop).
 pub const MAX_INPUTS: usize = 96;

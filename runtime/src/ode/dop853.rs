@@ -4,8 +4,10 @@
 // Hand-written: the `differential-equations` crate's DOP853 interpolant has errors of 1e-6 off
 // the step midpoint at rtol 1e-10 (measured; see ARCHITECTURE.md), too coarse for events.
 
-use crate::motion::boundary::State;
 use crate::ode::dop853_tableau::{A, B, BH, D, ER};
+
+/// The state of a point mass: (s, theta, s', theta').
+pub type State = [f64; 4];
 
 /// The outcome of one attempted step.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -8,12 +8,7 @@ use crate::numerics::roots::bisect_increasing;
 use crate::surface::jets::Surface;
 use crate::surface::kernel::SurfaceKernels;
 
-/// A starting point on the surface.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Seed {
-    pub s: f64,
-    pub theta: f64,
-}
+pub use crate::motion::trajectory::Seed;
 
 /// Why seeding failed.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
