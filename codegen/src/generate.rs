@@ -65,7 +65,7 @@ pub fn surface_module_with(
     // The op-count target is measured before hoisting, as SymPy would count it.
     let target = count(&model, &surface.target_kernel());
     let nodes = model.graph.len();
-    let hoisted = crate::expr::hoist::hoist_constant_calls(&mut model.graph, &mut module);
+    let hoisted = crate::back::hoist::hoist_constant_calls(&mut model.graph, &mut module);
     let mut emitted =
         emit_with(&model.graph, &module, math).map_err(|reason| GenerateError::Emit {
             file: file.to_string(),
@@ -120,7 +120,7 @@ pub fn bindings_module(src: &str, file: &str) -> Result<Generated, GenerateError
             (Value::Vector(_), None) => {}
         }
     }
-    let mut simp = crate::Simplifier::new();
+    let mut simp = crate::expr::simplify::Simplifier::new();
     for (_, id) in &mut outputs {
         *id = simp.simplify(&mut model.graph, *id);
     }

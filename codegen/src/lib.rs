@@ -19,9 +19,9 @@ mod expr {
     pub mod display;
     pub mod frame;
     pub mod graph;
-    pub mod hoist;
     pub mod interp;
     pub mod node;
+    pub mod rewrite;
     pub mod simplify;
     pub mod symbol;
 }
@@ -30,10 +30,12 @@ mod expr {
 /// equations.
 mod mechanics;
 
-/// The back end: lowering to SSA, scheduling, emitting Rust, and the typed interface of a
-/// generated module.
+/// The back end: hoisting constant calls out of a module's kernels, lowering to SSA,
+/// scheduling, emitting Rust, and the typed interface of a generated module. (The simplifier
+/// costs its candidates with the lowering: the one dependence of `expr` on `back`.)
 mod back {
     pub mod emit;
+    pub mod hoist;
     pub mod interface;
     pub mod lower;
     pub mod schedule;
@@ -52,12 +54,12 @@ mod generate;
 pub use math::{exp, powi, sincos};
 
 pub use back::emit::{emit, emit_with, EmitError, Emitted, Kernel, MathSource, Module};
+pub use back::hoist::{hoist_constant_calls, hoisted_name};
 pub use back::interface::{InputKind, InterfaceError, MAX_ORDER};
 pub use back::lower::{Checkpoint, OpCount, Program};
 pub use expr::display::Show;
 pub use expr::frame::{Frame, Vector};
 pub use expr::graph::Graph;
-pub use expr::hoist::{hoist_constant_calls, hoisted_name};
 pub use expr::interp::Env;
 pub use expr::node::{Func, Id, Node, Num, SymId};
 pub use expr::simplify::{expand_one_level, factor_sum, Simplifier};

@@ -65,7 +65,7 @@ fn vector(model: &Model, name: &'static str) -> Result<Vector, SurfaceError> {
 fn axis(
     model: &mut Model,
     name: &'static str,
-    frame: &crate::Frame,
+    frame: &crate::expr::frame::Frame,
     vars: [SymId; 2],
 ) -> Result<Vector, SurfaceError> {
     let v = vector(model, name)?;
@@ -113,7 +113,7 @@ impl Surface {
         for c in p_u.c.iter().chain(&p_v.c) {
             simp.commit(g, *c);
         }
-        let mut s = |g: &mut crate::Graph, x: Id| {
+        let mut s = |g: &mut crate::expr::graph::Graph, x: Id| {
             let x = simp.simplify(g, x);
             simp.commit(g, x);
             x
@@ -144,7 +144,7 @@ impl Surface {
         let ez_c2 = g.pown(ez_cross, 2.0);
         let tangential = g.sub(det, ez_c2);
         let tangential = g.sqrt(tangential);
-        let abs = g.call1(crate::Func::Abs, ez_cross);
+        let abs = g.call1(crate::expr::node::Func::Abs, ez_cross);
         let friction = g.div(tangential, abs);
 
         // e_z is constant, so dP_z/dq_i = P_i . e_z: reuses the tangents.
@@ -155,7 +155,7 @@ impl Surface {
         let pz_v = s(g, pz_v);
         // Christoffel terms of the first kind from derivatives of the metric.
         let half = g.num(0.5);
-        let mut d = |g: &mut crate::Graph, x: Id, w: SymId| {
+        let mut d = |g: &mut crate::expr::graph::Graph, x: Id, w: SymId| {
             let dx = g.diff(x, w);
             s(g, dx)
         };
@@ -209,7 +209,7 @@ impl Surface {
         let energy = g.add(&[kinetic, potential]);
         // Common factors out, output by output, each costed against those before it.
         let mut fac = Simplifier::new();
-        let mut f = |g: &mut crate::Graph, x: Id| {
+        let mut f = |g: &mut crate::expr::graph::Graph, x: Id| {
             let y = fac.factor(g, x);
             fac.commit(g, y);
             y

@@ -7,8 +7,8 @@ use proc_macro2::{Literal, TokenStream};
 use quote::quote;
 
 use crate::expr::graph::Graph;
-use crate::expr::hoist::rewrite_with;
 use crate::expr::node::{Func, SymId};
+use crate::expr::rewrite::rewrite_with;
 use crate::expr::symbol::SymbolKind;
 use crate::front::model::{BindingKind, Model, Value};
 

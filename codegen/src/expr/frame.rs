@@ -125,7 +125,7 @@ impl Graph {
                     }
                     c[j].push(self.mul(&[a.c[i], r]));
                     match self.node(a.c[i]).clone() {
-                        crate::Node::Add(terms) => {
+                        crate::expr::node::Node::Add(terms) => {
                             for t in terms.iter() {
                                 spread[j].push(self.mul(&[*t, r]));
                             }
@@ -138,7 +138,7 @@ impl Graph {
         Vector::new(std::array::from_fn(|j| {
             let plain = self.add(&c[j]);
             let spread = self.add(&spread[j]);
-            let mut cost = crate::Simplifier::new();
+            let mut cost = crate::expr::simplify::Simplifier::new();
             if cost.cost(self, spread) < cost.cost(self, plain) {
                 spread
             } else {

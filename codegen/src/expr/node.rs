@@ -2,7 +2,7 @@
 
 use std::fmt;
 
-/// Index of a node in a [`crate::Graph`]. Children always have smaller ids than their parents.
+/// Index of a node in a [`crate::expr::graph::Graph`]. Children always have smaller ids than their parents.
 #[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Debug)]
 pub struct Id(pub(crate) u32);
 
@@ -19,7 +19,7 @@ impl fmt::Display for Id {
     }
 }
 
-/// Index of a symbol (variable, parameter, jet entry or integral) in a [`crate::Graph`].
+/// Index of a symbol (variable, parameter, jet entry or integral) in a [`crate::expr::graph::Graph`].
 #[derive(Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Debug)]
 pub struct SymId(pub(crate) u32);
 
@@ -145,7 +145,7 @@ impl Func {
     }
 }
 
-/// One node of the DAG. Sums and products are kept in canonical form by [`crate::Graph`]:
+/// One node of the DAG. Sums and products are kept in canonical form by [`crate::expr::graph::Graph`]:
 /// flattened, a numeric constant (if any) first, the other children ordered by id.
 #[derive(Clone, PartialEq, Eq, Hash, Debug)]
 pub enum Node {

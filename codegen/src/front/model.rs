@@ -70,7 +70,11 @@ impl Model {
     pub fn variable(&self, name: &str) -> Option<SymId> {
         let id = self.scalar(name)?;
         let sym = self.graph.as_sym(id)?;
-        matches!(self.graph.symbol(sym).kind, crate::SymbolKind::Variable).then_some(sym)
+        matches!(
+            self.graph.symbol(sym).kind,
+            crate::expr::symbol::SymbolKind::Variable
+        )
+        .then_some(sym)
     }
 
     /// The independent variables, in declaration order.
