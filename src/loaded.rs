@@ -63,8 +63,15 @@ impl Loaded {
             }
             Some(path) => (
                 path.display().to_string(),
-                std::fs::read_to_string(path)
-                    .with_context(|| format!("cannot read the model config {}", path.display()))?,
+                std::fs::read_to_string(path).with_context(|| {
+                    let presets: Vec<&str> = crate::presets::ALL.iter().map(|p| p.0).collect();
+                    format!(
+                        "cannot read the model config {} (not a file, nor an embedded preset: \
+                         {})",
+                        path.display(),
+                        presets.join(", ")
+                    )
+                })?,
             ),
             None => {
                 let (file, text) = crate::presets::DEFAULT;

@@ -16,6 +16,14 @@ impl Drop for Release {
 }
 
 fn main() -> ExitCode {
+    // Rust ignores SIGPIPE, so `peristome ... | head` would panic in `println!` once `head`
+    // has gone; restore the default, under which the process ends quietly as other Unix tools
+    // do (an output folder's lock left behind is taken over by the next run, with a note).
+    #[cfg(unix)]
+    // SAFETY: called first in main, before any other thread exists; SIG_DFL is a valid action.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let args = cli::Cli::parse();
     let release = Release;
     let result = cli::run(args);

@@ -96,10 +96,11 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         println!("{}", serde_json::to_string_pretty(&run.summary)?);
     } else {
         print_summary(&run.summary);
+        let threads = rayon::current_num_threads();
         println!(
-            "  {:.1} ms on {} threads",
+            "  {:.1} ms on {threads} thread{}",
             run.seconds * 1e3,
-            rayon::current_num_threads()
+            if threads == 1 { "" } else { "s" }
         );
     }
     Ok(())
@@ -107,8 +108,12 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
 
 pub fn print_summary(s: &Summary) {
     println!(
-        "{} ({}), model {}: {} seeds",
-        s.config, s.name, s.model, s.seeds
+        "{} ({}), model {}: {} seed{}",
+        s.config,
+        s.name,
+        s.model,
+        s.seeds,
+        if s.seeds == 1 { "" } else { "s" }
     );
     println!("  fell in    {:>7}  {:6.2} %", s.fell_in, s.percent_in);
     println!("  fell out   {:>7}  {:6.2} %", s.fell_out, s.percent_out);

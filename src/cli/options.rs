@@ -25,7 +25,7 @@ impl ConfigArg {
 #[derive(Debug, clap::Args)]
 pub struct SeedArgs {
     /// Seed spacing on the surface (SI 2A).
-    #[arg(long, default_value_t = 0.05)]
+    #[arg(long, default_value_t = 0.05, allow_hyphen_values = true)]
     pub delta: f64,
     /// Which cross-sections of a ribbed surface are seeded: `true`, the valleys of the rib
     /// profile cos^m (omega lambda = (2n + 1) pi / 2 for even m, (2n + 1) pi for odd m), or
@@ -72,7 +72,7 @@ pub struct PointArgs {
 #[derive(Debug, clap::Args)]
 pub struct MapArgs {
     /// Dry-friction coefficient of the stable set; default: the config's `friction`.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub mu: Option<f64>,
     /// Points along s and around theta (per half, for meshes).
     #[arg(long, num_args = 2, value_names = ["N_S", "N_THETA"], default_values_t = [121, 41])]

@@ -11,13 +11,13 @@ use super::options::Format;
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// Half the angle between the prey's two legs, radians (0 < alpha < pi/2).
-    #[arg(long, default_value_t = FRAC_PI_4)]
+    #[arg(long, default_value_t = FRAC_PI_4, allow_hyphen_values = true)]
     pub alpha: f64,
     /// Leg length in peristome radii (rho tan(alpha) <= 1); default: the optimal size rho*.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub rho: Option<f64>,
     /// Friction coefficient.
-    #[arg(long, default_value_t = 0.1)]
+    #[arg(long, default_value_t = 0.1, allow_hyphen_values = true)]
     pub mu: f64,
     /// Write the figures (PNG and SVG) and their data (CSV) into this folder.
     #[arg(long)]

@@ -46,7 +46,7 @@ pub struct Args {
     #[command(flatten)]
     pub seeding: SeedArgs,
     /// Friction coefficient for the stable fraction; default: the config's `friction`.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub mu: Option<f64>,
     /// Friction coefficient of the prey report printed with the figures.
     #[arg(long, default_value_t = 0.1)]

@@ -48,7 +48,7 @@ pub struct Args {
     #[command(flatten)]
     pub seeding: SeedArgs,
     /// Friction coefficient for the stable fraction; default: the config's `friction`.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub mu: Option<f64>,
     /// Rib wavenumber when the config has no [ribs] (for --param ribs).
     #[arg(long, default_value_t = 40.0)]

@@ -235,6 +235,12 @@ pub fn sweep(
     resume: bool,
     watch: &dyn Watch,
 ) -> anyhow::Result<Vec<Row>> {
+    if let Some(mu) = spec.mu {
+        anyhow::ensure!(
+            mu.is_finite() && mu >= 0.0,
+            "the friction coefficient mu must be a non-negative number, got {mu}"
+        );
+    }
     let identity = Identity {
         model: loaded.model.name.to_string(),
         model_hash: loaded.model_hash(),

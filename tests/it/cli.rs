@@ -553,3 +553,58 @@ fn reproduce_writes_every_figure_with_a_caption_and_an_index() {
     assert!(!html.contains("rho tan(alpha) <= 1"), "caption not escaped");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn output_into_a_closed_pipe_ends_quietly_instead_of_panicking() {
+    // The generated Rust is larger than a pipe's buffer, so the writer meets the closed pipe.
+    let bin = assert_cmd::cargo::cargo_bin("peristome");
+    let out = std::process::Command::new("sh")
+        .arg("-c")
+        .arg(format!("'{}' codegen | head -c 10", bin.display()))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.stdout.len(), 10);
+    assert!(
+        !err.contains("panicked") && !err.contains("Broken pipe"),
+        "{err}"
+    );
+}
+
+#[test]
+fn small_mistakes_get_plain_answers() {
+    // A misspelled preset lists the presets.
+    let out = peristome().args(["capture", "flaredd"]).output().unwrap();
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(!out.status.success());
+    assert!(
+        err.contains("flaredd") && err.contains("flared, ribbed"),
+        "{err}"
+    );
+    // A negative value reaches the range check instead of clap's tip about `--`.
+    for args in [
+        ["capture", "--delta", "-0.1"],
+        ["prey", "--alpha", "-1"],
+        ["surface", "--mu", "-1"],
+    ] {
+        let out = peristome().args(args).output().unwrap();
+        let err = String::from_utf8(out.stderr).unwrap();
+        assert!(!out.status.success(), "{args:?}");
+        assert!(!err.contains("tip:"), "{args:?}: {err}");
+        assert!(err.contains("must"), "{args:?}: {err}");
+    }
+    // One seed is one seed.
+    let dir = scratch("one-seed");
+    std::fs::create_dir_all(&dir).unwrap();
+    let seeds = dir.join("one.csv");
+    std::fs::write(&seeds, "1.0,0.2\n").unwrap();
+    let out = peristome()
+        .args(["capture", "--seeds"])
+        .arg(&seeds)
+        .output()
+        .unwrap();
+    assert_success(&out);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("model peristome: 1 seed\n"), "{text}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
