@@ -52,7 +52,12 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         out.write_all(generated.emitted.code.as_bytes())?;
         out.flush()?;
     }
-    let mut err = std::io::stderr().lock();
+    // The counts are the output with --counts-only, and a note beside the code without it.
+    let mut err: Box<dyn Write> = if args.counts_only {
+        Box::new(std::io::stdout().lock())
+    } else {
+        Box::new(std::io::stderr().lock())
+    };
     writeln!(
         err,
         "// {file}: generated in {:.1} ms, {} DAG nodes",

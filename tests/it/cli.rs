@@ -608,3 +608,15 @@ fn small_mistakes_get_plain_answers() {
     assert!(text.contains("model peristome: 1 seed\n"), "{text}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn codegen_counts_only_prints_the_counts_on_stdout() {
+    let out = peristome()
+        .args(["codegen", "--counts-only"])
+        .output()
+        .unwrap();
+    assert_success(&out);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("target") && text.contains("ops:"), "{text}");
+    assert!(!text.contains("pub fn"), "no code with --counts-only");
+}
