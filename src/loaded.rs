@@ -19,6 +19,8 @@ pub struct Loaded {
     pub config: ModelConfig,
     pub model: &'static Model,
     pub warnings: Vec<String>,
+    /// The parse of `text`, whose positions locate the errors of changed configs.
+    source: std::sync::Arc<ParsedConfig>,
 }
 
 impl Loaded {
@@ -37,15 +39,13 @@ impl Loaded {
             )
         })?;
         parsed.check_against_model(model.kernels.interface())?;
-        let ParsedConfig {
-            config, warnings, ..
-        } = parsed;
         Ok(Loaded {
             file: file.to_string(),
             text: text.to_string(),
-            config,
+            config: parsed.config.clone(),
             model,
-            warnings,
+            warnings: parsed.warnings.clone(),
+            source: std::sync::Arc::new(parsed),
         })
     }
 
@@ -106,7 +106,7 @@ impl Loaded {
     /// would get: the validation of values and of the splines between the knots (r0 > 0,
     /// theta1 < theta2; errors located in this config's text), then the folds.
     pub fn checked_surface_of(&self, config: ModelConfig) -> anyhow::Result<(Surface, Settings)> {
-        peristome_runtime::validate(&config, &self.text, &self.file)?;
+        self.source.validate(&config)?;
         self.surface_of(config)
     }
 
@@ -118,20 +118,18 @@ impl Loaded {
         previous: Option<&Surface>,
     ) -> anyhow::Result<(Surface, Settings)> {
         let settings = Settings::from_dynamics(&config.dynamics);
-        let surface =
-            Surface::reusing(config, &self.file, self.kernels(), previous).with_context(|| {
-                format!(
-                    "cannot use {} with the model `{}`",
-                    self.file, self.model.name
-                )
-            })?;
+        let surface = self.prepare(config, previous)?;
         check_metric(&surface, self.kernels()).with_context(|| self.file.clone())?;
         Ok((surface, settings))
     }
 
     /// The surface of this config without the check for folds (for looking at one point).
     pub fn surface_unchecked(&self) -> anyhow::Result<Surface> {
-        Surface::new(self.config.clone(), &self.file, self.kernels()).with_context(|| {
+        self.prepare(self.config.clone(), None)
+    }
+
+    fn prepare(&self, config: ModelConfig, previous: Option<&Surface>) -> anyhow::Result<Surface> {
+        Surface::reusing(config, &self.file, self.kernels(), previous).with_context(|| {
             format!(
                 "cannot use {} with the model `{}`",
                 self.file, self.model.name

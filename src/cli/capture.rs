@@ -88,8 +88,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         // One set: the CSV, the summary and the maps replace the earlier ones together.
         let set = peristome::output::OneSet::begin();
         write_files(dir, &run.summary, &run.rows)?;
-        let (surface, _) = loaded.surface()?;
-        draw_maps(dir, &surface, loaded.kernels(), &run.rows, &run.summary)?;
+        draw_maps(dir, &run.surface, loaded.kernels(), &run.rows, &run.summary)?;
         set.commit(super::input::interrupted)?;
     }
     if args.format.json {

@@ -180,6 +180,8 @@ pub struct CaptureRun {
     pub rows: Vec<SeedRow>,
     /// Wall time of the trajectories.
     pub seconds: f64,
+    /// The surface the seeds ran on (for the maps, without preparing it again).
+    pub surface: Surface,
 }
 
 /// Every seed of the run, the spacing they were spread with, and the valley rule of a ribbed
@@ -279,6 +281,7 @@ pub fn capture(
         summary,
         rows,
         seconds,
+        surface,
     })
 }
 

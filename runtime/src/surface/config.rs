@@ -34,6 +34,7 @@ pub struct ModelConfig {
 
 /// A config parsed once: the values, the warnings of a usable but doubtful config, and the
 /// positions of its keys, which later checks (against the model) use for their messages.
+#[derive(Clone, Debug)]
 pub struct ParsedConfig {
     pub config: ModelConfig,
     pub warnings: Vec<String>,
@@ -68,6 +69,12 @@ impl ParsedConfig {
     /// [`crate::check_against_model`]), with positions from this parse.
     pub fn check_against_model(&self, model: &crate::Interface) -> Result<(), ConfigError> {
         crate::surface::inputs::check_with(&self.config, &self.locator, &self.file, model)
+    }
+
+    /// Validates `config`, this config changed in memory (a fit's candidate), with the
+    /// positions of this text for its messages, without parsing the text again.
+    pub fn validate(&self, config: &ModelConfig) -> Result<Vec<String>, ConfigError> {
+        crate::surface::validate::validate_at(config, &self.locator, &self.file)
     }
 
     /// The 1-based line and column of `table.key` (of `table` when `key` is `None`).

@@ -15,6 +15,7 @@ use crate::surface::config::{ConfigError, ModelConfig};
 const SAMPLES_PER_PIECE: usize = 64;
 
 /// Where keys are in the text.
+#[derive(Clone, Debug)]
 pub(crate) struct Locator {
     document: Option<toml_edit::ImDocument<String>>,
     text: String,
