@@ -8,7 +8,7 @@ use anyhow::Context;
 use serde::Serialize;
 
 use super::control::Watch;
-use super::sweep::{sweep, Param, Row, Spec};
+use super::sweep::{sweep, values, Param, Row, Spec};
 use crate::energy::{net_energy, Shape, BETAS, GAINS};
 use crate::loaded::Loaded;
 use crate::output::write_atomically;
@@ -57,10 +57,7 @@ pub fn flaring_study(
         wavenumber: 0.0,
         sharpness: 1,
     };
-    let values: Vec<f64> = (0..steps)
-        .map(|i| to * i as f64 / (steps - 1) as f64)
-        .collect();
-    sweep(loaded, &spec, &values, None, false, watch)
+    sweep(loaded, &spec, &values(0.0, to, steps), None, false, watch)
 }
 
 /// dE along `rows` for every (beta_g, beta_c, c_g): the curves and their verdicts, in the

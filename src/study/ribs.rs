@@ -9,7 +9,7 @@ use peristome_runtime::Valleys;
 use serde::Serialize;
 
 use super::control::Watch;
-use super::sweep::{sweep, Param, Row, Spec};
+use super::sweep::{sweep, values, Param, Row, Spec};
 use crate::energy::{net_energy, GAINS};
 use crate::loaded::Loaded;
 use crate::output::write_atomically;
@@ -59,9 +59,7 @@ pub fn ribs_study(
     );
     let mut loaded = loaded.clone();
     loaded.config.ribs = None;
-    let heights: Vec<f64> = (0..plan.steps)
-        .map(|i| plan.to * i as f64 / (plan.steps - 1) as f64)
-        .collect();
+    let heights = values(0.0, plan.to, plan.steps);
     let mut steps = Vec::new();
     for (family, sharpness) in FAMILIES {
         let spec = Spec {
