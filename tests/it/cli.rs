@@ -546,6 +546,8 @@ fn reproduce_writes_every_figure_with_a_caption_and_an_index() {
     }
     assert_eq!(md.matches("(beta_g = ").count(), 9);
     assert!(md.contains("rho*(pi/4) = 0.5412"));
+    // The ribs caption names the valley rule that ran (the true valleys by default).
+    assert!(md.contains("(2n + 1) pi for m = 1, where it is -1"));
     assert!(md.contains("17.16% at alpha = pi/4"));
     let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
     assert_eq!(html.matches("<figure ").count(), 6);

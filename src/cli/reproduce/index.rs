@@ -133,11 +133,23 @@ pub(super) fn describe_gains(panel: &[&Verdict]) -> String {
 }
 
 pub(super) fn ribs_figure(steps: &[Step], args: &Args) -> Figure {
+    let seeding = match args.seeding.valleys() {
+        peristome_runtime::Valleys::True => {
+            "seeds only in the valleys of the rib profile cos(omega lambda)^m: on the \
+             cross-sections omega lambda(s) = (2n + 1) pi / 2 for even m, where it is 0, and \
+             omega lambda(s) = (2n + 1) pi for m = 1, where it is -1 (the reference prints \
+             (2n + 1) pi / 2 for every m, which for m = 1 is halfway up the flanks; \
+             `--valleys reference` uses that)"
+        }
+        peristome_runtime::Valleys::Reference => {
+            "seeds only on the cross-sections omega lambda(s) = (2n + 1) pi / 2 as the \
+             reference prints it (SI 2A; the valleys of cos^m for even m, and for m = 1 the \
+             flanks, where the ribs add nothing to the radius)"
+        }
+    };
     let mut caption = format!(
         "Ribs and teeth (SI 1A and 2C; the main text's Fig. 5): the rib height eps from 0 to {} \
-         in {} steps at wavenumber {}, seeds only on the cross-sections omega lambda(s) = (2n + \
-         1) pi / 2 (SI 2A; these are the valleys of cos^m for even m, and the flanks, where the \
-         ribs add nothing to the radius, for m = 1). Left: fall-in fraction; middle: the area \
+         in {} steps at wavenumber {}, {seeding}. Left: fall-in fraction; middle: the area \
          A(eps) of the ribbed surface; right: dE = 1.5 A_in - A(eps), where A_in is the fall-in \
          fraction times the smooth surface's area (SI 2C).",
         args.ribs_to, args.ribs_steps, args.wavenumber
