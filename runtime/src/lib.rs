@@ -17,6 +17,7 @@ mod surface {
     pub mod kernel;
     pub mod quintic;
     pub mod spline;
+    pub mod spline_table;
     pub mod validate;
 }
 

@@ -5,7 +5,7 @@ use crate::surface::config::{ConfigError, ModelConfig, NamedSplines};
 use crate::surface::curve::{ArcLength, BaseCurve};
 use crate::surface::inputs::{constant_value, BASE_CURVE, FLARING};
 use crate::surface::kernel::{Input, Interface, SurfaceKernels};
-use crate::surface::spline::interval;
+use crate::surface::spline_table::SplineTable;
 
 /// Where one input comes from.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -85,7 +85,7 @@ impl Surface {
         };
         let interface = kernels.interface();
         let plan = plan(&config, &splines, interface)?;
-        let varying = Varying::of(&plan, splines.len());
+        let varying = Varying::of(&plan, &splines, knots);
         Ok(Surface {
             config,
             curve,
@@ -124,7 +124,11 @@ impl Surface {
         smooth.config.ribs = None;
         smooth.plan = plan(&smooth.config, &smooth.splines, self.interface)
             .expect("the inputs were accepted before");
-        smooth.varying = Varying::of(&smooth.plan, smooth.splines.len());
+        smooth.varying = Varying::of(
+            &smooth.plan,
+            &smooth.splines,
+            &smooth.config.parameters.s,
+        );
         smooth
     }
 
@@ -164,13 +168,7 @@ impl Surface {
             }
         }
         // The splines share their knots: one search finds the piece for all.
-        let piece = interval(&self.config.parameters.s, s);
-        for &(index, first) in &self.varying.splines {
-            let jet = self.splines.at(index).jet_in(piece, s);
-            for &(slot, k, scale) in &self.varying.spline_slots[first.0..first.1] {
-                out[slot] = scale * jet[k];
-            }
-        }
+        self.varying.splines.fill(s, out);
         for &slot in &self.varying.arc_length {
             out[slot] = self.arc_length.value(s);
         }
@@ -234,37 +232,26 @@ fn plan(
 struct Varying {
     /// (slot, 0 for x or 1 for y, derivative order).
     curve: Vec<(usize, usize, usize)>,
-    /// (spline index, range of `spline_slots`) for each spline that is read.
-    splines: Vec<(usize, (usize, usize))>,
-    /// (slot, derivative order, scale).
-    spline_slots: Vec<(usize, usize, f64)>,
+    /// Every slot read from a parameter spline.
+    splines: SplineTable,
     arc_length: Vec<usize>,
 }
 
 impl Varying {
-    fn of(plan: &[Source], splines: usize) -> Varying {
+    fn of(plan: &[Source], splines: &NamedSplines, knots: &[f64]) -> Varying {
         let mut varying = Varying::default();
+        let mut spline_slots = Vec::new();
         for (slot, src) in plan.iter().enumerate() {
             match *src {
                 Source::Curve(which, k) => varying.curve.push((slot, which, k)),
                 Source::ArcLength => varying.arc_length.push(slot),
-                Source::Spline(..) | Source::Constant(_) => {}
-            }
-        }
-        for index in 0..splines {
-            let start = varying.spline_slots.len();
-            for (slot, src) in plan.iter().enumerate() {
-                if let Source::Spline(i, k, scale) = *src {
-                    if i == index {
-                        varying.spline_slots.push((slot, k, scale));
-                    }
+                Source::Spline(index, k, scale) => {
+                    spline_slots.push((slot, splines.at(index), k, scale))
                 }
-            }
-            let end = varying.spline_slots.len();
-            if end > start {
-                varying.splines.push((index, (start, end)));
+                Source::Constant(_) => {}
             }
         }
+        varying.splines = SplineTable::new(knots, &spline_slots);
         varying
     }
 }

@@ -82,6 +82,11 @@ impl Spline {
         &self.knots
     }
 
+    /// The cubic of each piece, (c0, c1, c2, c3) in u = s - knots[i].
+    pub fn pieces(&self) -> &[[f64; 4]] {
+        &self.pieces
+    }
+
     /// Value and derivatives 1 to 3 at `s`.
     pub fn jet(&self, s: f64) -> [f64; 4] {
         self.jet_in(interval(&self.knots, s), s)

@@ -206,3 +206,80 @@ fn a_scalar_declared_whole_takes_only_whole_numbers() {
         }
     }
 }
+
+/// Every spline-read input as the surface fills it (one table for all splines, evaluated run
+/// by run) equals the spline's own jet times the flaring scale, to the bit, at points inside
+/// every piece, on the knots and beyond the ends, under each end condition.
+#[test]
+fn spline_inputs_are_each_splines_jet_to_the_bit() {
+    const FUNCTIONS: [&str; 7] = ["h2", "r0", "f", "varphi", "Theta", "theta1", "theta2"];
+    // Runs of one order, runs broken by another order or by the base curve, single slots.
+    static INPUTS: [Input; 30] = {
+        let mut out = [Input::ArcLength; 30];
+        let mut k = 0;
+        while k < 28 {
+            // Function k % 7, order k / 7: four runs of seven slots...
+            out[k] = Input::Jet {
+                function: FUNCTIONS[k % 7],
+                order: k / 7,
+            };
+            k += 1;
+        }
+        out
+    };
+    // ...and the same slots shuffled, so that runs are short and orders interleave.
+    static SHUFFLED: [Input; 30] = {
+        let mut out = [Input::ArcLength; 30];
+        let mut k = 0;
+        while k < 28 {
+            let j = (k * 11) % 28;
+            out[k] = Input::Jet {
+                function: FUNCTIONS[j % 7],
+                order: j / 7,
+            };
+            k += 1;
+        }
+        out[28] = Input::Jet {
+            function: "x",
+            order: 2,
+        };
+        out[29] = Input::Jet {
+            function: "f",
+            order: 3,
+        };
+        out
+    };
+    for end in ["clamped", "not-a-knot", "natural"] {
+        let text = EXAMPLE
+            .replace("scale = 1.0", "scale = 2.5")
+            .replace("end_condition = \"clamped\"", &format!("end_condition = \"{end}\""));
+        let c = ModelConfig::parse(&text, "scaled.toml").unwrap();
+        let knots = c.parameters.s.clone();
+        for inputs in [&INPUTS, &SHUFFLED] {
+            let surface = Surface::new(c.clone(), "scaled.toml", &reading(inputs)).unwrap();
+            let mut points: Vec<f64> = (-20..=340).map(|i| 0.01 * f64::from(i)).collect();
+            points.extend(&knots);
+            points.extend([-1.0, 4.0, std::f64::consts::PI + 1e-15]);
+            for s in points {
+                let mut v = [f64::NAN; 30];
+                surface.fill(s, &mut v);
+                for (slot, input) in inputs.iter().enumerate() {
+                    let Input::Jet { function, order } = *input else {
+                        continue;
+                    };
+                    let want = match function {
+                        "x" => continue,
+                        "f" => 2.5 * surface.splines.get("f").unwrap().jet(s)[order],
+                        _ => 1.0 * surface.splines.get(function).unwrap().jet(s)[order],
+                    };
+                    assert_eq!(
+                        v[slot].to_bits(),
+                        want.to_bits(),
+                        "{end}: {function} derivative {order} at s = {s}: {} against {want}",
+                        v[slot]
+                    );
+                }
+            }
+        }
+    }
+}
