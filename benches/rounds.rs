@@ -2,7 +2,9 @@
 //! shared machine whose other tenants slow a run by up to 2x, the minimum is the cost of the code
 //! and the median what a user sees. One acceleration evaluation given its jets (the baseline
 //! version and the one dispatched to this CPU, as the integrator calls them), the jets of one
-//! point, and the example preset's median trajectory at rtol 1e-10.
+//! point, the base curve's sine and cosine inside them (libm), one right-hand side (the jets
+//! then the dispatched accel, as the integrator's right-hand side runs them), and the example
+//! preset's median trajectory at rtol 1e-10.
 
 mod common;
 
@@ -89,6 +91,7 @@ fn main() {
     ];
     let mut accel_times: [Vec<f64>; 4] = Default::default();
     let (mut fill, mut trajectory) = (Vec::new(), Vec::new());
+    let (mut sin_cos, mut rhs_times) = (Vec::new(), Vec::new());
     for _ in 0..rounds {
         for ((_, set, point), times) in rows.iter().zip(&mut accel_times) {
             times.push(match set {
@@ -116,6 +119,20 @@ fn main() {
         fill.push(round(2000, || {
             surface.fill_varying(black_box(1.1), black_box(&mut jets))
         }));
+        sin_cos.push(round(2000, || {
+            black_box(black_box(1.1f64).sin_cos());
+        }));
+        rhs_times.push(round(2000, || {
+            surface.fill_varying(black_box(1.1), &mut jets);
+            let fields = jets.as_slice().try_into().expect("sized");
+            black_box(Peristome::dispatched_accel(
+                fields,
+                1.1,
+                black_box(0.4),
+                0.2,
+                -0.3,
+            ));
+        }));
         trajectory.push(round(10, || {
             black_box(run_trajectory(
                 &surface,
@@ -133,6 +150,8 @@ fn main() {
         report(what, 1.0, "ns", times);
     }
     report("jets of one point (fill_varying)", 1.0, "ns", &mut fill);
+    report("  of which sin_cos of s (libm)", 1.0, "ns", &mut sin_cos);
+    report("one RHS (jets, dispatched accel)", 1.0, "ns", &mut rhs_times);
     report(
         &format!("median trajectory ({rhs} RHS)"),
         1000.0,

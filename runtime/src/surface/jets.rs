@@ -162,9 +162,9 @@ impl Surface {
     pub fn fill_varying(&self, s: f64, out: &mut [f64]) {
         if !self.varying.curve.is_empty() {
             let (x, y) = self.curve.jets(s);
-            let curve = [x, y];
-            for &(slot, which, k) in &self.varying.curve {
-                out[slot] = curve[which][k];
+            let xy = [x[0], x[1], x[2], x[3], y[0], y[1], y[2], y[3]];
+            for &(slot, index) in &self.varying.curve {
+                out[slot] = xy[index];
             }
         }
         // The splines share their knots: one search finds the piece for all.
@@ -230,8 +230,8 @@ fn plan(
 /// The s-dependent part of the plan, grouped by source so that filling does not branch.
 #[derive(Clone, Debug, Default)]
 struct Varying {
-    /// (slot, 0 for x or 1 for y, derivative order).
-    curve: Vec<(usize, usize, usize)>,
+    /// (slot, derivative order of x, or 4 + that of y).
+    curve: Vec<(usize, usize)>,
     /// Every slot read from a parameter spline.
     splines: SplineTable,
     arc_length: Vec<usize>,
@@ -243,7 +243,7 @@ impl Varying {
         let mut spline_slots = Vec::new();
         for (slot, src) in plan.iter().enumerate() {
             match *src {
-                Source::Curve(which, k) => varying.curve.push((slot, which, k)),
+                Source::Curve(which, k) => varying.curve.push((slot, 4 * which + k)),
                 Source::ArcLength => varying.arc_length.push(slot),
                 Source::Spline(index, k, scale) => {
                     spline_slots.push((slot, splines.at(index), k, scale))

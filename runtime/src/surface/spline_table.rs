@@ -1,145 +1,104 @@
 //! The kernel inputs that come from the parameter splines as one table: for each piece of the
-//! shared knots, the polynomial coefficients of every spline-read input slot, stored so that
-//! consecutive slots of the same derivative order are evaluated by one loop over contiguous
-//! arrays (which the compiler vectorises) and stored contiguously.
+//! shared knots, one row per spline-read input slot (where it goes, the coefficients of its
+//! derivative, the scale), grouped by derivative order so that each order is one branch-free
+//! loop of independent multiply-adds over contiguous rows.
 //!
 //! Each slot performs the same floating-point operations in the same order as
 //! [`Spline::jet_in`] followed by the flaring scale, so the values are the same to the bit.
 
 use crate::surface::spline::{interval, Spline};
 
-/// A run of consecutive input slots that read the same derivative order.
-#[derive(Clone, Debug, PartialEq)]
-struct Run {
-    /// The first slot of the run in the kernels' inputs.
-    first_slot: usize,
-    len: usize,
-    /// The derivative order 0 to 3.
-    order: usize,
-    /// Where the run's coefficients start within a piece's row (`4 - order` arrays of `len`).
-    offset: usize,
-    /// Where the run's scales start in [`SplineTable::scales`].
-    scale_offset: usize,
+/// One input slot on one piece: the coefficients of the derivative it reads (`4 - order` of
+/// them, see [`coefficients_of`]) and the scale.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Row<const N: usize> {
+    slot: usize,
+    c: [f64; N],
+    scale: f64,
 }
 
-/// The spline-read slots of a surface's inputs, all pieces in one contiguous table.
+/// The spline-read slots of a surface's inputs, all pieces in one contiguous table per order.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct SplineTable {
     knots: Vec<f64>,
-    runs: Vec<Run>,
-    /// Per piece, `stride` coefficients: for each run, its `4 - order` coefficient arrays.
-    coefficients: Vec<f64>,
-    stride: usize,
-    /// The scale of each slot, run after run.
-    scales: Vec<f64>,
+    /// Piece after piece, the rows of each order: `counts[k]` rows per piece.
+    values: Vec<Row<4>>,
+    first: Vec<Row<3>>,
+    second: Vec<Row<2>>,
+    third: Vec<Row<1>>,
+    counts: [usize; 4],
 }
 
 /// The coefficients of derivative `order` of the cubic c0 + c1 u + c2 u^2 + c3 u^3, as
 /// [`Spline::jet_in`] multiplies them out: value c0 + u (c1 + u (c2 + u c3)); first derivative
 /// c1 + u (2 c2 + (3 c3) u); second 2 c2 + (6 c3) u; third 6 c3.
-fn coefficients_of(order: usize, [c0, c1, c2, c3]: [f64; 4]) -> Vec<f64> {
+fn coefficients_of(order: usize, [c0, c1, c2, c3]: [f64; 4]) -> [f64; 4] {
     match order {
-        0 => vec![c0, c1, c2, c3],
-        1 => vec![c1, 2.0 * c2, 3.0 * c3],
-        2 => vec![2.0 * c2, 6.0 * c3],
-        _ => vec![6.0 * c3],
+        0 => [c0, c1, c2, c3],
+        1 => [c1, 2.0 * c2, 3.0 * c3, 0.0],
+        2 => [2.0 * c2, 6.0 * c3, 0.0, 0.0],
+        _ => [6.0 * c3, 0.0, 0.0, 0.0],
     }
 }
 
 impl SplineTable {
-    /// The table for `slots`: (input slot, spline, derivative order 0 to 3, scale), slots
-    /// increasing. Every spline must have the knots `knots`.
+    /// The table for `slots`: (input slot, spline, derivative order 0 to 3, scale). Every
+    /// spline must have the knots `knots`.
     pub fn new(knots: &[f64], slots: &[(usize, &Spline, usize, f64)]) -> SplineTable {
-        let mut runs: Vec<Run> = Vec::new();
-        let mut scales = Vec::with_capacity(slots.len());
-        let mut offset = 0;
-        for &(slot, spline, order, scale) in slots {
-            debug_assert_eq!(spline.knots(), knots, "the splines share their knots");
-            scales.push(scale);
-            match runs.last_mut() {
-                Some(run) if run.order == order && run.first_slot + run.len == slot => {
-                    run.len += 1;
-                    offset += 4 - order;
-                }
-                _ => {
-                    runs.push(Run {
-                        first_slot: slot,
-                        len: 1,
-                        order,
-                        offset,
-                        scale_offset: scales.len() - 1,
-                    });
-                    offset += 4 - order;
-                }
-            }
-        }
-        let stride = offset;
-        let pieces = knots.len().saturating_sub(1);
-        let mut coefficients = Vec::with_capacity(pieces * stride);
-        for piece in 0..pieces {
-            for run in &runs {
-                let members = &slots[run.scale_offset..run.scale_offset + run.len];
-                let per_slot: Vec<Vec<f64>> = members
-                    .iter()
-                    .map(|&(_, spline, order, _)| coefficients_of(order, spline.pieces()[piece]))
-                    .collect();
-                // Array by array: coefficient a of every slot of the run, then a + 1.
-                for a in 0..4 - run.order {
-                    coefficients.extend(per_slot.iter().map(|c| c[a]));
-                }
-            }
-        }
-        SplineTable {
+        let mut table = SplineTable {
             knots: knots.to_vec(),
-            runs,
-            coefficients,
-            stride,
-            scales,
+            ..SplineTable::default()
+        };
+        for &(_, spline, order, _) in slots {
+            debug_assert_eq!(spline.knots(), knots, "the splines share their knots");
+            table.counts[order.min(3)] += 1;
         }
+        for piece in 0..knots.len().saturating_sub(1) {
+            for &(slot, spline, order, scale) in slots {
+                let c = coefficients_of(order, spline.pieces()[piece]);
+                match order {
+                    0 => table.values.push(Row { slot, c, scale }),
+                    1 => table.first.push(Row {
+                        slot,
+                        c: [c[0], c[1], c[2]],
+                        scale,
+                    }),
+                    2 => table.second.push(Row {
+                        slot,
+                        c: [c[0], c[1]],
+                        scale,
+                    }),
+                    _ => table.third.push(Row {
+                        slot,
+                        c: [c[0]],
+                        scale,
+                    }),
+                }
+            }
+        }
+        table
     }
 
     /// Writes every spline-read slot of `out` at `s` (one knot search for all).
     #[inline]
     pub fn fill(&self, s: f64, out: &mut [f64]) {
-        if self.runs.is_empty() {
-            return;
-        }
         let piece = interval(&self.knots, s);
         let u = s - self.knots[piece];
-        let row = &self.coefficients[piece * self.stride..(piece + 1) * self.stride];
-        for run in &self.runs {
-            let len = run.len;
-            let out = &mut out[run.first_slot..run.first_slot + len];
-            let scales = &self.scales[run.scale_offset..run.scale_offset + len];
-            let c = &row[run.offset..run.offset + len * (4 - run.order)];
-            match run.order {
-                0 => {
-                    let (c0, rest) = c.split_at(len);
-                    let (c1, rest) = rest.split_at(len);
-                    let (c2, c3) = rest.split_at(len);
-                    for j in 0..len {
-                        out[j] = scales[j] * (c0[j] + u * (c1[j] + u * (c2[j] + u * c3[j])));
-                    }
-                }
-                1 => {
-                    let (c1, rest) = c.split_at(len);
-                    let (d2, d3) = rest.split_at(len);
-                    for j in 0..len {
-                        out[j] = scales[j] * (c1[j] + u * (d2[j] + d3[j] * u));
-                    }
-                }
-                2 => {
-                    let (d2, d3) = c.split_at(len);
-                    for j in 0..len {
-                        out[j] = scales[j] * (d2[j] + d3[j] * u);
-                    }
-                }
-                _ => {
-                    for j in 0..len {
-                        out[j] = scales[j] * c[j];
-                    }
-                }
-            }
+        let rows = |k: usize| piece * self.counts[k]..(piece + 1) * self.counts[k];
+        for r in &self.values[rows(0)] {
+            let [c0, c1, c2, c3] = r.c;
+            out[r.slot] = r.scale * (c0 + u * (c1 + u * (c2 + u * c3)));
+        }
+        for r in &self.first[rows(1)] {
+            let [c1, d2, d3] = r.c;
+            out[r.slot] = r.scale * (c1 + u * (d2 + d3 * u));
+        }
+        for r in &self.second[rows(2)] {
+            let [d2, d3] = r.c;
+            out[r.slot] = r.scale * (d2 + d3 * u);
+        }
+        for r in &self.third[rows(3)] {
+            out[r.slot] = r.scale * r.c[0];
         }
     }
 }
