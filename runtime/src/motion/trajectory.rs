@@ -276,6 +276,10 @@ fn integrate(
     if run.reflections > 0 {
         solver.restart(&mut rhs, 0.0, y0);
     }
+    // The gaps and rates of the boundaries at the state the next step starts from: those at
+    // the end of the step before, computed once (the step loop reads them three times).
+    let gaps_at = |y: &State| Boundary::ALL.map(|b| b.gap(surface, y));
+    let mut gaps_start = gaps_at(&y0);
     let knots = &surface.config.parameters.s;
     let interior_knots = &knots[1..knots.len() - 1];
     // How far past a disarmed end the mass may drift (rounding) before it is reflected.
@@ -324,14 +328,15 @@ fn integrate(
             Step::NonFinite => return run.finish(&solver, Ending::NonFinite, t0, y_start),
         }
         let (t1, y_end) = (solver.t(), *solver.y());
+        let gaps_end = gaps_at(&y_end);
         // The earliest crossing of an armed boundary inside the step.
         let mut first: Option<(f64, Boundary)> = None;
         for (i, boundary) in Boundary::ALL.into_iter().enumerate() {
             // A disarmed end (just reflected from, or started on) fires only once the mass is
             // past it by more than the slack, which rounding on the plane never reaches.
             let shift = if armed[i] { 0.0 } else { plane_slack };
-            let (g0, rate0) = boundary.gap(surface, &y_start);
-            let (g1, rate1) = boundary.gap(surface, &y_end);
+            let (g0, rate0) = gaps_start[i];
+            let (g1, rate1) = gaps_end[i];
             let ends = StepEnds {
                 t0,
                 t1,
@@ -359,9 +364,10 @@ fn integrate(
             }
         }
         let Some((te, boundary)) = first else {
-            for (i, boundary) in Boundary::ALL.into_iter().enumerate() {
-                armed[i] = armed[i] || boundary.gap(surface, &y_end).0 > 0.0;
+            for (armed, gap) in armed.iter_mut().zip(&gaps_end) {
+                *armed = *armed || gap.0 > 0.0;
             }
+            gaps_start = gaps_end;
             continue;
         };
         let mut ye = solver.interpolate(&mut rhs, te);
@@ -383,6 +389,7 @@ fn integrate(
                 }
                 ye = with_jets(surface, ye[0], |jets| reflect(kernels, jets, &ye));
                 solver.restart(&mut rhs, te, ye);
+                gaps_start = gaps_at(&ye);
                 let index = Boundary::ALL.iter().position(|b| *b == boundary);
                 armed[index.expect("ALL lists every boundary")] = false;
             }

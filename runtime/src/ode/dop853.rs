@@ -55,6 +55,10 @@ pub struct Dop853 {
     non_finite_retries: u32,
 }
 
+/// y + h sum_j c_j k_j, term by term in stage order, skipping zero coefficients. Inlined
+/// where the coefficients are constants (the stages of [`Dop853::step`]), so the zero tests
+/// and the loop fold away; the operations and their order are the same either way.
+#[inline(always)]
 fn axpy(y: &State, h: f64, coefficients: &[f64], k: &[State]) -> State {
     let mut out = *y;
     for (c, kj) in coefficients.iter().zip(k) {
@@ -189,10 +193,15 @@ impl Dop853 {
     pub fn step(&mut self, rhs: &mut impl FnMut(&State) -> State) -> Step {
         let h = self.h;
         self.k[0] = self.f;
-        for i in 1..12 {
-            let stage = axpy(&self.y, h, &A[i][..i], &self.k[..i]);
-            self.k[i] = rhs(&stage);
+        // Stage by stage with the stage number a constant, so that each row of A is known
+        // where it is used (see `axpy`).
+        macro_rules! stages {
+            ($($i:literal)*) => {$(
+                let stage = axpy(&self.y, h, &A[$i][..$i], &self.k[..$i]);
+                self.k[$i] = rhs(&stage);
+            )*};
         }
+        stages!(1 2 3 4 5 6 7 8 9 10 11);
         self.evaluations += 11;
         let y_new = axpy(&self.y, h, &B, &self.k[..12]);
         let mut err = 0.0;
