@@ -151,7 +151,12 @@ fn main() {
     }
     report("jets of one point (fill_varying)", 1.0, "ns", &mut fill);
     report("  of which sin_cos of s (libm)", 1.0, "ns", &mut sin_cos);
-    report("one RHS (jets, dispatched accel)", 1.0, "ns", &mut rhs_times);
+    report(
+        "one RHS (jets, dispatched accel)",
+        1.0,
+        "ns",
+        &mut rhs_times,
+    );
     report(
         &format!("median trajectory ({rhs} RHS)"),
         1000.0,

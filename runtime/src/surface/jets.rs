@@ -124,11 +124,7 @@ impl Surface {
         smooth.config.ribs = None;
         smooth.plan = plan(&smooth.config, &smooth.splines, self.interface)
             .expect("the inputs were accepted before");
-        smooth.varying = Varying::of(
-            &smooth.plan,
-            &smooth.splines,
-            &smooth.config.parameters.s,
-        );
+        smooth.varying = Varying::of(&smooth.plan, &smooth.splines, &smooth.config.parameters.s);
         smooth
     }
 

@@ -250,9 +250,10 @@ fn spline_inputs_are_each_splines_jet_to_the_bit() {
         out
     };
     for end in ["clamped", "not-a-knot", "natural"] {
-        let text = EXAMPLE
-            .replace("scale = 1.0", "scale = 2.5")
-            .replace("end_condition = \"clamped\"", &format!("end_condition = \"{end}\""));
+        let text = EXAMPLE.replace("scale = 1.0", "scale = 2.5").replace(
+            "end_condition = \"clamped\"",
+            &format!("end_condition = \"{end}\""),
+        );
         let c = ModelConfig::parse(&text, "scaled.toml").unwrap();
         let knots = c.parameters.s.clone();
         for inputs in [&INPUTS, &SHUFFLED] {
