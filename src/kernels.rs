@@ -85,6 +85,22 @@ macro_rules! accel_for {
     };
 }
 
+/// Defines `$name`, the generated `metric` of `$module` compiled like [`accel_for`]'s: the
+/// area and the fold check evaluate it tens of thousands of times per surface.
+macro_rules! metric_for {
+    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
+        $(#[target_feature(enable = $feature)])*
+        fn $name(
+            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+            s: f64,
+            theta: f64,
+        ) -> generated::$module::Metric {
+            let jets = generated::$module::Jets::from_fields(fields);
+            generated::$module::metric_using($lanes, &jets, s, theta)
+        }
+    };
+}
+
 /// Implements [`SurfaceKernels`] for a generated module (all surface modules share one shape).
 macro_rules! surface_kernels {
     ($ty:ident, $module:ident) => {
@@ -189,6 +205,77 @@ macro_rules! surface_kernels {
             }
         }
 
+        impl $ty {
+            /// The generated `metric` in the widest instruction set this CPU has (the same
+            /// bits in every set, as for [`Self::dispatched_accel`]).
+            #[inline]
+            pub fn dispatched_metric(
+                fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                s: f64,
+                theta: f64,
+            ) -> generated::$module::Metric {
+                let set = InstructionSet::of_this_cpu();
+                // SAFETY: `of_this_cpu` returns a set this CPU runs.
+                unsafe { Self::metric_unchecked(set, fields, s, theta) }
+            }
+
+            /// The generated `metric` compiled for `set`, or `None` if this CPU lacks it.
+            #[inline]
+            pub fn metric_with(
+                set: InstructionSet,
+                fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                s: f64,
+                theta: f64,
+            ) -> Option<generated::$module::Metric> {
+                // SAFETY: checked by `runs_here` first.
+                set.runs_here()
+                    .then(|| unsafe { Self::metric_unchecked(set, fields, s, theta) })
+            }
+
+            /// # Safety
+            /// `set.runs_here()` must hold.
+            #[inline]
+            unsafe fn metric_unchecked(
+                set: InstructionSet,
+                fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                s: f64,
+                theta: f64,
+            ) -> generated::$module::Metric {
+                use generated::$module::sincos;
+                metric_for!($module, metric_baseline, sincos::Baseline::default());
+                #[cfg(target_arch = "x86_64")]
+                {
+                    // SAFETY (both): compiled for AVX2 or wider, run only where the CPU has
+                    // it (the callers' promise).
+                    metric_for!(
+                        $module,
+                        metric_avx512,
+                        unsafe { sincos::Avx2::new_unchecked() },
+                        "avx512f",
+                        "avx512vl"
+                    );
+                    metric_for!(
+                        $module,
+                        metric_avx2,
+                        unsafe { sincos::Avx2::new_unchecked() },
+                        "avx2"
+                    );
+                    match set {
+                        // SAFETY: the caller promises the CPU runs AVX-512 F, VL, AVX2, FMA.
+                        InstructionSet::Avx512 => unsafe { metric_avx512(fields, s, theta) },
+                        // SAFETY: the caller promises the CPU runs AVX2.
+                        InstructionSet::Avx2 => unsafe { metric_avx2(fields, s, theta) },
+                        InstructionSet::Baseline => metric_baseline(fields, s, theta),
+                    }
+                }
+                #[cfg(not(target_arch = "x86_64"))]
+                {
+                    let _ = set; // Only the baseline exists here.
+                    metric_baseline(fields, s, theta)
+                }
+            }
+        }
+
         impl SurfaceKernels for $ty {
             fn interface(&self) -> &'static Interface {
                 use generated::$module::interface as generated_interface;
@@ -264,7 +351,7 @@ macro_rules! surface_kernels {
             }
 
             fn metric(&self, jets: &[f64], s: f64, theta: f64) -> Metric {
-                let m = generated::$module::metric(&Self::jets(jets), s, theta);
+                let m = Self::dispatched_metric(Self::fields(jets), s, theta);
                 Metric {
                     g11: m.g11,
                     g12: m.g12,

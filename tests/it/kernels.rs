@@ -267,5 +267,20 @@ proptest! {
         let dispatched = Peristome::dispatched_accel(&fields, s, theta, sdot, thetadot);
         prop_assert_eq!(bits(dispatched), bits(portable));
         prop_assert_eq!(bits(k::accel(&jets, s, theta, sdot, thetadot)), bits(portable));
+        // The metric (the area's and the fold check's kernel) likewise.
+        let portable = k::metric_using(
+            peristome::generated::peristome::sincos::Portable,
+            &jets,
+            s,
+            theta,
+        );
+        let bits = |m: k::Metric| [m.g11, m.g12, m.g22, m.sqrt_det].map(f64::to_bits);
+        for set in InstructionSet::ALL {
+            if let Some(m) = Peristome::metric_with(set, &fields, s, theta) {
+                prop_assert_eq!(bits(m), bits(portable), "metric, {}", set.name());
+            }
+        }
+        prop_assert_eq!(bits(Peristome::dispatched_metric(&fields, s, theta)), bits(portable));
+        prop_assert_eq!(bits(k::metric(&jets, s, theta)), bits(portable));
     }
 }
