@@ -74,7 +74,7 @@ pub use statistics::measures::{measures, width, Measures};
 pub use statistics::seeding::{
     read_seeds_csv, seed_surface, seed_surface_in, Seed, SeedingError, Valleys, DEFAULT_SEED_LIMIT,
 };
-pub use statistics::uncertainty::fraction_standard_error;
+pub use statistics::uncertainty::{area_in_standard_error, fraction_standard_error};
 pub use surface::config::{
     BaseCurveConfig, ConfigError, CurveKind, Dynamics, Flaring, ModelConfig, NamedSplines,
     Orientation, Parameters, ParsedConfig, Ribs, DEFAULT_MODEL, EDGES,

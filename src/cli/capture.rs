@@ -114,13 +114,24 @@ pub fn print_summary(s: &Summary) {
         s.seeds,
         if s.seeds == 1 { "" } else { "s" }
     );
-    println!("  fell in    {:>7}  {:6.2} %", s.fell_in, s.percent_in);
-    println!("  fell out   {:>7}  {:6.2} %", s.fell_out, s.percent_out);
-    println!(
-        "  retained   {:>7}  {:6.2} %",
-        s.retained, s.percent_retained
-    );
-    println!("  failed     {:>7}  {:6.2} %", s.failed, s.percent_failed);
+    for (label, count, percent, error) in [
+        ("fell in ", s.fell_in, s.percent_in, s.percent_in_error),
+        ("fell out", s.fell_out, s.percent_out, s.percent_out_error),
+        (
+            "retained",
+            s.retained,
+            s.percent_retained,
+            s.percent_retained_error,
+        ),
+        (
+            "failed  ",
+            s.failed,
+            s.percent_failed,
+            s.percent_failed_error,
+        ),
+    ] {
+        println!("  {label}   {count:>7}  {percent:6.2} % (+- {error:.2})");
+    }
     println!(
         "  area A     {:.9} (+- {:.1e}){}",
         s.area,
@@ -132,7 +143,10 @@ pub fn print_summary(s: &Summary) {
             ""
         }
     );
-    println!("  area A_in  {:.9}", s.area_in);
+    println!(
+        "  area A_in  {:.9} (+- {:.1e}, one standard error of the fall-in fraction)",
+        s.area_in, s.area_in_error
+    );
     if let Some(valleys) = &s.valleys {
         println!("  seeds in   the {valleys} valleys of the ribs");
     }

@@ -73,17 +73,19 @@ pub fn print_steps(file: &str, plan: &RibsPlan, steps: &[Step]) {
             plan.valleys.name()
         );
         println!(
-            "  {:<20} {:>8} {:>8} {:>8} {:>10} {:>10}",
-            "family", "eps", "in %", "out %", "A(eps)", "dE(1.5)"
+            "  {:<20} {:>8} {:>8} {:>5} {:>8} {:>5} {:>10} {:>10}",
+            "family", "eps", "in %", "+-", "out %", "+-", "A(eps)", "dE(1.5)"
         );
         for s in steps {
             let r = &s.row;
             println!(
-                "  {:<20} {:>8.4} {:>8.2} {:>8.2} {:>10.6} {:>10.6}",
+                "  {:<20} {:>8.4} {:>8.2} {:>5.2} {:>8.2} {:>5.2} {:>10.6} {:>10.6}",
                 s.family,
                 r.value,
                 r.percent_in,
+                r.percent_in_error,
                 r.percent_out,
+                r.percent_out_error,
                 r.surface_area,
                 net_energy_of(r, 1.5)
             );

@@ -131,17 +131,19 @@ pub fn print_table(file: &str, param: Param, values: &[f64], rows: &[Row]) {
             values.len()
         );
         println!(
-            "  {:>10} {:>8} {:>10} {:>10} {:>7} {:>7} {:>7} {:>8}",
-            "value", "W2/W1", "A", "A_in", "in %", "out %", "ret %", "stable %"
+            "  {:>10} {:>8} {:>10} {:>10} {:>7} {:>7} {:>5} {:>7} {:>7} {:>8}",
+            "value", "W2/W1", "A", "A_in", "+-", "in %", "+-", "out %", "ret %", "stable %"
         );
         for r in rows {
             println!(
-                "  {:>10.4} {:>8.4} {:>10.6} {:>10.6} {:>7.2} {:>7.2} {:>7.2} {:>8.2}",
+                "  {:>10.4} {:>8.4} {:>10.6} {:>10.6} {:>7.4} {:>7.2} {:>5.2} {:>7.2} {:>7.2} {:>8.2}",
                 r.value,
                 r.flaring_w2_w1,
                 r.area,
                 r.area_in,
+                r.area_in_error,
                 r.percent_in,
+                r.percent_in_error,
                 r.percent_out,
                 r.percent_retained,
                 100.0 * r.stable_fraction

@@ -7,8 +7,8 @@ use std::time::Instant;
 
 use anyhow::Context;
 use peristome_runtime::{
-    read_seeds_csv, seed_surface_in, summarise, Counts, Outcome, Seed, Surface, SurfaceKernels,
-    Trajectory, Valleys, DEFAULT_SEED_LIMIT,
+    area_in_standard_error, read_seeds_csv, seed_surface_in, summarise, Counts, Outcome, Seed,
+    Surface, SurfaceKernels, Trajectory, Valleys, DEFAULT_SEED_LIMIT,
 };
 use serde::{Deserialize, Serialize};
 
@@ -74,10 +74,24 @@ pub struct Summary {
     pub percent_out: f64,
     pub percent_retained: f64,
     pub percent_failed: f64,
+    /// The binomial standard errors of the percentages, in percentage points, from the
+    /// run's own seeds (no extra integration; `docs/uncertainty.md`).
+    #[serde(default)]
+    pub percent_in_error: f64,
+    #[serde(default)]
+    pub percent_out_error: f64,
+    #[serde(default)]
+    pub percent_retained_error: f64,
+    #[serde(default)]
+    pub percent_failed_error: f64,
     /// A of the smooth surface for a model with ribs (A_in is measured on it, SI 2C).
     pub area: f64,
     pub area_error: f64,
     pub area_in: f64,
+    /// The standard error of A_in: A times that of the fall-in fraction, A's own error in
+    /// quadrature.
+    #[serde(default)]
+    pub area_in_error: f64,
     /// True when the model has ribs, so that `area` is the smooth surface's.
     #[serde(default)]
     pub ribbed: bool,
@@ -98,8 +112,17 @@ impl Summary {
         self.percent_out = counts.percent(Outcome::Out);
         self.percent_retained = counts.percent(Outcome::Retained);
         self.percent_failed = counts.percent(Outcome::Failed);
+        self.percent_in_error = counts.percent_error(Outcome::In);
+        self.percent_out_error = counts.percent_error(Outcome::Out);
+        self.percent_retained_error = counts.percent_error(Outcome::Retained);
+        self.percent_failed_error = counts.percent_error(Outcome::Failed);
         let fraction = counts.percent(Outcome::In) / 100.0;
         self.area_in = fraction * self.area;
+        self.area_in_error = if counts.total() == 0 {
+            0.0
+        } else {
+            area_in_standard_error(counts.fell_in, counts.total(), self.area, self.area_error)
+        };
     }
 }
 
@@ -258,9 +281,14 @@ pub fn capture(
         percent_out: 0.0,
         percent_retained: 0.0,
         percent_failed: 0.0,
+        percent_in_error: 0.0,
+        percent_out_error: 0.0,
+        percent_retained_error: 0.0,
+        percent_failed_error: 0.0,
         area: capture.area.value,
         area_error: capture.area.error,
         area_in: 0.0,
+        area_in_error: 0.0,
         ribbed: surface
             .config
             .ribs

@@ -97,6 +97,9 @@ pub fn write_files(dir: &Path, steps: &[Step]) -> anyhow::Result<()> {
         "area_smooth",
         "area_in",
         "surface_area",
+        "percent_in_error",
+        "percent_out_error",
+        "area_in_error",
     ]
     .map(String::from)
     .to_vec();
@@ -114,6 +117,9 @@ pub fn write_files(dir: &Path, steps: &[Step]) -> anyhow::Result<()> {
             r.area,
             r.area_in,
             r.surface_area,
+            r.percent_in_error,
+            r.percent_out_error,
+            r.area_in_error,
         ];
         record.extend(numbers.iter().map(|x| format!("{x:?}")));
         record.extend(GAINS.iter().map(|&g| format!("{:?}", net_energy_of(r, g))));

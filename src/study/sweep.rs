@@ -8,8 +8,9 @@ use std::path::Path;
 
 use anyhow::Context;
 use peristome_runtime::{
-    area, area_converged, measures, seed_surface_in, stable_area, summarise, Capture, Outcome,
-    Ribs, Surface, Valleys, AREA_MAX_PANELS, AREA_PANELS, DEFAULT_SEED_LIMIT, FLARING,
+    area, area_converged, area_in_standard_error, measures, seed_surface_in, stable_area,
+    summarise, Capture, Counts, Outcome, Ribs, Surface, Valleys, AREA_MAX_PANELS, AREA_PANELS,
+    DEFAULT_SEED_LIMIT, FLARING,
 };
 use serde::{Deserialize, Serialize};
 
@@ -72,6 +73,58 @@ pub struct Row {
     pub percent_failed: f64,
     pub mu: f64,
     pub stable_fraction: f64,
+    /// The binomial standard errors of the percentages (percentage points) and of A_in, from
+    /// the step's own seeds. Steps written before they existed get them from their counts.
+    #[serde(default = "missing")]
+    pub percent_in_error: f64,
+    #[serde(default = "missing")]
+    pub percent_out_error: f64,
+    #[serde(default = "missing")]
+    pub percent_retained_error: f64,
+    #[serde(default = "missing")]
+    pub percent_failed_error: f64,
+    #[serde(default = "missing")]
+    pub area_in_error: f64,
+}
+
+/// The value of an error a file did not hold (see [`Row::with_errors`]).
+fn missing() -> f64 {
+    f64::NAN
+}
+
+impl Row {
+    /// The counts behind the percentages (exact: a percentage is 100 count / seeds).
+    fn counts(&self) -> Counts {
+        let count = |percent: f64| (percent * self.seeds as f64 / 100.0).round() as usize;
+        Counts {
+            fell_in: count(self.percent_in),
+            fell_out: count(self.percent_out),
+            retained: count(self.percent_retained),
+            failed: count(self.percent_failed),
+        }
+    }
+
+    /// The row with its errors computed from its counts where a file lacked them.
+    fn with_errors(mut self) -> Row {
+        if self.percent_in_error.is_nan() || self.area_in_error.is_nan() {
+            let counts = self.counts();
+            self.set_errors(&counts, 0.0);
+        }
+        self
+    }
+
+    /// Sets the errors from the counts of the step and the quadrature error of `area`.
+    fn set_errors(&mut self, counts: &Counts, area_error: f64) {
+        self.percent_in_error = counts.percent_error(Outcome::In);
+        self.percent_out_error = counts.percent_error(Outcome::Out);
+        self.percent_retained_error = counts.percent_error(Outcome::Retained);
+        self.percent_failed_error = counts.percent_error(Outcome::Failed);
+        self.area_in_error = if counts.total() == 0 {
+            0.0
+        } else {
+            area_in_standard_error(counts.fell_in, counts.total(), self.area, area_error)
+        };
+    }
 }
 
 /// `steps` values from `from` to `to`, both included (`from` alone for one step).
@@ -167,7 +220,7 @@ pub fn step(
     let whole = area(&surface, kernels, AREA_PANELS);
     let surface_area = area_converged(&surface, kernels, 1e-7, AREA_MAX_PANELS);
     let counts = capture.counts;
-    let row = Row {
+    let mut row = Row {
         value,
         flaring_w2_w1: m.flaring,
         relative_width_w2_l: m.relative_width,
@@ -181,7 +234,13 @@ pub fn step(
         percent_failed: counts.percent(Outcome::Failed),
         mu,
         stable_fraction: stable.value / whole.value,
+        percent_in_error: 0.0,
+        percent_out_error: 0.0,
+        percent_retained_error: 0.0,
+        percent_failed_error: 0.0,
+        area_in_error: 0.0,
     };
+    row.set_errors(&counts, capture.area.error);
     if spec.param == Param::Mu {
         carry.capture = Some(capture);
     }
@@ -291,7 +350,7 @@ pub fn sweep(
 }
 
 /// The header of sweep.csv.
-const CSV_HEADER: [&str; 13] = [
+const CSV_HEADER: [&str; 18] = [
     "value",
     "w2_w1",
     "w2_l",
@@ -305,6 +364,11 @@ const CSV_HEADER: [&str; 13] = [
     "percent_failed",
     "mu",
     "stable_fraction",
+    "percent_in_error",
+    "percent_out_error",
+    "percent_retained_error",
+    "percent_failed_error",
+    "area_in_error",
 ];
 
 /// Writes sweep.csv, sweep.json and the plot of the sweep over `param` into `dir`, and
@@ -314,19 +378,28 @@ pub fn write_files(dir: &Path, param: Param, rows: &[Row]) -> anyhow::Result<()>
     table.write_record(CSV_HEADER)?;
     for r in rows {
         table.serialize((
-            r.value,
-            r.flaring_w2_w1,
-            r.relative_width_w2_l,
-            r.area,
-            r.area_in,
-            r.surface_area,
-            r.seeds,
-            r.percent_in,
-            r.percent_out,
-            r.percent_retained,
-            r.percent_failed,
-            r.mu,
-            r.stable_fraction,
+            (
+                r.value,
+                r.flaring_w2_w1,
+                r.relative_width_w2_l,
+                r.area,
+                r.area_in,
+                r.surface_area,
+                r.seeds,
+                r.percent_in,
+                r.percent_out,
+                r.percent_retained,
+                r.percent_failed,
+                r.mu,
+                r.stable_fraction,
+            ),
+            (
+                r.percent_in_error,
+                r.percent_out_error,
+                r.percent_retained_error,
+                r.percent_failed_error,
+                r.area_in_error,
+            ),
         ))?;
     }
     let csv = table.into_inner().context("the sweep table")?;
@@ -365,8 +438,9 @@ pub fn read_rows(dir: &Path) -> anyhow::Result<Vec<Row>> {
     let path = dir.join("sweep.json");
     let text = std::fs::read_to_string(&path)
         .with_context(|| format!("cannot read {}", path.display()))?;
-    serde_json::from_str(&text)
-        .with_context(|| format!("{} is not the output of a sweep", path.display()))
+    let rows: Vec<Row> = serde_json::from_str(&text)
+        .with_context(|| format!("{} is not the output of a sweep", path.display()))?;
+    Ok(rows.into_iter().map(Row::with_errors).collect())
 }
 
 /// Finished steps, appended one JSON line each and synced, after a first line that identifies
@@ -410,7 +484,7 @@ impl Checkpoint {
         let lines: Vec<&str> = lines.collect();
         for (i, line) in lines.iter().enumerate() {
             match serde_json::from_str::<Row>(line) {
-                Ok(row) => rows.push(row),
+                Ok(row) => rows.push(row.with_errors()),
                 Err(_) if i + 1 == lines.len() && !complete => break,
                 Err(e) => anyhow::bail!("{shown}:{}: not a sweep step: {e}", i + 2),
             }

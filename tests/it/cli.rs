@@ -166,6 +166,31 @@ fn capture_writes_a_csv_row_per_seed_and_a_summary_that_adds_up() {
         summary["area_in"].as_f64().unwrap(),
     );
     assert!(area > 0.0 && area_in > 0.0 && area_in <= area);
+    // Each fraction's error is the binomial standard error of its own count, by hand here:
+    // sqrt(p (1 - p) / n) in percentage points, and A times that of the fall-in fraction.
+    let n = seeds as f64;
+    for (count_key, key) in [
+        ("fell_in", "percent_in_error"),
+        ("fell_out", "percent_out_error"),
+        ("retained", "percent_retained_error"),
+        ("failed", "percent_failed_error"),
+    ] {
+        let p = count(count_key) as f64 / n;
+        let by_hand = 100.0 * (p * (1.0 - p) / n).sqrt();
+        let got = summary[key].as_f64().unwrap();
+        assert!(
+            (got - by_hand).abs() <= 1e-12 * (1.0 + by_hand),
+            "{key}: {got} vs {by_hand}"
+        );
+    }
+    let p_in = count("fell_in") as f64 / n;
+    let area_in_by_hand = area * (p_in * (1.0 - p_in) / n).sqrt();
+    let area_in_error = summary["area_in_error"].as_f64().unwrap();
+    assert!(area_in_error > 0.0);
+    assert!(
+        (area_in_error - area_in_by_hand).abs() < 1e-12,
+        "{area_in_error} vs {area_in_by_hand}"
+    );
     let on_disk: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("capture.json")).unwrap()).unwrap();
     assert_eq!(on_disk["fell_in"], summary["fell_in"]);
@@ -463,9 +488,26 @@ fn a_mu_sweep_runs_the_dynamics_once_and_the_stable_share_rises() {
         .map(|k| r[k].as_f64().unwrap())
         .sum();
         assert!((total - 100.0).abs() < 1e-9);
+        // The fall-in error from the step's own count, by hand.
+        let n = r["seeds"].as_f64().unwrap();
+        let p = (r["percent_in"].as_f64().unwrap() * n / 100.0).round() / n;
+        let by_hand = 100.0 * (p * (1.0 - p) / n).sqrt();
+        assert!((r["percent_in_error"].as_f64().unwrap() - by_hand).abs() < 1e-12);
+        let area_in_by_hand = r["area"].as_f64().unwrap() * by_hand / 100.0;
+        assert!((r["area_in_error"].as_f64().unwrap() - area_in_by_hand).abs() < 1e-12);
     }
     let csv = std::fs::read_to_string(dir.join("sweep.csv")).unwrap();
     assert_eq!(csv.lines().count(), 4);
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let column = header
+        .iter()
+        .position(|h| *h == "percent_in_error")
+        .unwrap();
+    let first: Vec<&str> = csv.lines().nth(1).unwrap().split(',').collect();
+    assert_eq!(
+        first[column].parse::<f64>().unwrap(),
+        rows[0]["percent_in_error"].as_f64().unwrap()
+    );
     check_png(&dir.join("sweep.png"));
     std::fs::remove_dir_all(&dir).unwrap();
 }

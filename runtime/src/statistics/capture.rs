@@ -11,6 +11,7 @@ use crate::motion::trajectory::{
 };
 use crate::statistics::area::{area_converged, Estimate};
 use crate::statistics::seeding::Seed;
+use crate::statistics::uncertainty::{area_in_standard_error, fraction_standard_error};
 use crate::surface::jets::Surface;
 use crate::surface::kernel::SurfaceKernels;
 
@@ -68,6 +69,15 @@ impl Counts {
         }
         100.0 * self.get(outcome) as f64 / self.total() as f64
     }
+
+    /// The binomial standard error of [`Counts::percent`], in percentage points, from these
+    /// counts alone (0 when there are no seeds, as the percentage is).
+    pub fn percent_error(&self, outcome: Outcome) -> f64 {
+        if self.total() == 0 {
+            return 0.0;
+        }
+        100.0 * fraction_standard_error(self.get(outcome), self.total())
+    }
 }
 
 /// The result of a capture run.
@@ -78,7 +88,8 @@ pub struct Capture {
     pub counts: Counts,
     /// A of the surface without ribs (SI eq. 17), the area A_in is measured on.
     pub area: Estimate,
-    /// A_in = fall-in fraction x A.
+    /// A_in = fall-in fraction x A; its error is the binomial standard error of the fraction
+    /// times A with A's own error in quadrature ([`area_in_standard_error`]).
     pub area_in: Estimate,
 }
 
@@ -180,7 +191,11 @@ pub fn summarise(
         area,
         area_in: Estimate {
             value: fraction * area.value,
-            error: fraction * area.error,
+            error: if counts.total() == 0 {
+                0.0
+            } else {
+                area_in_standard_error(counts.fell_in, counts.total(), area.value, area.error)
+            },
         },
     }
 }

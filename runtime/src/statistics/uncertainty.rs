@@ -17,9 +17,34 @@ pub fn fraction_standard_error(count: usize, total: usize) -> f64 {
     (p * (1.0 - p) / n).sqrt()
 }
 
+/// The standard error of A_in = p A from `count` of `total` seeds falling in and the area
+/// `area` with its quadrature error `area_error`: the two independent parts in quadrature,
+/// `sqrt((A se(p))^2 + (p dA)^2)` (the first dominates by many orders of magnitude).
+pub fn area_in_standard_error(count: usize, total: usize, area: f64, area_error: f64) -> f64 {
+    if total == 0 || count > total {
+        return f64::NAN;
+    }
+    let p = count as f64 / total as f64;
+    (area * fraction_standard_error(count, total)).hypot(p * area_error)
+}
+
 #[cfg(test)]
 mod tests {
-    use super::fraction_standard_error;
+    use super::{area_in_standard_error, fraction_standard_error};
+
+    #[test]
+    fn area_in_error_by_hand() {
+        // 741 of 1020 on A = 2.163614944 with dA = 1.3e-15: A se(p) by hand, the quadrature
+        // part far below it.
+        let (a, da) = (2.163614944, 1.3e-15);
+        let p: f64 = 741.0 / 1020.0;
+        let by_hand = a * (p * (1.0 - p) / 1020.0).sqrt();
+        let e = area_in_standard_error(741, 1020, a, da);
+        assert!((e - by_hand).abs() < 1e-15, "{e} vs {by_hand}");
+        // Every seed in: no sampling error left, only the area's own.
+        assert_eq!(area_in_standard_error(10, 10, a, 0.25), 0.25);
+        assert!(area_in_standard_error(0, 0, a, da).is_nan());
+    }
 
     #[test]
     fn matches_hand_computed_values() {
