@@ -340,9 +340,16 @@ fn results_do_not_depend_on_the_thread_count() {
     assert!((one.area.value - area).abs() < 1e-10 * area);
     let fraction = one.counts.fell_in as f64 / seeds.len() as f64;
     assert!((one.area_in.value - fraction * area).abs() < 1e-10 * area);
-    // Its error: the binomial standard error of the fraction, by hand, times A.
-    let by_hand = area * (fraction * (1.0 - fraction) / seeds.len() as f64).sqrt();
-    assert!((one.area_in.error - by_hand).abs() < 1e-6 * by_hand + 1e-15);
+    // Its error: the binomial standard error of the fraction, by hand, times A, with A's own
+    // quadrature error in quadrature (all that is left when every seed falls in, as here).
+    let by_hand = (area * (fraction * (1.0 - fraction) / seeds.len() as f64).sqrt())
+        .hypot(fraction * one.area.error);
+    assert!(
+        (one.area_in.error - by_hand).abs() < 1e-6 * by_hand + 1e-15,
+        "{} vs {by_hand} ({:?})",
+        one.area_in.error,
+        one.counts
+    );
     let p_out = one.counts.fell_out as f64 / seeds.len() as f64;
     let out_by_hand = 100.0 * (p_out * (1.0 - p_out) / seeds.len() as f64).sqrt();
     assert!((one.counts.percent_error(Outcome::Out) - out_by_hand).abs() < 1e-12);
