@@ -489,10 +489,12 @@ impl Surface {
         Ok(out)
     }
 
-    /// A triangle mesh of both halves (right half first, then its mirror image) on a grid of
-    /// n_s x n_theta vertices per half: (vertices (n, 3), faces (m, 3), fields), the fields a
-    /// dict of per-vertex arrays (friction_ratio, stable at `mu`, default the config's
-    /// `friction`, and s and theta) as in surface.ply.
+    /// A triangle mesh of both halves (the right half first, then the mirror images of its
+    /// vertices off the plane x = 0, which both halves share) on a grid of n_s x n_theta
+    /// vertices per half (more rows in s on a ribbed surface, as `surface` makes them):
+    /// (vertices (n, 3), faces (m, 3), fields), the fields a dict of per-vertex arrays
+    /// (friction_ratio, stable at `mu`, default the config's `friction`, s, theta, and the
+    /// unit normals nx, ny, nz) as in surface.ply.
     #[pyo3(signature = (grid=(121, 41), mu=None))]
     fn mesh<'py>(
         &self,
@@ -509,7 +511,9 @@ impl Surface {
         }
         let surface = self.checked()?;
         let kernels = self.loaded.kernels();
-        let mesh = py.detach(|| Mesh::new(surface, kernels, n_s, n_theta, mu));
+        let mesh = py
+            .detach(|| Mesh::resolving_ribs(surface, kernels, n_s, n_theta, mu))
+            .map_err(|e| Error::new_err(format!("{e:#}")))?;
         let faces: Vec<i64> = mesh.triangles.iter().flatten().map(|&k| k as i64).collect();
         let faces = Array2::from_shape_vec((mesh.triangles.len(), 3), faces)
             .expect("three vertices a face")
@@ -522,6 +526,10 @@ impl Surface {
         let (s, theta): (Vec<f64>, Vec<f64>) = mesh.coordinates.iter().copied().unzip();
         fields.set_item("s", column::<f64>(py, s))?;
         fields.set_item("theta", column::<f64>(py, theta))?;
+        for (k, name) in ["nx", "ny", "nz"].into_iter().enumerate() {
+            let normal: Vec<f64> = mesh.normals.iter().map(|n| n[k]).collect();
+            fields.set_item(name, column::<f64>(py, normal))?;
+        }
         Ok((rows(py, &mesh.points), faces, fields))
     }
 

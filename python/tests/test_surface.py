@@ -115,19 +115,24 @@ def test_stability_equals_stability_json(cli, tmp_path):
 def test_mesh_has_both_halves_and_the_ply_fields(cli, tmp_path):
     surface = peristome.load("example")
     vertices, faces, fields = surface.mesh(grid=(7, 5))
-    assert vertices.shape == (2 * 7 * 5, 3)
+    # Both ends of the example's rim lie on x = 0: those 2 x 5 vertices are welded.
+    assert vertices.shape == (2 * 7 * 5 - 2 * 5, 3)
     assert faces.shape == (4 * 6 * 4, 3)
     assert faces.min() == 0 and faces.max() == len(vertices) - 1
     half = 7 * 5
-    assert np.array_equal(vertices[half:, 0], -vertices[:half, 0])
-    assert np.array_equal(vertices[half:, 1:], vertices[:half, 1:])
+    inner = slice(5, half - 5)
+    assert np.array_equal(vertices[half:, 0], -vertices[:half][inner, 0])
+    assert np.array_equal(vertices[half:, 1:], vertices[:half][inner, 1:])
+    normals = np.stack([fields["nx"], fields["ny"], fields["nz"]], axis=1)
+    assert np.allclose(np.linalg.norm(normals, axis=1), 1.0)
     report = cli.json("surface", "example", "--grid", "7", "5", "--out", tmp_path)
     assert report["vertices"] == len(vertices) and report["triangles"] == len(faces)
     ply = (tmp_path / "surface.ply").read_text().splitlines()
     start = ply.index("end_header") + 1
     first = [float(x) for x in ply[start].split()]
     assert first[:3] == list(vertices[0])
-    assert first[3] == fields["friction_ratio"][0] and first[4] == fields["stable"][0]
+    assert first[3:6] == list(normals[0])
+    assert first[6] == fields["friction_ratio"][0] and first[7] == fields["stable"][0]
 
 
 def test_prey_equals_prey_json(cli):

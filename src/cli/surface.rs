@@ -1,5 +1,6 @@
 //! `peristome surface`: the surface measures (SI 1C), the area A (SI eq. 17) and the stable
-//! fraction at mu, and meshes of both halves as OBJ, PLY and legacy VTK with per-vertex fields.
+//! fraction at mu, and meshes of both halves as OBJ, PLY, legacy VTK and binary glTF with
+//! normals and per-vertex fields.
 
 use std::path::PathBuf;
 
@@ -24,7 +25,7 @@ pub struct Args {
     /// Also run a trajectory from every vertex and add its outcome to the meshes.
     #[arg(long)]
     pub capture: bool,
-    /// Write surface.obj, surface.ply and surface.vtk into this folder.
+    /// Write surface.obj, surface.ply, surface.vtk and surface.glb into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
     #[command(flatten)]
@@ -46,6 +47,8 @@ struct Report {
     stable_fraction: f64,
     vertices: usize,
     triangles: usize,
+    /// Rows in s and columns in theta per half (more rows than asked where ribs need them).
+    grid: [usize; 2],
     files: Vec<String>,
 }
 
@@ -66,9 +69,9 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let m = measures(&surface, kernels, peristome::study::MEASURE_SAMPLES);
     let a = area_converged(&surface, kernels, 1e-9, AREA_MAX_PANELS);
     let stable = stable_area(&surface, kernels, mu, AREA_PANELS);
-    let mut mesh = Mesh::new(&surface, kernels, n_s, n_theta, mu);
+    let mut mesh = Mesh::resolving_ribs(&surface, kernels, n_s, n_theta, mu)?;
     if args.capture {
-        let seeds: Vec<Seed> = mesh.coordinates[..mesh.points.len() / 2]
+        let seeds: Vec<Seed> = mesh.coordinates[..mesh.right_half]
             .par_iter()
             .map(|&(s, theta)| Seed { s, theta })
             .collect();
@@ -82,18 +85,16 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let mut files = Vec::new();
     if let Some(dir) = &args.out {
         let dir = out_dir(dir)?;
-        let (colour_by, lo, hi) = if args.capture {
-            ("outcome", 0.0, 1.0)
-        } else {
-            ("stable", 0.0, 1.0)
-        };
-        for (name, text) in [
-            ("surface.obj", mesh.to_obj(colour_by, lo, hi)),
-            ("surface.ply", mesh.to_ply()),
-            ("surface.vtk", mesh.to_vtk()),
+        // Categorical fields: one colour per code (the bounds are unused).
+        let colour_by = if args.capture { "outcome" } else { "stable" };
+        for (name, bytes) in [
+            ("surface.obj", mesh.to_obj(colour_by, 0.0, 1.0).into_bytes()),
+            ("surface.ply", mesh.to_ply().into_bytes()),
+            ("surface.vtk", mesh.to_vtk().into_bytes()),
+            ("surface.glb", mesh.to_glb(colour_by, 0.0, 1.0)),
         ] {
             let path = dir.join(name);
-            write_atomically(&path, text.as_bytes())?;
+            write_atomically(&path, &bytes)?;
             files.push(path.display().to_string());
         }
     }
@@ -111,6 +112,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         stable_fraction: stable.value / a.value,
         vertices: mesh.points.len(),
         triangles: mesh.triangles.len(),
+        grid: [mesh.n_s, mesh.n_theta],
         files,
     };
     if args.format.json {
@@ -149,8 +151,8 @@ fn print_report(r: &Report) {
         100.0 * r.stable_fraction
     );
     println!(
-        "  mesh                {} vertices, {} triangles (both halves)",
-        r.vertices, r.triangles
+        "  mesh                {} vertices, {} triangles (both halves, welded), {} x {} per half",
+        r.vertices, r.triangles, r.grid[0], r.grid[1]
     );
     for f in &r.files {
         println!("  wrote               {f}");

@@ -70,7 +70,7 @@ pub fn stability(
     let stable = stable_area(&surface, kernels, mu, AREA_PANELS);
     // The mesh's grid of the right half: (s, theta, x y z, F/N).
     let mesh = Mesh::new(&surface, kernels, n_s, n_theta, mu);
-    let half = mesh.points.len() / 2;
+    let half = mesh.right_half;
     let friction = mesh.field("friction_ratio").expect("every mesh has F/N");
     let grid: Vec<GridPoint> = (0..half)
         .map(|k| GridPoint {

@@ -9,6 +9,7 @@ mod fit;
 mod fuzz_corpus;
 mod golden;
 mod kernels;
+mod mesh;
 mod models;
 mod output;
 mod presets;
