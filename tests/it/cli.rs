@@ -258,7 +258,8 @@ fn surface_meshes_have_both_halves_and_their_fields() {
         .output()
         .unwrap();
     let report = json_of(&out);
-    let (vertices, triangles) = (2 * 11 * 7, 4 * 10 * 6);
+    // The 2 x 7 vertices at the ends s1 and sn lie on x = 0: shared by both halves.
+    let (vertices, triangles) = (2 * 11 * 7 - 2 * 7, 4 * 10 * 6);
     assert_eq!(report["vertices"], vertices);
     assert_eq!(report["triangles"], triangles);
     let m = &report["measures"];
@@ -280,12 +281,14 @@ fn surface_meshes_have_both_halves_and_their_fields() {
     let ply = std::fs::read_to_string(dir.join("surface.ply")).unwrap();
     assert!(ply.contains(&format!("element vertex {vertices}")));
     assert!(ply.contains(&format!("element face {triangles}")));
-    for field in ["friction_ratio", "stable", "outcome"] {
-        assert!(ply.contains(&format!("property double {field}")), "{field}");
+    assert!(ply.contains("property double friction_ratio"));
+    for field in ["stable", "outcome"] {
+        assert!(ply.contains(&format!("property uchar {field}")), "{field}");
     }
     let body: Vec<&str> = ply.split("end_header\n").nth(1).unwrap().lines().collect();
     assert_eq!(body.len(), vertices + triangles);
-    assert_eq!(body[0].split_whitespace().count(), 6);
+    // x y z, the normal, three fields.
+    assert_eq!(body[0].split_whitespace().count(), 9);
     // VTK: points, polygons and three scalar fields.
     let vtk = std::fs::read_to_string(dir.join("surface.vtk")).unwrap();
     assert!(vtk.contains(&format!("POINTS {vertices} double")));
@@ -303,10 +306,12 @@ fn surface_meshes_have_both_halves_and_their_fields() {
                 .collect()
         })
         .collect();
-    let half = vertices / 2;
-    for k in 0..half {
-        assert_eq!(points[k][0], -points[half + k][0]);
-        assert_eq!(points[k][1..], points[half + k][1..]);
+    // The right half's 11 x 7 first, then the mirror images of its rows 1 to 9.
+    let half = 11 * 7;
+    for k in 7..half - 7 {
+        let mirror = half + k - 7;
+        assert_eq!(points[k][0], -points[mirror][0]);
+        assert_eq!(points[k][1..], points[mirror][1..]);
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
