@@ -6,7 +6,10 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 use peristome::study::capture::{
-    capture, draw_maps, seed_counts, write_files, CaptureOptions, Seeding, Summary,
+    capture, draw_maps, seed_counts, write_files, CaptureOptions, CaptureRun, Seeding, Summary,
+};
+use peristome::study::convergence::{
+    converge, discretisation, ladder, ConvergePlan, Refinement, DEFAULT_CONVERGE_SEEDS,
 };
 
 use super::input::{out_dir, stopped_by_user, Bar};
@@ -36,6 +39,19 @@ pub struct Args {
     /// submitting).
     #[arg(long)]
     pub check: bool,
+    /// Also run at half the spacing (about four times the seeds) and report how the fall-in
+    /// percentage and A_in change: the discretisation error of the seed lattice.
+    #[arg(long, conflicts_with_all = ["seeds", "shard"])]
+    pub discretisation: bool,
+    /// Halve --delta until A_in changes by less than TOL between runs, printing each run;
+    /// the finest run is the result (and what --out gets). Refused up front when fewer than
+    /// two spacings fit under --max-seeds.
+    #[arg(long, value_name = "TOL", allow_hyphen_values = true,
+          conflicts_with_all = ["seeds", "shard", "discretisation"])]
+    pub converge: Option<f64>,
+    /// The most seeds one run of --converge may have.
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_CONVERGE_SEEDS, requires = "converge")]
+    pub max_seeds: usize,
 }
 
 /// `K/N` with 1 <= K <= N.
@@ -76,13 +92,73 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     };
     // Locked, and known to be writable, before the trajectories.
     let dir = args.out.as_deref().map(out_dir).transpose()?;
+    let plan = args.converge.map(|tolerance| ConvergePlan {
+        tolerance,
+        max_seeds: args.max_seeds,
+    });
+    // What --converge would run, refused before any trajectory if it cannot finish.
+    let rungs = plan
+        .as_ref()
+        .map(|p| ladder(&loaded, &options, p))
+        .transpose()?;
     if args.check {
         let (mine, all) = seed_counts(&loaded, &options)?;
         println!("{}: {mine} of {all} seeds; nothing run", loaded.file);
+        if let Some(rungs) = &rungs {
+            let listed: Vec<String> = rungs
+                .iter()
+                .map(|(d, n)| format!("{d} ({n} seeds)"))
+                .collect();
+            println!("  --converge would run delta {}", listed.join(", "));
+        }
         return Ok(());
     }
     let bar = Bar::new("trajectories", quiet);
-    let run = capture(&loaded, &options, &bar).map_err(stopped_by_user)?;
+    let mut not_converged = None;
+    let mut run: CaptureRun = match &plan {
+        Some(plan) => {
+            if !args.format.json {
+                println!(
+                    "{}: halving delta until A_in changes by less than {:e}",
+                    loaded.file, plan.tolerance
+                );
+            }
+            let json = args.format.json;
+            let mut print = |step: &Refinement| {
+                let line = refinement_line(step);
+                if json {
+                    eprintln!("{line}");
+                } else {
+                    bar.print(&line);
+                }
+            };
+            let done =
+                converge(&loaded, &options, plan, &bar, &mut print).map_err(stopped_by_user)?;
+            if !done.converged {
+                let last = done.steps.last().expect("at least two runs");
+                not_converged = Some(format!(
+                    "A_in did not settle: its last change {:.3e} (delta {} to {}) is not below \
+                     {:e}, and delta / 2 would place more than the {} seeds --max-seeds \
+                     allows; the finest run is reported{}",
+                    last.area_in_change.unwrap_or(f64::NAN).abs(),
+                    2.0 * last.delta,
+                    last.delta,
+                    plan.tolerance,
+                    plan.max_seeds,
+                    if dir.is_some() { " and written" } else { "" }
+                ));
+            }
+            let mut run = done.run;
+            run.summary.convergence = Some(done.steps);
+            run
+        }
+        None => capture(&loaded, &options, &bar).map_err(stopped_by_user)?,
+    };
+    if args.discretisation {
+        let finer =
+            discretisation(&loaded, &options, &run.summary, &bar).map_err(stopped_by_user)?;
+        run.summary.discretisation = Some(finer);
+    }
     bar.finish();
     if let Some(dir) = &dir {
         // One set: the CSV, the summary and the maps replace the earlier ones together.
@@ -102,7 +178,22 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
             if threads == 1 { "" } else { "s" }
         );
     }
-    Ok(())
+    match not_converged {
+        Some(message) => Err(anyhow::anyhow!(message)),
+        None => Ok(()),
+    }
+}
+
+/// One run of a refinement, as `--converge` and `--discretisation` print it.
+fn refinement_line(r: &Refinement) -> String {
+    let mut line = format!(
+        "  delta {:<10} {:>8} seeds  in {:6.2} % (+- {:.2})  A_in {:.9} (+- {:.1e})",
+        r.delta, r.seeds, r.percent_in, r.percent_in_error, r.area_in, r.area_in_error
+    );
+    if let (Some(p), Some(a)) = (r.percent_in_change, r.area_in_change) {
+        line.push_str(&format!("  change {p:+.2} % points, {a:+.3e}"));
+    }
+    line
 }
 
 pub fn print_summary(s: &Summary) {
@@ -149,6 +240,10 @@ pub fn print_summary(s: &Summary) {
     );
     if let Some(valleys) = &s.valleys {
         println!("  seeds in   the {valleys} valleys of the ribs");
+    }
+    if let Some(d) = &s.discretisation {
+        println!("  at delta / 2 (the discretisation error of the seed lattice):");
+        println!("{}", refinement_line(d));
     }
     if let Some(shard) = &s.shard {
         println!("  shard      {shard} of {} seeds", s.seeds_total);

@@ -55,6 +55,11 @@ impl Bar {
         Bar(progress(0, what, quiet))
     }
 
+    /// Prints a line on stdout above the bar.
+    pub fn print(&self, line: &str) {
+        self.0.suspend(|| println!("{line}"));
+    }
+
     /// Removes the bar from the terminal.
     pub fn finish(&self) {
         self.0.finish_and_clear();

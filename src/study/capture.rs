@@ -13,6 +13,7 @@ use peristome_runtime::{
 use serde::{Deserialize, Serialize};
 
 use super::control::{run_trajectories, Watch};
+use super::convergence::Refinement;
 use crate::loaded::Loaded;
 use crate::output::write_atomically;
 use crate::plot::{category_map, Category, Labels, OUTCOME_COLOURS};
@@ -99,6 +100,12 @@ pub struct Summary {
     pub atol: f64,
     pub t_max: f64,
     pub rhs_evaluations: u64,
+    /// With `--discretisation`: the run at half the spacing and the changes to it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub discretisation: Option<Refinement>,
+    /// With `--converge`: every run of the refinement, this one last.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub convergence: Option<Vec<Refinement>>,
 }
 
 impl Summary {
@@ -298,6 +305,8 @@ pub fn capture(
         atol: settings.atol,
         t_max: settings.t_max,
         rhs_evaluations: capture.trajectories.iter().map(|t| t.rhs_evaluations).sum(),
+        discretisation: None,
+        convergence: None,
     };
     summary.set_counts(&capture.counts);
     let rows = mine

@@ -5,6 +5,7 @@
 
 pub mod capture;
 pub mod control;
+pub mod convergence;
 pub mod energy;
 pub mod fit;
 pub mod merge;

@@ -3,6 +3,7 @@
 
 mod base_curve;
 mod cli;
+mod convergence;
 mod dynamics;
 mod energy;
 mod fit;
