@@ -513,3 +513,29 @@ impl Checkpoint {
         Ok(())
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::Row;
+
+    #[test]
+    fn a_row_written_before_the_errors_existed_gets_them_from_its_counts() {
+        // 37 of 50 in, 13 out: the errors by hand, sqrt(p (1 - p) / n).
+        let old = r#"{"value":0.5,"flaring_w2_w1":1.6,"relative_width_w2_l":0.1,"area":2.0,
+            "area_in":1.48,"surface_area":2.0,"seeds":50,"percent_in":74.0,"percent_out":26.0,
+            "percent_retained":0.0,"percent_failed":0.0,"mu":0.5,"stable_fraction":0.1}"#;
+        let row: Row = serde_json::from_str::<Row>(old).unwrap().with_errors();
+        let se = (0.74_f64 * 0.26 / 50.0).sqrt();
+        assert!((row.percent_in_error - 100.0 * se).abs() < 1e-12);
+        assert!((row.percent_out_error - 100.0 * se).abs() < 1e-12);
+        assert_eq!(row.percent_retained_error, 0.0);
+        assert!((row.area_in_error - 2.0 * se).abs() < 1e-12);
+        // A row that has them keeps them.
+        let mut kept = row.clone();
+        kept.area_in_error = 0.125;
+        let again: Row = serde_json::from_str::<Row>(&serde_json::to_string(&kept).unwrap())
+            .unwrap()
+            .with_errors();
+        assert_eq!(again.area_in_error, 0.125);
+    }
+}
