@@ -166,6 +166,31 @@ fn capture_writes_a_csv_row_per_seed_and_a_summary_that_adds_up() {
         summary["area_in"].as_f64().unwrap(),
     );
     assert!(area > 0.0 && area_in > 0.0 && area_in <= area);
+    // Each fraction's error is the binomial standard error of its own count, by hand here:
+    // sqrt(p (1 - p) / n) in percentage points, and A times that of the fall-in fraction.
+    let n = seeds as f64;
+    for (count_key, key) in [
+        ("fell_in", "percent_in_error"),
+        ("fell_out", "percent_out_error"),
+        ("retained", "percent_retained_error"),
+        ("failed", "percent_failed_error"),
+    ] {
+        let p = count(count_key) as f64 / n;
+        let by_hand = 100.0 * (p * (1.0 - p) / n).sqrt();
+        let got = summary[key].as_f64().unwrap();
+        assert!(
+            (got - by_hand).abs() <= 1e-12 * (1.0 + by_hand),
+            "{key}: {got} vs {by_hand}"
+        );
+    }
+    let p_in = count("fell_in") as f64 / n;
+    let area_in_by_hand = area * (p_in * (1.0 - p_in) / n).sqrt();
+    let area_in_error = summary["area_in_error"].as_f64().unwrap();
+    assert!(area_in_error > 0.0);
+    assert!(
+        (area_in_error - area_in_by_hand).abs() < 1e-12,
+        "{area_in_error} vs {area_in_by_hand}"
+    );
     let on_disk: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("capture.json")).unwrap()).unwrap();
     assert_eq!(on_disk["fell_in"], summary["fell_in"]);
@@ -233,7 +258,8 @@ fn surface_meshes_have_both_halves_and_their_fields() {
         .output()
         .unwrap();
     let report = json_of(&out);
-    let (vertices, triangles) = (2 * 11 * 7, 4 * 10 * 6);
+    // The 2 x 7 vertices at the ends s1 and sn lie on x = 0: shared by both halves.
+    let (vertices, triangles) = (2 * 11 * 7 - 2 * 7, 4 * 10 * 6);
     assert_eq!(report["vertices"], vertices);
     assert_eq!(report["triangles"], triangles);
     let m = &report["measures"];
@@ -255,12 +281,14 @@ fn surface_meshes_have_both_halves_and_their_fields() {
     let ply = std::fs::read_to_string(dir.join("surface.ply")).unwrap();
     assert!(ply.contains(&format!("element vertex {vertices}")));
     assert!(ply.contains(&format!("element face {triangles}")));
-    for field in ["friction_ratio", "stable", "outcome"] {
-        assert!(ply.contains(&format!("property double {field}")), "{field}");
+    assert!(ply.contains("property double friction_ratio"));
+    for field in ["stable", "outcome"] {
+        assert!(ply.contains(&format!("property uchar {field}")), "{field}");
     }
     let body: Vec<&str> = ply.split("end_header\n").nth(1).unwrap().lines().collect();
     assert_eq!(body.len(), vertices + triangles);
-    assert_eq!(body[0].split_whitespace().count(), 6);
+    // x y z, the normal, three fields.
+    assert_eq!(body[0].split_whitespace().count(), 9);
     // VTK: points, polygons and three scalar fields.
     let vtk = std::fs::read_to_string(dir.join("surface.vtk")).unwrap();
     assert!(vtk.contains(&format!("POINTS {vertices} double")));
@@ -278,10 +306,12 @@ fn surface_meshes_have_both_halves_and_their_fields() {
                 .collect()
         })
         .collect();
-    let half = vertices / 2;
-    for k in 0..half {
-        assert_eq!(points[k][0], -points[half + k][0]);
-        assert_eq!(points[k][1..], points[half + k][1..]);
+    // The right half's 11 x 7 first, then the mirror images of its rows 1 to 9.
+    let half = 11 * 7;
+    for k in 7..half - 7 {
+        let mirror = half + k - 7;
+        assert_eq!(points[k][0], -points[mirror][0]);
+        assert_eq!(points[k][1..], points[mirror][1..]);
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
@@ -463,9 +493,26 @@ fn a_mu_sweep_runs_the_dynamics_once_and_the_stable_share_rises() {
         .map(|k| r[k].as_f64().unwrap())
         .sum();
         assert!((total - 100.0).abs() < 1e-9);
+        // The fall-in error from the step's own count, by hand.
+        let n = r["seeds"].as_f64().unwrap();
+        let p = (r["percent_in"].as_f64().unwrap() * n / 100.0).round() / n;
+        let by_hand = 100.0 * (p * (1.0 - p) / n).sqrt();
+        assert!((r["percent_in_error"].as_f64().unwrap() - by_hand).abs() < 1e-12);
+        let area_in_by_hand = r["area"].as_f64().unwrap() * by_hand / 100.0;
+        assert!((r["area_in_error"].as_f64().unwrap() - area_in_by_hand).abs() < 1e-12);
     }
     let csv = std::fs::read_to_string(dir.join("sweep.csv")).unwrap();
     assert_eq!(csv.lines().count(), 4);
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let column = header
+        .iter()
+        .position(|h| *h == "percent_in_error")
+        .unwrap();
+    let first: Vec<&str> = csv.lines().nth(1).unwrap().split(',').collect();
+    assert_eq!(
+        first[column].parse::<f64>().unwrap(),
+        rows[0]["percent_in_error"].as_f64().unwrap()
+    );
     check_png(&dir.join("sweep.png"));
     std::fs::remove_dir_all(&dir).unwrap();
 }

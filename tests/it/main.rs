@@ -3,12 +3,14 @@
 
 mod base_curve;
 mod cli;
+mod convergence;
 mod dynamics;
 mod energy;
 mod fit;
 mod fuzz_corpus;
 mod golden;
 mod kernels;
+mod mesh;
 mod models;
 mod output;
 mod presets;
