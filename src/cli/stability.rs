@@ -3,8 +3,7 @@
 
 use std::path::PathBuf;
 
-use peristome::plot::{value_map, Labels};
-use peristome::study::stability::{stability, StabilityReport};
+use peristome::study::stability::{draw_maps, stability, StabilityReport};
 use serde::Serialize;
 
 use super::input::{out_dir, write_atomically};
@@ -34,8 +33,7 @@ struct Report {
 pub fn run(args: &Args) -> anyhow::Result<()> {
     let loaded = args.config.load()?;
     let map = stability(&loaded, args.map.mu, args.map.grid[0], args.map.grid[1])?;
-    let (mesh, grid, mu) = (&map.mesh, &map.grid, map.report.mu);
-    let friction = mesh.field("friction_ratio").expect("every mesh has F/N");
+    let (grid, mu) = (&map.grid, map.report.mu);
     let mut files = Vec::new();
     if let Some(dir) = &args.out {
         let dir = out_dir(dir)?;
@@ -48,41 +46,9 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         let path = dir.join("stability.csv");
         write_atomically(&path, &table.into_inner()?)?;
         files.push(path.display().to_string());
-        let bounds = (0.0, 2.0 * mu.max(0.05));
-        let title = format!("F/N on the surface; stable below mu = {mu}");
-        let on_grid: Vec<(f64, f64, f64)> = grid
-            .iter()
-            .map(|g| (g.s, g.theta, g.friction_ratio))
-            .collect();
-        let labels = Labels {
-            title: &title,
-            x: "s",
-            y: "theta (rad)",
-        };
         files.extend(
-            value_map(
-                &dir.join("stability-s-theta"),
-                &labels,
-                "F/N",
-                &on_grid,
-                bounds,
-            )?
-            .map(|p| p.display().to_string()),
-        );
-        // Seen from above, both halves.
-        let top: Vec<(f64, f64, f64)> = mesh
-            .points
-            .iter()
-            .zip(friction)
-            .map(|([x, y, _], f)| (*x, *y, *f))
-            .collect();
-        let labels = Labels {
-            title: &title,
-            x: "x",
-            y: "y",
-        };
-        files.extend(
-            value_map(&dir.join("stability-top"), &labels, "F/N", &top, bounds)?
+            draw_maps(&dir, &loaded, &map)?
+                .iter()
                 .map(|p| p.display().to_string()),
         );
     }

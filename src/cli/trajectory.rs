@@ -3,8 +3,7 @@
 
 use std::path::PathBuf;
 
-use peristome::plot::{line_plot, Labels};
-use peristome::study::trajectory::record;
+use peristome::study::trajectory::{draw, record};
 use serde::Serialize;
 
 use super::input::{out_dir, write_atomically};
@@ -61,69 +60,28 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let mut files = Vec::new();
     if let Some(dir) = &args.out {
         let dir = out_dir(dir)?;
-        let (surface, _) = loaded.surface()?;
-        let (s1, sn) = (surface.s1(), surface.sn());
         let mut table = csv::Writer::from_writer(Vec::new());
         table.write_record([
             "t", "s", "theta", "sdot", "thetadot", "x", "y", "z", "energy",
         ])?;
-        let mut top = Vec::with_capacity(recorded.samples.len());
         for sample in &recorded.samples {
             let [s, theta, sd, td] = sample.state;
             let [x, y, z] = sample.point;
             table.serialize((sample.t, s, theta, sd, td, x, y, z, sample.energy))?;
-            top.push((x, y));
         }
         let file = dir.join("trajectory.csv");
         write_atomically(&file, &table.into_inner()?)?;
         files.push(file.display().to_string());
-        // The edges theta1(s), theta2(s) frame the path on (s, theta).
-        let edges = |k: usize| -> Vec<(f64, f64)> {
-            (0..=200)
-                .map(|i| {
-                    let s = s1 + (sn - s1) * i as f64 / 200.0;
-                    let (t1, t2) = surface.edges(s);
-                    (s, if k == 0 { t1 } else { t2 })
-                })
-                .collect()
-        };
-        let on_surface: Vec<(f64, f64)> = recorded
-            .samples
-            .iter()
-            .map(|p| (p.state[0], p.state[1]))
-            .collect();
         let title = format!(
             "trajectory from (s, theta) = ({}, {}): {}",
             args.point.s,
             args.point.theta,
             t.outcome().name()
         );
-        let labels = Labels {
-            title: &title,
-            x: "s",
-            y: "theta (rad)",
-        };
-        let series = [
-            ("path", on_surface),
-            ("theta1 (inside edge)", edges(0)),
-            ("theta2 (outside edge)", edges(1)),
-        ];
         files.extend(
-            line_plot(&dir.join("trajectory-s-theta"), &labels, &series)?
+            draw(&dir, &loaded, &recorded, &title)?
+                .iter()
                 .map(|p| p.display().to_string()),
-        );
-        let labels = Labels {
-            title: &title,
-            x: "x",
-            y: "y",
-        };
-        files.extend(
-            line_plot(
-                &dir.join("trajectory-top"),
-                &labels,
-                &[("path seen from above", top)],
-            )?
-            .map(|p| p.display().to_string()),
         );
     }
     let report = Report {

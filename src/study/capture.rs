@@ -15,7 +15,8 @@ use serde::{Deserialize, Serialize};
 use super::control::{run_trajectories, Watch};
 use crate::loaded::Loaded;
 use crate::output::write_atomically;
-use crate::plot::{category_map, Category, Labels, OUTCOME_COLOURS};
+use crate::plot::rim::{domain_overlay, painted_from_above, seed_cells, to_top, top_outline};
+use crate::plot::{map, Cell, Fill, Labels, Map, OUTCOME_COLOURS};
 
 /// Where the seeds come from.
 #[derive(Clone, Debug, PartialEq)]
@@ -339,7 +340,10 @@ pub fn read_files(dir: &Path) -> anyhow::Result<(Summary, Vec<SeedRow>)> {
     Ok((summary, rows))
 }
 
-/// Maps of where each seed goes: on (s, theta), and seen from above with both halves.
+/// Maps of where each seed goes: on (s, theta), and seen from above with both halves (equal
+/// scales, the rim's edges drawn). Each seed colours its cell of the seed lattice; seeds that
+/// form no lattice (read from a file) are drawn as dots. The legend counts seeds, as the
+/// printed table does, not the cells of both halves.
 pub fn draw_maps(
     dir: &Path,
     surface: &Surface,
@@ -347,53 +351,88 @@ pub fn draw_maps(
     rows: &[SeedRow],
     summary: &Summary,
 ) -> anyhow::Result<()> {
-    let mut jets = vec![0.0; surface.len()];
-    let mut on_surface: [Vec<(f64, f64)>; 4] = Default::default();
-    let mut top: [Vec<(f64, f64)>; 4] = Default::default();
-    for row in rows {
-        let k = Outcome::ALL
+    let category = |row: &SeedRow| {
+        Outcome::ALL
             .iter()
             .position(|o| *o == row.outcome)
-            .unwrap_or(3);
-        on_surface[k].push((row.s, row.theta));
-        surface.fill(row.s, &mut jets);
-        let [x, y, _] = kernels.position(&jets, row.s, row.theta).cartesian;
-        top[k].push((x, y));
-        top[k].push((-x, y));
+            .unwrap_or(3)
+    };
+    let mut counts = [0usize; 4];
+    for row in rows {
+        counts[category(row)] += 1;
     }
-    let categories = |points: [Vec<(f64, f64)>; 4]| -> Vec<Category<'static>> {
-        points
-            .into_iter()
-            .zip(Outcome::ALL)
+    let fill = Fill::Categories(
+        Outcome::ALL
+            .iter()
             .zip(OUTCOME_COLOURS)
-            .map(|((points, o), colour)| Category {
-                name: o.name(),
-                colour,
-                points,
+            .zip(counts)
+            .map(|((o, colour), n)| (o.name().to_string(), colour, n))
+            .collect(),
+    );
+    let seeds: Vec<(f64, f64)> = rows.iter().map(|r| (r.s, r.theta)).collect();
+    // A seed's cell, or a small square around it when the seeds form no lattice.
+    let polygons = seed_cells(surface, &seeds).unwrap_or_else(|| {
+        let (h_s, h_t) = (0.004 * (surface.sn() - surface.s1()), 0.01);
+        seeds
+            .iter()
+            .map(|&(s, t)| {
+                vec![
+                    (s - h_s, t - h_t),
+                    (s + h_s, t - h_t),
+                    (s + h_s, t + h_t),
+                    (s - h_s, t + h_t),
+                ]
             })
             .collect()
-    };
+    });
+    let mut jets = vec![0.0; surface.len()];
+    let mut on_surface = Vec::with_capacity(rows.len());
+    let mut top = Vec::with_capacity(2 * rows.len());
+    for (row, polygon) in rows.iter().zip(polygons) {
+        let value = category(row) as f64;
+        let (halves, z) = to_top(surface, kernels, &mut jets, &polygon);
+        for half in halves {
+            top.push((
+                Cell {
+                    polygon: half,
+                    value,
+                },
+                z,
+            ));
+        }
+        on_surface.push(Cell { polygon, value });
+    }
     let title = format!(
-        "where seeds of {} go (percent in {:.1})",
-        summary.name, summary.percent_in
+        "where seeds of {} go ({:.1} % in, {} seeds)",
+        summary.name, summary.percent_in, summary.seeds
     );
-    category_map(
+    map(
         &dir.join("capture-s-theta"),
-        &Labels {
-            title: &title,
-            x: "s",
-            y: "theta (rad)",
+        &Map {
+            labels: Labels {
+                title: &title,
+                x: "s",
+                y: "theta (rad)",
+            },
+            equal_aspect: false,
+            cells: on_surface,
+            fill: fill.clone(),
+            overlays: vec![domain_overlay(surface)],
         },
-        &categories(on_surface),
     )?;
-    category_map(
+    map(
         &dir.join("capture-top"),
-        &Labels {
-            title: &title,
-            x: "x",
-            y: "y",
+        &Map {
+            labels: Labels {
+                title: &title,
+                x: "x",
+                y: "y",
+            },
+            equal_aspect: true,
+            cells: painted_from_above(top),
+            fill,
+            overlays: top_outline(surface, kernels),
         },
-        &categories(top),
     )?;
     Ok(())
 }

@@ -12,7 +12,7 @@ use super::sweep::{sweep, values, Param, Row, Spec};
 use crate::energy::{net_energy, Shape, BETAS, GAINS};
 use crate::loaded::Loaded;
 use crate::output::write_atomically;
-use crate::plot::{panel_grid, Panel};
+use crate::plot::{panel_grid, Panel, Series};
 
 /// The shape of dE against W2/W1 for one panel and gain: `shape` is the trend (a least-squares
 /// quadratic), `strict_shape` follows every step, seed jitter included.
@@ -135,7 +135,7 @@ pub fn write_files(dir: &Path, rows: &[Row], curves: &[Curve]) -> anyhow::Result
             ),
             series: chunk
                 .iter()
-                .map(|c| (format!("c_g = {}", c.verdict.c_g), c.points.clone()))
+                .map(|c| Series::new(format!("c_g = {}", c.verdict.c_g), c.points.clone()))
                 .collect(),
             x: "W2/W1",
             y: "dE",

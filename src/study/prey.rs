@@ -10,8 +10,9 @@ use anyhow::Context;
 use serde::Serialize;
 
 use crate::output::write_atomically;
-use crate::plot::{line_plot, value_map_with_path, Labels};
+use crate::plot::{line_plot, map, Cell, Fill, Labels, Map, Overlay, Series};
 use crate::prey::{gain, rho_star, theta_c_direct, Prey};
+use plotters::style::RGBColor;
 
 /// Everything known of one prey at one friction coefficient.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -116,8 +117,8 @@ pub fn write_figures(dir: &Path) -> anyhow::Result<Vec<String>> {
             y: "critical inclination theta_c (rad)",
         },
         &[
-            ("prey at rho*", curve),
-            ("point mass: tan(theta_c) = mu", point_mass),
+            Series::new("prey at rho*", curve),
+            Series::new("point mass: tan(theta_c) = mu", point_mass),
         ],
     )?);
     // (b) f(alpha, rho) over the domain rho tan(alpha) <= 1, with the path rho*(alpha).
@@ -141,17 +142,44 @@ pub fn write_figures(dir: &Path) -> anyhow::Result<Vec<String>> {
         .filter(|(_, r)| *r <= 2.0)
         .collect();
     let top = grid.iter().map(|g| g.2).fold(0.0, f64::max);
-    keep(value_map_with_path(
+    // The grid's quads (79 leg angles by 60 sizes), each with the mean of its corners.
+    let (columns, per_column) = (79, 60);
+    let mut cells = Vec::new();
+    for i in 0..columns - 1 {
+        for j in 0..per_column - 1 {
+            let corners = [
+                i * per_column + j,
+                (i + 1) * per_column + j,
+                (i + 1) * per_column + j + 1,
+                i * per_column + j + 1,
+            ];
+            cells.push(Cell {
+                polygon: corners.iter().map(|&k| (grid[k].0, grid[k].1)).collect(),
+                value: corners.iter().map(|&k| grid[k].2).sum::<f64>() / 4.0,
+            });
+        }
+    }
+    keep(map(
         &dir.join("prey-efficiency"),
-        &Labels {
-            title: "efficiency f(alpha, rho); larger f, less stable prey",
-            x: "alpha (rad)",
-            y: "rho (peristome radii)",
+        &Map {
+            labels: Labels {
+                title: "efficiency f(alpha, rho); larger f, less stable prey",
+                x: "alpha (rad)",
+                y: "rho (peristome radii)",
+            },
+            equal_aspect: false,
+            cells,
+            fill: Fill::Field {
+                name: "f".into(),
+                bounds: (0.0, top),
+                upper: None,
+            },
+            overlays: vec![Overlay::Path {
+                name: "optimal size rho*(alpha)".into(),
+                points: path,
+                colour: RGBColor(213, 94, 0),
+            }],
         },
-        "f",
-        &grid,
-        (0.0, top),
-        ("optimal size rho*(alpha)", &path),
     )?);
     // (c) G(alpha).
     let g: Vec<(f64, f64)> = (0..=200)
@@ -172,7 +200,7 @@ pub fn write_figures(dir: &Path) -> anyhow::Result<Vec<String>> {
             x: "alpha (rad)",
             y: "G",
         },
-        &[("G(alpha)", g)],
+        &[Series::new("G(alpha)", g)],
     )?);
     Ok(files)
 }

@@ -9,11 +9,11 @@ use peristome_runtime::Valleys;
 use serde::Serialize;
 
 use super::control::Watch;
-use super::sweep::{sweep, values, Param, Row, Spec};
+use super::sweep::{percent_error, sweep, values, Param, Row, Spec};
 use crate::energy::{net_energy, GAINS};
 use crate::loaded::Loaded;
 use crate::output::write_atomically;
-use crate::plot::{panel_grid, Panel};
+use crate::plot::{panel_grid, Panel, Series};
 
 /// The rib sharpness of each family.
 pub const FAMILIES: [(&str, u32); 3] = [
@@ -125,7 +125,7 @@ pub fn write_files(dir: &Path, steps: &[Step]) -> anyhow::Result<()> {
         &dir.join("ribs.json"),
         serde_json::to_string_pretty(steps)?.as_bytes(),
     )?;
-    let per_family = |f: &dyn Fn(&Row) -> f64| -> Vec<(String, Vec<(f64, f64)>)> {
+    let per_family = |f: &dyn Fn(&Row) -> f64| -> Vec<Series> {
         FAMILIES
             .iter()
             .map(|(name, m)| {
@@ -134,14 +134,27 @@ pub fn write_files(dir: &Path, steps: &[Step]) -> anyhow::Result<()> {
                     .filter(|s| s.sharpness == *m)
                     .map(|s| (s.row.value, f(&s.row)))
                     .collect();
-                (name.to_string(), points)
+                Series::new(*name, points)
             })
             .collect()
     };
+    // The fall-in fraction with one binomial standard error from each step's seeds.
+    let fall_in: Vec<Series> = per_family(&|r| r.percent_in)
+        .into_iter()
+        .zip(FAMILIES)
+        .map(|(series, (_, m))| {
+            let errors = steps
+                .iter()
+                .filter(|s| s.sharpness == m)
+                .map(|s| percent_error(s.row.percent_in, s.row.seeds))
+                .collect();
+            series.with_errors(errors)
+        })
+        .collect();
     let panels = [
         Panel {
-            title: "fall-in fraction".into(),
-            series: per_family(&|r| r.percent_in),
+            title: "fall-in fraction (bars: +- 1 standard error)".into(),
+            series: fall_in,
             x: "rib height eps",
             y: "falls in (% of seeds)",
         },

@@ -5,8 +5,12 @@
 use peristome_runtime::{area_converged, stable_area, AREA_MAX_PANELS, AREA_PANELS};
 use serde::Serialize;
 
+use std::path::Path;
+
 use crate::loaded::Loaded;
 use crate::mesh::Mesh;
+use crate::plot::rim::{domain_overlay, mesh_cells, painted_from_above, top_outline};
+use crate::plot::{self, Fill, Labels, Map};
 
 /// The numbers of a stability map.
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -95,4 +99,70 @@ pub fn stability(
         grid_stable,
     };
     Ok(Stability { report, grid, mesh })
+}
+
+/// The map's figures in `dir`: F/N on (s, theta) and seen from above (both halves, equal
+/// scales, the rim's edges), filled by the mesh's triangles, the colour bar clipped at 2 mu
+/// (at least 0.1) with an arrow where F/N goes beyond; returns the files written.
+pub fn draw_maps(
+    dir: &Path,
+    loaded: &Loaded,
+    map: &Stability,
+) -> anyhow::Result<Vec<std::path::PathBuf>> {
+    let (surface, _) = loaded.surface()?;
+    let kernels = loaded.kernels();
+    let (mesh, mu) = (&map.mesh, map.report.mu);
+    let friction = mesh.field("friction_ratio").expect("every mesh has F/N");
+    let fill = Fill::Field {
+        name: "F/N".into(),
+        bounds: (0.0, 2.0 * mu.max(0.05)),
+        upper: (mu >= 0.05).then(|| format!("2 mu = {}", 2.0 * mu)),
+    };
+    let title = format!("F/N on the surface; stable below mu = {mu}");
+    // The computed half on (s, theta) (the mirror image has the same coordinates).
+    let right = |t: &[usize; 3]| t.iter().map(|&k| mesh.points[k][0]).sum::<f64>() >= 0.0;
+    let mut files = Vec::new();
+    files.extend(plot::map(
+        &dir.join("stability-s-theta"),
+        &Map {
+            labels: Labels {
+                title: &title,
+                x: "s",
+                y: "theta (rad)",
+            },
+            equal_aspect: false,
+            cells: mesh_cells(mesh, friction, |k| mesh.coordinates[k], right),
+            fill: fill.clone(),
+            overlays: vec![domain_overlay(&surface)],
+        },
+    )?);
+    files.extend(plot::map(
+        &dir.join("stability-top"),
+        &Map {
+            labels: Labels {
+                title: &title,
+                x: "x",
+                y: "y",
+            },
+            equal_aspect: true,
+            cells: painted_from_above(
+                mesh_cells(
+                    mesh,
+                    friction,
+                    |k| (mesh.points[k][0], mesh.points[k][1]),
+                    |_| true,
+                )
+                .into_iter()
+                .zip(
+                    mesh.triangles
+                        .iter()
+                        .map(|t| t.iter().map(|&k| mesh.points[k][2]).sum::<f64>()),
+                )
+                .collect(),
+            ),
+            fill,
+            overlays: top_outline(&surface, kernels),
+        },
+    )?);
+    Ok(files)
 }

@@ -8,15 +8,16 @@ use std::path::Path;
 
 use anyhow::Context;
 use peristome_runtime::{
-    area, area_converged, measures, seed_surface_in, stable_area, summarise, Capture, Outcome,
-    Ribs, Surface, Valleys, AREA_MAX_PANELS, AREA_PANELS, DEFAULT_SEED_LIMIT, FLARING,
+    area, area_converged, fraction_standard_error, measures, seed_surface_in, stable_area,
+    summarise, Capture, Outcome, Ribs, Surface, Valleys, AREA_MAX_PANELS, AREA_PANELS,
+    DEFAULT_SEED_LIMIT, FLARING,
 };
 use serde::{Deserialize, Serialize};
 
 use super::control::{run_trajectories, Stopped, Watch};
 use crate::loaded::Loaded;
 use crate::output::write_atomically;
-use crate::plot::{line_plot, Labels};
+use crate::plot::{line_plot, Labels, Series};
 
 /// The parameter a sweep steps.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -336,28 +337,47 @@ pub fn write_files(dir: &Path, param: Param, rows: &[Row]) -> anyhow::Result<()>
         serde_json::to_string_pretty(rows)?.as_bytes(),
     )?;
     let name = param.describe();
-    let series = |f: fn(&Row) -> f64| rows.iter().map(|r| (r.value, f(r))).collect::<Vec<_>>();
     let title = format!("capture and stability against the {name}");
     let labels = Labels {
         title: &title,
         x: name,
         y: "percent of seeds / of area",
     };
-    line_plot(
-        &dir.join("sweep"),
-        &labels,
-        &[
-            ("fall in (% of seeds)", series(|r| r.percent_in)),
-            ("fall out (% of seeds)", series(|r| r.percent_out)),
-            (
-                "stable at rest (% of area)",
-                series(|r| 100.0 * r.stable_fraction),
-            ),
-        ],
-    )?;
+    line_plot(&dir.join("sweep"), &labels, &capture_series(rows))?;
     // Everything is in sweep.csv and sweep.json now.
     let _ = std::fs::remove_file(dir.join(CHECKPOINT));
     Ok(())
+}
+
+/// The count behind a percentage of `seeds` (the percentages are 100 count / seeds).
+pub fn count_of(percent: f64, seeds: usize) -> usize {
+    (percent * seeds as f64 / 100.0).round() as usize
+}
+
+/// One binomial standard error, in percent, of a percentage of `seeds` (from its count).
+pub fn percent_error(percent: f64, seeds: usize) -> f64 {
+    100.0 * fraction_standard_error(count_of(percent, seeds), seeds)
+}
+
+/// The series of a sweep's plot: fall-in and fall-out with error bars of one binomial
+/// standard error from each step's own seeds, and the stable fraction of the area.
+pub fn capture_series(rows: &[Row]) -> Vec<Series> {
+    let series = |f: fn(&Row) -> f64| rows.iter().map(|r| (r.value, f(r))).collect::<Vec<_>>();
+    let errors = |f: fn(&Row) -> f64| {
+        rows.iter()
+            .map(|r| percent_error(f(r), r.seeds))
+            .collect::<Vec<_>>()
+    };
+    vec![
+        Series::new("fall in (% of seeds)", series(|r| r.percent_in))
+            .with_errors(errors(|r| r.percent_in)),
+        Series::new("fall out (% of seeds)", series(|r| r.percent_out))
+            .with_errors(errors(|r| r.percent_out)),
+        Series::new(
+            "stable at rest (% of area)",
+            series(|r| 100.0 * r.stable_fraction),
+        ),
+    ]
 }
 
 /// The steps of a flaring sweep written to `dir` by [`write_files`].

@@ -70,3 +70,123 @@ pub fn record(
         samples,
     })
 }
+
+/// The samples split at each reflection at the symmetry plane: the first piece runs on the
+/// computed half, the next on its mirror image, and so on (a reflection in the model is the
+/// mass crossing x = 0 into the other half). A reflection is the sample the integrator
+/// records at the plane, with s exactly s1 or sn; it ends one piece and starts the next.
+pub fn pieces(samples: &[Sample], s1: f64, sn: f64) -> Vec<&[Sample]> {
+    let at_plane = |s: f64| s.to_bits() == s1.to_bits() || s.to_bits() == sn.to_bits();
+    let mut out = Vec::new();
+    let mut start = 0;
+    for k in 1..samples.len().saturating_sub(1) {
+        if at_plane(samples[k].state[0]) {
+            out.push(&samples[start..=k]);
+            start = k;
+        }
+    }
+    out.push(&samples[start..]);
+    out
+}
+
+/// The figures of a recorded trajectory in `dir`: on (s, theta) inside the surface's outline,
+/// and seen from above with equal scales inside the rim's edges, the path in pieces between
+/// reflections (drawn on the half it runs on), with its start and end; returns the files.
+pub fn draw(
+    dir: &std::path::Path,
+    loaded: &Loaded,
+    recorded: &Recorded,
+    title: &str,
+) -> anyhow::Result<Vec<std::path::PathBuf>> {
+    use crate::plot::rim::{domain_overlay, top_outline};
+    use crate::plot::style::{Marker, LINES};
+    use crate::plot::{map, Fill, Labels, Map, Overlay};
+    let (surface, _) = loaded.surface()?;
+    let kernels = loaded.kernels();
+    let halves = [
+        ("path, computed half", LINES[0]),
+        ("path, mirror half (reflected)", LINES[5]),
+    ];
+    let samples = &recorded.samples;
+    let pieces = pieces(samples, surface.s1(), surface.sn());
+    let ends = |at: fn(&Sample) -> (f64, f64), mirrored_end: bool| {
+        let first = samples.first().map(at).unwrap_or_default();
+        let mut last = samples.last().map(at).unwrap_or_default();
+        if mirrored_end {
+            last.0 = -last.0;
+        }
+        [
+            Overlay::Point {
+                name: "start".into(),
+                at: first,
+                colour: LINES[6],
+                marker: Marker::Circle,
+            },
+            Overlay::Point {
+                name: "end".into(),
+                at: last,
+                colour: LINES[1],
+                marker: Marker::Square,
+            },
+        ]
+    };
+    let path = |points: Vec<(f64, f64)>, k: usize| {
+        let (name, colour) = halves[k % 2];
+        Overlay::Path {
+            name: name.into(),
+            points,
+            colour,
+        }
+    };
+    let mut on_surface = vec![domain_overlay(&surface)];
+    for (k, piece) in pieces.iter().enumerate() {
+        on_surface.push(path(
+            piece.iter().map(|p| (p.state[0], p.state[1])).collect(),
+            k,
+        ));
+    }
+    on_surface.extend(ends(|p| (p.state[0], p.state[1]), false));
+    let mut top: Vec<Overlay> = top_outline(&surface, kernels);
+    for (k, piece) in pieces.iter().enumerate() {
+        let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+        top.push(path(
+            piece
+                .iter()
+                .map(|p| (sign * p.point[0], p.point[1]))
+                .collect(),
+            k,
+        ));
+    }
+    top.extend(ends(|p| (p.point[0], p.point[1]), pieces.len() % 2 == 0));
+    let no_cells = Fill::Categories(Vec::new());
+    let mut files = Vec::new();
+    files.extend(map(
+        &dir.join("trajectory-s-theta"),
+        &Map {
+            labels: Labels {
+                title,
+                x: "s",
+                y: "theta (rad)",
+            },
+            equal_aspect: false,
+            cells: Vec::new(),
+            fill: no_cells.clone(),
+            overlays: on_surface,
+        },
+    )?);
+    files.extend(map(
+        &dir.join("trajectory-top"),
+        &Map {
+            labels: Labels {
+                title,
+                x: "x",
+                y: "y",
+            },
+            equal_aspect: true,
+            cells: Vec::new(),
+            fill: no_cells,
+            overlays: top,
+        },
+    )?);
+    Ok(files)
+}
