@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 
 use peristome::mesh::{outcome_code, Mesh};
+use peristome::plot::render::{render_surface, Colouring};
 use peristome_runtime::{
     area_converged, measures, stable_area, Measures, Seed, AREA_MAX_PANELS, AREA_PANELS,
 };
@@ -24,11 +25,37 @@ pub struct Args {
     /// Also run a trajectory from every vertex and add its outcome to the meshes.
     #[arg(long)]
     pub capture: bool,
-    /// Write surface.obj, surface.ply and surface.vtk into this folder.
+    /// Write surface.obj, surface.ply, surface.vtk and the picture surface.png (four shaded
+    /// views of both halves) into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
+    /// What colours surface.png: the height z, F/N (the bar up to 2 mu), the stable set at mu,
+    /// or the outcome from each vertex (needs --capture). Default: outcome with --capture,
+    /// else height.
+    #[arg(long, value_enum)]
+    pub colour_by: Option<ColourBy>,
     #[command(flatten)]
     pub format: Format,
+}
+
+/// What colours the picture of the surface.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ColourBy {
+    Height,
+    Friction,
+    Stable,
+    Outcome,
+}
+
+impl ColourBy {
+    fn colouring(self) -> Colouring {
+        match self {
+            ColourBy::Height => Colouring::Height,
+            ColourBy::Friction => Colouring::FrictionRatio,
+            ColourBy::Stable => Colouring::Stable,
+            ColourBy::Outcome => Colouring::Outcome,
+        }
+    }
 }
 
 #[derive(Debug, Serialize)]
@@ -61,6 +88,15 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     anyhow::ensure!(
         (2..=2000).contains(&n_s) && (2..=2000).contains(&n_theta),
         "--grid wants two numbers between 2 and 2000, got {n_s} {n_theta}"
+    );
+    let picture_colour = args.colour_by.unwrap_or(if args.capture {
+        ColourBy::Outcome
+    } else {
+        ColourBy::Height
+    });
+    anyhow::ensure!(
+        picture_colour != ColourBy::Outcome || args.capture,
+        "--colour-by outcome needs the outcomes: add --capture"
     );
     let kernels = loaded.kernels();
     let m = measures(&surface, kernels, peristome::study::MEASURE_SAMPLES);
@@ -96,6 +132,24 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
             write_atomically(&path, text.as_bytes())?;
             files.push(path.display().to_string());
         }
+        let title = format!(
+            "{}: both halves, coloured by {}",
+            surface.config.name,
+            match picture_colour {
+                ColourBy::Height => "height z".to_string(),
+                ColourBy::Friction => format!("F/N (stable below mu = {mu})"),
+                ColourBy::Stable => format!("the stable set at mu = {mu}"),
+                ColourBy::Outcome => "the outcome of a trajectory from each vertex".to_string(),
+            }
+        );
+        let picture = render_surface(
+            &dir.join("surface"),
+            &mesh,
+            picture_colour.colouring(),
+            mu,
+            &title,
+        )?;
+        files.push(picture.display().to_string());
     }
     let report = Report {
         config: loaded.file.clone(),

@@ -243,7 +243,7 @@ impl Figure for Map<'_> {
 }
 
 /// A vertical viridis bar over `bounds` with its ticks; an arrow at an end the field passes.
-fn colour_bar<DB: DrawingBackend>(
+pub(super) fn colour_bar<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     name: &str,
     (lo, hi): (f64, f64),

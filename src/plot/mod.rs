@@ -16,7 +16,7 @@ use plotters::prelude::*;
 
 mod lines;
 mod maps;
-// pub mod render;
+pub mod render;
 pub mod rim;
 pub mod style;
 
