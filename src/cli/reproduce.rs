@@ -8,18 +8,25 @@ use std::path::PathBuf;
 use std::time::Instant;
 
 use peristome::energy::{Shape, BETAS, GAINS};
+use peristome::mesh::Mesh;
+use peristome::plot::render::{render_surface, Colouring};
 use peristome::prey::{gain, rho_star, Prey};
 use peristome::study::energy::{energetics, Verdict};
 use peristome::study::prey::{prey_report, write_figures};
 use peristome::study::ribs::{RibsPlan, Step, FAMILIES};
-use peristome::study::sweep::{sweep, values, Param, Row, Spec, StoppedAfter, CHECKPOINT};
+use peristome::study::sweep::{
+    percent_error, sweep, values, Param, Row, Spec, StoppedAfter, CHECKPOINT,
+};
 
 use super::input::{out_dir, write_atomically, Bar};
 use super::options::{ConfigArg, SeedArgs};
 use super::{energy, prey, ribs};
 
 mod index;
-use index::{energy_figure, flaring_figure, html, markdown, prey_figures, ribs_figure, Header};
+use index::{
+    energy_figure, flaring_figure, html, markdown, prey_figures, ribs_figure, surface_figure,
+    Header,
+};
 
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -93,6 +100,8 @@ fn check(args: &Args) -> anyhow::Result<()> {
 struct Figure {
     title: String,
     image: String,
+    /// Whether an SVG stands beside the PNG (the shaded picture of the surface is PNG only).
+    vector: bool,
     caption: String,
     data: Vec<String>,
 }
@@ -197,6 +206,30 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     prey::print_report(&report);
     figures.extend(prey_figures()?);
     timings.push(("finite-sized prey", started.elapsed().as_secs_f64()));
+
+    let started = Instant::now();
+    println!("\n== the surface ==");
+    let (surface, _) = loaded.surface()?;
+    let mu = args.mu.unwrap_or(surface.config.dynamics.friction);
+    anyhow::ensure!(
+        mu >= 0.0 && mu.is_finite(),
+        "--mu must be a non-negative number, got {mu}"
+    );
+    let mesh = Mesh::new(&surface, loaded.kernels(), 121, 41, mu);
+    let picture = render_surface(
+        &out_dir(&dir.join("surface"))?.join("surface"),
+        &mesh,
+        Colouring::FrictionRatio,
+        mu,
+        &format!(
+            "{}: both halves, coloured by F/N (stable below mu = {mu})",
+            surface.config.name
+        ),
+    )?;
+    println!("  wrote {}", picture.display());
+    // First in the index: the reference's figures all start from the surface.
+    figures.insert(0, surface_figure(&loaded.label(), mu));
+    timings.push(("the surface", started.elapsed().as_secs_f64()));
 
     let header = Header {
         config: loaded.file.clone(),

@@ -18,16 +18,50 @@ pub(super) fn first_last<T>(items: &[T]) -> (&T, &T) {
     (&items[0], &items[items.len() - 1])
 }
 
+/// The sentence on error bars of a capture figure: what they are, and their size at the
+/// first and last step of `rows`.
+fn error_bars(rows: &[&Row]) -> String {
+    let (a, b) = first_last(rows);
+    format!(
+        "Error bars: one binomial standard error, 100 sqrt(p (1 - p) / n) for a fraction p of \
+         the step's own n seeds (+- {:.2} points on the fall-in at the first step, +- {:.2} at \
+         the last); they leave out the discretisation error of the seed lattice.",
+        percent_error(a.percent_in, a.seeds),
+        percent_error(b.percent_in, b.seeds)
+    )
+}
+
+pub(super) fn surface_figure(label: &str, mu: f64) -> Figure {
+    Figure {
+        title: "The surface: four views, coloured by F/N".into(),
+        image: "surface/surface.png".into(),
+        vector: false,
+        caption: format!(
+            "Not a figure of the reference: the surface of {label}, both halves, in the views of \
+             the reference's photographs of pitchers (from above, from the side, from the front \
+             and an oblique 3/4 view), shaded (Lambert light with some ambient), coloured by the \
+             dry-friction ratio F/N = sqrt(1 - (e_z.n)^2) / |e_z.n| (SI 2B): a point is stable \
+             at rest where F/N < mu = {mu}; the colour bar ends at 2 mu, and an arrow on it \
+             marks the parts beyond. `peristome surface CONFIG --out DIR --colour-by \
+             height|friction|stable|outcome` draws the same views."
+        ),
+        data: vec![],
+    }
+}
+
 pub(super) fn flaring_figure(rows: &[Row], args: &Args) -> Figure {
     let (a, b) = first_last(rows);
     Figure {
         title: "Flaring: capture and stability against the flaring scale".into(),
         image: "flaring/sweep.png".into(),
+        vector: true,
         caption: format!(
-            "The flaring scale beta (f -> beta f, SI 1A; the main text's Fig. 3) from 0 to {} in \
+            "The flaring study of the main text's Fig. 3 (the supplementary text numbers no \
+             figure for it): the flaring scale beta (f -> beta f, SI 1A) from 0 to {} in \
              {} steps, seeds every delta = {}. W2/W1 goes from {:.3} to {:.3} and the area A from \
              {:.4} to {:.4}. Fall-in: {:.2}% -> {:.2}% of the seeds; fall-out: {:.2}% -> {:.2}%; \
-             retained {:.2}% -> {:.2}%. Stable at rest (mu = {}): {:.2}% -> {:.2}% of the area.",
+             retained {:.2}% -> {:.2}%. Stable at rest (mu = {}): {:.2}% -> {:.2}% of the area \
+             (a quadrature, no error bar). {}",
             args.flaring_to,
             rows.len(),
             args.seeding.delta,
@@ -44,6 +78,7 @@ pub(super) fn flaring_figure(rows: &[Row], args: &Args) -> Figure {
             a.mu,
             100.0 * a.stable_fraction,
             100.0 * b.stable_fraction,
+            error_bars(&rows.iter().collect::<Vec<_>>()),
         ),
         data: vec!["flaring/sweep.csv".into(), "flaring/sweep.json".into()],
     }
@@ -71,9 +106,10 @@ pub(super) fn reference_expectation(
 pub(super) fn energy_figure(verdicts: &[Verdict], rows: &[Row]) -> Figure {
     let (a, b) = first_last(rows);
     let mut caption = format!(
-        "Net energy dE = c_g A_in^beta_g - A^beta_c (SI eq. 18, c_c = 1) against W2/W1 from \
-         {:.3} to {:.3}, for beta_g, beta_c in {{{}}} (the layout of the reference's Fig. S5) and \
-         c_g from {} to {}. Each panel's trend (a least-squares quadratic unless every step \
+        "The reference's Fig. S5: net energy dE = c_g A_in^beta_g - A^beta_c (SI eq. 18, \
+         c_c = 1) against W2/W1 from {:.3} to {:.3}, for beta_g, beta_c in {{{}}} in its 3 x 3 \
+         layout and c_g from {} to {} (one line each, no error bars: dE is a function of A_in, \
+         whose error the flaring figure shows). Each panel's trend (a least-squares quadratic unless every step \
          rises or falls; A_in is counted from about a thousand seeds and jitters by a seed or \
          two), with what the reference says of it:",
         a.flaring_w2_w1,
@@ -103,8 +139,9 @@ pub(super) fn energy_figure(verdicts: &[Verdict], rows: &[Row]) -> Figure {
         }
     }
     Figure {
-        title: "Energetics of flaring: dE against W2/W1 (Fig. S5 layout)".into(),
+        title: "Energetics of flaring: dE against W2/W1 (the reference's Fig. S5)".into(),
         image: "energy/energy.png".into(),
+        vector: true,
         caption,
         data: vec!["energy/energy.csv".into(), "energy/energy.json".into()],
     }
@@ -148,11 +185,24 @@ pub(super) fn ribs_figure(steps: &[Step], args: &Args) -> Figure {
         }
     };
     let mut caption = format!(
-        "Ribs and teeth (SI 1A and 2C; the main text's Fig. 5): the rib height eps from 0 to {} \
-         in {} steps at wavenumber {}, {seeding}. Left: fall-in fraction; middle: the area \
-         A(eps) of the ribbed surface; right: dE = 1.5 A_in - A(eps), where A_in is the fall-in \
-         fraction times the smooth surface's area (SI 2C).",
-        args.ribs_to, args.ribs_steps, args.wavenumber
+        "The ribs and teeth of the main text's Fig. 5 (SI 1A and 2C; the supplementary text \
+         numbers no figure for them): the rib height eps from 0 to {} in {} steps at \
+         wavenumber {}, {seeding}. Left: fall-in fraction, with error bars of one binomial \
+         standard error from each step's seeds (+- {:.2} to +- {:.2} points; the families' \
+         bars are moved a little apart along eps so that they do not hide each other); middle: \
+         the area A(eps) of the ribbed surface; right: dE = 1.5 A_in - A(eps), where A_in is \
+         the fall-in fraction times the smooth surface's area (SI 2C).",
+        args.ribs_to,
+        args.ribs_steps,
+        args.wavenumber,
+        steps
+            .iter()
+            .map(|s| percent_error(s.row.percent_in, s.row.seeds))
+            .fold(f64::INFINITY, f64::min),
+        steps
+            .iter()
+            .map(|s| percent_error(s.row.percent_in, s.row.seeds))
+            .fold(0.0, f64::max),
     );
     for (name, m) in FAMILIES {
         let family: Vec<&Row> = steps
@@ -178,6 +228,7 @@ pub(super) fn ribs_figure(steps: &[Step], args: &Args) -> Figure {
     Figure {
         title: "Ribs and teeth: fall-in, area and dE against the rib height".into(),
         image: "ribs/ribs.png".into(),
+        vector: true,
         caption,
         data: vec!["ribs/ribs.csv".into(), "ribs/ribs.json".into()],
     }
@@ -190,8 +241,9 @@ pub(super) fn prey_figures() -> anyhow::Result<Vec<Figure>> {
         Figure {
             title: "Finite-sized prey (a): critical inclination against friction".into(),
             image: "prey/prey-theta-c.png".into(),
+            vector: true,
             caption: format!(
-                "theta_c against mu (SI eqs. 23-25 as corrected in src/prey.rs) for alpha = pi/4 \
+                "Panel (a) of the reference's Fig. S7: theta_c against mu (SI eqs. 23-25 as corrected in src/prey.rs) for alpha = pi/4 \
                  at the optimal size rho* = {:.4}, beside a point mass (tan theta_c = mu). The \
                  prey slips at smaller inclinations than a point mass below mu_c = {:.4}; at \
                  this size mu_c equals the wedging threshold mu_w = {:.4}, so there is no \
@@ -205,8 +257,9 @@ pub(super) fn prey_figures() -> anyhow::Result<Vec<Figure>> {
         Figure {
             title: "Finite-sized prey (b): efficiency over size and leg angle".into(),
             image: "prey/prey-efficiency.png".into(),
+            vector: true,
             caption: format!(
-                "The efficiency f(alpha, rho) (SI eq. 28) over the domain rho tan(alpha) <= 1, \
+                "Panel (b) of the reference's Fig. S7: the efficiency f(alpha, rho) (SI eq. 28) over the domain rho tan(alpha) <= 1, \
                  with the path of the optimal size rho*(alpha) (eq. 26). rho*(pi/4) = {:.4} \
                  (sqrt(1 - 1/sqrt 2) = {:.4}).",
                 rho_star(alpha),
@@ -217,8 +270,9 @@ pub(super) fn prey_figures() -> anyhow::Result<Vec<Figure>> {
         Figure {
             title: "Finite-sized prey (c): the gain of the optimal size".into(),
             image: "prey/prey-gain.png".into(),
+            vector: true,
             caption: format!(
-                "The relative gain G(alpha) = 1 - theta_c(alpha, rho*) / mu for mu << 1: {:.2}% \
+                "Panel (c) of the reference's Fig. S7: the relative gain G(alpha) = 1 - theta_c(alpha, rho*) / mu for mu << 1: {:.2}% \
                  at alpha = pi/4 (3 - 2 sqrt 2 = {:.2}%), falling to 0 at alpha = pi/2.",
                 100.0 * gain(alpha),
                 100.0 * (3.0 - 2.0 * 2f64.sqrt())
@@ -234,17 +288,26 @@ pub(super) fn markdown(header: &Header, figures: &[Figure]) -> String {
     for (i, f) in figures.iter().enumerate() {
         let svg = f.image.replace(".png", ".svg");
         let data: Vec<String> = f.data.iter().map(|d| format!("[{d}]({d})")).collect();
+        let mut links = Vec::new();
+        if f.vector {
+            links.push(format!("Vector: [{svg}]({svg})."));
+        }
+        if !data.is_empty() {
+            links.push(format!("Data: {}.", data.join(", ")));
+        }
         write!(
             md,
-            "\n## {}. {}\n\n![{}]({})\n\n{}\n\nVector: [{svg}]({svg}). Data: {}.\n",
+            "\n## {}. {}\n\n![{}]({})\n\n{}\n",
             i + 1,
             f.title,
             f.title,
             f.image,
             f.caption,
-            data.join(", ")
         )
         .expect("string");
+        if !links.is_empty() {
+            write!(md, "\n{}\n", links.join(" ")).expect("string");
+        }
     }
     md
 }
@@ -267,16 +330,21 @@ pub(super) fn html(header: &Header, figures: &[Figure]) -> String {
             .iter()
             .map(|d| format!("<a href=\"{0}\">{0}</a>", escape(d)))
             .collect();
+        let target = if f.vector { &svg } else { &f.image };
+        let data = if data.is_empty() {
+            String::new()
+        } else {
+            format!(" Data: {}.", data.join(", "))
+        };
         write!(
             page,
-            "<figure id=\"figure-{n}\">\n<h2>{n}. {title}</h2>\n<a href=\"{svg}\"><img src=\"{img}\" \
-             alt=\"{title}\"></a>\n<figcaption>{caption} Data: {data}.</figcaption>\n</figure>\n",
+            "<figure id=\"figure-{n}\">\n<h2>{n}. {title}</h2>\n<a href=\"{target}\"><img src=\"{img}\" \
+             alt=\"{title}\"></a>\n<figcaption>{caption}{data}</figcaption>\n</figure>\n",
             n = i + 1,
             title = escape(&f.title),
-            svg = escape(&svg),
+            target = escape(target),
             img = escape(&f.image),
             caption = escape(&f.caption),
-            data = data.join(", ")
         )
         .expect("string");
     }
