@@ -169,7 +169,7 @@ impl Figure for Map<'_> {
         let x = range(self.points().map(|p| p.0));
         let y = range(self.points().map(|p| p.1));
         let (x, y) = if self.equal_aspect {
-            equal_aspect(&plot, FRAME, x, y)
+            equal_aspect(&plot, FRAME, x, y)?
         } else {
             (x, y)
         };

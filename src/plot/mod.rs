@@ -128,30 +128,36 @@ const PANEL_FRAME: Frame = Frame {
 type Chart<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
 
 /// Widens the narrower of the ranges `x`, `y` about its middle so that one unit is as many
-/// pixels along x as along y in `area` framed by `frame` (for anything drawn in space).
+/// pixels along x as along y in `area` framed by `frame` (for anything drawn in space). The
+/// plotting area's size is measured by building the frame once (which draws nothing).
 fn equal_aspect<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     frame: Frame,
     x: (f64, f64),
     y: (f64, f64),
-) -> ((f64, f64), (f64, f64)) {
-    let (w, h) = area.dim_in_pixel();
-    let pw = w
-        .saturating_sub(2 * frame.margin + frame.y_label_area)
-        .max(1) as f64;
-    let ph = h
-        .saturating_sub(2 * frame.margin + frame.x_label_area)
-        .max(1) as f64;
+) -> anyhow::Result<((f64, f64), (f64, f64))>
+where
+    DB::ErrorType: 'static,
+{
+    let (pw, ph) = ChartBuilder::on(area)
+        .margin(frame.margin)
+        .x_label_area_size(frame.x_label_area)
+        .y_label_area_size(frame.y_label_area)
+        .build_cartesian_2d(x.0..x.1, y.0..y.1)
+        .map_err(failed)?
+        .plotting_area()
+        .dim_in_pixel();
+    let (pw, ph) = (pw.max(1) as f64, ph.max(1) as f64);
     let (ux, uy) = ((x.1 - x.0) / pw, (y.1 - y.0) / ph);
     let widen = |r: (f64, f64), pixels: f64, unit: f64| {
         let (mid, half) = (0.5 * (r.0 + r.1), 0.5 * unit * pixels);
         (mid - half, mid + half)
     };
-    if ux > uy {
+    Ok(if ux > uy {
         (x, widen(y, ph, ux))
     } else {
         (widen(x, pw, uy), y)
-    }
+    })
 }
 
 /// Axes with ticks and labels on `area` (no title: the caller draws it).

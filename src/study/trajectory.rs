@@ -89,6 +89,22 @@ pub fn pieces(samples: &[Sample], s1: f64, sn: f64) -> Vec<&[Sample]> {
     out
 }
 
+/// The pieces seen from above, each on the half it runs on: (x, y) on the computed half for
+/// the first, mirrored (x -> -x) for the next, and so on; consecutive pieces meet on x = 0.
+pub fn top_pieces(pieces: &[&[Sample]]) -> Vec<Vec<(f64, f64)>> {
+    pieces
+        .iter()
+        .enumerate()
+        .map(|(k, piece)| {
+            let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+            piece
+                .iter()
+                .map(|p| (sign * p.point[0], p.point[1]))
+                .collect()
+        })
+        .collect()
+}
+
 /// The figures of a recorded trajectory in `dir`: on (s, theta) inside the surface's outline,
 /// and seen from above with equal scales inside the rim's edges, the path in pieces between
 /// reflections (drawn on the half it runs on), with its start and end; returns the files.

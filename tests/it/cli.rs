@@ -525,7 +525,7 @@ fn reproduce_writes_every_figure_with_a_caption_and_an_index() {
         .filter_map(|rest| rest.split(')').next())
         .collect();
     let pngs: Vec<&&str> = images.iter().filter(|p| p.ends_with(".png")).collect();
-    assert_eq!(pngs.len(), 6, "{md}");
+    assert_eq!(pngs.len(), 7, "{md}");
     for link in &images {
         let path = dir.join(link);
         assert!(path.is_file(), "{link} is linked but missing");
@@ -549,9 +549,39 @@ fn reproduce_writes_every_figure_with_a_caption_and_an_index() {
     // The ribs caption names the valley rule that ran (the true valleys by default).
     assert!(md.contains("(2n + 1) pi for m = 1, where it is -1"));
     assert!(md.contains("17.16% at alpha = pi/4"));
+    // Each output names the reference's figure it corresponds to, and the error bars.
+    for figure in [
+        "The reference's Fig. S5",
+        "Panel (a) of the reference's Fig. S7",
+        "Panel (b) of the reference's Fig. S7",
+        "Panel (c) of the reference's Fig. S7",
+        "the main text's Fig. 3",
+        "the main text's Fig. 5",
+    ] {
+        assert!(md.contains(figure), "no caption says {figure}");
+    }
+    assert_eq!(md.matches("binomial standard error").count(), 2, "{md}");
+    // No tick of any figure reads "-0" (or "-0.0", "-0.00"...).
+    let mut svgs = 0;
+    for sub in ["flaring", "energy", "ribs", "prey"] {
+        for entry in std::fs::read_dir(dir.join(sub)).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_some_and(|e| e == "svg") {
+                svgs += 1;
+                let svg = std::fs::read_to_string(&path).unwrap();
+                for text in svg.split('>').filter_map(|t| t.split('<').next()) {
+                    let t = text.trim();
+                    let negative_zero =
+                        t.starts_with("-0") && t[1..].chars().all(|c| c == '0' || c == '.');
+                    assert!(!negative_zero, "{} has a tick {t:?}", path.display());
+                }
+            }
+        }
+    }
+    assert_eq!(svgs, 6);
     let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
-    assert_eq!(html.matches("<figure ").count(), 6);
-    assert_eq!(html.matches("<figcaption>").count(), 6);
+    assert_eq!(html.matches("<figure ").count(), 7);
+    assert_eq!(html.matches("<figcaption>").count(), 7);
     assert!(!html.contains("rho tan(alpha) <= 1"), "caption not escaped");
     std::fs::remove_dir_all(&dir).unwrap();
 }

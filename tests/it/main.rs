@@ -5,6 +5,7 @@ mod base_curve;
 mod cli;
 mod dynamics;
 mod energy;
+mod figures;
 mod fit;
 mod fuzz_corpus;
 mod golden;
