@@ -73,7 +73,7 @@ fn entries(series: &[Series], note_errors: bool) -> Vec<Entry> {
 
 /// Draws the series on a chart spanning `x_span` along x: lines, error bars, markers of
 /// radius `r`. Where several series have error bars, each is moved sideways by a little
-/// (0.6 % of the span apart), so that bars at the same x stay apart.
+/// (1.5 % of the span apart), so that bars at the same x stay apart.
 fn draw_series<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
     series: &[Series],
@@ -87,7 +87,7 @@ where
     for (i, s) in series.iter().enumerate() {
         let colour = line_colour(i);
         let shift = if barred > 1 {
-            (i as f64 - 0.5 * (series.len() - 1) as f64) * 0.006 * x_span
+            (i as f64 - 0.5 * (series.len() - 1) as f64) * 0.015 * x_span
         } else {
             0.0
         };
@@ -257,7 +257,7 @@ impl Figure for PanelGrid<'_> {
 }
 
 /// A rows x columns grid of line-plot panels under one title and one legend (1500 x 1200
-/// pixels for 3 x 3, 1500 x 640 for one row).
+/// pixels for 3 x 3, 1500 x 560 for one row).
 pub fn panel_grid(
     stem: &Path,
     title: &str,
@@ -270,6 +270,6 @@ pub fn panel_grid(
         columns,
         panels,
     };
-    let height = (80 + 370 * rows as u32).min(1200);
+    let height = (80 + 370 * rows as u32).clamp(560, 1200);
     render_sized(stem, (1500, height), &figure)
 }

@@ -173,7 +173,10 @@ pub fn draw(
             k,
         ));
     }
-    top.extend(ends(|p| (p.point[0], p.point[1]), pieces.len() % 2 == 0));
+    top.extend(ends(
+        |p| (p.point[0], p.point[1]),
+        pieces.len().is_multiple_of(2),
+    ));
     let no_cells = Fill::Categories(Vec::new());
     let mut files = Vec::new();
     files.extend(map(
