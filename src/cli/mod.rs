@@ -45,12 +45,14 @@ pub enum Command {
     #[command(verbatim_doc_comment)]
     Capture(capture::Args),
     /// Surface measures (L, W1, W2, phi, H and ratios), area and stable fraction, and meshes of
-    /// both halves (OBJ, PLY, VTK) with per-vertex F/N, stability and capture outcome.
+    /// both halves (OBJ, PLY, VTK) with per-vertex F/N, stability and capture outcome, and a
+    /// shaded picture of them from four sides (surface.png).
     ///
     /// Examples:
     ///   peristome surface
     ///   peristome surface presets/example.toml --mu 0.3 --out mesh/
     ///   peristome surface --capture --grid 61 21 --out mesh/   # outcome of every vertex too
+    ///   peristome surface flared --colour-by friction --out mesh/   # the picture by F/N
     #[command(verbatim_doc_comment)]
     Surface(surface::Args),
     /// Energetics of flaring: dE = c_g A_in^beta_g - A^beta_c against W2/W1 for the 3 x 3

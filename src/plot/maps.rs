@@ -67,6 +67,9 @@ pub struct Map<'a> {
     pub cells: Vec<Cell>,
     pub fill: Fill,
     pub overlays: Vec<Overlay>,
+    /// The x and y ranges to show (widened to equal scales when asked), overlays cut at
+    /// them; `None`: everything.
+    pub focus: Option<((f64, f64), (f64, f64))>,
 }
 
 impl Map<'_> {
@@ -133,6 +136,46 @@ impl Map<'_> {
     }
 }
 
+/// The parts of a polyline inside the box x by y, each segment cut at the box's sides
+/// (Liang-Barsky; hand-written because plotters draws lines past a chart's edges).
+fn clip(points: &[(f64, f64)], x: (f64, f64), y: (f64, f64)) -> Vec<Vec<(f64, f64)>> {
+    let mut pieces: Vec<Vec<(f64, f64)>> = Vec::new();
+    let mut open = false;
+    for w in points.windows(2) {
+        let (p, q) = (w[0], w[1]);
+        let (dx, dy) = (q.0 - p.0, q.1 - p.1);
+        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        let mut inside = true;
+        for (den, num) in [
+            (-dx, p.0 - x.0),
+            (dx, x.1 - p.0),
+            (-dy, p.1 - y.0),
+            (dy, y.1 - p.1),
+        ] {
+            if den == 0.0 {
+                inside &= num >= 0.0;
+            } else if den < 0.0 {
+                t0 = t0.max(num / den);
+            } else {
+                t1 = t1.min(num / den);
+            }
+        }
+        if !inside || t0 >= t1 {
+            open = false;
+            continue;
+        }
+        let a = (p.0 + t0 * dx, p.1 + t0 * dy);
+        let b = (p.0 + t1 * dx, p.1 + t1 * dy);
+        match pieces.last_mut() {
+            Some(piece) if open && t0 == 0.0 => piece.push(b),
+            _ => pieces.push(vec![a, b]),
+        }
+        // The next segment continues this piece only if this one reached its own end.
+        open = t1 == 1.0;
+    }
+    pieces
+}
+
 /// Where the field leaves the colour bar's range: below it, above it (or not finite).
 fn clipped(map: &Map) -> (bool, bool) {
     match &map.fill {
@@ -166,8 +209,12 @@ impl Figure for Map<'_> {
         }
         let (w, _) = body.dim_in_pixel();
         let (plot, right) = body.split_horizontally(w.saturating_sub(side));
-        let x = range(self.points().map(|p| p.0));
-        let y = range(self.points().map(|p| p.1));
+        let (x, y) = self.focus.unwrap_or_else(|| {
+            (
+                range(self.points().map(|p| p.0)),
+                range(self.points().map(|p| p.1)),
+            )
+        });
         let (x, y) = if self.equal_aspect {
             equal_aspect(&plot, FRAME, x, y)?
         } else {
@@ -188,19 +235,25 @@ impl Figure for Map<'_> {
                 PathElement::new(ring, self.colour(c.value).stroke_width(1))
             }))
             .map_err(failed)?;
+        let cut = |points: &[(f64, f64)]| match self.focus {
+            Some(_) => clip(points, x, y),
+            None => vec![points.to_vec()],
+        };
         for o in &self.overlays {
             match o {
                 Overlay::Outline { points, colour, .. } => chart
-                    .draw_series(LineSeries::new(
-                        points.iter().copied(),
-                        colour.stroke_width(2),
-                    ))
+                    .draw_series(
+                        cut(points)
+                            .into_iter()
+                            .map(|piece| PathElement::new(piece, colour.stroke_width(2))),
+                    )
                     .map(|_| ()),
                 Overlay::Path { points, colour, .. } => chart
-                    .draw_series(LineSeries::new(
-                        points.iter().copied(),
-                        colour.stroke_width(3),
-                    ))
+                    .draw_series(
+                        cut(points)
+                            .into_iter()
+                            .map(|piece| PathElement::new(piece, colour.stroke_width(3))),
+                    )
                     .map(|_| ()),
                 Overlay::Point {
                     at, colour, marker, ..
@@ -329,4 +382,30 @@ where
 /// Draws `map` into `<stem>.png` and `<stem>.svg`.
 pub fn map(stem: &Path, map: &Map) -> anyhow::Result<[PathBuf; 2]> {
     render(stem, map)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::clip;
+
+    #[test]
+    fn polylines_are_cut_at_the_box() {
+        // A line from (-1, 0.5) to (3, 0.5) through the unit box: only (0, 0.5) to (1, 0.5).
+        let pieces = clip(
+            &[(-1.0, 0.5), (1.0, 0.5), (3.0, 0.5)],
+            (0.0, 1.0),
+            (0.0, 1.0),
+        );
+        assert_eq!(pieces, vec![vec![(0.0, 0.5), (1.0, 0.5)]]);
+        // Leaving and coming back makes two pieces; a segment wholly outside is dropped.
+        let pieces = clip(
+            &[(0.5, 0.5), (0.5, 2.0), (0.9, 2.0), (0.9, 0.5)],
+            (0.0, 1.0),
+            (0.0, 1.0),
+        );
+        assert_eq!(
+            pieces,
+            vec![vec![(0.5, 0.5), (0.5, 1.0)], vec![(0.9, 1.0), (0.9, 0.5)]]
+        );
+    }
 }

@@ -168,6 +168,7 @@ pub fn write_figures(dir: &Path) -> anyhow::Result<Vec<String>> {
                 y: "rho (peristome radii)",
             },
             equal_aspect: false,
+            focus: None,
             cells,
             fill: Fill::Field {
                 name: "f".into(),

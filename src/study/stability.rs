@@ -131,6 +131,7 @@ pub fn draw_maps(
                 y: "theta (rad)",
             },
             equal_aspect: false,
+            focus: None,
             cells: mesh_cells(mesh, friction, |k| mesh.coordinates[k], right),
             fill: fill.clone(),
             overlays: vec![domain_overlay(&surface)],
@@ -145,6 +146,7 @@ pub fn draw_maps(
                 y: "y",
             },
             equal_aspect: true,
+            focus: None,
             cells: painted_from_above(
                 mesh_cells(
                     mesh,

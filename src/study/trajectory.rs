@@ -106,7 +106,8 @@ pub fn top_pieces(pieces: &[&[Sample]]) -> Vec<Vec<(f64, f64)>> {
 }
 
 /// The figures of a recorded trajectory in `dir`: on (s, theta) inside the surface's outline,
-/// and seen from above with equal scales inside the rim's edges, the path in pieces between
+/// and seen from above with equal scales, centred on the path, with the rim's edges around
+/// it, the path in pieces between
 /// reflections (drawn on the half it runs on), with its start and end; returns the files.
 pub fn draw(
     dir: &std::path::Path,
@@ -177,6 +178,28 @@ pub fn draw(
         |p| (p.point[0], p.point[1]),
         pieces.len().is_multiple_of(2),
     ));
+    // From above, the view is centred on the path, wide enough for the rim's edges around it
+    // (a fifth of the rim's size at least): the whole rim would make most paths a speck.
+    let span = |points: &mut dyn Iterator<Item = (f64, f64)>| {
+        points.fold([f64::MAX, f64::MIN, f64::MAX, f64::MIN], |b, p| {
+            [b[0].min(p.0), b[1].max(p.0), b[2].min(p.1), b[3].max(p.1)]
+        })
+    };
+    let rim = span(&mut top.iter().flat_map(|o| match o {
+        Overlay::Outline { points, .. } => points.clone(),
+        _ => Vec::new(),
+    }));
+    let path_box = span(&mut top_pieces(&pieces).into_iter().flatten());
+    let half = (0.6 * (path_box[1] - path_box[0]).max(path_box[3] - path_box[2]))
+        .max(0.1 * (rim[1] - rim[0]).max(rim[3] - rim[2]));
+    let centre = (
+        0.5 * (path_box[0] + path_box[1]),
+        0.5 * (path_box[2] + path_box[3]),
+    );
+    let focus = (
+        (centre.0 - half, centre.0 + half),
+        (centre.1 - half, centre.1 + half),
+    );
     let no_cells = Fill::Categories(Vec::new());
     let mut files = Vec::new();
     files.extend(map(
@@ -188,6 +211,7 @@ pub fn draw(
                 y: "theta (rad)",
             },
             equal_aspect: false,
+            focus: None,
             cells: Vec::new(),
             fill: no_cells.clone(),
             overlays: on_surface,
@@ -202,6 +226,7 @@ pub fn draw(
                 y: "y",
             },
             equal_aspect: true,
+            focus: Some(focus),
             cells: Vec::new(),
             fill: no_cells,
             overlays: top,
