@@ -71,9 +71,23 @@ fn entries(series: &[Series], note_errors: bool) -> Vec<Entry> {
         .collect()
 }
 
+/// Whether the error bars of two series overlap at an x they share.
+fn bars_overlap(a: &Series, b: &Series) -> bool {
+    let (Some(ea), Some(eb)) = (&a.errors, &b.errors) else {
+        return false;
+    };
+    a.points.iter().zip(ea).any(|(p, e)| {
+        b.points
+            .iter()
+            .zip(eb)
+            .any(|(q, f)| p.0 == q.0 && (p.1 - q.1).abs() < e + f)
+    })
+}
+
 /// Draws the series on a chart spanning `x_span` along x: lines, error bars, markers of
-/// radius `r`. Where several series have error bars, each is moved sideways by a little
-/// (1.5 % of the span apart), so that bars at the same x stay apart.
+/// radius `r`. Where the error bars of series overlap, the series with bars are moved
+/// sideways by a little (1.5 % of the span apart), so that they do not hide each other;
+/// series without bars stay where they are.
 fn draw_series<DB: DrawingBackend>(
     chart: &mut Chart<'_, DB>,
     series: &[Series],
@@ -83,13 +97,19 @@ fn draw_series<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    let barred = series.iter().filter(|s| s.errors.is_some()).count();
+    let barred: Vec<usize> = (0..series.len())
+        .filter(|&i| series[i].errors.is_some())
+        .collect();
+    let dodge = barred.iter().enumerate().any(|(k, &i)| {
+        barred[k + 1..]
+            .iter()
+            .any(|&j| bars_overlap(&series[i], &series[j]))
+    });
     for (i, s) in series.iter().enumerate() {
         let colour = line_colour(i);
-        let shift = if barred > 1 {
-            (i as f64 - 0.5 * (series.len() - 1) as f64) * 0.015 * x_span
-        } else {
-            0.0
+        let shift = match barred.iter().position(|&b| b == i) {
+            Some(rank) if dodge => (rank as f64 - 0.5 * (barred.len() - 1) as f64) * 0.015 * x_span,
+            _ => 0.0,
         };
         let points: Vec<(f64, f64)> = s.points.iter().map(|&(x, y)| (x + shift, y)).collect();
         chart
@@ -272,4 +292,24 @@ pub fn panel_grid(
     };
     let height = (80 + 370 * rows as u32).clamp(560, 1200);
     render_sized(stem, (1500, height), &figure)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{bars_overlap, Series};
+
+    #[test]
+    fn only_overlapping_error_bars_count_as_overlapping() {
+        let at =
+            |y: f64, e: f64| Series::new("s", vec![(0.0, y), (1.0, y)]).with_errors(vec![e; 2]);
+        // Fall-in near 72 % and fall-out near 28 %, bars of 1.4 points: apart.
+        assert!(!bars_overlap(&at(72.0, 1.4), &at(28.0, 1.4)));
+        // Two families a point apart with bars of 1.8 points: they overlap.
+        assert!(bars_overlap(&at(73.0, 1.8), &at(72.0, 1.8)));
+        // A series without bars overlaps nothing.
+        assert!(!bars_overlap(
+            &at(73.0, 1.8),
+            &Series::new("s", vec![(0.0, 73.0)])
+        ));
+    }
 }
