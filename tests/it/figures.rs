@@ -300,3 +300,28 @@ fn surface_writes_its_picture_and_refuses_outcome_colours_without_capture() {
     assert!(message.contains("--capture"), "{message}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn the_friction_maps_colour_bar_says_where_it_clips() {
+    let dir = scratch("figures-stability");
+    let out = peristome()
+        .args(["stability", "--mu", "0.5", "--grid", "41", "15", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert_success(&out);
+    // F/N exceeds 2 mu = 1 near the inside edge, where the rim is steep: the bar ends in an
+    // arrow in the colour of its top, and says what the arrow means.
+    let svg = std::fs::read_to_string(dir.join("stability-top.svg")).unwrap();
+    assert!(svg.contains("arrow: ≥ 2 mu = 1"), "no clipping note");
+    let top = field_colour(1.0);
+    let hex = format!("#{:02X}{:02X}{:02X}", top.0, top.1, top.2);
+    // The arrow is the last polygon drawn: a triangle in the top colour.
+    let arrow = svg.rsplit("<polygon").next().unwrap();
+    let arrow = &arrow[..arrow.find("/>").unwrap()];
+    assert!(arrow.contains(&format!("fill=\"{hex}\"")), "{arrow}");
+    let points = arrow.split("points=\"").nth(1).unwrap();
+    let points = &points[..points.find('"').unwrap()];
+    assert_eq!(points.split_whitespace().count(), 3, "{arrow}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
