@@ -88,11 +88,20 @@ pub fn domain_outline(surface: &Surface) -> Vec<(f64, f64)> {
     out
 }
 
-/// The cell of each seed on (s, theta), as a polygon, when the seeds lie on cross-sections of
+/// The cells of the seeds on (s, theta), as polygons, when the seeds lie on cross-sections of
 /// constant s with theta increasing along each (the lattice of SI 2A); `None` otherwise (seeds
-/// read from a file, say). A cell reaches halfway to the neighbouring cross-sections and
-/// seeds, and to the surface's edges and ends at the outermost ones.
-pub fn seed_cells(surface: &Surface, seeds: &[(f64, f64)]) -> Option<Vec<Vec<(f64, f64)>>> {
+/// read from a file, say). A seed's cell reaches halfway to the neighbouring cross-sections
+/// and seeds, and to the surface's edges and ends at the outermost ones. Neighbours on a
+/// cross-section with the same `group` (the same outcome, say) share one polygon, up to
+/// `max_run` of them: the picture is the same, with far fewer polygons (seen from above a
+/// long run would fold over itself where the rim curls under its lip, so views from above
+/// keep runs short). Each polygon comes with the index of its first seed.
+pub fn seed_cells(
+    surface: &Surface,
+    seeds: &[(f64, f64)],
+    group: &[usize],
+    max_run: usize,
+) -> Option<Vec<(Vec<(f64, f64)>, usize)>> {
     // Columns: runs of equal s.
     let mut columns: Vec<std::ops::Range<usize>> = Vec::new();
     for (k, seed) in seeds.iter().enumerate() {
@@ -114,7 +123,7 @@ pub fn seed_cells(surface: &Surface, seeds: &[(f64, f64)]) -> Option<Vec<Vec<(f6
     }
     let (s1, sn) = (surface.s1(), surface.sn());
     let column_s = |i: usize| seeds[columns[i].start].0;
-    let mut cells = Vec::with_capacity(seeds.len());
+    let mut cells = Vec::new();
     for (i, column) in columns.iter().enumerate() {
         let s = column_s(i);
         let s_lo = if i == 0 {
@@ -127,45 +136,57 @@ pub fn seed_cells(surface: &Surface, seeds: &[(f64, f64)]) -> Option<Vec<Vec<(f6
         } else {
             0.5 * (s + column_s(i + 1))
         };
-        for k in column.clone() {
-            // The cell's lower and upper theta at a given s: halfway to the neighbours, or the
-            // edge itself for the first and last seed of the cross-section.
+        let mut first = column.start;
+        while first < column.end {
+            let mut last = first;
+            while last + 1 < column.end
+                && group[last + 1] == group[first]
+                && last + 1 - first < max_run.max(1)
+            {
+                last += 1;
+            }
+            // The run's lower and upper theta at a given s: halfway to the neighbours, or the
+            // edge itself at the ends of the cross-section.
             let lower = |at: f64| {
-                if k == column.start {
+                if first == column.start {
                     surface.edges(at).0
                 } else {
-                    0.5 * (seeds[k - 1].1 + seeds[k].1)
+                    0.5 * (seeds[first - 1].1 + seeds[first].1)
                 }
             };
             let upper = |at: f64| {
-                if k + 1 == column.end {
+                if last + 1 == column.end {
                     surface.edges(at).1
                 } else {
-                    0.5 * (seeds[k].1 + seeds[k + 1].1)
+                    0.5 * (seeds[last].1 + seeds[last + 1].1)
                 }
             };
-            cells.push(quad(s_lo, s_hi, lower, upper));
+            let across = (3 * (last - first + 1)).clamp(3, 48);
+            cells.push((quad(s_lo, s_hi, lower, upper, across), first));
+            first = last + 1;
         }
     }
     Some(cells)
 }
 
-/// The polygon between s_lo and s_hi and between lower(s) and upper(s), its sides divided so
-/// that it keeps its shape when carried to the top view.
+/// The polygon between s_lo and s_hi and between lower(s) and upper(s), its sides along s
+/// divided in two and those across in `across` pieces, so that it keeps its shape when carried
+/// to the top view.
 fn quad(
     s_lo: f64,
     s_hi: f64,
     lower: impl Fn(f64) -> f64,
     upper: impl Fn(f64) -> f64,
+    across: usize,
 ) -> Vec<(f64, f64)> {
-    const SIDE: usize = 4;
-    let mut out = Vec::with_capacity(4 * SIDE);
-    let along = |i: usize| s_lo + (s_hi - s_lo) * i as f64 / SIDE as f64;
-    let across = |s: f64, j: usize| lower(s) + (upper(s) - lower(s)) * j as f64 / SIDE as f64;
-    out.extend((0..SIDE).map(|i| (along(i), lower(along(i)))));
-    out.extend((0..SIDE).map(|j| (s_hi, across(s_hi, j))));
-    out.extend((0..SIDE).map(|i| (along(SIDE - i), upper(along(SIDE - i)))));
-    out.extend((0..SIDE).map(|j| (s_lo, across(s_lo, SIDE - j))));
+    const ALONG_S: usize = 2;
+    let mut out = Vec::with_capacity(2 * (ALONG_S + across));
+    let along = |i: usize| s_lo + (s_hi - s_lo) * i as f64 / ALONG_S as f64;
+    let at = |s: f64, j: usize| lower(s) + (upper(s) - lower(s)) * j as f64 / across as f64;
+    out.extend((0..ALONG_S).map(|i| (along(i), lower(along(i)))));
+    out.extend((0..across).map(|j| (s_hi, at(s_hi, j))));
+    out.extend((0..ALONG_S).map(|i| (along(ALONG_S - i), upper(along(ALONG_S - i)))));
+    out.extend((0..across).map(|j| (s_lo, at(s_lo, across - j))));
     out
 }
 

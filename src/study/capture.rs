@@ -370,26 +370,39 @@ pub fn draw_maps(
             .collect(),
     );
     let seeds: Vec<(f64, f64)> = rows.iter().map(|r| (r.s, r.theta)).collect();
-    // A seed's cell, or a small square around it when the seeds form no lattice.
-    let polygons = seed_cells(surface, &seeds).unwrap_or_else(|| {
-        let (h_s, h_t) = (0.004 * (surface.sn() - surface.s1()), 0.01);
-        seeds
-            .iter()
-            .map(|&(s, t)| {
-                vec![
-                    (s - h_s, t - h_t),
-                    (s + h_s, t - h_t),
-                    (s + h_s, t + h_t),
-                    (s - h_s, t + h_t),
-                ]
-            })
-            .collect()
-    });
+    let groups: Vec<usize> = rows.iter().map(category).collect();
+    // The seeds' cells (neighbours with one outcome share a polygon: any number of them on
+    // (s, theta), three seen from above), or a small square around each seed when the seeds
+    // form no lattice.
+    let cells = |max_run: usize| {
+        seed_cells(surface, &seeds, &groups, max_run).unwrap_or_else(|| {
+            let (h_s, h_t) = (0.004 * (surface.sn() - surface.s1()), 0.01);
+            seeds
+                .iter()
+                .enumerate()
+                .map(|(k, &(s, t))| {
+                    let square = vec![
+                        (s - h_s, t - h_t),
+                        (s + h_s, t - h_t),
+                        (s + h_s, t + h_t),
+                        (s - h_s, t + h_t),
+                    ];
+                    (square, k)
+                })
+                .collect()
+        })
+    };
+    let on_surface: Vec<Cell> = cells(usize::MAX)
+        .into_iter()
+        .map(|(polygon, first)| Cell {
+            polygon,
+            value: groups[first] as f64,
+        })
+        .collect();
     let mut jets = vec![0.0; surface.len()];
-    let mut on_surface = Vec::with_capacity(rows.len());
-    let mut top = Vec::with_capacity(2 * rows.len());
-    for (row, polygon) in rows.iter().zip(polygons) {
-        let value = category(row) as f64;
+    let mut top = Vec::new();
+    for (polygon, first) in cells(3) {
+        let value = groups[first] as f64;
         let (halves, z) = to_top(surface, kernels, &mut jets, &polygon);
         for half in halves {
             top.push((
@@ -400,7 +413,6 @@ pub fn draw_maps(
                 z,
             ));
         }
-        on_surface.push(Cell { polygon, value });
     }
     let title = format!(
         "where seeds of {} go ({:.1} % in, {} seeds)",

@@ -325,3 +325,38 @@ fn the_friction_maps_colour_bar_says_where_it_clips() {
     assert_eq!(points.split_whitespace().count(), 3, "{arrow}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn neighbouring_seeds_with_one_outcome_share_a_cell_up_to_the_run_limit() {
+    use peristome::plot::rim::seed_cells;
+    let loaded = Loaded::from_path(None).unwrap();
+    let (surface, _) = loaded.surface().unwrap();
+    let seeds: Vec<(f64, f64)> =
+        peristome_runtime::seed_surface(&surface, loaded.kernels(), 0.1, 100_000)
+            .unwrap()
+            .iter()
+            .map(|s| (s.s, s.theta))
+            .collect();
+    // The cross-sections' lengths, counted here from the seeds' s.
+    let mut lengths: Vec<usize> = Vec::new();
+    for (k, seed) in seeds.iter().enumerate() {
+        if k > 0 && seeds[k - 1].0 == seed.0 {
+            *lengths.last_mut().unwrap() += 1;
+        } else {
+            lengths.push(1);
+        }
+    }
+    let one = vec![0; seeds.len()];
+    let whole = seed_cells(&surface, &seeds, &one, usize::MAX).unwrap();
+    assert_eq!(whole.len(), lengths.len());
+    let short = seed_cells(&surface, &seeds, &one, 3).unwrap();
+    assert_eq!(
+        short.len(),
+        lengths.iter().map(|n| n.div_ceil(3)).sum::<usize>()
+    );
+    // Alternating outcomes: one cell a seed, each starting at its own seed.
+    let alternating: Vec<usize> = (0..seeds.len()).map(|k| k % 2).collect();
+    let cells = seed_cells(&surface, &seeds, &alternating, usize::MAX).unwrap();
+    assert_eq!(cells.len(), seeds.len());
+    assert!(cells.iter().enumerate().all(|(k, c)| c.1 == k));
+}
