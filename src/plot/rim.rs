@@ -88,6 +88,9 @@ pub fn domain_outline(surface: &Surface) -> Vec<(f64, f64)> {
     out
 }
 
+/// A polygon on (s, theta) and the index of the first seed it stands for.
+pub type SeedCell = (Vec<(f64, f64)>, usize);
+
 /// The cells of the seeds on (s, theta), as polygons, when the seeds lie on cross-sections of
 /// constant s with theta increasing along each (the lattice of SI 2A); `None` otherwise (seeds
 /// read from a file, say). A seed's cell reaches halfway to the neighbouring cross-sections
@@ -101,7 +104,7 @@ pub fn seed_cells(
     seeds: &[(f64, f64)],
     group: &[usize],
     max_run: usize,
-) -> Option<Vec<(Vec<(f64, f64)>, usize)>> {
+) -> Option<Vec<SeedCell>> {
     // Columns: runs of equal s.
     let mut columns: Vec<std::ops::Range<usize>> = Vec::new();
     for (k, seed) in seeds.iter().enumerate() {
