@@ -3,7 +3,8 @@
 //! pixel each way, averaged) from the camera views of the reference's photographs (top, side,
 //! front and an oblique 3/4 view), with a colour bar or a legend; PNG only (a raster in an
 //! SVG would be the same pixels, only larger). A small rasteriser is written here because
-//! plotters draws in 2D only and a 3D engine would be a large dependency for four views.
+//! plotters' 3D charts have neither a z-buffer nor lighting, and a 3D engine would be a large
+//! dependency for four still views.
 
 use std::path::{Path, PathBuf};
 
