@@ -17,7 +17,7 @@ use serde::{Deserialize, Serialize};
 use super::control::{run_trajectories, Stopped, Watch};
 use crate::loaded::Loaded;
 use crate::output::write_atomically;
-use crate::plot::{line_plot, Labels};
+use crate::plot::{line_plot, Labels, Series};
 
 /// The parameter a sweep steps.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -409,28 +409,33 @@ pub fn write_files(dir: &Path, param: Param, rows: &[Row]) -> anyhow::Result<()>
         serde_json::to_string_pretty(rows)?.as_bytes(),
     )?;
     let name = param.describe();
-    let series = |f: fn(&Row) -> f64| rows.iter().map(|r| (r.value, f(r))).collect::<Vec<_>>();
     let title = format!("capture and stability against the {name}");
     let labels = Labels {
         title: &title,
         x: name,
         y: "percent of seeds / of area",
     };
-    line_plot(
-        &dir.join("sweep"),
-        &labels,
-        &[
-            ("fall in (% of seeds)", series(|r| r.percent_in)),
-            ("fall out (% of seeds)", series(|r| r.percent_out)),
-            (
-                "stable at rest (% of area)",
-                series(|r| 100.0 * r.stable_fraction),
-            ),
-        ],
-    )?;
+    line_plot(&dir.join("sweep"), &labels, &capture_series(rows))?;
     // Everything is in sweep.csv and sweep.json now.
     let _ = std::fs::remove_file(dir.join(CHECKPOINT));
     Ok(())
+}
+
+/// The series of a sweep's plot: fall-in and fall-out with error bars of one binomial
+/// standard error from each step's own seeds, and the stable fraction of the area.
+pub fn capture_series(rows: &[Row]) -> Vec<Series> {
+    let series = |f: fn(&Row) -> f64| rows.iter().map(|r| (r.value, f(r))).collect::<Vec<_>>();
+    let errors = |f: fn(&Row) -> f64| rows.iter().map(f).collect::<Vec<_>>();
+    vec![
+        Series::new("fall in (% of seeds)", series(|r| r.percent_in))
+            .with_errors(errors(|r| r.percent_in_error)),
+        Series::new("fall out (% of seeds)", series(|r| r.percent_out))
+            .with_errors(errors(|r| r.percent_out_error)),
+        Series::new(
+            "stable at rest (% of area)",
+            series(|r| 100.0 * r.stable_fraction),
+        ),
+    ]
 }
 
 /// The steps of a flaring sweep written to `dir` by [`write_files`].

@@ -70,3 +70,167 @@ pub fn record(
         samples,
     })
 }
+
+/// The samples split at each reflection at the symmetry plane: the first piece runs on the
+/// computed half, the next on its mirror image, and so on (a reflection in the model is the
+/// mass crossing x = 0 into the other half). A reflection is the sample the integrator
+/// records at the plane, with s exactly s1 or sn; it ends one piece and starts the next.
+pub fn pieces(samples: &[Sample], s1: f64, sn: f64) -> Vec<&[Sample]> {
+    let at_plane = |s: f64| s.to_bits() == s1.to_bits() || s.to_bits() == sn.to_bits();
+    let mut out = Vec::new();
+    let mut start = 0;
+    for k in 1..samples.len().saturating_sub(1) {
+        if at_plane(samples[k].state[0]) {
+            out.push(&samples[start..=k]);
+            start = k;
+        }
+    }
+    out.push(&samples[start..]);
+    out
+}
+
+/// The pieces seen from above, each on the half it runs on: (x, y) on the computed half for
+/// the first, mirrored (x -> -x) for the next, and so on; consecutive pieces meet on x = 0.
+pub fn top_pieces(pieces: &[&[Sample]]) -> Vec<Vec<(f64, f64)>> {
+    pieces
+        .iter()
+        .enumerate()
+        .map(|(k, piece)| {
+            let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+            piece
+                .iter()
+                .map(|p| (sign * p.point[0], p.point[1]))
+                .collect()
+        })
+        .collect()
+}
+
+/// The figures of a recorded trajectory in `dir`: on (s, theta) inside the surface's outline,
+/// and seen from above with equal scales, centred on the path, with the rim's edges around
+/// it, the path in pieces between
+/// reflections (drawn on the half it runs on), with its start and end; returns the files.
+pub fn draw(
+    dir: &std::path::Path,
+    loaded: &Loaded,
+    recorded: &Recorded,
+    title: &str,
+) -> anyhow::Result<Vec<std::path::PathBuf>> {
+    use crate::plot::rim::{domain_overlay, top_outline};
+    use crate::plot::style::{Marker, LINES};
+    use crate::plot::{map, Fill, Labels, Map, Overlay};
+    let (surface, _) = loaded.surface()?;
+    let kernels = loaded.kernels();
+    let halves = [
+        ("path, computed half", LINES[0]),
+        ("path, mirror half (reflected)", LINES[5]),
+    ];
+    let samples = &recorded.samples;
+    let pieces = pieces(samples, surface.s1(), surface.sn());
+    let ends = |at: fn(&Sample) -> (f64, f64), mirrored_end: bool| {
+        let first = samples.first().map(at).unwrap_or_default();
+        let mut last = samples.last().map(at).unwrap_or_default();
+        if mirrored_end {
+            last.0 = -last.0;
+        }
+        [
+            Overlay::Point {
+                name: "start".into(),
+                at: first,
+                colour: LINES[6],
+                marker: Marker::Circle,
+            },
+            Overlay::Point {
+                name: "end".into(),
+                at: last,
+                colour: LINES[1],
+                marker: Marker::Square,
+            },
+        ]
+    };
+    let path = |points: Vec<(f64, f64)>, k: usize| {
+        let (name, colour) = halves[k % 2];
+        Overlay::Path {
+            name: name.into(),
+            points,
+            colour,
+        }
+    };
+    let mut on_surface = vec![domain_overlay(&surface)];
+    for (k, piece) in pieces.iter().enumerate() {
+        on_surface.push(path(
+            piece.iter().map(|p| (p.state[0], p.state[1])).collect(),
+            k,
+        ));
+    }
+    on_surface.extend(ends(|p| (p.state[0], p.state[1]), false));
+    let mut top: Vec<Overlay> = top_outline(&surface, kernels);
+    for (k, piece) in pieces.iter().enumerate() {
+        let sign = if k % 2 == 0 { 1.0 } else { -1.0 };
+        top.push(path(
+            piece
+                .iter()
+                .map(|p| (sign * p.point[0], p.point[1]))
+                .collect(),
+            k,
+        ));
+    }
+    top.extend(ends(
+        |p| (p.point[0], p.point[1]),
+        pieces.len().is_multiple_of(2),
+    ));
+    // From above, the view is centred on the path, wide enough for the rim's edges around it
+    // (a fifth of the rim's size at least): the whole rim would make most paths a speck.
+    let span = |points: &mut dyn Iterator<Item = (f64, f64)>| {
+        points.fold([f64::MAX, f64::MIN, f64::MAX, f64::MIN], |b, p| {
+            [b[0].min(p.0), b[1].max(p.0), b[2].min(p.1), b[3].max(p.1)]
+        })
+    };
+    let rim = span(&mut top.iter().flat_map(|o| match o {
+        Overlay::Outline { points, .. } => points.clone(),
+        _ => Vec::new(),
+    }));
+    let path_box = span(&mut top_pieces(&pieces).into_iter().flatten());
+    let half = (0.6 * (path_box[1] - path_box[0]).max(path_box[3] - path_box[2]))
+        .max(0.1 * (rim[1] - rim[0]).max(rim[3] - rim[2]));
+    let centre = (
+        0.5 * (path_box[0] + path_box[1]),
+        0.5 * (path_box[2] + path_box[3]),
+    );
+    let focus = (
+        (centre.0 - half, centre.0 + half),
+        (centre.1 - half, centre.1 + half),
+    );
+    let no_cells = Fill::Categories(Vec::new());
+    let mut files = Vec::new();
+    files.extend(map(
+        &dir.join("trajectory-s-theta"),
+        &Map {
+            labels: Labels {
+                title,
+                x: "s",
+                y: "theta (rad)",
+            },
+            equal_aspect: false,
+            focus: None,
+            cells: Vec::new(),
+            fill: no_cells.clone(),
+            overlays: on_surface,
+        },
+    )?);
+    files.extend(map(
+        &dir.join("trajectory-top"),
+        &Map {
+            labels: Labels {
+                title,
+                x: "x",
+                y: "y",
+            },
+            equal_aspect: true,
+            focus: Some(focus),
+            cells: Vec::new(),
+            fill: no_cells,
+            overlays: top,
+        },
+    )?);
+    Ok(files)
+}

@@ -6,6 +6,7 @@ mod cli;
 mod convergence;
 mod dynamics;
 mod energy;
+mod figures;
 mod fit;
 mod fuzz_corpus;
 mod golden;
