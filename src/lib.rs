@@ -4,6 +4,7 @@
 //! runtime (`peristome-runtime`): it includes the kernels generated from `models/*.model`.
 
 pub mod energy;
+pub mod format;
 pub mod generated;
 pub mod kernels;
 pub mod loaded;

@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 use peristome::study::capture::{
-    capture, draw_maps, seed_counts, write_files, CaptureOptions, Seeding, Summary,
+    capture, draw_maps, few_seeds_warning, seed_counts, write_files, CaptureOptions, Seeding, Summary,
 };
 
 use super::input::{out_dir, stopped_by_user, Bar};
@@ -18,8 +18,9 @@ pub struct Args {
     pub config: ConfigArg,
     #[command(flatten)]
     pub seeding: SeedArgs,
-    /// Read the seeds from a CSV of (s, theta) instead of spreading them.
-    #[arg(long, conflicts_with = "delta")]
+    /// Read the seeds from a CSV of (s, theta) instead of spreading them (the percentages are
+    /// then of these seeds, and A_in, a share of the area, is not applicable: null in JSON).
+    #[arg(long, conflicts_with_all = ["delta", "valleys"])]
     pub seeds: Option<PathBuf>,
     /// Write capture.csv (one row per seed), capture.json (the summary) and maps of the
     /// outcomes (PNG and SVG) into this folder.
@@ -84,6 +85,9 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let bar = Bar::new("trajectories", quiet);
     let run = capture(&loaded, &options, &bar).map_err(stopped_by_user)?;
     bar.finish();
+    if let Some(warning) = few_seeds_warning(&run.summary) {
+        eprintln!("warning: {warning}");
+    }
     if let Some(dir) = &dir {
         // One set: the CSV, the summary and the maps replace the earlier ones together.
         let set = peristome::output::OneSet::begin();
@@ -132,7 +136,13 @@ pub fn print_summary(s: &Summary) {
             ""
         }
     );
-    println!("  area A_in  {:.9}", s.area_in);
+    match s.area_in {
+        Some(area_in) => println!("  area A_in  {area_in:.9}"),
+        None => println!(
+            "  area A_in  n/a: seeds from a file are not spread evenly over the area, so the \
+             percentages are of seeds only"
+        ),
+    }
     if let Some(valleys) = &s.valleys {
         println!("  seeds in   the {valleys} valleys of the ribs");
     }

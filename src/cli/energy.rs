@@ -18,12 +18,13 @@ pub struct Args {
     pub config: ConfigArg,
     /// Read the flaring study from this `sweep --param flaring --out` folder instead of
     /// running it.
-    #[arg(long, conflicts_with = "config")]
+    #[arg(long, conflicts_with_all = ["config", "to", "steps", "delta", "valleys"])]
     pub sweep: Option<PathBuf>,
     /// Largest flaring scale beta (the study runs from 0).
     #[arg(long, default_value_t = 2.0)]
     pub to: f64,
-    /// Number of flaring values.
+    /// Number of flaring values from 0 to --to, both included: 2 to 1000 (the rule of every
+    /// study's --steps).
     #[arg(long, default_value_t = 11)]
     pub steps: usize,
     #[command(flatten)]
@@ -54,10 +55,11 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Verdict>> {
     if let Some(dir) = &args.out {
         write_files(&out_dir(dir)?, &rows, &curves)?;
     }
-    let verdicts: Vec<Verdict> = curves.into_iter().map(|c| c.verdict).collect();
     if args.format.json {
-        println!("{}", serde_json::to_string_pretty(&verdicts)?);
-    } else {
+        println!("{}", serde_json::to_string_pretty(&curves)?);
+    }
+    let verdicts: Vec<Verdict> = curves.into_iter().map(|c| c.verdict).collect();
+    if !args.format.json {
         print_verdicts(&rows, &verdicts, start.elapsed().as_secs_f64());
     }
     Ok(verdicts)
@@ -69,8 +71,8 @@ pub fn print_verdicts(rows: &[Row], verdicts: &[Verdict], seconds: f64) {
         println!(
             "dE against W2/W1 over {} flaring steps (W2/W1 from {:.3} to {:.3}), {:.2} s",
             rows.len(),
-            rows[0].flaring_w2_w1,
-            rows[rows.len() - 1].flaring_w2_w1,
+            rows[0].flaring,
+            rows[rows.len() - 1].flaring,
             seconds
         );
         for chunk in verdicts.chunks(GAINS.len()) {

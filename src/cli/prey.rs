@@ -1,5 +1,6 @@
 //! `peristome prey`: the finite-sized prey model (see [`peristome::study::prey`]).
 
+use peristome::format::{fixed, shortest};
 use std::f64::consts::FRAC_PI_4;
 use std::path::PathBuf;
 
@@ -19,7 +20,7 @@ pub struct Args {
     /// Friction coefficient.
     #[arg(long, default_value_t = 0.1, allow_hyphen_values = true)]
     pub mu: f64,
-    /// Write the figures (PNG and SVG) and their data (CSV) into this folder.
+    /// Write the figures (PNG and SVG) and their data (CSV) of this prey into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
     #[command(flatten)]
@@ -29,7 +30,7 @@ pub struct Args {
 pub fn run(args: &Args) -> anyhow::Result<()> {
     let mut report = prey_report(args.alpha, args.rho, args.mu)?;
     if let Some(dir) = &args.out {
-        report.files = write_figures(&out_dir(dir)?)?;
+        report.files = write_figures(&out_dir(dir)?, report.alpha, report.rho)?;
     }
     if args.format.json {
         println!("{}", serde_json::to_string_pretty(&report)?);
@@ -42,7 +43,9 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
 pub fn print_report(r: &PreyReport) {
     println!(
         "prey alpha = {:.6}, rho = {:.6}, mu = {}",
-        r.alpha, r.rho, r.mu
+        r.alpha,
+        r.rho,
+        shortest(r.mu)
     );
     println!("  efficiency f(rho, alpha)   {:.9}", r.efficiency_f);
     println!(
@@ -55,8 +58,8 @@ pub fn print_report(r: &PreyReport) {
         "  reference eq. 23 as printed {:.9} rad (see the notes in src/prey.rs)",
         r.theta_c_as_printed_eq23
     );
-    println!("  mu_c (tumbles above)       {:.6}", r.mu_c);
-    println!("  mu_w (wedged above)        {:.6}", r.mu_wedge);
+    println!("  mu_c (tumbles above)       {}", fixed(r.mu_c, 6));
+    println!("  mu_w (wedged above)        {}", fixed(r.mu_w, 6));
     println!("  rho*(alpha)                {:.9}", r.rho_star);
     println!(
         "  gain G(alpha)              {:.9} ({:.2} %)",

@@ -1,7 +1,9 @@
 //! `peristome probe`: every kernel of the selected surface model at one point of a model config.
 
+use peristome::format::shortest;
 use peristome::study::probe::{probe, Probe};
 
+use super::input::{out_dir, write_atomically};
 use super::options::{ConfigArg, Format, PointArgs};
 
 #[derive(Debug, clap::Args)]
@@ -12,10 +14,14 @@ pub struct Args {
     pub point: PointArgs,
     #[command(flatten)]
     pub format: Format,
+    /// Write probe.json (the keys of --json) into this folder.
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
     let loaded = args.config.load()?;
+    let dir = args.out.as_deref().map(out_dir).transpose()?;
     // Not checked for folds: a probe is how one looks at a doubtful surface.
     let surface = loaded.surface_unchecked()?;
     let probe = probe(
@@ -26,8 +32,12 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         args.point.sdot,
         args.point.thetadot,
     )?;
+    let json = serde_json::to_string_pretty(&probe)?;
+    if let Some(dir) = &dir {
+        write_atomically(&dir.join("probe.json"), (json.clone() + "\n").as_bytes())?;
+    }
     if args.format.json {
-        println!("{}", serde_json::to_string_pretty(&probe)?);
+        println!("{json}");
     } else {
         print_table(&probe);
     }
@@ -38,9 +48,17 @@ fn print_table(p: &Probe) {
     let v = |x: [f64; 3]| format!("({:.9}, {:.9}, {:.9})", x[0], x[1], x[2]);
     println!(
         "{} at s = {}, theta = {} (edges theta1 = {:.6}, theta2 = {:.6})",
-        p.config, p.s, p.theta, p.theta1, p.theta2
+        p.config,
+        shortest(p.s),
+        shortest(p.theta),
+        p.theta1,
+        p.theta2
     );
-    println!("  velocity (s', theta')  ({}, {})", p.sdot, p.thetadot);
+    println!(
+        "  velocity (s', theta')  ({}, {})",
+        shortest(p.sdot),
+        shortest(p.thetadot)
+    );
     println!("  P in (T, N, B)         {}", v(p.p_frame));
     println!("  P in (x, y, z)         {}", v(p.p_cartesian));
     println!(

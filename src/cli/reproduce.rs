@@ -12,7 +12,7 @@ use peristome::prey::{gain, rho_star, Prey};
 use peristome::study::energy::{energetics, Verdict};
 use peristome::study::prey::{prey_report, write_figures};
 use peristome::study::ribs::{RibsPlan, Step, FAMILIES};
-use peristome::study::sweep::{sweep, values, Param, Row, Spec, StoppedAfter, CHECKPOINT};
+use peristome::study::sweep::{check_steps, sweep, values, Param, Row, Spec, StoppedAfter, CHECKPOINT};
 
 use super::input::{out_dir, write_atomically, Bar};
 use super::options::{ConfigArg, SeedArgs};
@@ -31,13 +31,13 @@ pub struct Args {
     /// Largest flaring scale beta.
     #[arg(long, default_value_t = 2.0)]
     pub flaring_to: f64,
-    /// Number of flaring values, 0 included.
+    /// Number of flaring values from 0 to --flaring-to, both included: 2 to 1000.
     #[arg(long, default_value_t = 21)]
     pub flaring_steps: usize,
     /// Largest rib height.
     #[arg(long, default_value_t = 0.02)]
     pub ribs_to: f64,
-    /// Number of rib heights, 0 included.
+    /// Number of rib heights from 0 to --ribs-to, both included: 2 to 1000.
     #[arg(long, default_value_t = 6)]
     pub ribs_steps: usize,
     /// Rib wavenumber (per unit arc length of the base curve).
@@ -55,20 +55,16 @@ pub struct Args {
     /// run (by default they are continued).
     #[arg(long)]
     pub fresh: bool,
+    /// Print the index as JSON on stdout (config, model, hashes, the figures with their
+    /// captions and data files) instead of the studies' tables.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// Checks every argument before any study starts, naming this command's flags.
 fn check(args: &Args) -> anyhow::Result<()> {
-    anyhow::ensure!(
-        (2..=200).contains(&args.flaring_steps),
-        "--flaring-steps must be between 2 and 200, got {}",
-        args.flaring_steps
-    );
-    anyhow::ensure!(
-        (2..=100).contains(&args.ribs_steps),
-        "--ribs-steps must be between 2 and 100, got {}",
-        args.ribs_steps
-    );
+    check_steps("--flaring-steps", args.flaring_steps)?;
+    check_steps("--ribs-steps", args.ribs_steps)?;
     for (flag, value) in [
         ("--flaring-to", args.flaring_to),
         ("--ribs-to", args.ribs_to),
@@ -90,6 +86,7 @@ fn check(args: &Args) -> anyhow::Result<()> {
 
 /// One figure of the index: its image (PNG, with an SVG beside it), caption and data files,
 /// paths relative to the index.
+#[derive(serde::Serialize)]
 struct Figure {
     title: String,
     image: String,
@@ -118,7 +115,13 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let mut timings = Vec::new();
 
     let started = Instant::now();
-    println!("== flaring study ==");
+    let show = !args.json;
+    let say = |text: &str| {
+        if show {
+            println!("{text}");
+        }
+    };
+    say("== flaring study ==");
     let flaring_dir = out_dir(&dir.join("flaring"))?;
     let checkpoint = flaring_dir.join(CHECKPOINT);
     if args.fresh && checkpoint.exists() {
@@ -162,21 +165,25 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     })?;
     bar.finish();
     peristome::study::sweep::write_files(&flaring_dir, Param::Flaring, &rows)?;
-    super::sweep::print_table(&loaded.label(), Param::Flaring, &flaring_values, &rows);
+    if show {
+        super::sweep::print_table(&loaded.label(), Param::Flaring, &flaring_values, &rows);
+    }
     figures.push(flaring_figure(&rows, args));
     timings.push(("flaring study", started.elapsed().as_secs_f64()));
 
     let started = Instant::now();
-    println!("\n== energetics of flaring ==");
+    say("\n== energetics of flaring ==");
     let curves = energetics(&rows)?;
     peristome::study::energy::write_files(&out_dir(&dir.join("energy"))?, &rows, &curves)?;
     let verdicts: Vec<Verdict> = curves.into_iter().map(|c| c.verdict).collect();
-    energy::print_verdicts(&rows, &verdicts, started.elapsed().as_secs_f64());
+    if show {
+        energy::print_verdicts(&rows, &verdicts, started.elapsed().as_secs_f64());
+    }
     figures.push(energy_figure(&verdicts, &rows));
     timings.push(("energetics", started.elapsed().as_secs_f64()));
 
     let started = Instant::now();
-    println!("\n== ribs and teeth ==");
+    say("\n== ribs and teeth ==");
     let plan = RibsPlan {
         to: args.ribs_to,
         steps: args.ribs_steps,
@@ -186,15 +193,19 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     };
     let steps = ribs::study(&loaded, &plan, quiet)?;
     peristome::study::ribs::write_files(&out_dir(&dir.join("ribs"))?, &steps)?;
-    ribs::print_steps(&loaded.label(), &plan, &steps);
+    if show {
+        ribs::print_steps(&loaded.label(), &plan, &steps);
+    }
     figures.push(ribs_figure(&steps, args));
     timings.push(("ribs and teeth", started.elapsed().as_secs_f64()));
 
     let started = Instant::now();
-    println!("\n== finite-sized prey ==");
+    say("\n== finite-sized prey ==");
     let mut report = prey_report(FRAC_PI_4, None, args.prey_mu)?;
-    report.files = write_figures(&out_dir(&dir.join("prey"))?)?;
-    prey::print_report(&report);
+    report.files = write_figures(&out_dir(&dir.join("prey"))?, report.alpha, report.rho)?;
+    if show {
+        prey::print_report(&report);
+    }
     figures.extend(prey_figures()?);
     timings.push(("finite-sized prey", started.elapsed().as_secs_f64()));
 
@@ -211,6 +222,22 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         markdown(&header, &figures).as_bytes(),
     )?;
     write_atomically(&dir.join("index.html"), html(&header, &figures).as_bytes())?;
+    if args.json {
+        let index = serde_json::json!({
+            "config": header.config,
+            "config_hash": header.config_hash,
+            "model": header.model,
+            "model_hash": header.model_hash,
+            "command": header.command,
+            "index": [
+                dir.join("index.md").display().to_string(),
+                dir.join("index.html").display().to_string(),
+            ],
+            "figures": figures,
+        });
+        println!("{}", serde_json::to_string_pretty(&index)?);
+        return Ok(());
+    }
     println!(
         "\n{} figures with captions: {} and {}",
         figures.len(),

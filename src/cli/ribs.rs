@@ -1,5 +1,6 @@
 //! `peristome ribs`: the ribs and teeth study (see [`peristome::study::ribs`]).
 
+use peristome::format::shortest;
 use std::path::PathBuf;
 
 use peristome::study::ribs::{net_energy_of, ribs_study, write_files, RibsPlan, Step};
@@ -15,7 +16,8 @@ pub struct Args {
     /// Largest rib height.
     #[arg(long, default_value_t = 0.02)]
     pub to: f64,
-    /// Number of heights, 0 included.
+    /// Number of heights from 0 to --to, both included: 2 to 1000 (the rule of every study's
+    /// --steps).
     #[arg(long, default_value_t = 6)]
     pub steps: usize,
     /// Rib wavenumber (per unit arc length of the base curve).
@@ -67,9 +69,9 @@ pub fn print_steps(file: &str, plan: &RibsPlan, steps: &[Step]) {
     {
         println!(
             "{file}: rib height 0 to {} in {} steps, wavenumber {}, seeds in the {} valleys",
-            plan.to,
+            shortest(plan.to),
             plan.steps,
-            plan.wavenumber,
+            shortest(plan.wavenumber),
             plan.valleys.name()
         );
         println!(

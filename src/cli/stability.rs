@@ -1,6 +1,7 @@
 //! `peristome stability`: the dry-friction map (SI 2B). A point is stable at rest where
 //! F/N = sqrt(1 - (e_z.n)^2) / |e_z.n| < mu; the stable fraction is area-weighted.
 
+use peristome::format::{fixed, shortest};
 use std::path::PathBuf;
 
 use peristome::plot::{value_map, Labels};
@@ -49,7 +50,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         write_atomically(&path, &table.into_inner()?)?;
         files.push(path.display().to_string());
         let bounds = (0.0, 2.0 * mu.max(0.05));
-        let title = format!("F/N on the surface; stable below mu = {mu}");
+        let title = format!("F/N on the surface; stable below mu = {}", shortest(mu));
         let on_grid: Vec<(f64, f64, f64)> = grid
             .iter()
             .map(|g| (g.s, g.theta, g.friction_ratio))
@@ -98,11 +99,11 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             "{}, model {} {}, config {}",
             r.config, r.model, r.model_hash, r.config_hash
         );
-        println!("  area A                 {:.9}", r.area);
+        println!("  area A                 {}", fixed(r.area, 9));
         println!(
-            "  stable at mu = {:<7} {:.9} (+- {:.1e}), {:.2} % of A",
-            r.mu,
-            r.stable_area,
+            "  stable at mu = {:<7} {} (+- {:.1e}), {:.2} % of A",
+            shortest(r.mu),
+            fixed(r.stable_area, 9),
             r.stable_area_error,
             100.0 * r.stable_fraction
         );

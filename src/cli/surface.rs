@@ -1,6 +1,7 @@
 //! `peristome surface`: the surface measures (SI 1C), the area A (SI eq. 17) and the stable
 //! fraction at mu, and meshes of both halves as OBJ, PLY and legacy VTK with per-vertex fields.
 
+use peristome::format::{fixed, shortest};
 use std::path::PathBuf;
 
 use peristome::mesh::{outcome_code, Mesh};
@@ -127,7 +128,7 @@ fn print_report(r: &Report) {
         "{} ({}), model {} {}, config {}",
         r.config, r.name, r.model, r.model_hash, r.config_hash
     );
-    println!("  length L            {:.6}", m.length);
+    println!("  length L            {}", fixed(m.length, 6));
     println!(
         "  widths W1, W2       {:.6} (s = {:.4}), {:.6} (s = {:.4})",
         m.min_width, m.s_min_width, m.max_width, m.s_max_width
@@ -139,13 +140,14 @@ fn print_report(r: &Report) {
         m.relative_width, m.flaring, m.rib_prominence
     );
     println!(
-        "  area A              {:.9} (+- {:.1e})",
-        r.area, r.area_error
+        "  area A              {} (+- {:.1e})",
+        fixed(r.area, 9),
+        r.area_error
     );
     println!(
-        "  stable at mu = {}  {:.9} ({:.2} % of A)",
-        r.mu,
-        r.stable_area,
+        "  stable at mu = {}  {} ({:.2} % of A)",
+        shortest(r.mu),
+        fixed(r.stable_area, 9),
         100.0 * r.stable_fraction
     );
     println!(

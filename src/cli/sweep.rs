@@ -1,10 +1,11 @@
 //! `peristome sweep`: step one parameter and rerun capture and stability at each value (see
 //! [`peristome::study::sweep`]).
 
+use peristome::format::{fixed, shortest};
 use std::path::PathBuf;
 
 use peristome::study::sweep::{
-    sweep, values, write_files, Param, Row, Spec, StoppedAfter, CHECKPOINT,
+    check_steps, sweep, values, write_files, Param, Row, Spec, StoppedAfter, CHECKPOINT,
 };
 
 use super::input::{out_dir, stopped_by_user, Bar};
@@ -42,7 +43,8 @@ pub struct Args {
     pub from: f64,
     #[arg(long, allow_hyphen_values = true)]
     pub to: f64,
-    /// Number of values, both ends included.
+    /// Number of values from --from to --to, both ends included: 2 to 1000 (the rule of every
+    /// study's --steps).
     #[arg(long, default_value_t = 11)]
     pub steps: usize,
     #[command(flatten)]
@@ -50,12 +52,13 @@ pub struct Args {
     /// Friction coefficient for the stable fraction; default: the config's `friction`.
     #[arg(long, allow_hyphen_values = true)]
     pub mu: Option<f64>,
-    /// Rib wavenumber when the config has no [ribs] (for --param ribs).
-    #[arg(long, default_value_t = 40.0)]
-    pub wavenumber: f64,
-    /// Rib sharpness m when the config has no [ribs]: 1 sinusoidal, 4 ridges, 40 teeth.
-    #[arg(long, default_value_t = 4)]
-    pub sharpness: u32,
+    /// Rib wavenumber when the config has no [ribs] (only with --param ribs); default 40.
+    #[arg(long)]
+    pub wavenumber: Option<f64>,
+    /// Rib sharpness m when the config has no [ribs] (only with --param ribs): 1 sinusoidal,
+    /// 4 ridges, 40 teeth; default 4.
+    #[arg(long)]
+    pub sharpness: Option<u32>,
     /// Write sweep.csv, sweep.json and a plot into this folder.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -70,22 +73,34 @@ pub struct Args {
 /// Runs the sweep, writes the outputs and returns the rows.
 pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Row>> {
     let loaded = args.config.load()?;
-    anyhow::ensure!(
-        (1..=1000).contains(&args.steps),
-        "--steps must be between 1 and 1000"
-    );
+    check_steps("--steps", args.steps)?;
     anyhow::ensure!(
         args.from.is_finite() && args.to.is_finite(),
         "--from and --to must be numbers"
     );
     let param = args.param.param();
+    // Rib settings that would be ignored are refused rather than silently dropped.
+    if args.wavenumber.is_some() || args.sharpness.is_some() {
+        anyhow::ensure!(
+            param == Param::Ribs,
+            "--wavenumber and --sharpness shape the ribs of --param ribs; a sweep of the {} \
+             does not use them",
+            param.describe()
+        );
+        anyhow::ensure!(
+            loaded.config.ribs.is_none(),
+            "{} has a [ribs] table, whose wavenumber and sharpness the sweep uses: change them \
+             there instead of with --wavenumber or --sharpness",
+            loaded.file
+        );
+    }
     let spec = Spec {
         param,
         delta: args.seeding.delta,
         valleys: args.seeding.valleys(),
         mu: args.mu,
-        wavenumber: args.wavenumber,
-        sharpness: args.sharpness,
+        wavenumber: args.wavenumber.unwrap_or(40.0),
+        sharpness: args.sharpness.unwrap_or(4),
     };
     let values = values(args.from, args.to, args.steps);
     let dir = args.out.as_deref().map(out_dir).transpose()?;
@@ -126,8 +141,8 @@ pub fn print_table(file: &str, param: Param, values: &[f64], rows: &[Row]) {
         let name = param.describe();
         println!(
             "{file}: {name} from {} to {} in {} steps",
-            values[0],
-            values[values.len() - 1],
+            shortest(values[0]),
+            shortest(values[values.len() - 1]),
             values.len()
         );
         println!(
@@ -136,9 +151,9 @@ pub fn print_table(file: &str, param: Param, values: &[f64], rows: &[Row]) {
         );
         for r in rows {
             println!(
-                "  {:>10.4} {:>8.4} {:>10.6} {:>10.6} {:>7.2} {:>7.2} {:>7.2} {:>8.2}",
-                r.value,
-                r.flaring_w2_w1,
+                "  {:>10} {:>8.4} {:>10.6} {:>10.6} {:>7.2} {:>7.2} {:>7.2} {:>8.2}",
+                fixed(r.value, 4),
+                r.flaring,
                 r.area,
                 r.area_in,
                 r.percent_in,

@@ -1,6 +1,7 @@
 //! `peristome trajectory`: one trajectory from rest (or a given velocity), sampled evenly on the
 //! integrator's dense output, as CSV and plots on (s, theta) and seen from above.
 
+use peristome::format::shortest;
 use std::path::PathBuf;
 
 use peristome::plot::{line_plot, Labels};
@@ -148,7 +149,10 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     } else {
         println!(
             "{}, model {} from (s, theta) = ({}, {})",
-            report.config, report.model, args.point.s, args.point.theta
+            report.config,
+            report.model,
+            shortest(args.point.s),
+            shortest(args.point.theta)
         );
         println!(
             "  outcome        {} ({}) at t = {:.6}",

@@ -3,6 +3,7 @@
 
 use peristome::verify::verify;
 
+use super::input::{out_dir, write_atomically};
 use super::options::{ConfigArg, Format};
 
 #[derive(Debug, clap::Args)]
@@ -20,15 +21,29 @@ pub struct Args {
     pub tolerance: f64,
     #[command(flatten)]
     pub format: Format,
+    /// Write verify.json (the keys of --json) into this folder, whether or not the check passes.
+    #[arg(long)]
+    pub out: Option<std::path::PathBuf>,
 }
 
 pub fn run(args: &Args) -> anyhow::Result<()> {
     let loaded = args.config.load()?;
+    let dir = args.out.as_deref().map(out_dir).transpose()?;
     let (surface, _) = loaded.surface()?;
     anyhow::ensure!(args.points > 0, "--points must be at least 1");
+    anyhow::ensure!(
+        args.tolerance > 0.0 && args.tolerance.is_finite(),
+        "--tolerance must be a positive number, got {} (no error passes a NaN or negative \
+         tolerance)",
+        args.tolerance
+    );
     let worst = verify(&surface, loaded.kernels(), args.points, args.seed);
+    let json = serde_json::to_string_pretty(&worst)?;
+    if let Some(dir) = &dir {
+        write_atomically(&dir.join("verify.json"), (json.clone() + "\n").as_bytes())?;
+    }
     if args.format.json {
-        println!("{}", serde_json::to_string_pretty(&worst)?);
+        println!("{json}");
     } else {
         println!(
             "{}: worst relative errors at {} random points",

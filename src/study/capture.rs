@@ -77,7 +77,10 @@ pub struct Summary {
     /// A of the smooth surface for a model with ribs (A_in is measured on it, SI 2C).
     pub area: f64,
     pub area_error: f64,
-    pub area_in: f64,
+    /// The capture area: the fall-in fraction of evenly spread seeds times A. `None` (null)
+    /// for seeds from a file, which are not spread evenly over the area, so that their
+    /// fraction is one of seeds only.
+    pub area_in: Option<f64>,
     /// True when the model has ribs, so that `area` is the smooth surface's.
     #[serde(default)]
     pub ribbed: bool,
@@ -99,7 +102,7 @@ impl Summary {
         self.percent_retained = counts.percent(Outcome::Retained);
         self.percent_failed = counts.percent(Outcome::Failed);
         let fraction = counts.percent(Outcome::In) / 100.0;
-        self.area_in = fraction * self.area;
+        self.area_in = self.delta.map(|_| fraction * self.area);
     }
 }
 
@@ -260,7 +263,7 @@ pub fn capture(
         percent_failed: 0.0,
         area: capture.area.value,
         area_error: capture.area.error,
-        area_in: 0.0,
+        area_in: None,
         ribbed: surface
             .config
             .ribs
@@ -282,6 +285,29 @@ pub fn capture(
         rows,
         seconds,
         surface,
+    })
+}
+
+/// Below this many seeds a capture's fractions mean little (the binomial standard error of a
+/// fraction near one half is 5 percentage points at 100 seeds): the CLI warns and shows it.
+pub const FEW_SEEDS: usize = 100;
+
+/// The warning for a run of few seeds, with the standard errors of its percentages; `None`
+/// from [`FEW_SEEDS`] seeds up.
+pub fn few_seeds_warning(summary: &Summary) -> Option<String> {
+    let n = summary.seeds;
+    (n < FEW_SEEDS).then(|| {
+        let here = 100.0 * peristome_runtime::fraction_standard_error(summary.fell_in, n);
+        // At 0 % or 100 % the binomial error is 0, which would read as certainty: the worst
+        // case, p = 1/2, is shown beside it.
+        let worst = 50.0 / (n.max(1) as f64).sqrt();
+        format!(
+            "only {n} seed{} (fewer than {FEW_SEEDS}): the percentages mean little; the binomial \
+             standard error of percent_in is {here:.1} percentage points here and up to \
+             {worst:.1} at {n} seed{}; use a smaller --delta",
+            if n == 1 { "" } else { "s" },
+            if n == 1 { "" } else { "s" }
+        )
     })
 }
 

@@ -33,6 +33,28 @@ pub struct Curve {
     pub points: Vec<(f64, f64)>,
 }
 
+/// A curve as `energy --json` and energy.json give it: the verdict, then the flaring W2/W1
+/// of each step and dE there.
+#[derive(Serialize)]
+struct CurveRecord<'a> {
+    #[serde(flatten)]
+    verdict: &'a Verdict,
+    flaring: Vec<f64>,
+    #[serde(rename = "dE")]
+    de: Vec<f64>,
+}
+
+impl Serialize for Curve {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        CurveRecord {
+            verdict: &self.verdict,
+            flaring: self.points.iter().map(|p| p.0).collect(),
+            de: self.points.iter().map(|p| p.1).collect(),
+        }
+        .serialize(serializer)
+    }
+}
+
 /// The flaring study the energetics read: beta from 0 to `to` in `steps` values.
 pub fn flaring_study(
     loaded: &Loaded,
@@ -41,10 +63,7 @@ pub fn flaring_study(
     seeding: (f64, peristome_runtime::Valleys),
     watch: &dyn Watch,
 ) -> anyhow::Result<Vec<Row>> {
-    anyhow::ensure!(
-        (2..=200).contains(&steps),
-        "a flaring study needs between 2 and 200 steps, got {steps}"
-    );
+    super::sweep::check_steps("--steps", steps)?;
     anyhow::ensure!(
         to > 0.0 && to.is_finite(),
         "the largest flaring scale must be positive"
@@ -64,6 +83,13 @@ pub fn flaring_study(
 /// order of [`BETAS`] x [`BETAS`] x [`GAINS`].
 pub fn energetics(rows: &[Row]) -> anyhow::Result<Vec<Curve>> {
     anyhow::ensure!(rows.len() >= 2, "a flaring study needs at least two steps");
+    if let Some(other) = rows.iter().find(|r| r.param != Param::Flaring) {
+        anyhow::bail!(
+            "the energetics of flaring need a flaring study, but these steps are a sweep of \
+             the {}",
+            other.param.describe()
+        );
+    }
     let mut out = Vec::new();
     for &beta_g in &BETAS {
         for &beta_c in &BETAS {
@@ -72,7 +98,7 @@ pub fn energetics(rows: &[Row]) -> anyhow::Result<Vec<Curve>> {
                     .iter()
                     .map(|r| {
                         (
-                            r.flaring_w2_w1,
+                            r.flaring,
                             net_energy(r.area_in, r.area, c_g, beta_g, 1.0, beta_c),
                         )
                     })
@@ -100,7 +126,7 @@ pub fn write_files(dir: &Path, rows: &[Row], curves: &[Curve]) -> anyhow::Result
         "beta_c",
         "c_g",
         "flaring_scale",
-        "w2_w1",
+        "flaring",
         "area",
         "area_in",
         "dE",
@@ -112,7 +138,7 @@ pub fn write_files(dir: &Path, rows: &[Row], curves: &[Curve]) -> anyhow::Result
                 v.beta_c,
                 v.c_g,
                 r.value,
-                r.flaring_w2_w1,
+                r.flaring,
                 r.area,
                 r.area_in,
                 de,
@@ -121,10 +147,9 @@ pub fn write_files(dir: &Path, rows: &[Row], curves: &[Curve]) -> anyhow::Result
     }
     let csv = table.into_inner().context("the energy table")?;
     write_atomically(&dir.join("energy.csv"), &csv)?;
-    let verdicts: Vec<&Verdict> = curves.iter().map(|c| &c.verdict).collect();
     write_atomically(
         &dir.join("energy.json"),
-        serde_json::to_string_pretty(&verdicts)?.as_bytes(),
+        serde_json::to_string_pretty(curves)?.as_bytes(),
     )?;
     let panels: Vec<Panel> = curves
         .chunks(GAINS.len())

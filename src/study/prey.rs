@@ -3,7 +3,7 @@
 //! theta_c against mu, the efficiency f(alpha, rho) with the optimal path, and the gain
 //! G(alpha).
 
-use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
+use std::f64::consts::FRAC_PI_2;
 use std::path::{Path, PathBuf};
 
 use anyhow::Context;
@@ -26,7 +26,8 @@ pub struct PreyReport {
     pub theta_c_small_mu: f64,
     pub theta_c_as_printed_eq23: f64,
     pub mu_c: f64,
-    pub mu_wedge: f64,
+    /// The wedging threshold (printed `mu_w`).
+    pub mu_w: f64,
     pub rho_star: f64,
     pub gain: f64,
     /// The figures written with the report, if any.
@@ -60,11 +61,16 @@ pub fn prey_report(alpha: f64, rho: Option<f64>, mu: f64) -> anyhow::Result<Prey
         theta_c_small_mu: prey.theta_c_small_mu(mu),
         theta_c_as_printed_eq23: prey.theta_c_as_printed(mu),
         mu_c: prey.mu_c(),
-        mu_wedge: prey.mu_wedge(),
+        mu_w: prey.mu_wedge(),
         rho_star: rho_star(alpha),
         gain: gain(alpha),
         files: Vec::new(),
     })
+}
+
+/// A number for a title: four significant digits.
+fn short(x: f64) -> String {
+    crate::format::number(x, 4)
 }
 
 /// A table of numbers as CSV text, with the header `columns`.
@@ -77,13 +83,14 @@ fn table<const N: usize>(columns: [&str; N], rows: &[[f64; N]]) -> anyhow::Resul
     out.into_inner().context("a prey table")
 }
 
-/// The three panels of the reference's Fig. S7 in `dir`, each with its data as CSV; returns
-/// the figures' paths.
-pub fn write_figures(dir: &Path) -> anyhow::Result<Vec<String>> {
+/// The three panels of the reference's Fig. S7 in `dir` for the prey of half-angle `alpha`
+/// and leg length `rho` (the reference's figure: pi/4 and rho*), each with its data as CSV and
+/// a title naming that prey; returns the figures' paths.
+pub fn write_figures(dir: &Path, alpha: f64, rho: f64) -> anyhow::Result<Vec<String>> {
     let mut files = Vec::new();
     let mut keep = |paths: [PathBuf; 2]| files.extend(paths.map(|p| p.display().to_string()));
-    // (a) theta_c against mu at alpha = pi/4, rho = rho*.
-    let prey = Prey::new(FRAC_PI_4, rho_star(FRAC_PI_4))?;
+    // (a) theta_c against mu for this prey.
+    let prey = Prey::new(alpha, rho)?;
     let curve: Vec<(f64, f64)> = (0..=400)
         .map(|i| {
             let mu = 3.0 * i as f64 / 400.0;
@@ -104,8 +111,9 @@ pub fn write_figures(dir: &Path) -> anyhow::Result<Vec<String>> {
         &table(["mu", "theta_c", "theta_c_point_mass"], &rows)?,
     )?;
     let title = format!(
-        "theta_c against mu (alpha = pi/4, rho = rho* = {:.4}); mu_c = {:.3}",
-        prey.rho,
+        "theta_c against mu (alpha = {}, rho = {}); mu_c = {:.3}",
+        short(alpha),
+        short(rho),
         prey.mu_c()
     );
     keep(line_plot(
@@ -116,7 +124,7 @@ pub fn write_figures(dir: &Path) -> anyhow::Result<Vec<String>> {
             y: "critical inclination theta_c (rad)",
         },
         &[
-            ("prey at rho*", curve),
+            ("prey", curve),
             ("point mass: tan(theta_c) = mu", point_mass),
         ],
     )?);
@@ -141,10 +149,16 @@ pub fn write_figures(dir: &Path) -> anyhow::Result<Vec<String>> {
         .filter(|(_, r)| *r <= 2.0)
         .collect();
     let top = grid.iter().map(|g| g.2).fold(0.0, f64::max);
+    let title = format!(
+        "efficiency f(alpha, rho); larger f, less stable prey; f({}, {}) = {:.4}",
+        short(alpha),
+        short(rho),
+        prey.efficiency()
+    );
     keep(value_map_with_path(
         &dir.join("prey-efficiency"),
         &Labels {
-            title: "efficiency f(alpha, rho); larger f, less stable prey",
+            title: &title,
             x: "alpha (rad)",
             y: "rho (peristome radii)",
         },
@@ -165,10 +179,15 @@ pub fn write_figures(dir: &Path) -> anyhow::Result<Vec<String>> {
         &dir.join("prey-gain.csv"),
         &table(["alpha", "gain"], &rows)?,
     )?;
+    let title = format!(
+        "relative gain G(alpha) = (1 - sin alpha) / (1 + sin alpha), mu << 1; G({}) = {:.4}",
+        short(alpha),
+        gain(alpha)
+    );
     keep(line_plot(
         &dir.join("prey-gain"),
         &Labels {
-            title: "relative gain G(alpha) = (1 - sin alpha) / (1 + sin alpha), mu << 1",
+            title: &title,
             x: "alpha (rad)",
             y: "G",
         },

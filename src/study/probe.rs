@@ -52,6 +52,14 @@ pub fn probe(
         (lo..=hi).contains(&s),
         "--s {s} is outside the surface: the knots of {file} run from {lo} to {hi}"
     );
+    // Off the edges the formulas still evaluate, but the point is not on the peristome:
+    // refused like a trajectory's start.
+    let (t1, t2) = surface.edges(s);
+    anyhow::ensure!(
+        (t1..=t2).contains(&theta),
+        "--theta {theta} is outside the surface: at s = {s} it runs from theta1 = {t1} to \
+         theta2 = {t2}"
+    );
     let mut jets = vec![0.0; surface.len()];
     surface.fill(s, &mut jets);
     let t = theta;

@@ -47,11 +47,7 @@ pub fn ribs_study(
     plan: &RibsPlan,
     watch: &dyn Watch,
 ) -> anyhow::Result<Vec<Step>> {
-    anyhow::ensure!(
-        (2..=100).contains(&plan.steps),
-        "the ribs study needs between 2 and 100 heights, got {}",
-        plan.steps
-    );
+    super::sweep::check_steps("--steps", plan.steps)?;
     anyhow::ensure!(
         plan.to > 0.0 && plan.to.is_finite(),
         "the largest rib height must be positive, got {}",
@@ -91,10 +87,10 @@ pub fn write_files(dir: &Path, steps: &[Step]) -> anyhow::Result<()> {
     let mut table = csv::Writer::from_writer(Vec::new());
     let mut header: Vec<String> = [
         "sharpness",
-        "eps",
+        "rib_height",
         "percent_in",
         "percent_out",
-        "area_smooth",
+        "area",
         "area_in",
         "surface_area",
     ]

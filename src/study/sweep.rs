@@ -4,6 +4,7 @@
 //! checkpoint file every finished step is kept on disk, so a killed sweep resumes to the same
 //! result.
 
+use std::ops::RangeInclusive;
 use std::path::Path;
 
 use anyhow::Context;
@@ -18,8 +19,9 @@ use crate::loaded::Loaded;
 use crate::output::write_atomically;
 use crate::plot::{line_plot, Labels};
 
-/// The parameter a sweep steps.
+/// The parameter a sweep steps (named `flaring`, `ribs`, `mu` in files).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum Param {
     /// The flaring scale beta (f -> beta f).
     Flaring,
@@ -54,12 +56,17 @@ pub struct Spec {
     pub sharpness: u32,
 }
 
-/// One step of a sweep.
+/// One step of a sweep. The names are those of `surface --json` (`flaring` is W2/W1,
+/// `relative_width` W2/L) and of `capture --json`; docs/outputs.md lists them.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Row {
+    /// The parameter stepped, so that a flaring study is known from another sweep.
+    pub param: Param,
     pub value: f64,
-    pub flaring_w2_w1: f64,
-    pub relative_width_w2_l: f64,
+    #[serde(alias = "flaring_w2_w1")]
+    pub flaring: f64,
+    #[serde(alias = "relative_width_w2_l")]
+    pub relative_width: f64,
     /// A of the smooth surface (the area A_in is measured on), and A_in.
     pub area: f64,
     pub area_in: f64,
@@ -72,6 +79,22 @@ pub struct Row {
     pub percent_failed: f64,
     pub mu: f64,
     pub stable_fraction: f64,
+}
+
+/// The one rule for step counts of every study (sweep, energy, ribs, reproduce): N values from
+/// the first to the last, both ends included, so at least 2.
+pub const STEPS: RangeInclusive<usize> = 2..=1000;
+
+/// Refuses a step count outside [`STEPS`], naming the flag.
+pub fn check_steps(flag: &str, steps: usize) -> anyhow::Result<()> {
+    anyhow::ensure!(
+        STEPS.contains(&steps),
+        "{flag} must be between {} and {} (the values run from the first to the last, both \
+         included), got {steps}",
+        STEPS.start(),
+        STEPS.end()
+    );
+    Ok(())
 }
 
 /// `steps` values from `from` to `to`, both included (`from` alone for one step).
@@ -146,7 +169,7 @@ pub fn step(
     let (surface, settings) = loaded
         .surface_like(config, carry.surface.as_ref())
         .map_err(|e| anyhow::anyhow!("{} at {value}: {e:#}", loaded.file))?;
-    let m = measures(&surface, kernels, 129);
+    let m = measures(&surface, kernels, super::MEASURE_SAMPLES);
     let capture = match (carry.capture.take(), spec.param) {
         (Some(c), Param::Mu) => c,
         _ => {
@@ -168,9 +191,10 @@ pub fn step(
     let surface_area = area_converged(&surface, kernels, 1e-7, AREA_MAX_PANELS);
     let counts = capture.counts;
     let row = Row {
+        param: spec.param,
         value,
-        flaring_w2_w1: m.flaring,
-        relative_width_w2_l: m.relative_width,
+        flaring: m.flaring,
+        relative_width: m.relative_width,
         area: capture.area.value,
         area_in: capture.area_in.value,
         surface_area: surface_area.value,
@@ -291,10 +315,11 @@ pub fn sweep(
 }
 
 /// The header of sweep.csv.
-const CSV_HEADER: [&str; 13] = [
+const CSV_HEADER: [&str; 14] = [
+    "param",
     "value",
-    "w2_w1",
-    "w2_l",
+    "flaring",
+    "relative_width",
     "area",
     "area_in",
     "surface_area",
@@ -314,9 +339,10 @@ pub fn write_files(dir: &Path, param: Param, rows: &[Row]) -> anyhow::Result<()>
     table.write_record(CSV_HEADER)?;
     for r in rows {
         table.serialize((
+            r.param,
             r.value,
-            r.flaring_w2_w1,
-            r.relative_width_w2_l,
+            r.flaring,
+            r.relative_width,
             r.area,
             r.area_in,
             r.surface_area,

@@ -541,7 +541,7 @@ fn reproduce_writes_every_figure_with_a_caption_and_an_index() {
     let rows = rows.as_array().unwrap();
     assert_eq!(rows.len(), 3);
     for row in [&rows[0], &rows[2]] {
-        let w = format!("{:.3}", row["flaring_w2_w1"].as_f64().unwrap());
+        let w = format!("{:.3}", row["flaring"].as_f64().unwrap());
         assert!(md.contains(&w), "caption lacks W2/W1 = {w}");
     }
     assert_eq!(md.matches("(beta_g = ").count(), 9);

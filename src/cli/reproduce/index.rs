@@ -31,8 +31,8 @@ pub(super) fn flaring_figure(rows: &[Row], args: &Args) -> Figure {
             args.flaring_to,
             rows.len(),
             args.seeding.delta,
-            a.flaring_w2_w1,
-            b.flaring_w2_w1,
+            a.flaring,
+            b.flaring,
             a.area,
             b.area,
             a.percent_in,
@@ -76,8 +76,8 @@ pub(super) fn energy_figure(verdicts: &[Verdict], rows: &[Row]) -> Figure {
          c_g from {} to {}. Each panel's trend (a least-squares quadratic unless every step \
          rises or falls; A_in is counted from about a thousand seeds and jitters by a seed or \
          two), with what the reference says of it:",
-        a.flaring_w2_w1,
-        b.flaring_w2_w1,
+        a.flaring,
+        b.flaring,
         BETAS.map(|b| b.to_string()).join(", "),
         GAINS[0],
         GAINS[GAINS.len() - 1],
