@@ -47,23 +47,24 @@ pub fn print_report(r: &PreyReport) {
         r.rho,
         shortest(r.mu)
     );
-    println!("  efficiency f(rho, alpha)   {:.9}", r.efficiency_f);
+    println!("  efficiency f(rho, alpha)   {}", fixed(r.efficiency_f, 9));
     println!(
-        "  theta_c (closed form)      {:.9} rad: {}",
-        r.theta_c, r.regime
+        "  theta_c (closed form)      {} rad: {}",
+        fixed(r.theta_c, 9),
+        r.regime
     );
-    println!("  theta_c (direct solve)     {:.9} rad", r.theta_c_direct);
-    println!("  small-mu mu / (1 + f)      {:.9} rad", r.theta_c_small_mu);
+    println!("  theta_c (direct solve)     {} rad", fixed(r.theta_c_direct, 9));
+    println!("  small-mu mu / (1 + f)      {} rad", fixed(r.theta_c_small_mu, 9));
     println!(
-        "  reference eq. 23 as printed {:.9} rad (see the notes in src/prey.rs)",
-        r.theta_c_as_printed_eq23
+        "  reference eq. 23 as printed {} rad (see the notes in src/prey.rs)",
+        fixed(r.theta_c_as_printed_eq23, 9)
     );
     println!("  mu_c (tumbles above)       {}", fixed(r.mu_c, 6));
     println!("  mu_w (wedged above)        {}", fixed(r.mu_w, 6));
-    println!("  rho*(alpha)                {:.9}", r.rho_star);
+    println!("  rho*(alpha)                {}", fixed(r.rho_star, 9));
     println!(
-        "  gain G(alpha)              {:.9} ({:.2} %)",
-        r.gain,
+        "  gain G(alpha)              {} ({:.2} %)",
+        fixed(r.gain, 9),
         100.0 * r.gain
     );
     for f in &r.files {

@@ -511,6 +511,7 @@ fn reproduce_writes_every_figure_with_a_caption_and_an_index() {
             "2",
             "--delta",
             "0.15",
+            "--json",
             "--out",
         ])
         .arg(&dir)
@@ -518,6 +519,17 @@ fn reproduce_writes_every_figure_with_a_caption_and_an_index() {
         .unwrap();
     assert_success(&out);
     let md = std::fs::read_to_string(dir.join("index.md")).unwrap();
+    // --json prints the index: every figure with its image, caption and data, as index.md has.
+    let index = json_of(&out);
+    let figures = index["figures"].as_array().unwrap();
+    assert_eq!(figures.len(), 6, "{index}");
+    for figure in figures {
+        let image = figure["image"].as_str().unwrap();
+        assert!(md.contains(&format!("]({image})")), "{image} is not in index.md");
+        assert!(md.contains(figure["caption"].as_str().unwrap()));
+        assert!(!figure["data"].as_array().unwrap().is_empty());
+    }
+    assert_eq!(index["model"], "peristome");
     // Every image the index shows exists and is a picture; every data link is a file.
     let images: Vec<&str> = md
         .split("](")

@@ -1,6 +1,7 @@
 //! The integration tests of the root crate: the generated kernels, the studies and the command line
 //! (one binary, so the crate is linked once; `cargo test --test it NAME` runs a part).
 
+mod answers;
 mod base_curve;
 mod cli;
 mod dynamics;
@@ -10,6 +11,7 @@ mod fuzz_corpus;
 mod golden;
 mod kernels;
 mod models;
+mod outputs;
 mod output;
 mod presets;
 mod prey;
