@@ -14,6 +14,7 @@ mod models;
 mod outputs;
 mod output;
 mod presets;
+mod readme;
 mod prey;
 mod resume;
 mod seeding;
