@@ -321,6 +321,19 @@ impl Surface {
             .value)
     }
 
+    /// The area A with its error estimate, as `peristome surface --json` gives them: a dict
+    /// of `area` and `area_error` (the quadrature's estimate, from the difference of two
+    /// panel counts).
+    fn area_estimate<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyDict>> {
+        let surface = self.checked()?;
+        let kernels = self.loaded.kernels();
+        let estimate = py.detach(|| area_converged(surface, kernels, 1e-9, AREA_MAX_PANELS));
+        let out = PyDict::new(py);
+        out.set_item("area", estimate.value)?;
+        out.set_item("area_error", estimate.error)?;
+        Ok(out)
+    }
+
     /// Every kernel at (s, theta) with velocity (sdot, thetadot): the keys of
     /// `peristome probe --json`.
     #[pyo3(signature = (s, theta, sdot=0.0, thetadot=0.0))]

@@ -169,3 +169,12 @@ def test_an_unknown_preset_or_file_raises():
         peristome.load("no-such-preset")
     with pytest.raises(peristome.Error, match="TOML|expected"):
         peristome.loads("name = 1")
+
+
+def test_area_estimate_is_the_area_and_error_of_surface_json(cli):
+    surface = peristome.load("flared")
+    report = cli.json("surface", "flared", "--grid", "5", "3")
+    estimate = surface.area_estimate()
+    assert estimate == {"area": report["area"], "area_error": report["area_error"]}
+    assert estimate["area"] == surface.area()
+    assert 0.0 <= estimate["area_error"] < 1e-6 * estimate["area"]
