@@ -38,6 +38,9 @@ pub enum Command {
     /// Release a point mass at rest at every seed and report where it goes (in, out, retained,
     /// failed), with the surface area A and the capture area A_in.
     ///
+    /// Fewer than 100 seeds warn that the percentages mean little (with their binomial standard
+    /// error); with --seeds the percentages are of those seeds and A_in is not applicable.
+    ///
     /// Examples:
     ///   peristome capture                              # the embedded example, delta = 0.05
     ///   peristome capture presets/example.toml --delta 0.02 --out results/
@@ -149,7 +152,8 @@ pub enum Command {
     ///   peristome models --json
     #[command(verbatim_doc_comment)]
     Models(models::Args),
-    /// Print P, G_ij, the normal, F/N, the accelerations and the energy at one point.
+    /// Print P, G_ij, the normal, F/N, the accelerations and the energy at one point of the
+    /// surface (between the edges theta1(s) and theta2(s); a point off them is refused).
     ///
     /// Examples:
     ///   peristome probe --s 1.2 --theta 0.5                    # the embedded example config
