@@ -22,8 +22,9 @@ pub struct Args {
     pub config: ConfigArg,
     #[command(flatten)]
     pub map: MapArgs,
-    /// Also run a trajectory from every vertex and add its outcome to the meshes.
-    #[arg(long)]
+    /// Also run a trajectory from every vertex and add its outcome to the meshes (which --out
+    /// writes; without it there would be nothing to show them).
+    #[arg(long, requires = "out")]
     pub capture: bool,
     /// Write surface.obj, surface.ply and surface.vtk into this folder.
     #[arg(long)]

@@ -79,6 +79,23 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Row>> {
         "--from and --to must be numbers"
     );
     let param = args.param.param();
+    anyhow::ensure!(
+        args.from != args.to,
+        "--from and --to are both {}: every step would repeat that one value",
+        args.from
+    );
+    anyhow::ensure!(
+        !(param == Param::Mu && args.mu.is_some()),
+        "--mu sets the friction coefficient of the stable fraction, which --param mu steps: \
+         give only --from and --to"
+    );
+    if let Some(w) = args.wavenumber {
+        anyhow::ensure!(
+            w > 0.0 && w.is_finite(),
+            "--wavenumber must be a positive number (at 0 the ribs are a uniform thickening), \
+             got {w}"
+        );
+    }
     // Rib settings that would be ignored are refused rather than silently dropped.
     if args.wavenumber.is_some() || args.sharpness.is_some() {
         anyhow::ensure!(

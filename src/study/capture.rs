@@ -234,6 +234,9 @@ pub fn capture(
     let kernels = loaded.kernels();
     let (surface, settings) = loaded.surface()?;
     let (all, delta, valleys) = all_seeds(&surface, kernels, &options.seeding)?;
+    if let Seeding::Csv { file, .. } = &options.seeding {
+        anyhow::ensure!(!all.is_empty(), "{file}: no seeds (a header and one s,theta row each)");
+    }
     // (index in the whole run, seed)
     let mine = shard_of(&all, options.shard);
     let seeds: Vec<Seed> = mine.iter().map(|m| m.1).collect();
@@ -304,9 +307,14 @@ pub fn few_seeds_warning(summary: &Summary) -> Option<String> {
         format!(
             "only {n} seed{} (fewer than {FEW_SEEDS}): the percentages mean little; the binomial \
              standard error of percent_in is {here:.1} percentage points here and up to \
-             {worst:.1} at {n} seed{}; use a smaller --delta",
+             {worst:.1} at {n} seed{}; {}",
             if n == 1 { "" } else { "s" },
-            if n == 1 { "" } else { "s" }
+            if n == 1 { "" } else { "s" },
+            if summary.delta.is_some() {
+                "use a smaller --delta"
+            } else {
+                "give more seeds"
+            }
         )
     })
 }

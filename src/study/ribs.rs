@@ -53,6 +53,12 @@ pub fn ribs_study(
         "the largest rib height must be positive, got {}",
         plan.to
     );
+    // Without a wavenumber, eps cos(0)^m = eps is a uniform thickening, not ribs.
+    anyhow::ensure!(
+        plan.wavenumber > 0.0 && plan.wavenumber.is_finite(),
+        "--wavenumber must be a positive number (at 0 the ribs are a uniform thickening), got {}",
+        plan.wavenumber
+    );
     let mut loaded = loaded.clone();
     loaded.config.ribs = None;
     let heights = values(0.0, plan.to, plan.steps);

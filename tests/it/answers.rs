@@ -224,3 +224,28 @@ fn probe_and_verify_write_what_they_print_as_json() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn options_whose_output_would_mislead_are_refused() {
+    // Outcomes of the mesh's vertices with no mesh written.
+    let err = refused(&["surface", "--capture", "--grid", "5", "3"]);
+    assert!(err.contains("--out"), "{err}");
+    // A sweep of one value repeated, and a friction coefficient that the sweep overrides.
+    let err = refused(&["sweep", "--param", "flaring", "--from", "1", "--to", "1", "--steps", "3"]);
+    assert!(err.contains("every step would repeat that one value"), "{err}");
+    let err = refused(&["sweep", "--param", "mu", "--from", "0.1", "--to", "0.2", "--steps", "2", "--mu", "0.3"]);
+    assert!(err.contains("which --param mu steps"), "{err}");
+    // Ribs without a wavenumber are a uniform thickening, not ribs.
+    let err = refused(&["ribs", "--wavenumber", "0", "--steps", "2"]);
+    assert!(err.contains("--wavenumber must be a positive number"), "{err}");
+    let err = refused(&["sweep", "--param", "ribs", "--from", "0", "--to", "0.01", "--steps", "2", "--wavenumber", "0"]);
+    assert!(err.contains("--wavenumber must be a positive number"), "{err}");
+    // A seeds file with no seeds is not a capture of 0 %.
+    let dir = scratch("no-seeds");
+    std::fs::create_dir_all(&dir).unwrap();
+    let empty = dir.join("empty.csv");
+    std::fs::write(&empty, "s,theta\n").unwrap();
+    let err = refused(&["capture", "--seeds", empty.to_str().unwrap()]);
+    assert!(err.contains("empty.csv: no seeds"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
