@@ -6,7 +6,8 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 use peristome::study::capture::{
-    capture, draw_maps, few_seeds_warning, seed_counts, write_files, CaptureOptions, Seeding, Summary,
+    capture, draw_maps, few_seeds_warning, seed_counts, write_files, CaptureOptions, Seeding,
+    Summary,
 };
 
 use super::input::{out_dir, stopped_by_user, Bar};

@@ -21,11 +21,11 @@ pub struct Args {
     #[arg(long, conflicts_with_all = ["config", "to", "steps", "delta", "valleys"])]
     pub sweep: Option<PathBuf>,
     /// Largest flaring scale beta (the study runs from 0).
-    #[arg(long, default_value_t = 2.0)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 2.0)]
     pub to: f64,
     /// Number of flaring values from 0 to --to, both included: 2 to 1000 (the rule of every
     /// study's --steps).
-    #[arg(long, default_value_t = 11)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 11)]
     pub steps: usize,
     #[command(flatten)]
     pub seeding: SeedArgs,

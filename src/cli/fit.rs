@@ -24,10 +24,10 @@ pub struct Args {
     #[arg(long)]
     pub free: Option<String>,
     /// The largest relative residual that counts as met (absolute for targets below 1e-3).
-    #[arg(long, default_value_t = peristome::study::fit::DEFAULT_TOLERANCE)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = peristome::study::fit::DEFAULT_TOLERANCE)]
     pub tolerance: f64,
     /// Surfaces the fit may build and measure.
-    #[arg(long, default_value_t = 20_000)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 20_000)]
     pub max_evaluations: usize,
     /// Write the fitted config here: the original's text with the fitted values replaced.
     #[arg(long)]

@@ -53,8 +53,14 @@ pub fn print_report(r: &PreyReport) {
         fixed(r.theta_c, 9),
         r.regime
     );
-    println!("  theta_c (direct solve)     {} rad", fixed(r.theta_c_direct, 9));
-    println!("  small-mu mu / (1 + f)      {} rad", fixed(r.theta_c_small_mu, 9));
+    println!(
+        "  theta_c (direct solve)     {} rad",
+        fixed(r.theta_c_direct, 9)
+    );
+    println!(
+        "  small-mu mu / (1 + f)      {} rad",
+        fixed(r.theta_c_small_mu, 9)
+    );
     println!(
         "  reference eq. 23 as printed {} rad (see the notes in src/prey.rs)",
         fixed(r.theta_c_as_printed_eq23, 9)

@@ -12,7 +12,9 @@ use peristome::prey::{gain, rho_star, Prey};
 use peristome::study::energy::{energetics, Verdict};
 use peristome::study::prey::{prey_report, write_figures};
 use peristome::study::ribs::{RibsPlan, Step, FAMILIES};
-use peristome::study::sweep::{check_steps, sweep, values, Param, Row, Spec, StoppedAfter, CHECKPOINT};
+use peristome::study::sweep::{
+    check_steps, sweep, values, Param, Row, Spec, StoppedAfter, CHECKPOINT,
+};
 
 use super::input::{out_dir, write_atomically, Bar};
 use super::options::{ConfigArg, SeedArgs};
@@ -29,19 +31,19 @@ pub struct Args {
     #[arg(long, default_value = "figures")]
     pub out: PathBuf,
     /// Largest flaring scale beta.
-    #[arg(long, default_value_t = 2.0)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 2.0)]
     pub flaring_to: f64,
     /// Number of flaring values from 0 to --flaring-to, both included: 2 to 1000.
-    #[arg(long, default_value_t = 21)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 21)]
     pub flaring_steps: usize,
     /// Largest rib height.
-    #[arg(long, default_value_t = 0.02)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.02)]
     pub ribs_to: f64,
     /// Number of rib heights from 0 to --ribs-to, both included: 2 to 1000.
-    #[arg(long, default_value_t = 6)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 6)]
     pub ribs_steps: usize,
     /// Rib wavenumber (per unit arc length of the base curve).
-    #[arg(long, default_value_t = 40.0)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 40.0)]
     pub wavenumber: f64,
     #[command(flatten)]
     pub seeding: SeedArgs,
@@ -49,7 +51,7 @@ pub struct Args {
     #[arg(long, allow_hyphen_values = true)]
     pub mu: Option<f64>,
     /// Friction coefficient of the prey report printed with the figures.
-    #[arg(long, default_value_t = 0.1)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.1)]
     pub prey_mu: f64,
     /// Start the flaring study afresh even if --out holds the finished steps of an interrupted
     /// run (by default they are continued).

@@ -14,14 +14,14 @@ pub struct Args {
     #[command(flatten)]
     pub config: ConfigArg,
     /// Largest rib height.
-    #[arg(long, default_value_t = 0.02)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.02)]
     pub to: f64,
     /// Number of heights from 0 to --to, both included: 2 to 1000 (the rule of every study's
     /// --steps).
-    #[arg(long, default_value_t = 6)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 6)]
     pub steps: usize,
     /// Rib wavenumber (per unit arc length of the base curve).
-    #[arg(long, default_value_t = 40.0)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 40.0)]
     pub wavenumber: f64,
     #[command(flatten)]
     pub seeding: SeedArgs,

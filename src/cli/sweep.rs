@@ -45,7 +45,7 @@ pub struct Args {
     pub to: f64,
     /// Number of values from --from to --to, both ends included: 2 to 1000 (the rule of every
     /// study's --steps).
-    #[arg(long, default_value_t = 11)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 11)]
     pub steps: usize,
     #[command(flatten)]
     pub seeding: SeedArgs,
@@ -53,11 +53,11 @@ pub struct Args {
     #[arg(long, allow_hyphen_values = true)]
     pub mu: Option<f64>,
     /// Rib wavenumber when the config has no [ribs] (only with --param ribs); default 40.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub wavenumber: Option<f64>,
     /// Rib sharpness m when the config has no [ribs] (only with --param ribs): 1 sinusoidal,
     /// 4 ridges, 40 teeth; default 4.
-    #[arg(long)]
+    #[arg(long, allow_hyphen_values = true)]
     pub sharpness: Option<u32>,
     /// Write sweep.csv, sweep.json and a plot into this folder.
     #[arg(long)]

@@ -18,7 +18,7 @@ pub struct Args {
     #[command(flatten)]
     pub point: PointArgs,
     /// Time between samples.
-    #[arg(long, default_value_t = 0.01)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.01)]
     pub dt: f64,
     /// Write trajectory.csv and the plots into this folder.
     #[arg(long)]

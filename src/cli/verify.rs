@@ -11,13 +11,13 @@ pub struct Args {
     #[command(flatten)]
     pub config: ConfigArg,
     /// Random points to check.
-    #[arg(long, default_value_t = 200)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 200)]
     pub points: usize,
     /// Seed of the random points.
-    #[arg(long, default_value_t = 1)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 1)]
     pub seed: u64,
     /// Largest relative error accepted (central differences with step 1e-5 reach about 1e-9).
-    #[arg(long, default_value_t = 1e-6)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 1e-6)]
     pub tolerance: f64,
     #[command(flatten)]
     pub format: Format,

@@ -235,7 +235,10 @@ pub fn capture(
     let (surface, settings) = loaded.surface()?;
     let (all, delta, valleys) = all_seeds(&surface, kernels, &options.seeding)?;
     if let Seeding::Csv { file, .. } = &options.seeding {
-        anyhow::ensure!(!all.is_empty(), "{file}: no seeds (a header and one s,theta row each)");
+        anyhow::ensure!(
+            !all.is_empty(),
+            "{file}: no seeds (a header and one s,theta row each)"
+        );
     }
     // (index in the whole run, seed)
     let mine = shard_of(&all, options.shard);

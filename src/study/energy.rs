@@ -134,14 +134,7 @@ pub fn write_files(dir: &Path, rows: &[Row], curves: &[Curve]) -> anyhow::Result
     for Curve { verdict: v, points } in curves {
         for (r, (_, de)) in rows.iter().zip(points) {
             table.serialize((
-                v.beta_g,
-                v.beta_c,
-                v.c_g,
-                r.value,
-                r.flaring,
-                r.area,
-                r.area_in,
-                de,
+                v.beta_g, v.beta_c, v.c_g, r.value, r.flaring, r.area, r.area_in, de,
             ))?;
         }
     }

@@ -26,14 +26,38 @@ fn refused(args: &[&str]) -> String {
 fn prey_figures_are_of_the_given_alpha_and_rho() {
     let dir = scratch("prey-given");
     let (default, given) = (dir.join("default"), dir.join("given"));
-    assert_success(&peristome().arg("prey").arg("--out").arg(&default).output().unwrap());
+    assert_success(
+        &peristome()
+            .arg("prey")
+            .arg("--out")
+            .arg(&default)
+            .output()
+            .unwrap(),
+    );
     let args = ["prey", "--alpha", "0.6", "--rho", "0.8"];
-    assert_success(&peristome().args(args).arg("--out").arg(&given).output().unwrap());
+    assert_success(
+        &peristome()
+            .args(args)
+            .arg("--out")
+            .arg(&given)
+            .output()
+            .unwrap(),
+    );
     let table = |d: &std::path::Path| std::fs::read_to_string(d.join("prey-theta-c.csv")).unwrap();
-    assert_ne!(table(&default), table(&given), "the panel ignores alpha and rho");
+    assert_ne!(
+        table(&default),
+        table(&given),
+        "the panel ignores alpha and rho"
+    );
     // The table's theta_c at mu = 0.3 is the report's for the same prey, and the direct
     // two-contact solve (an independent route) agrees with it.
-    let report = json_of(&peristome().args(args).args(["--mu", "0.3", "--json"]).output().unwrap());
+    let report = json_of(
+        &peristome()
+            .args(args)
+            .args(["--mu", "0.3", "--json"])
+            .output()
+            .unwrap(),
+    );
     let row = table(&given)
         .lines()
         .find(|l| l.starts_with("0.3,"))
@@ -48,7 +72,10 @@ fn prey_figures_are_of_the_given_alpha_and_rho() {
         assert!(svg.contains("0.6"), "{figure} does not name alpha = 0.6");
     }
     let svg = std::fs::read_to_string(given.join("prey-theta-c.svg")).unwrap();
-    assert!(svg.contains("rho = 0.8"), "the theta_c panel does not name rho");
+    assert!(
+        svg.contains("rho = 0.8"),
+        "the theta_c panel does not name rho"
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -73,11 +100,23 @@ fn a_capture_from_a_seeds_file_marks_a_in_not_applicable() {
     assert_success(&table);
     assert!(stdout_of(&table).contains("area A_in  n/a: seeds from a file"));
     // Spread seeds keep their A_in.
-    let spread = json_of(&peristome().args(["capture", "--delta", "0.1", "--json"]).output().unwrap());
-    let expected = spread["percent_in"].as_f64().unwrap() / 100.0 * spread["area"].as_f64().unwrap();
+    let spread = json_of(
+        &peristome()
+            .args(["capture", "--delta", "0.1", "--json"])
+            .output()
+            .unwrap(),
+    );
+    let expected =
+        spread["percent_in"].as_f64().unwrap() / 100.0 * spread["area"].as_f64().unwrap();
     assert!((spread["area_in"].as_f64().unwrap() - expected).abs() < 1e-12);
     // The valley rule does not apply to seeds from a file: refused, not ignored.
-    let err = refused(&["capture", "--seeds", seeds.to_str().unwrap(), "--valleys", "reference"]);
+    let err = refused(&[
+        "capture",
+        "--seeds",
+        seeds.to_str().unwrap(),
+        "--valleys",
+        "reference",
+    ]);
     assert!(err.contains("--valleys"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
@@ -85,21 +124,42 @@ fn a_capture_from_a_seeds_file_marks_a_in_not_applicable() {
 #[test]
 fn few_seeds_warn_with_the_standard_error() {
     // One seed: 100 % fell in, which means nothing; the warning gives the worst-case error.
-    let out = peristome().args(["capture", "--delta", "10"]).output().unwrap();
+    let out = peristome()
+        .args(["capture", "--delta", "10"])
+        .output()
+        .unwrap();
     assert_success(&out);
     let err = stderr_of(&out);
-    assert!(err.contains("warning: only 1 seed (fewer than 100)"), "{err}");
-    assert!(err.contains("0.0 percentage points here and up to 50.0"), "{err}");
+    assert!(
+        err.contains("warning: only 1 seed (fewer than 100)"),
+        "{err}"
+    );
+    assert!(
+        err.contains("0.0 percentage points here and up to 50.0"),
+        "{err}"
+    );
     // A few dozen seeds: the binomial standard error of this run's fraction, by hand.
-    let out = peristome().args(["capture", "--delta", "0.2", "--json"]).output().unwrap();
+    let out = peristome()
+        .args(["capture", "--delta", "0.2", "--json"])
+        .output()
+        .unwrap();
     let summary = json_of(&out);
-    let (n, k) = (summary["seeds"].as_f64().unwrap(), summary["fell_in"].as_f64().unwrap());
+    let (n, k) = (
+        summary["seeds"].as_f64().unwrap(),
+        summary["fell_in"].as_f64().unwrap(),
+    );
     assert!(n < 100.0);
     let p = k / n;
-    let error = format!("{:.1} percentage points here", 100.0 * (p * (1.0 - p) / n).sqrt());
+    let error = format!(
+        "{:.1} percentage points here",
+        100.0 * (p * (1.0 - p) / n).sqrt()
+    );
     assert!(stderr_of(&out).contains(&error), "{}", stderr_of(&out));
     // From 100 seeds up, no warning.
-    let out = peristome().args(["capture", "--delta", "0.1"]).output().unwrap();
+    let out = peristome()
+        .args(["capture", "--delta", "0.1"])
+        .output()
+        .unwrap();
     assert_success(&out);
     assert!(!stderr_of(&out).contains("warning"), "{}", stderr_of(&out));
 }
@@ -107,11 +167,20 @@ fn few_seeds_warn_with_the_standard_error() {
 #[test]
 fn every_study_counts_steps_by_one_rule() {
     for (command, flag) in [
-        (&["sweep", "--param", "flaring", "--from", "0", "--to", "1"][..], "--steps"),
+        (
+            &["sweep", "--param", "flaring", "--from", "0", "--to", "1"][..],
+            "--steps",
+        ),
         (&["energy"][..], "--steps"),
         (&["ribs"][..], "--steps"),
-        (&["reproduce", "--out", "/nonexistent/never"][..], "--flaring-steps"),
-        (&["reproduce", "--out", "/nonexistent/never"][..], "--ribs-steps"),
+        (
+            &["reproduce", "--out", "/nonexistent/never"][..],
+            "--flaring-steps",
+        ),
+        (
+            &["reproduce", "--out", "/nonexistent/never"][..],
+            "--ribs-steps",
+        ),
     ] {
         for steps in ["1", "1001"] {
             let mut args = command.to_vec();
@@ -134,26 +203,53 @@ fn a_probe_off_the_edges_is_refused_like_a_trajectory() {
     let point = ["--s", "1", "--theta", "3"];
     let probe = refused(&[&["probe"][..], &point].concat());
     let trajectory = refused(&[&["trajectory"][..], &point].concat());
-    assert!(probe.contains("--theta 3 is outside the surface: at s = 1"), "{probe}");
+    assert!(
+        probe.contains("--theta 3 is outside the surface: at s = 1"),
+        "{probe}"
+    );
     assert_eq!(probe, trajectory);
 }
 
 #[test]
 fn numbers_print_sensibly_at_every_magnitude() {
-    let out = peristome().args(["surface", "--mu", "1e308", "--grid", "11", "5"]).output().unwrap();
+    let out = peristome()
+        .args(["surface", "--mu", "1e308", "--grid", "11", "5"])
+        .output()
+        .unwrap();
     assert_success(&out);
     let text = stdout_of(&out);
     assert!(text.contains("stable at mu = 1e308  "), "{text}");
     assert!(text.lines().all(|l| l.len() < 120), "{text}");
-    let out = peristome().args(["stability", "--mu", "1e-300", "--grid", "11", "5"]).output().unwrap();
+    let out = peristome()
+        .args(["stability", "--mu", "1e-300", "--grid", "11", "5"])
+        .output()
+        .unwrap();
     assert_success(&out);
-    assert!(stdout_of(&out).contains("stable at mu = 1e-300 "), "{}", stdout_of(&out));
-    let out = peristome().args(["probe", "--s", "1e-300", "--theta", "0"]).output().unwrap();
+    assert!(
+        stdout_of(&out).contains("stable at mu = 1e-300 "),
+        "{}",
+        stdout_of(&out)
+    );
+    let out = peristome()
+        .args(["probe", "--s", "1e-300", "--theta", "0"])
+        .output()
+        .unwrap();
     assert_success(&out);
-    assert!(stdout_of(&out).contains("at s = 1e-300, theta = 0 "), "{}", stdout_of(&out));
-    let out = peristome().args(["prey", "--mu", "1e300"]).output().unwrap();
+    assert!(
+        stdout_of(&out).contains("at s = 1e-300, theta = 0 "),
+        "{}",
+        stdout_of(&out)
+    );
+    let out = peristome()
+        .args(["prey", "--mu", "1e300"])
+        .output()
+        .unwrap();
     assert_success(&out);
-    assert!(stdout_of(&out).lines().all(|l| l.len() < 120), "{}", stdout_of(&out));
+    assert!(
+        stdout_of(&out).lines().all(|l| l.len() < 120),
+        "{}",
+        stdout_of(&out)
+    );
 }
 
 #[test]
@@ -164,13 +260,41 @@ fn flags_that_would_be_ignored_are_refused() {
         assert!(err.contains("cannot be used with"), "{err}");
     }
     // Rib settings outside a rib sweep, or beside a config's own [ribs].
-    let err = refused(&["sweep", "--param", "mu", "--from", "0", "--to", "1", "--steps", "2", "--sharpness", "40"]);
+    let err = refused(&[
+        "sweep",
+        "--param",
+        "mu",
+        "--from",
+        "0",
+        "--to",
+        "1",
+        "--steps",
+        "2",
+        "--sharpness",
+        "40",
+    ]);
     assert!(err.contains("does not use them"), "{err}");
-    let err = refused(&["sweep", "ribbed", "--param", "ribs", "--from", "0", "--to", "0.01", "--steps", "2", "--wavenumber", "60"]);
+    let err = refused(&[
+        "sweep",
+        "ribbed",
+        "--param",
+        "ribs",
+        "--from",
+        "0",
+        "--to",
+        "0.01",
+        "--steps",
+        "2",
+        "--wavenumber",
+        "60",
+    ]);
     assert!(err.contains("has a [ribs] table"), "{err}");
     // No error passes a NaN tolerance.
     let err = refused(&["verify", "--points", "3", "--tolerance", "NaN"]);
-    assert!(err.contains("--tolerance must be a positive number"), "{err}");
+    assert!(
+        err.contains("--tolerance must be a positive number"),
+        "{err}"
+    );
 }
 
 #[test]
@@ -178,24 +302,47 @@ fn energy_refuses_a_sweep_of_another_parameter_and_prints_de() {
     let dir = scratch("energy-de");
     let mu = dir.join("mu");
     let out = peristome()
-        .args(["sweep", "--param", "mu", "--from", "0.2", "--to", "0.4", "--steps", "2", "--delta", "0.3", "--out"])
+        .args([
+            "sweep", "--param", "mu", "--from", "0.2", "--to", "0.4", "--steps", "2", "--delta",
+            "0.3", "--out",
+        ])
         .arg(&mu)
         .output()
         .unwrap();
     assert_success(&out);
-    let out = peristome().arg("energy").arg("--sweep").arg(&mu).output().unwrap();
+    let out = peristome()
+        .arg("energy")
+        .arg("--sweep")
+        .arg(&mu)
+        .output()
+        .unwrap();
     assert_eq!(out.status.code(), Some(2));
-    assert!(stderr_of(&out).contains("need a flaring study"), "{}", stderr_of(&out));
+    assert!(
+        stderr_of(&out).contains("need a flaring study"),
+        "{}",
+        stderr_of(&out)
+    );
     // energy --json carries W2/W1 and dE of every step: dE = c_g A_in^beta_g - A^beta_c from
     // the sweep's own A and A_in.
     let flaring = dir.join("flaring");
     let out = peristome()
-        .args(["sweep", "--param", "flaring", "--from", "0", "--to", "1", "--steps", "2", "--delta", "0.3", "--json", "--out"])
+        .args([
+            "sweep", "--param", "flaring", "--from", "0", "--to", "1", "--steps", "2", "--delta",
+            "0.3", "--json", "--out",
+        ])
         .arg(&flaring)
         .output()
         .unwrap();
     let rows = json_of(&out);
-    let curves = json_of(&peristome().arg("energy").arg("--sweep").arg(&flaring).arg("--json").output().unwrap());
+    let curves = json_of(
+        &peristome()
+            .arg("energy")
+            .arg("--sweep")
+            .arg(&flaring)
+            .arg("--json")
+            .output()
+            .unwrap(),
+    );
     let curves = curves.as_array().unwrap();
     assert_eq!(curves.len(), 54);
     for curve in curves {
@@ -214,10 +361,18 @@ fn energy_refuses_a_sweep_of_another_parameter_and_prints_de() {
 fn probe_and_verify_write_what_they_print_as_json() {
     let dir = scratch("probe-verify-out");
     for (args, file) in [
-        (&["probe", "--s", "1.2", "--theta", "0.5", "--json"][..], "probe.json"),
+        (
+            &["probe", "--s", "1.2", "--theta", "0.5", "--json"][..],
+            "probe.json",
+        ),
         (&["verify", "--points", "5", "--json"][..], "verify.json"),
     ] {
-        let out = peristome().args(args).arg("--out").arg(&dir).output().unwrap();
+        let out = peristome()
+            .args(args)
+            .arg("--out")
+            .arg(&dir)
+            .output()
+            .unwrap();
         assert_success(&out);
         let written = std::fs::read_to_string(dir.join(file)).unwrap();
         assert_eq!(written.trim_end(), stdout_of(&out).trim_end(), "{file}");
@@ -231,15 +386,40 @@ fn options_whose_output_would_mislead_are_refused() {
     let err = refused(&["surface", "--capture", "--grid", "5", "3"]);
     assert!(err.contains("--out"), "{err}");
     // A sweep of one value repeated, and a friction coefficient that the sweep overrides.
-    let err = refused(&["sweep", "--param", "flaring", "--from", "1", "--to", "1", "--steps", "3"]);
-    assert!(err.contains("every step would repeat that one value"), "{err}");
-    let err = refused(&["sweep", "--param", "mu", "--from", "0.1", "--to", "0.2", "--steps", "2", "--mu", "0.3"]);
+    let err = refused(&[
+        "sweep", "--param", "flaring", "--from", "1", "--to", "1", "--steps", "3",
+    ]);
+    assert!(
+        err.contains("every step would repeat that one value"),
+        "{err}"
+    );
+    let err = refused(&[
+        "sweep", "--param", "mu", "--from", "0.1", "--to", "0.2", "--steps", "2", "--mu", "0.3",
+    ]);
     assert!(err.contains("which --param mu steps"), "{err}");
     // Ribs without a wavenumber are a uniform thickening, not ribs.
     let err = refused(&["ribs", "--wavenumber", "0", "--steps", "2"]);
-    assert!(err.contains("--wavenumber must be a positive number"), "{err}");
-    let err = refused(&["sweep", "--param", "ribs", "--from", "0", "--to", "0.01", "--steps", "2", "--wavenumber", "0"]);
-    assert!(err.contains("--wavenumber must be a positive number"), "{err}");
+    assert!(
+        err.contains("--wavenumber must be a positive number"),
+        "{err}"
+    );
+    let err = refused(&[
+        "sweep",
+        "--param",
+        "ribs",
+        "--from",
+        "0",
+        "--to",
+        "0.01",
+        "--steps",
+        "2",
+        "--wavenumber",
+        "0",
+    ]);
+    assert!(
+        err.contains("--wavenumber must be a positive number"),
+        "{err}"
+    );
     // A seeds file with no seeds is not a capture of 0 %.
     let dir = scratch("no-seeds");
     std::fs::create_dir_all(&dir).unwrap();
@@ -248,4 +428,27 @@ fn options_whose_output_would_mislead_are_refused() {
     let err = refused(&["capture", "--seeds", empty.to_str().unwrap()]);
     assert!(err.contains("empty.csv: no seeds"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn negative_numbers_get_a_range_error_not_a_parsing_tip() {
+    for args in [
+        &["fit", "example", "--target", "W2/W1=2", "--tolerance", "-1"][..],
+        &["ribs", "--to", "-0.01"],
+        &["ribs", "--wavenumber", "-5"],
+        &["energy", "--to", "-1"],
+        &["trajectory", "--s", "0.4", "--theta", "1", "--dt", "-0.1"],
+        &["verify", "--tolerance", "-1"],
+        &[
+            "reproduce",
+            "--flaring-to",
+            "-1",
+            "--out",
+            "/nonexistent/never",
+        ],
+    ] {
+        let err = refused(args);
+        assert!(!err.contains("tip: to pass"), "{args:?}: {err}");
+        assert!(err.contains("must be"), "{args:?}: {err}");
+    }
 }

@@ -525,7 +525,10 @@ fn reproduce_writes_every_figure_with_a_caption_and_an_index() {
     assert_eq!(figures.len(), 6, "{index}");
     for figure in figures {
         let image = figure["image"].as_str().unwrap();
-        assert!(md.contains(&format!("]({image})")), "{image} is not in index.md");
+        assert!(
+            md.contains(&format!("]({image})")),
+            "{image} is not in index.md"
+        );
         assert!(md.contains(figure["caption"].as_str().unwrap()));
         assert!(!figure["data"].as_array().unwrap().is_empty());
     }

@@ -11,8 +11,13 @@ use support::cli::{json_of, peristome, scratch};
 
 /// The keys of the table under the `### ` heading that contains `tag`, in the document's order.
 fn documented(doc: &str, tag: &str) -> Vec<String> {
-    let mut lines = doc.lines().skip_while(|l| !(l.starts_with("### ") && l.contains(tag)));
-    assert!(lines.next().is_some(), "docs/outputs.md has no `### ...{tag}...` heading");
+    let mut lines = doc
+        .lines()
+        .skip_while(|l| !(l.starts_with("### ") && l.contains(tag)));
+    assert!(
+        lines.next().is_some(),
+        "docs/outputs.md has no `### ...{tag}...` heading"
+    );
     lines
         .take_while(|l| !l.starts_with('#'))
         .filter_map(|l| l.strip_prefix("| `"))
@@ -51,7 +56,12 @@ fn json_keys(value: &serde_json::Value, prefix: &str, out: &mut BTreeSet<String>
 
 fn csv_header(path: &Path) -> Vec<String> {
     let text = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
-    text.lines().next().unwrap().split(',').map(str::to_string).collect()
+    text.lines()
+        .next()
+        .unwrap()
+        .split(',')
+        .map(str::to_string)
+        .collect()
 }
 
 fn assert_same(tag: &str, documented: &[String], found: &BTreeSet<String>) {
@@ -66,8 +76,8 @@ fn assert_same(tag: &str, documented: &[String], found: &BTreeSet<String>) {
 
 #[test]
 fn outputs_md_lists_exactly_the_keys_and_columns_of_every_command() {
-    let doc = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/outputs.md"))
-        .unwrap();
+    let doc =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/outputs.md")).unwrap();
     let dir = scratch("outputs-md");
     let d = |name: &str| dir.join(name).display().to_string();
     let mut checked = Vec::new();
@@ -79,19 +89,96 @@ fn outputs_md_lists_exactly_the_keys_and_columns_of_every_command() {
         checked.push(tag);
     };
     let sweep = d("sweep");
-    json("capture.json", &["capture", "--delta", "0.3", "--json", "--out", &d("capture")]);
+    json(
+        "capture.json",
+        &[
+            "capture",
+            "--delta",
+            "0.3",
+            "--json",
+            "--out",
+            &d("capture"),
+        ],
+    );
     json("surface --json", &["surface", "--grid", "5", "3", "--json"]);
-    json("stability --json", &["stability", "--mu", "0.3", "--grid", "5", "3", "--json", "--out", &d("stability")]);
-    json("trajectory --json", &["trajectory", "--s", "0.4", "--theta", "1", "--json", "--out", &d("trajectory")]);
-    json("probe.json", &["probe", "--s", "1.2", "--theta", "0.5", "--json"]);
+    json(
+        "stability --json",
+        &[
+            "stability",
+            "--mu",
+            "0.3",
+            "--grid",
+            "5",
+            "3",
+            "--json",
+            "--out",
+            &d("stability"),
+        ],
+    );
+    json(
+        "trajectory --json",
+        &[
+            "trajectory",
+            "--s",
+            "0.4",
+            "--theta",
+            "1",
+            "--json",
+            "--out",
+            &d("trajectory"),
+        ],
+    );
+    json(
+        "probe.json",
+        &["probe", "--s", "1.2", "--theta", "0.5", "--json"],
+    );
     json("verify.json", &["verify", "--points", "3", "--json"]);
-    let flaring = ["sweep", "--param", "flaring", "--from", "0", "--to", "1", "--steps", "2"];
-    json("sweep.json, sweep.csv", &[&flaring[..], &["--delta", "0.3", "--json", "--out", &sweep]].concat());
-    json("energy.json", &["energy", "--sweep", &sweep, "--json", "--out", &d("energy")]);
-    json("ribs.json", &["ribs", "--to", "0.01", "--steps", "2", "--delta", "0.3", "--json", "--out", &d("ribs")]);
+    let flaring = [
+        "sweep", "--param", "flaring", "--from", "0", "--to", "1", "--steps", "2",
+    ];
+    json(
+        "sweep.json, sweep.csv",
+        &[&flaring[..], &["--delta", "0.3", "--json", "--out", &sweep]].concat(),
+    );
+    json(
+        "energy.json",
+        &["energy", "--sweep", &sweep, "--json", "--out", &d("energy")],
+    );
+    json(
+        "ribs.json",
+        &[
+            "ribs",
+            "--to",
+            "0.01",
+            "--steps",
+            "2",
+            "--delta",
+            "0.3",
+            "--json",
+            "--out",
+            &d("ribs"),
+        ],
+    );
     json("prey --json", &["prey", "--json", "--out", &d("prey")]);
-    json("fit --json", &["fit", "example", "--target", "W2/W1=2", "--json"]);
-    json("reproduce --json", &["reproduce", "--flaring-steps", "2", "--ribs-steps", "2", "--delta", "0.3", "--json", "--out", &d("reproduce")]);
+    json(
+        "fit --json",
+        &["fit", "example", "--target", "W2/W1=2", "--json"],
+    );
+    json(
+        "reproduce --json",
+        &[
+            "reproduce",
+            "--flaring-steps",
+            "2",
+            "--ribs-steps",
+            "2",
+            "--delta",
+            "0.3",
+            "--json",
+            "--out",
+            &d("reproduce"),
+        ],
+    );
     json("models --json", &["models", "--json"]);
     // The files' columns, in the document's order.
     for (tag, file) in [
@@ -105,7 +192,11 @@ fn outputs_md_lists_exactly_the_keys_and_columns_of_every_command() {
         ("prey-efficiency.csv", "prey/prey-efficiency.csv"),
         ("prey-gain.csv", "prey/prey-gain.csv"),
     ] {
-        assert_eq!(documented(&doc, tag), csv_header(&dir.join(file)), "docs/outputs.md, {tag}");
+        assert_eq!(
+            documented(&doc, tag),
+            csv_header(&dir.join(file)),
+            "docs/outputs.md, {tag}"
+        );
         checked.push(tag);
     }
     // The file a --json prints is the file --out writes.
@@ -114,7 +205,11 @@ fn outputs_md_lists_exactly_the_keys_and_columns_of_every_command() {
             .unwrap();
     let mut keys = BTreeSet::new();
     json_keys(&written, "", &mut keys);
-    assert_same("capture.json (the file)", &documented(&doc, "capture.json"), &keys);
+    assert_same(
+        "capture.json (the file)",
+        &documented(&doc, "capture.json"),
+        &keys,
+    );
     // No table in the document goes unchecked.
     for heading in doc.lines().filter(|l| l.starts_with("### ")) {
         let has_table = !documented(&doc, &heading[4..]).is_empty();

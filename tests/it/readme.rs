@@ -27,9 +27,21 @@ fn workdir(name: &str) -> PathBuf {
     for folder in ["presets", "models"] {
         std::os::unix::fs::symlink(Path::new(REPOSITORY).join(folder), dir.join(folder)).unwrap();
     }
-    std::fs::copy(Path::new(REPOSITORY).join("presets/example.toml"), dir.join("my.toml")).unwrap();
-    std::fs::copy(Path::new(REPOSITORY).join("models/torus.model"), dir.join("my.model")).unwrap();
-    std::fs::write(dir.join("seeds.csv"), "s,theta\n0.5,0.0\n1.0,1.0\n1.5,0.2\n").unwrap();
+    std::fs::copy(
+        Path::new(REPOSITORY).join("presets/example.toml"),
+        dir.join("my.toml"),
+    )
+    .unwrap();
+    std::fs::copy(
+        Path::new(REPOSITORY).join("models/torus.model"),
+        dir.join("my.model"),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("seeds.csv"),
+        "s,theta\n0.5,0.0\n1.0,1.0\n1.5,0.2\n",
+    )
+    .unwrap();
     dir
 }
 
@@ -43,8 +55,12 @@ fn run(line: &str, dir: &Path) -> (Option<i32>, Vec<String>) {
         .current_dir(dir)
         .output()
         .unwrap();
-    let text = String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr);
-    (out.status.code(), text.lines().map(str::to_string).collect())
+    let text =
+        String::from_utf8_lossy(&out.stdout).into_owned() + &String::from_utf8_lossy(&out.stderr);
+    (
+        out.status.code(),
+        text.lines().map(str::to_string).collect(),
+    )
 }
 
 /// Digits masked, for lines whose numbers vary.
@@ -100,7 +116,11 @@ fn readme_blocks() -> Vec<(usize, String, Vec<String>)> {
 #[test]
 fn every_readme_example_prints_what_readme_shows() {
     let blocks = readme_blocks();
-    assert!(blocks.len() >= 10, "README.md has only {} command blocks", blocks.len());
+    assert!(
+        blocks.len() >= 10,
+        "README.md has only {} command blocks",
+        blocks.len()
+    );
     let dir = workdir("readme");
     let mut failures = Vec::new();
     for (line, command, shown) in &blocks {
@@ -108,7 +128,10 @@ fn every_readme_example_prints_what_readme_shows() {
         // A block that shows an error line is one that fails on purpose.
         let expect_failure = shown.iter().any(|l| l.starts_with("error: "));
         if expect_failure == (code == Some(0)) {
-            failures.push(format!("README.md:{line}: `{command}` exited with {code:?}\n{}", printed.join("\n")));
+            failures.push(format!(
+                "README.md:{line}: `{command}` exited with {code:?}\n{}",
+                printed.join("\n")
+            ));
             continue;
         }
         let mut next = printed.iter();
@@ -138,7 +161,9 @@ fn help_examples(help: &str) -> Vec<String> {
             break;
         }
         let line = match line.find(" # ") {
-            Some(at) if !line[..at].contains('"') || line[..at].matches('"').count() % 2 == 0 => &line[..at],
+            Some(at) if !line[..at].contains('"') || line[..at].matches('"').count() % 2 == 0 => {
+                &line[..at]
+            }
             _ => line,
         };
         match line.trim_end().strip_suffix('\\') {
@@ -180,7 +205,10 @@ fn every_help_example_runs() {
             count += 1;
             let (code, printed) = run(&example, &dir);
             if code != Some(0) {
-                failures.push(format!("`{example}` exited with {code:?}:\n{}", printed.join("\n")));
+                failures.push(format!(
+                    "`{example}` exited with {code:?}:\n{}",
+                    printed.join("\n")
+                ));
             }
         }
     }
