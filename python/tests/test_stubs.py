@@ -3,6 +3,7 @@ parameters."""
 
 import ast
 import inspect
+import types
 from pathlib import Path
 
 import peristome
@@ -34,7 +35,9 @@ def parameters(function):
 
 def test_the_module_and_its_stubs_name_the_same_things():
     stubs = stub_members(STUBS.body)
-    assert public(stubs) == public(dir(peristome))
+    # The package's extension submodule (maturin's layout) is not part of the interface.
+    defined = [n for n in dir(peristome) if not isinstance(getattr(peristome, n), types.ModuleType)]
+    assert public(stubs) == public(defined)
     for name, stub in stubs.items():
         if isinstance(stub, list):
             assert stub == parameters(getattr(peristome, name)), name
