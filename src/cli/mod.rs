@@ -70,7 +70,7 @@ pub enum Command {
     ///
     /// Examples:
     ///   peristome ribs --to 0.02 --steps 6 --out ribs/
-    ///   peristome ribs flared --wavenumber 60 --json
+    ///   peristome ribs flared --wavenumber 60 --steps 3 --json
     #[command(verbatim_doc_comment)]
     Ribs(ribs::Args),
     /// Regenerate every figure of the studies (flaring, energetics, ribs and teeth, prey) into
@@ -78,7 +78,7 @@ pub enum Command {
     ///
     /// Examples:
     ///   peristome reproduce                           # into figures/, about 15 s
-    ///   peristome reproduce flared --out flared-figures/ --delta 0.03
+    ///   peristome reproduce flared --out flared-figures/ --delta 0.08
     #[command(verbatim_doc_comment)]
     Reproduce(reproduce::Args),
     /// Adjust free parameters (r0, f, tilt, ...) until the surface's measures reach targets,
