@@ -61,6 +61,7 @@ fn parse_shard(text: &str) -> Result<(usize, usize), String> {
 
 pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let loaded = args.config.load()?;
+    args.seeding.check_applies(&loaded)?;
     let seeding = match &args.seeds {
         Some(path) => Seeding::Csv {
             text: std::fs::read_to_string(path)

@@ -43,6 +43,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Verdict>> {
         Some(dir) => read_rows(dir)?,
         None => {
             let loaded = args.config.load()?;
+            args.seeding.check_applies(&loaded)?;
             let bar = Bar::new("flaring study", quiet);
             let seeding = (args.seeding.delta, args.seeding.valleys());
             let rows = flaring_study(&loaded, args.to, args.steps, seeding, &bar)

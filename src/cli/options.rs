@@ -42,6 +42,17 @@ pub enum ValleyRule {
 }
 
 impl SeedArgs {
+    /// Refuses `--valleys reference` for a config without `[ribs]`, where no valley rule
+    /// applies (it would be ignored without a word).
+    pub fn check_applies(&self, loaded: &Loaded) -> anyhow::Result<()> {
+        anyhow::ensure!(
+            self.valleys == ValleyRule::True || loaded.config.ribs.is_some(),
+            "--valleys chooses where a ribbed surface is seeded, but {} has no [ribs]",
+            loaded.file
+        );
+        Ok(())
+    }
+
     /// The runtime's rule.
     pub fn valleys(&self) -> Valleys {
         match self.valleys {

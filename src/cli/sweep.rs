@@ -79,6 +79,9 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Row>> {
         "--from and --to must be numbers"
     );
     let param = args.param.param();
+    if param != Param::Ribs {
+        args.seeding.check_applies(&loaded)?;
+    }
     anyhow::ensure!(
         args.from != args.to,
         "--from and --to are both {}: every step would repeat that one value",

@@ -452,3 +452,44 @@ fn negative_numbers_get_a_range_error_not_a_parsing_tip() {
         assert!(err.contains("must be"), "{args:?}: {err}");
     }
 }
+
+#[test]
+fn a_valley_rule_without_ribs_is_refused() {
+    for args in [
+        &["capture", "--valleys", "reference"][..],
+        &["energy", "--valleys", "reference"],
+        &[
+            "sweep",
+            "--param",
+            "flaring",
+            "--from",
+            "0",
+            "--to",
+            "1",
+            "--steps",
+            "2",
+            "--valleys",
+            "reference",
+        ],
+    ] {
+        let err = refused(args);
+        assert!(
+            err.contains("--valleys chooses where a ribbed surface is seeded"),
+            "{args:?}: {err}"
+        );
+    }
+    // On a ribbed config, and in a rib sweep, it applies.
+    let out = peristome()
+        .args([
+            "capture",
+            "ribbed",
+            "--delta",
+            "0.3",
+            "--valleys",
+            "reference",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(json_of(&out)["valleys"], "reference");
+}
