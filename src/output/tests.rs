@@ -66,7 +66,8 @@ fn a_failed_write_leaves_the_old_file_and_no_temporary() {
     );
     assert_eq!(std::fs::read(&path).unwrap(), b"old\n");
     assert_eq!(names(&dir), ["data.csv"]);
-    assert!(locked(&TEMPORARIES).is_empty());
+    // Only this test's folder: the other tests run at the same time and have their own.
+    assert!(!locked(&TEMPORARIES).iter().any(|p| p.starts_with(&dir)));
     // Temporary names never repeat within a process.
     let (a, _) = Temporary::create(&path).unwrap();
     let (b, _) = Temporary::create(&path).unwrap();
