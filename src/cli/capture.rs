@@ -6,7 +6,8 @@ use std::path::PathBuf;
 
 use anyhow::Context;
 use peristome::study::capture::{
-    capture, draw_maps, seed_counts, write_files, CaptureOptions, CaptureRun, Seeding, Summary,
+    capture, draw_maps, few_seeds_warning, seed_counts, write_files, CaptureOptions, CaptureRun,
+    Seeding, Summary,
 };
 use peristome::study::convergence::{
     converge, discretisation, ladder, ConvergePlan, Refinement, DEFAULT_CONVERGE_SEEDS,
@@ -21,8 +22,9 @@ pub struct Args {
     pub config: ConfigArg,
     #[command(flatten)]
     pub seeding: SeedArgs,
-    /// Read the seeds from a CSV of (s, theta) instead of spreading them.
-    #[arg(long, conflicts_with = "delta")]
+    /// Read the seeds from a CSV of (s, theta) instead of spreading them (the percentages are
+    /// then of these seeds, and A_in, a share of the area, is not applicable: null in JSON).
+    #[arg(long, conflicts_with_all = ["delta", "valleys"])]
     pub seeds: Option<PathBuf>,
     /// Write capture.csv (one row per seed), capture.json (the summary) and maps of the
     /// outcomes (PNG and SVG) into this folder.
@@ -75,6 +77,7 @@ fn parse_shard(text: &str) -> Result<(usize, usize), String> {
 
 pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let loaded = args.config.load()?;
+    args.seeding.check_applies(&loaded)?;
     let seeding = match &args.seeds {
         Some(path) => Seeding::Csv {
             text: std::fs::read_to_string(path)
@@ -160,6 +163,9 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         run.summary.discretisation = Some(finer);
     }
     bar.finish();
+    if let Some(warning) = few_seeds_warning(&run.summary) {
+        eprintln!("warning: {warning}");
+    }
     if let Some(dir) = &dir {
         // One set: the CSV, the summary and the maps replace the earlier ones together.
         let set = peristome::output::OneSet::begin();
@@ -234,10 +240,15 @@ pub fn print_summary(s: &Summary) {
             ""
         }
     );
-    println!(
-        "  area A_in  {:.9} (+- {:.1e}, one standard error of the fall-in fraction)",
-        s.area_in, s.area_in_error
-    );
+    match (s.area_in, s.area_in_error) {
+        (Some(area_in), Some(error)) => println!(
+            "  area A_in  {area_in:.9} (+- {error:.1e}, one standard error of the fall-in fraction)"
+        ),
+        _ => println!(
+            "  area A_in  n/a: seeds from a file are not spread evenly over the area, so the \
+             percentages are of seeds only"
+        ),
+    }
     if let Some(valleys) = &s.valleys {
         println!("  seeds in   the {valleys} valleys of the ribs");
     }

@@ -38,6 +38,9 @@ pub enum Command {
     /// Release a point mass at rest at every seed and report where it goes (in, out, retained,
     /// failed), with the surface area A and the capture area A_in.
     ///
+    /// Fewer than 100 seeds warn that the percentages mean little (with their binomial standard
+    /// error); with --seeds the percentages are of those seeds and A_in is not applicable.
+    ///
     /// Examples:
     ///   peristome capture                              # the embedded example, delta = 0.05
     ///   peristome capture presets/example.toml --delta 0.02 --out results/
@@ -69,7 +72,7 @@ pub enum Command {
     ///
     /// Examples:
     ///   peristome ribs --to 0.02 --steps 6 --out ribs/
-    ///   peristome ribs flared --wavenumber 60 --json
+    ///   peristome ribs flared --wavenumber 60 --steps 3 --json
     #[command(verbatim_doc_comment)]
     Ribs(ribs::Args),
     /// Regenerate every figure of the studies (flaring, energetics, ribs and teeth, prey) into
@@ -77,7 +80,7 @@ pub enum Command {
     ///
     /// Examples:
     ///   peristome reproduce                           # into figures/, about 15 s
-    ///   peristome reproduce flared --out flared-figures/ --delta 0.03
+    ///   peristome reproduce flared --out flared-figures/ --delta 0.08
     #[command(verbatim_doc_comment)]
     Reproduce(reproduce::Args),
     /// Adjust free parameters (r0, f, tilt, ...) until the surface's measures reach targets,
@@ -151,7 +154,8 @@ pub enum Command {
     ///   peristome models --json
     #[command(verbatim_doc_comment)]
     Models(models::Args),
-    /// Print P, G_ij, the normal, F/N, the accelerations and the energy at one point.
+    /// Print P, G_ij, the normal, F/N, the accelerations and the energy at one point of the
+    /// surface (between the edges theta1(s) and theta2(s); a point off them is refused).
     ///
     /// Examples:
     ///   peristome probe --s 1.2 --theta 0.5                    # the embedded example config

@@ -1,5 +1,6 @@
 //! `peristome ribs`: the ribs and teeth study (see [`peristome::study::ribs`]).
 
+use peristome::format::shortest;
 use std::path::PathBuf;
 
 use peristome::study::ribs::{net_energy_of, ribs_study, write_files, RibsPlan, Step};
@@ -13,13 +14,14 @@ pub struct Args {
     #[command(flatten)]
     pub config: ConfigArg,
     /// Largest rib height.
-    #[arg(long, default_value_t = 0.02)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.02)]
     pub to: f64,
-    /// Number of heights, 0 included.
-    #[arg(long, default_value_t = 6)]
+    /// Number of heights from 0 to --to, both included: 2 to 1000 (the rule of every study's
+    /// --steps).
+    #[arg(long, allow_hyphen_values = true, default_value_t = 6)]
     pub steps: usize,
     /// Rib wavenumber (per unit arc length of the base curve).
-    #[arg(long, default_value_t = 40.0)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 40.0)]
     pub wavenumber: f64,
     #[command(flatten)]
     pub seeding: SeedArgs,
@@ -67,9 +69,9 @@ pub fn print_steps(file: &str, plan: &RibsPlan, steps: &[Step]) {
     {
         println!(
             "{file}: rib height 0 to {} in {} steps, wavenumber {}, seeds in the {} valleys",
-            plan.to,
+            shortest(plan.to),
             plan.steps,
-            plan.wavenumber,
+            shortest(plan.wavenumber),
             plan.valleys.name()
         );
         println!(

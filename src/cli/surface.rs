@@ -2,6 +2,7 @@
 //! fraction at mu, and meshes of both halves as OBJ, PLY, legacy VTK and binary glTF with
 //! normals and per-vertex fields.
 
+use peristome::format::{fixed, shortest};
 use std::path::PathBuf;
 
 use peristome::mesh::{outcome_code, Mesh};
@@ -23,8 +24,9 @@ pub struct Args {
     pub config: ConfigArg,
     #[command(flatten)]
     pub map: MapArgs,
-    /// Also run a trajectory from every vertex and add its outcome to the meshes.
-    #[arg(long)]
+    /// Also run a trajectory from every vertex and add its outcome to the meshes (which --out
+    /// writes; without it there would be nothing to show them).
+    #[arg(long, requires = "out")]
     pub capture: bool,
     /// Write surface.obj, surface.ply, surface.vtk, surface.glb and the picture surface.png
     /// (four shaded views of both halves) into this folder.
@@ -183,7 +185,7 @@ fn print_report(r: &Report) {
         "{} ({}), model {} {}, config {}",
         r.config, r.name, r.model, r.model_hash, r.config_hash
     );
-    println!("  length L            {:.6}", m.length);
+    println!("  length L            {}", fixed(m.length, 6));
     println!(
         "  widths W1, W2       {:.6} (s = {:.4}), {:.6} (s = {:.4})",
         m.min_width, m.s_min_width, m.max_width, m.s_max_width
@@ -195,13 +197,14 @@ fn print_report(r: &Report) {
         m.relative_width, m.flaring, m.rib_prominence
     );
     println!(
-        "  area A              {:.9} (+- {:.1e})",
-        r.area, r.area_error
+        "  area A              {} (+- {:.1e})",
+        fixed(r.area, 9),
+        r.area_error
     );
     println!(
-        "  stable at mu = {}  {:.9} ({:.2} % of A)",
-        r.mu,
-        r.stable_area,
+        "  stable at mu = {}  {} ({:.2} % of A)",
+        shortest(r.mu),
+        fixed(r.stable_area, 9),
         100.0 * r.stable_fraction
     );
     println!(

@@ -1,6 +1,7 @@
 //! `peristome trajectory`: one trajectory from rest (or a given velocity), sampled evenly on the
 //! integrator's dense output, as CSV and plots on (s, theta) and seen from above.
 
+use peristome::format::shortest;
 use std::path::PathBuf;
 
 use peristome::study::trajectory::{draw, record};
@@ -16,7 +17,7 @@ pub struct Args {
     #[command(flatten)]
     pub point: PointArgs,
     /// Time between samples.
-    #[arg(long, default_value_t = 0.01)]
+    #[arg(long, allow_hyphen_values = true, default_value_t = 0.01)]
     pub dt: f64,
     /// Write trajectory.csv and the plots into this folder.
     #[arg(long)]
@@ -106,7 +107,10 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     } else {
         println!(
             "{}, model {} from (s, theta) = ({}, {})",
-            report.config, report.model, args.point.s, args.point.theta
+            report.config,
+            report.model,
+            shortest(args.point.s),
+            shortest(args.point.theta)
         );
         println!(
             "  outcome        {} ({}) at t = {:.6}",

@@ -29,15 +29,17 @@ pub struct Refinement {
 
 impl Refinement {
     fn of(summary: &Summary, before: Option<&Refinement>) -> Refinement {
+        // Runs here are spread over the surface (`spread` refuses others), so A_in exists.
+        let area_in = summary.area_in.unwrap_or(f64::NAN);
         Refinement {
             delta: summary.delta.unwrap_or(f64::NAN),
             seeds: summary.seeds,
             percent_in: summary.percent_in,
             percent_in_error: summary.percent_in_error,
-            area_in: summary.area_in,
-            area_in_error: summary.area_in_error,
+            area_in,
+            area_in_error: summary.area_in_error.unwrap_or(f64::NAN),
             percent_in_change: before.map(|b| summary.percent_in - b.percent_in),
-            area_in_change: before.map(|b| summary.area_in - b.area_in),
+            area_in_change: before.map(|b| area_in - b.area_in),
         }
     }
 }

@@ -47,15 +47,17 @@ pub fn ribs_study(
     plan: &RibsPlan,
     watch: &dyn Watch,
 ) -> anyhow::Result<Vec<Step>> {
-    anyhow::ensure!(
-        (2..=100).contains(&plan.steps),
-        "the ribs study needs between 2 and 100 heights, got {}",
-        plan.steps
-    );
+    super::sweep::check_steps("--steps", plan.steps)?;
     anyhow::ensure!(
         plan.to > 0.0 && plan.to.is_finite(),
         "the largest rib height must be positive, got {}",
         plan.to
+    );
+    // Without a wavenumber, eps cos(0)^m = eps is a uniform thickening, not ribs.
+    anyhow::ensure!(
+        plan.wavenumber > 0.0 && plan.wavenumber.is_finite(),
+        "--wavenumber must be a positive number (at 0 the ribs are a uniform thickening), got {}",
+        plan.wavenumber
     );
     let mut loaded = loaded.clone();
     loaded.config.ribs = None;
@@ -91,10 +93,10 @@ pub fn write_files(dir: &Path, steps: &[Step]) -> anyhow::Result<()> {
     let mut table = csv::Writer::from_writer(Vec::new());
     let mut header: Vec<String> = [
         "sharpness",
-        "eps",
+        "rib_height",
         "percent_in",
         "percent_out",
-        "area_smooth",
+        "area",
         "area_in",
         "surface_area",
         "percent_in_error",

@@ -558,6 +558,7 @@ fn reproduce_writes_every_figure_with_a_caption_and_an_index() {
             "2",
             "--delta",
             "0.15",
+            "--json",
             "--out",
         ])
         .arg(&dir)
@@ -565,6 +566,22 @@ fn reproduce_writes_every_figure_with_a_caption_and_an_index() {
         .unwrap();
     assert_success(&out);
     let md = std::fs::read_to_string(dir.join("index.md")).unwrap();
+    // --json prints the index: every figure with its image, caption and data, as index.md has.
+    let index = json_of(&out);
+    let figures = index["figures"].as_array().unwrap();
+    assert_eq!(figures.len(), 7, "{index}");
+    for figure in figures {
+        let image = figure["image"].as_str().unwrap();
+        assert!(
+            md.contains(&format!("]({image})")),
+            "{image} is not in index.md"
+        );
+        assert!(md.contains(figure["caption"].as_str().unwrap()));
+        // Every figure but the picture of the surface comes with its data.
+        let picture = image == "surface/surface.png";
+        assert_eq!(figure["data"].as_array().unwrap().is_empty(), picture, "{image}");
+    }
+    assert_eq!(index["model"], "peristome");
     // Every image the index shows exists and is a picture; every data link is a file.
     let images: Vec<&str> = md
         .split("](")
@@ -588,7 +605,7 @@ fn reproduce_writes_every_figure_with_a_caption_and_an_index() {
     let rows = rows.as_array().unwrap();
     assert_eq!(rows.len(), 3);
     for row in [&rows[0], &rows[2]] {
-        let w = format!("{:.3}", row["flaring_w2_w1"].as_f64().unwrap());
+        let w = format!("{:.3}", row["flaring"].as_f64().unwrap());
         assert!(md.contains(&w), "caption lacks W2/W1 = {w}");
     }
     assert_eq!(md.matches("(beta_g = ").count(), 9);

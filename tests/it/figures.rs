@@ -168,7 +168,7 @@ fn line_plots_have_the_legend_beside_the_data_and_binomial_error_bars() {
         .next()
         .unwrap()
         .split(',')
-        .map(|v| v.parse().unwrap())
+        .map(|v| v.parse().unwrap_or(f64::NAN)) // the `param` column is a word
         .collect();
     let (seeds, percent_in) = (row[col("seeds")], row[col("percent_in")]);
     let p = (percent_in * seeds / 100.0).round() / seeds;

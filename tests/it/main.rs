@@ -1,6 +1,7 @@
 //! The integration tests of the root crate: the generated kernels, the studies and the command line
 //! (one binary, so the crate is linked once; `cargo test --test it NAME` runs a part).
 
+mod answers;
 mod base_curve;
 mod cli;
 mod convergence;
@@ -14,8 +15,10 @@ mod kernels;
 mod mesh;
 mod models;
 mod output;
+mod outputs;
 mod presets;
 mod prey;
+mod readme;
 mod resume;
 mod seeding;
 mod shards;
