@@ -14,4 +14,5 @@ pub mod plot;
 pub mod presets;
 pub mod prey;
 pub mod study;
+pub mod tune;
 pub mod verify;

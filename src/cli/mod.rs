@@ -18,6 +18,7 @@ mod stability;
 mod surface;
 mod sweep;
 mod trajectory;
+mod tune;
 mod verify;
 
 pub use input::interrupted;
@@ -157,6 +158,16 @@ pub enum Command {
     ///   peristome probe --s 0.3 --theta -1.0 --json
     #[command(verbatim_doc_comment)]
     Probe(probe::Args),
+    /// Shape a surface live in the browser: a local page (127.0.0.1 only) with a 3D view,
+    /// a control for every value of the config, the measures and a live capture. The first
+    /// line printed is the page's URL with its access token.
+    ///
+    /// Examples:
+    ///   peristome tune my.toml                       # saves back to my.toml
+    ///   peristome tune flared --save flared-mine.toml
+    ///   peristome tune --no-browser --port 8080      # the embedded example; download only
+    #[command(verbatim_doc_comment)]
+    Tune(tune::Args),
 }
 
 /// Runs one command.
@@ -178,5 +189,6 @@ pub fn run(cli: Cli) -> anyhow::Result<()> {
         Command::Codegen(args) => codegen::run(&args),
         Command::Probe(args) => probe::run(&args),
         Command::Models(args) => models::run(&args),
+        Command::Tune(args) => tune::run(&args),
     }
 }

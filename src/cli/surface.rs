@@ -4,9 +4,8 @@
 use std::path::PathBuf;
 
 use peristome::mesh::{outcome_code, Mesh};
-use peristome_runtime::{
-    area_converged, measures, stable_area, Measures, Seed, AREA_MAX_PANELS, AREA_PANELS,
-};
+use peristome::study::surface::{surface_numbers, SurfaceNumbers};
+use peristome_runtime::Seed;
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -38,12 +37,8 @@ struct Report {
     model: String,
     model_hash: String,
     config_hash: String,
-    measures: Measures,
-    area: f64,
-    area_error: f64,
-    mu: f64,
-    stable_area: f64,
-    stable_fraction: f64,
+    #[serde(flatten)]
+    numbers: SurfaceNumbers,
     vertices: usize,
     triangles: usize,
     files: Vec<String>,
@@ -63,9 +58,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         "--grid wants two numbers between 2 and 2000, got {n_s} {n_theta}"
     );
     let kernels = loaded.kernels();
-    let m = measures(&surface, kernels, peristome::study::MEASURE_SAMPLES);
-    let a = area_converged(&surface, kernels, 1e-9, AREA_MAX_PANELS);
-    let stable = stable_area(&surface, kernels, mu, AREA_PANELS);
+    let numbers = surface_numbers(&surface, kernels, mu);
     let mut mesh = Mesh::new(&surface, kernels, n_s, n_theta, mu);
     if args.capture {
         let seeds: Vec<Seed> = mesh.coordinates[..mesh.points.len() / 2]
@@ -103,12 +96,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         model: loaded.model.name.to_string(),
         model_hash: loaded.model_hash(),
         config_hash: loaded.config_hash(),
-        measures: m,
-        area: a.value,
-        area_error: a.error,
-        mu,
-        stable_area: stable.value,
-        stable_fraction: stable.value / a.value,
+        numbers,
         vertices: mesh.points.len(),
         triangles: mesh.triangles.len(),
         files,
@@ -122,7 +110,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
 }
 
 fn print_report(r: &Report) {
-    let m = &r.measures;
+    let m = &r.numbers.measures;
     println!(
         "{} ({}), model {} {}, config {}",
         r.config, r.name, r.model, r.model_hash, r.config_hash
@@ -140,13 +128,13 @@ fn print_report(r: &Report) {
     );
     println!(
         "  area A              {:.9} (+- {:.1e})",
-        r.area, r.area_error
+        r.numbers.area, r.numbers.area_error
     );
     println!(
         "  stable at mu = {}  {:.9} ({:.2} % of A)",
-        r.mu,
-        r.stable_area,
-        100.0 * r.stable_fraction
+        r.numbers.mu,
+        r.numbers.stable_area,
+        100.0 * r.numbers.stable_fraction
     );
     println!(
         "  mesh                {} vertices, {} triangles (both halves)",

@@ -12,6 +12,7 @@ pub mod prey;
 pub mod probe;
 pub mod ribs;
 pub mod stability;
+pub mod surface;
 pub mod sweep;
 pub mod trajectory;
 

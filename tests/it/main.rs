@@ -18,3 +18,5 @@ mod seeding;
 mod shards;
 mod slurm;
 mod support;
+mod tune;
+mod tune_browser;
