@@ -67,7 +67,10 @@ fn main() {
         both.push(t_mesh + t_capture);
         for (args, times) in [
             (&["surface", "example", "--json"][..], &mut surface_cli),
-            (&["capture", "example", "--json", "--delta", "0.05"][..], &mut capture_cli),
+            (
+                &["capture", "example", "--json", "--delta", "0.05"][..],
+                &mut capture_cli,
+            ),
         ] {
             let start = Instant::now();
             let out = Command::new(bin).args(args).output().unwrap();
@@ -85,6 +88,12 @@ fn main() {
     report("change -> mesh + measures (HTTP)", &mut mesh);
     report("then capture at delta 0.05 + mesh (HTTP)", &mut capture);
     report("change -> capture drawn (both requests)", &mut both);
-    report("before: `peristome surface --json` process", &mut surface_cli);
-    report("before: `peristome capture --json` process", &mut capture_cli);
+    report(
+        "before: `peristome surface --json` process",
+        &mut surface_cli,
+    );
+    report(
+        "before: `peristome capture --json` process",
+        &mut capture_cli,
+    );
 }

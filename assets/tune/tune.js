@@ -393,7 +393,8 @@ function draw(e) {
     seedGeometry.setAttribute('position', new THREE.BufferAttribute(both, 3));
     seedGeometry.setAttribute('color', new THREE.BufferAttribute(colour, 3));
     seeds.visible = true;
-  } else if (!e.seeds && state.colour !== 'outcome') {
+  } else if (!e.seeds && $('capture-on').checked) {
+    // The surface changed and its capture is coming: the old seeds stay until then.
     seeds.visible = seeds.visible && $('show-seeds').checked;
   } else {
     seeds.visible = false;
@@ -443,14 +444,24 @@ document.addEventListener('keydown', (e) => {
   }
 });
 
+// Edits typed or dragged but not yet applied by the server are waited for, so a save or a
+// download has the text the controls show.
+async function settled() {
+  while (pending.length || (inflight && inflight.edits.length)) {
+    await new Promise((resolve) => setTimeout(resolve, 20));
+  }
+}
+
 $('save').addEventListener('click', async () => {
   $('save-status').textContent = 'saving';
+  await settled();
   const { ok, data } = await api('save', { config: state.text });
   $('save-status').textContent = ok ? `saved ${data.saved}` : data.error;
   $('save-status').className = ok ? 'note' : 'error';
 });
 
-$('download').addEventListener('click', () => {
+$('download').addEventListener('click', async () => {
+  await settled();
   const blob = new Blob([state.text], { type: 'application/toml' });
   const a = Object.assign(document.createElement('a'), {
     href: URL.createObjectURL(blob),

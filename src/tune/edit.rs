@@ -130,7 +130,9 @@ fn tables(doc: &DocumentMut) -> Result<Vec<(String, Vec<f64>)>, String> {
                 .map(|v| {
                     v.as_float()
                         .or_else(|| v.as_integer().map(|i| i as f64))
-                        .ok_or_else(|| format!("parameters.{name} holds a value that is not a number"))
+                        .ok_or_else(|| {
+                            format!("parameters.{name} holds a value that is not a number")
+                        })
                 })
                 .collect::<Result<Vec<f64>, String>>()?;
             out.push((name.to_string(), numbers));
@@ -169,7 +171,9 @@ fn remove_knot(doc: &mut DocumentMut, index: usize) -> Result<(), String> {
     let tables = tables(doc)?;
     let n = tables[0].1.len();
     if n <= 2 {
-        return Err(format!("a spline needs two knots at least; the config has {n}"));
+        return Err(format!(
+            "a spline needs two knots at least; the config has {n}"
+        ));
     }
     if index >= n {
         return Err(format!("there are {n} knots; no knot {index}"));
@@ -225,11 +229,17 @@ mod tests {
     fn knots_are_inserted_with_means_and_removed() {
         let out = apply_edits(TEXT, &[Edit::InsertKnot { after: 1 }]).unwrap();
         assert!(out.contains("s  = [0.0, 1.0, 1.5, 2.0]"), "{out}");
-        assert!(out.contains("r0 = [0.1, 0.2, 0.30000000000000004, 0.4]  # radius"), "{out}");
+        assert!(
+            out.contains("r0 = [0.1, 0.2, 0.30000000000000004, 0.4]  # radius"),
+            "{out}"
+        );
         let back = apply_edits(&out, &[Edit::RemoveKnot { index: 2 }]).unwrap();
         assert_eq!(back, TEXT);
         let first = apply_edits(TEXT, &[Edit::RemoveKnot { index: 0 }]).unwrap();
-        assert!(first.contains("s  = [1.0, 2.0]\nr0 = [0.2, 0.4]  # radius"), "{first}");
+        assert!(
+            first.contains("s  = [1.0, 2.0]\nr0 = [0.2, 0.4]  # radius"),
+            "{first}"
+        );
     }
 
     #[test]

@@ -276,28 +276,23 @@ fn mesh_view(mesh: &Mesh, outcome: Option<Vec<u8>>) -> MeshView {
     }
 }
 
-/// The outcome of the seed nearest to each vertex in (s, theta), both halves.
+/// The outcome of the seed nearest to each vertex in (s, theta), both halves (found for the
+/// right half; a mirrored vertex has its twin's coordinates).
 fn nearest_outcomes(mesh: &Mesh, rows: &[SeedRow]) -> Vec<u8> {
-    mesh.coordinates
+    let distance =
+        |r: &SeedRow, (s, theta): (f64, f64)| (r.s - s).powi(2) + (r.theta - theta).powi(2);
+    let half: Vec<u8> = mesh.coordinates[..mesh.coordinates.len() / 2]
         .iter()
-        .map(|&(s, theta)| {
+        .map(|&at| {
             rows.iter()
-                .min_by(|a, b| {
-                    let d = |r: &SeedRow| {
-                        (r.s - s).powi(2) + (r.theta - theta).powi(2)
-                    };
-                    d(a).total_cmp(&d(b))
-                })
+                .min_by(|a, b| distance(a, at).total_cmp(&distance(b, at)))
                 .map_or(3, |r| outcome_code(r.outcome) as u8)
         })
-        .collect()
+        .collect();
+    [half.as_slice(), half.as_slice()].concat()
 }
 
-fn seed_view(
-    surface: &Surface,
-    kernels: &dyn SurfaceKernels,
-    rows: &[SeedRow],
-) -> SeedView {
+fn seed_view(surface: &Surface, kernels: &dyn SurfaceKernels, rows: &[SeedRow]) -> SeedView {
     let mut jets = vec![0.0; surface.len()];
     let mut positions = Vec::with_capacity(3 * rows.len());
     let mut outcome = Vec::with_capacity(rows.len());

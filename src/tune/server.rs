@@ -185,10 +185,7 @@ impl Watch for Latest<'_> {
     }
 }
 
-async fn evaluate(
-    State(shared): State<Shared>,
-    body: Result<Bytes, BytesRejection>,
-) -> Response {
+async fn evaluate(State(shared): State<Shared>, body: Result<Bytes, BytesRejection>) -> Response {
     let body = match body_or_error(body) {
         Ok(body) => body,
         Err(response) => return response,

@@ -43,12 +43,25 @@ fn tune_api_gives_the_clis_numbers_to_the_bit() {
         let (status, api) = tuner.post("/api/evaluate", &body);
         assert_eq!(status, 200, "{api}");
         let cli = json_of(&surface.output().unwrap());
-        for key in ["measures", "area", "area_error", "mu", "stable_area", "stable_fraction"] {
+        for key in [
+            "measures",
+            "area",
+            "area_error",
+            "mu",
+            "stable_area",
+            "stable_fraction",
+        ] {
             same_bits(&api[key], &cli[key], key);
         }
         let mut cli = json_of(
             &peristome()
-                .args(["capture", "presets/example.toml", "--delta", "0.05", "--json"])
+                .args([
+                    "capture",
+                    "presets/example.toml",
+                    "--delta",
+                    "0.05",
+                    "--json",
+                ])
                 .output()
                 .unwrap(),
         );
@@ -78,23 +91,44 @@ fn tune_refuses_tokenless_and_foreign_requests() {
     let host = tuner.host();
     let origin = format!("http://{host}");
     let session = tuner.api("/api/session");
-    let wrong = "/api/session?token=00000000000000000000000000000000000000000000000000000000deadbeef";
-    let cases: [(&str, &str, Vec<(&str, &str)>, u16); 8] = [
+    let wrong =
+        "/api/session?token=00000000000000000000000000000000000000000000000000000000deadbeef";
+    // (what, path, headers, expected status)
+    type Case<'a> = (&'a str, &'a str, Vec<(&'a str, &'a str)>, u16);
+    let cases: [Case; 8] = [
         ("the page needs no token", "/", vec![], 200),
         ("with the token", &session, vec![], 200),
         ("its own origin", &session, vec![("origin", &origin)], 200),
         ("no token", "/api/session", vec![], 403),
         ("a wrong token", wrong, vec![], 403),
-        ("a rebinding page's Host", &session, vec![("host", "evil.example:80")], 403),
-        ("another port's Host", "/", vec![("host", "127.0.0.1:1")], 403),
-        ("a foreign origin", &session, vec![("origin", "http://evil.example")], 403),
+        (
+            "a rebinding page's Host",
+            &session,
+            vec![("host", "evil.example:80")],
+            403,
+        ),
+        (
+            "another port's Host",
+            "/",
+            vec![("host", "127.0.0.1:1")],
+            403,
+        ),
+        (
+            "a foreign origin",
+            &session,
+            vec![("origin", "http://evil.example")],
+            403,
+        ),
     ];
     for (what, path, headers, expected) in cases {
         let (status, body) = tuner.send("GET", path, &headers, b"");
         assert_eq!(status, expected, "{what}: {body}");
         if expected == 403 {
             let error: Value = serde_json::from_str(&body).expect("a JSON error");
-            assert!(error["error"].as_str().unwrap().len() > 20, "{what}: {body}");
+            assert!(
+                error["error"].as_str().unwrap().len() > 20,
+                "{what}: {body}"
+            );
         }
     }
     // The evaluate call without a token, too.
@@ -103,7 +137,10 @@ fn tune_refuses_tokenless_and_foreign_requests() {
     // An embedded preset without --save saves nowhere.
     let (status, error) = tuner.post("/api/save", &json!({ "config": EXAMPLE }));
     assert_eq!(status, 403, "{error}");
-    assert!(error["error"].as_str().unwrap().contains("--save PATH"), "{error}");
+    assert!(
+        error["error"].as_str().unwrap().contains("--save PATH"),
+        "{error}"
+    );
 }
 
 #[test]
@@ -125,7 +162,13 @@ fn tune_answers_bad_requests_with_json_errors_and_goes_on() {
     // TOML that does not parse, and a config that parses but fails validation (r0 < 0).
     let (status, body) = tuner.post("/api/evaluate", &json!({ "config": "name = [" }));
     assert_eq!(status, 422, "{body}");
-    assert!(body["error"].as_str().unwrap().contains("presets/example.toml"), "{body}");
+    assert!(
+        body["error"]
+            .as_str()
+            .unwrap()
+            .contains("presets/example.toml"),
+        "{body}"
+    );
     let bad = json!({
         "config": EXAMPLE,
         "edits": [{ "op": "set", "key": "parameters.r0.2", "value": -0.5 }],
@@ -200,16 +243,22 @@ fn tune_saves_only_its_config_and_keeps_its_comments() {
     assert_eq!(status, 200, "{body}");
     assert_eq!(body["saved"], file.to_str().unwrap());
     let saved = std::fs::read_to_string(&file).unwrap();
-    let expected = EXAMPLE
-        .replace("tilt = 0.5 ", "tilt = 0.625 ")
-        .replace("[0.0, 0.15, 0.30, 0.20, 0.10]", "[0.0, 0.15, 0.35, 0.20, 0.10]");
+    let expected = EXAMPLE.replace("tilt = 0.5 ", "tilt = 0.625 ").replace(
+        "[0.0, 0.15, 0.30, 0.20, 0.10]",
+        "[0.0, 0.15, 0.35, 0.20, 0.10]",
+    );
     assert_ne!(expected, EXAMPLE);
-    assert_eq!(saved, expected, "only the two numbers changed, comments kept");
+    assert_eq!(
+        saved, expected,
+        "only the two numbers changed, comments kept"
+    );
     // The file changed behind the tuner's back: not overwritten.
     std::fs::write(&file, format!("{saved}# edited by hand\n")).unwrap();
     let (status, body) = tuner.post("/api/save", &json!({ "config": EXAMPLE }));
     assert_eq!(status, 409, "{body}");
-    assert!(std::fs::read_to_string(&file).unwrap().ends_with("# edited by hand\n"));
+    assert!(std::fs::read_to_string(&file)
+        .unwrap()
+        .ends_with("# edited by hand\n"));
     drop(tuner);
     // A preset with --save writes only there.
     let target = dir.join("flared-mine.toml");
@@ -217,6 +266,10 @@ fn tune_saves_only_its_config_and_keeps_its_comments() {
     let (status, body) = tuner.post("/api/save", &json!({ "config": EXAMPLE }));
     assert_eq!(status, 200, "{body}");
     assert_eq!(std::fs::read_to_string(&target).unwrap(), EXAMPLE);
-    assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 2, "nothing else written");
+    assert_eq!(
+        std::fs::read_dir(&dir).unwrap().count(),
+        2,
+        "nothing else written"
+    );
     let _ = std::fs::remove_dir_all(dir);
 }

@@ -81,7 +81,7 @@ fn tune_page_in_headless_chromium() {
         .enable_all()
         .build()
         .unwrap();
-    runtime.block_on(async {
+    let shown = runtime.block_on(async {
         let mut capabilities = serde_json::Map::new();
         capabilities.insert(
             "goog:chromeOptions".into(),
@@ -112,7 +112,10 @@ fn tune_page_in_headless_chromium() {
             let client = client.clone();
             async move {
                 let v = client
-                    .execute(&format!("return +(document.body.dataset.{name} || 0)"), vec![])
+                    .execute(
+                        &format!("return +(document.body.dataset.{name} || 0)"),
+                        vec![],
+                    )
                     .await
                     .expect("a script runs");
                 v.as_u64().unwrap_or(0)
@@ -147,6 +150,18 @@ fn tune_page_in_headless_chromium() {
                     .unwrap()
             }
         };
+        let text_of_css = |css: &'static str| {
+            let client = client.clone();
+            async move {
+                client
+                    .find(Locator::Css(css))
+                    .await
+                    .unwrap_or_else(|e| panic!("{css}: {e}"))
+                    .text()
+                    .await
+                    .unwrap()
+            }
+        };
         client.goto(&tuner.url).await.expect("the page loads");
         let captured = wait_for("captured", 0).await;
         let width_before = text_of("m-max-width").await;
@@ -156,13 +171,17 @@ fn tune_page_in_headless_chromium() {
         std::fs::write(artefacts.join("tune-browser-before.png"), &before).unwrap();
         // Move the slider of f at the middle knot with the keyboard, as a person would.
         let slider = client
-            .find(Locator::Css(r#"input[type=range][data-key="parameters.f.2"]"#))
+            .find(Locator::Css(
+                r#"input[type=range][data-key="parameters.f.2"]"#,
+            ))
             .await
             .expect("a slider for f at knot 2");
         slider.click().await.unwrap();
         slider.send_keys(&"\u{E014}".repeat(60)).await.unwrap();
         let shown: f64 = client
-            .find(Locator::Css(r#"input[type=number][data-key="parameters.f.2"]"#))
+            .find(Locator::Css(
+                r#"input[type=number][data-key="parameters.f.2"]"#,
+            ))
             .await
             .unwrap()
             .prop("value")
@@ -195,32 +214,69 @@ fn tune_page_in_headless_chromium() {
              {fell_in_after}, {colours} colours, {changed} pixels changed; {}",
             shot.display()
         );
-        // Save, and read the file back.
+        // A value that fails validation (r0 < 0): the CLI's message beside its control, the
+        // last valid surface kept; then undo.
+        let r0 = client
+            .find(Locator::Css(
+                r#"input[type=number][data-key="parameters.r0.2"]"#,
+            ))
+            .await
+            .expect("a number field for r0 at knot 2");
+        r0.clear().await.unwrap();
+        r0.send_keys("-0.5\u{E007}").await.unwrap();
+        let start = Instant::now();
+        let message = loop {
+            let text = text_of_css(r#".row[data-key="parameters.r0.2"] .error"#).await;
+            if !text.is_empty() {
+                break text;
+            }
+            assert!(
+                start.elapsed() < Duration::from_secs(30),
+                "no error shown for r0 < 0"
+            );
+            tokio::time::sleep(Duration::from_millis(100)).await;
+        };
+        assert!(
+            message.contains("example.toml:") && message.contains("r0"),
+            "{message}"
+        );
+        assert_eq!(
+            text_of("m-max-width").await,
+            width_after,
+            "the last valid surface stays"
+        );
         client
-            .find(Locator::Id("save"))
+            .find(Locator::Id("undo"))
             .await
             .unwrap()
             .click()
             .await
             .unwrap();
         let start = Instant::now();
-        loop {
-            let status = text_of("save-status").await;
-            if status.starts_with("saved") {
-                break;
-            }
+        while r0.prop("value").await.unwrap().as_deref() != Some("0.12") {
             assert!(
-                start.elapsed() < Duration::from_secs(20) && !status.starts_with("not saved"),
-                "save: {status}"
+                start.elapsed() < Duration::from_secs(30),
+                "undo restores r0[2] = 0.12"
             );
             tokio::time::sleep(Duration::from_millis(100)).await;
         }
+        // Save, and read the file back.
         client.close().await.unwrap();
+        shown
     });
     let saved = std::fs::read_to_string(&file).unwrap();
     let f_line = saved.lines().find(|l| l.starts_with("f ")).unwrap();
-    let f2: f64 = f_line.split(['[', ',']).nth(3).unwrap().trim().parse().unwrap();
-    assert!(f2 > 0.3, "the saved f[2] is the moved value: {f_line}");
+    let f2: f64 = f_line
+        .split(['[', ','])
+        .nth(3)
+        .unwrap()
+        .trim()
+        .parse()
+        .unwrap();
+    assert_eq!(
+        f2, shown,
+        "the saved f[2] is the value the page shows: {f_line}"
+    );
     for (a, b) in EXAMPLE.lines().zip(saved.lines()) {
         if !a.starts_with("f ") {
             assert_eq!(a, b, "every other line (and comment) kept");
