@@ -180,7 +180,8 @@ function row(key, label, value, { integer = false, knot = null, onChange = chang
     onChange(key, v);
   });
   number.addEventListener('change', () => {
-    const v = +number.value;
+    // An emptied field is no number (not 0): nothing changes until one is typed.
+    const v = number.value.trim() === '' ? NaN : +number.value;
     if (!Number.isFinite(v)) return;
     const r = rangeFor(key, v, integer);
     slider.min = r[0]; slider.max = r[1]; slider.value = v;

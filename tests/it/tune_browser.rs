@@ -260,7 +260,41 @@ fn tune_page_in_headless_chromium() {
             );
             tokio::time::sleep(Duration::from_millis(100)).await;
         }
+        let f2_after_undo = client
+            .find(Locator::Css(
+                r#"input[type=number][data-key="parameters.f.2"]"#,
+            ))
+            .await
+            .unwrap()
+            .prop("value")
+            .await
+            .unwrap();
+        assert_eq!(
+            f2_after_undo.as_deref().and_then(|v| v.parse::<f64>().ok()),
+            Some(shown),
+            "undo went back one step only"
+        );
         // Save, and read the file back.
+        client
+            .find(Locator::Id("save"))
+            .await
+            .unwrap()
+            .click()
+            .await
+            .unwrap();
+        let start = Instant::now();
+        loop {
+            let status = text_of("save-status").await;
+            if status.starts_with("saved") {
+                eprintln!("tune browser test: {status}");
+                break;
+            }
+            assert!(
+                start.elapsed() < Duration::from_secs(20) && !status.starts_with("not saved"),
+                "save: {status}"
+            );
+            tokio::time::sleep(Duration::from_millis(100)).await;
+        }
         client.close().await.unwrap();
         shown
     });
