@@ -3,6 +3,7 @@
 //! functions and serialised by the same structs, plus a mesh and the controls for the page.
 
 use std::collections::BTreeMap;
+use std::sync::Mutex;
 use std::time::Instant;
 
 use peristome_runtime::{Surface, SurfaceKernels};
@@ -144,6 +145,7 @@ pub fn evaluate_body(
     body: &[u8],
     file: &str,
     watch: &dyn Watch,
+    reuse: &Reuse,
 ) -> Result<Evaluation, EvaluateError> {
     let request: EvaluateRequest = serde_json::from_slice(body).map_err(|e| {
         EvaluateError::Request(format!(
@@ -151,7 +153,41 @@ pub fn evaluate_body(
              \"mu\": 0.5, \"capture\": true}}): {e}"
         ))
     })?;
-    evaluate(&request, file, watch)
+    evaluate(&request, file, watch, reuse)
+}
+
+/// The surface numbers and mesh of the last evaluation, kept for the next one that asks for
+/// the same text, mu and grid: the page follows each change's request with a capture request
+/// for the text that one answered, whose surface part is then not computed again (the same
+/// numbers, computed once).
+#[derive(Debug, Default)]
+pub struct Reuse(Mutex<Option<Kept>>);
+
+#[derive(Debug)]
+struct Kept {
+    text: String,
+    mu: Option<u64>,
+    grid: [usize; 2],
+    numbers: SurfaceNumbers,
+    mesh: Option<Mesh>,
+}
+
+impl Reuse {
+    fn take(&self, text: &str, mu: Option<f64>, grid: [usize; 2]) -> Option<Kept> {
+        let mut kept = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        let hit = kept
+            .as_ref()
+            .is_some_and(|k| k.text == text && k.mu == mu.map(f64::to_bits) && k.grid == grid);
+        if hit {
+            kept.take()
+        } else {
+            None
+        }
+    }
+
+    fn keep(&self, kept: Kept) {
+        *self.0.lock().unwrap_or_else(|e| e.into_inner()) = Some(kept);
+    }
 }
 
 /// Evaluates `request`: the surface's numbers, the capture when asked, the mesh when asked.
@@ -159,6 +195,7 @@ pub fn evaluate(
     request: &EvaluateRequest,
     file: &str,
     watch: &dyn Watch,
+    reuse: &Reuse,
 ) -> Result<Evaluation, EvaluateError> {
     if !(request.delta > 0.0 && request.delta.is_finite()) {
         return Err(EvaluateError::Request(format!(
@@ -184,18 +221,27 @@ pub fn evaluate(
     };
     let start = Instant::now();
     let loaded = Loaded::from_text(text, file).map_err(config_error)?;
-    let (surface, _) = loaded.surface().map_err(config_error)?;
-    let mu = request.mu.unwrap_or(surface.config.dynamics.friction);
+    let mu = request.mu.unwrap_or(loaded.config.dynamics.friction);
     if !(mu >= 0.0 && mu.is_finite()) {
         return Err(EvaluateError::Request(format!(
             "mu must be a non-negative number, got {mu}"
         )));
     }
     let kernels = loaded.kernels();
-    let numbers = surface_numbers(&surface, kernels, mu);
-    let mesh = request
-        .mesh
-        .then(|| Mesh::new(&surface, kernels, n_s, n_theta, mu));
+    let kept = reuse
+        .take(text, request.mu, request.grid)
+        .filter(|k| !request.mesh || k.mesh.is_some());
+    let (numbers, mesh) = match kept {
+        Some(k) => (k.numbers, k.mesh.filter(|_| request.mesh)),
+        None => {
+            let (surface, _) = loaded.surface().map_err(config_error)?;
+            let numbers = surface_numbers(&surface, kernels, mu);
+            let mesh = request
+                .mesh
+                .then(|| Mesh::new(&surface, kernels, n_s, n_theta, mu));
+            (numbers, mesh)
+        }
+    };
     let surface_ms = start.elapsed().as_secs_f64() * 1e3;
     let start = Instant::now();
     let run = if request.capture {
@@ -215,9 +261,16 @@ pub fn evaluate(
     let seeds = run
         .as_ref()
         .map(|run| seed_view(&run.surface, kernels, &run.rows));
-    let mesh = mesh.map(|mesh| {
-        let outcome = run.as_ref().map(|run| nearest_outcomes(&mesh, &run.rows));
-        mesh_view(&mesh, outcome)
+    let view = mesh.as_ref().map(|mesh| {
+        let outcome = run.as_ref().map(|run| nearest_outcomes(mesh, &run.rows));
+        mesh_view(mesh, outcome)
+    });
+    reuse.keep(Kept {
+        text: text.to_string(),
+        mu: request.mu.map(f64::to_bits),
+        grid: request.grid,
+        numbers: numbers.clone(),
+        mesh,
     });
     Ok(Evaluation {
         config: edited.clone(),
@@ -225,7 +278,7 @@ pub fn evaluate(
         model: loaded.model.name.to_string(),
         numbers,
         capture: run.map(|run| run.summary),
-        mesh,
+        mesh: view,
         seeds,
         controls: controls(&loaded),
         warnings: loaded.warnings.clone(),

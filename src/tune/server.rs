@@ -19,7 +19,7 @@ use axum::Router;
 use serde::{Deserialize, Serialize};
 
 use super::assets::{asset, INDEX};
-use super::evaluate::{evaluate_body, EvaluateError};
+use super::evaluate::{evaluate_body, EvaluateError, Reuse};
 use super::guard::guard;
 use super::save::{SaveError, SaveTarget};
 use crate::models::{ModelInfo, MODELS};
@@ -45,6 +45,7 @@ pub struct Inner {
     pub token: String,
     pub session: Session,
     generation: AtomicU64,
+    reuse: Reuse,
 }
 
 pub type Shared = Arc<Inner>;
@@ -83,6 +84,7 @@ pub async fn serve(
         token,
         session,
         generation: AtomicU64::new(0),
+        reuse: Reuse::default(),
     });
     axum::serve(listener, router(shared))
         .with_graceful_shutdown(shutdown)
@@ -197,7 +199,7 @@ async fn evaluate(State(shared): State<Shared>, body: Result<Bytes, BytesRejecti
             generation: &inner.generation,
             mine,
         };
-        evaluate_body(&body, &inner.session.file, &watch)
+        evaluate_body(&body, &inner.session.file, &watch, &inner.reuse)
     })
     .await;
     match result {

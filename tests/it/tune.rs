@@ -83,6 +83,28 @@ fn tune_api_gives_the_clis_numbers_to_the_bit() {
     }
     assert!(api.get("capture").is_none(), "no capture unless asked");
     assert_eq!(api["controls"]["tables"]["r0"][4], 0.16);
+    // The page's capture request after that one reuses its surface numbers: still the CLI's.
+    let (status, again) = tuner.post(
+        "/api/evaluate",
+        &json!({ "config": EXAMPLE, "capture": true, "mesh": true }),
+    );
+    assert_eq!(status, 200, "{again}");
+    assert!(
+        again["surface_ms"].as_f64().unwrap() < 1.0,
+        "reused: {}",
+        again["surface_ms"]
+    );
+    let cli = json_of(
+        &peristome()
+            .args(["surface", "presets/example.toml", "--json"])
+            .output()
+            .unwrap(),
+    );
+    for key in ["measures", "area", "stable_fraction"] {
+        same_bits(&again[key], &cli[key], key);
+    }
+    same_bits(&again["mesh"]["positions"], &mesh["positions"], "mesh");
+    assert_eq!(again["mesh"]["outcome"].as_array().unwrap().len(), vertices);
 }
 
 #[test]
