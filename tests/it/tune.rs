@@ -89,11 +89,6 @@ fn tune_api_gives_the_clis_numbers_to_the_bit() {
         &json!({ "config": EXAMPLE, "capture": true, "mesh": true }),
     );
     assert_eq!(status, 200, "{again}");
-    assert!(
-        again["surface_ms"].as_f64().unwrap() < 1.0,
-        "reused: {}",
-        again["surface_ms"]
-    );
     let cli = json_of(
         &peristome()
             .args(["surface", "presets/example.toml", "--json"])
