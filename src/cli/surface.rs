@@ -7,9 +7,8 @@ use std::path::PathBuf;
 
 use peristome::mesh::{outcome_code, Mesh};
 use peristome::plot::render::{render_surface, Colouring};
-use peristome_runtime::{
-    area_converged, measures, stable_area, Measures, Seed, AREA_MAX_PANELS, AREA_PANELS,
-};
+use peristome::study::surface::{surface_numbers, SurfaceNumbers};
+use peristome_runtime::Seed;
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -68,12 +67,8 @@ struct Report {
     model: String,
     model_hash: String,
     config_hash: String,
-    measures: Measures,
-    area: f64,
-    area_error: f64,
-    mu: f64,
-    stable_area: f64,
-    stable_fraction: f64,
+    #[serde(flatten)]
+    numbers: SurfaceNumbers,
     vertices: usize,
     triangles: usize,
     /// Rows in s and columns in theta per half (more rows than asked where ribs need them).
@@ -104,9 +99,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         "--colour-by outcome needs the outcomes: add --capture"
     );
     let kernels = loaded.kernels();
-    let m = measures(&surface, kernels, peristome::study::MEASURE_SAMPLES);
-    let a = area_converged(&surface, kernels, 1e-9, AREA_MAX_PANELS);
-    let stable = stable_area(&surface, kernels, mu, AREA_PANELS);
+    let numbers = surface_numbers(&surface, kernels, mu);
     let mut mesh = Mesh::resolving_ribs(&surface, kernels, n_s, n_theta, mu)?;
     if args.capture {
         let seeds: Vec<Seed> = mesh.coordinates[..mesh.right_half]
@@ -160,12 +153,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         model: loaded.model.name.to_string(),
         model_hash: loaded.model_hash(),
         config_hash: loaded.config_hash(),
-        measures: m,
-        area: a.value,
-        area_error: a.error,
-        mu,
-        stable_area: stable.value,
-        stable_fraction: stable.value / a.value,
+        numbers,
         vertices: mesh.points.len(),
         triangles: mesh.triangles.len(),
         grid: [mesh.n_s, mesh.n_theta],
@@ -180,7 +168,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
 }
 
 fn print_report(r: &Report) {
-    let m = &r.measures;
+    let m = &r.numbers.measures;
     println!(
         "{} ({}), model {} {}, config {}",
         r.config, r.name, r.model, r.model_hash, r.config_hash
@@ -198,14 +186,14 @@ fn print_report(r: &Report) {
     );
     println!(
         "  area A              {} (+- {:.1e})",
-        fixed(r.area, 9),
-        r.area_error
+        fixed(r.numbers.area, 9),
+        r.numbers.area_error
     );
     println!(
         "  stable at mu = {}  {} ({:.2} % of A)",
-        shortest(r.mu),
-        fixed(r.stable_area, 9),
-        100.0 * r.stable_fraction
+        shortest(r.numbers.mu),
+        fixed(r.numbers.stable_area, 9),
+        100.0 * r.numbers.stable_fraction
     );
     println!(
         "  mesh                {} vertices, {} triangles (both halves, welded), {} x {} per half",

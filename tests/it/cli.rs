@@ -579,7 +579,11 @@ fn reproduce_writes_every_figure_with_a_caption_and_an_index() {
         assert!(md.contains(figure["caption"].as_str().unwrap()));
         // Every figure but the picture of the surface comes with its data.
         let picture = image == "surface/surface.png";
-        assert_eq!(figure["data"].as_array().unwrap().is_empty(), picture, "{image}");
+        assert_eq!(
+            figure["data"].as_array().unwrap().is_empty(),
+            picture,
+            "{image}"
+        );
     }
     assert_eq!(index["model"], "peristome");
     // Every image the index shows exists and is a picture; every data link is a file.

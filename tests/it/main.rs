@@ -24,3 +24,5 @@ mod seeding;
 mod shards;
 mod slurm;
 mod support;
+mod tune;
+mod tune_browser;
