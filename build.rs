@@ -19,6 +19,7 @@ fn run() -> Result<(), String> {
     let dump = std::env::var_os("PERISTOME_GEN_DIR").map(PathBuf::from);
     println!("cargo:rerun-if-changed=models");
     println!("cargo:rerun-if-env-changed=PERISTOME_GEN_DIR");
+    println!("cargo:rustc-env=PERISTOME_GIT_COMMIT={}", git_commit());
     let mut models: Vec<PathBuf> = std::fs::read_dir("models")
         .map_err(|e| format!("cannot read models/: {e}"))?
         .filter_map(|entry| entry.ok().map(|e| e.path()))
@@ -62,6 +63,39 @@ fn run() -> Result<(), String> {
     write_if_changed(&out_dir.join("models.rs"), &index)?;
     write_if_changed(&out_dir.join("kernels.rs"), &kernels)?;
     write_if_changed(&out_dir.join("registry.rs"), &registry)
+}
+
+/// The commit this build is made from (`git rev-parse HEAD`), or "unknown" outside a git
+/// checkout or without git; the summaries record it. Cargo reruns this when HEAD moves.
+fn git_commit() -> String {
+    let git = |args: &[&str]| -> Option<String> {
+        let out = std::process::Command::new("git").args(args).output().ok()?;
+        let text = String::from_utf8(out.stdout).ok()?;
+        (out.status.success() && !text.trim().is_empty()).then(|| text.trim().to_string())
+    };
+    let Some(commit) = git(&["rev-parse", "HEAD"]) else {
+        return "unknown".to_string();
+    };
+    // HEAD names a branch whose ref moves on a commit: watch both (and packed refs).
+    for (dir, file) in [
+        (git(&["rev-parse", "--git-dir"]), Some("HEAD".to_string())),
+        (
+            git(&["rev-parse", "--git-common-dir"]),
+            git(&["symbolic-ref", "-q", "HEAD"]),
+        ),
+        (
+            git(&["rev-parse", "--git-common-dir"]),
+            Some("packed-refs".to_string()),
+        ),
+    ] {
+        if let (Some(dir), Some(file)) = (dir, file) {
+            let path = Path::new(&dir).join(file);
+            if path.exists() {
+                println!("cargo:rerun-if-changed={}", path.display());
+            }
+        }
+    }
+    commit
 }
 
 /// The kernel type of a model: its name in upper camel case (`my_model` -> `MyModel`).

@@ -139,13 +139,18 @@ impl Loaded {
 
     /// A hash of the source of the model that runs (FNV-1a, 64 bits).
     pub fn model_hash(&self) -> String {
-        format!("{:016x}", fnv1a(self.model.source.as_bytes()))
+        hash_hex(self.model.source.as_bytes())
     }
 
     /// A hash of the config text (FNV-1a, 64 bits).
     pub fn config_hash(&self) -> String {
-        format!("{:016x}", fnv1a(self.text.as_bytes()))
+        hash_hex(self.text.as_bytes())
     }
+}
+
+/// The hash the summaries record of a text (FNV-1a, 64 bits, in hex).
+pub fn hash_hex(bytes: &[u8]) -> String {
+    format!("{:016x}", fnv1a(bytes))
 }
 
 // Hand-written: a stable, documented 64-bit hash in a few lines (std's hasher may change).

@@ -6,8 +6,9 @@
 use std::path::PathBuf;
 
 use peristome::energy::GAINS;
-use peristome::study::energy::{energetics, flaring_study, write_files, Verdict};
-use peristome::study::sweep::{read_rows, Row};
+use peristome::study::energy::{energetics, flaring_study, write_files, Source, Verdict};
+use peristome::study::provenance::Provenance;
+use peristome::study::sweep::{read_flaring_sweep, Row};
 
 use super::input::{out_dir, stopped_by_user, Bar};
 use super::options::{ConfigArg, Format, SeedArgs};
@@ -38,8 +39,18 @@ pub struct Args {
 /// Runs the study (or reads it), writes the outputs and returns the verdicts.
 pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Verdict>> {
     let start = std::time::Instant::now();
-    let rows: Vec<Row> = match &args.sweep {
-        Some(dir) => read_rows(dir)?,
+    // Locked, and known to be writable, before any computing.
+    let out = args.out.as_deref().map(out_dir).transpose()?;
+    let (rows, source): (Vec<Row>, Source) = match &args.sweep {
+        Some(dir) => {
+            let file = read_flaring_sweep(dir)?;
+            let source = Source {
+                config: file.config,
+                provenance: file.identity.provenance,
+                sweep: Some(dir.display().to_string()),
+            };
+            (file.rows, source)
+        }
         None => {
             let loaded = args.config.load()?;
             let bar = Bar::new("flaring study", quiet);
@@ -47,12 +58,17 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Verdict>> {
             let rows = flaring_study(&loaded, args.to, args.steps, seeding, &bar)
                 .map_err(stopped_by_user)?;
             bar.finish();
-            rows
+            let source = Source {
+                config: loaded.file.clone(),
+                provenance: Provenance::of(&loaded, Some(args.seeding.delta), None),
+                sweep: None,
+            };
+            (rows, source)
         }
     };
     let curves = energetics(&rows)?;
-    if let Some(dir) = &args.out {
-        write_files(&out_dir(dir)?, &rows, &curves)?;
+    if let Some(dir) = &out {
+        write_files(dir, &source, &rows, &curves)?;
     }
     let verdicts: Vec<Verdict> = curves.into_iter().map(|c| c.verdict).collect();
     if args.format.json {

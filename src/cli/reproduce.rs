@@ -11,8 +11,11 @@ use peristome::energy::{Shape, BETAS, GAINS};
 use peristome::prey::{gain, rho_star, Prey};
 use peristome::study::energy::{energetics, Verdict};
 use peristome::study::prey::{prey_report, write_figures};
+use peristome::study::provenance::Provenance;
 use peristome::study::ribs::{RibsPlan, Step, FAMILIES};
-use peristome::study::sweep::{sweep, values, Param, Row, Spec, StoppedAfter, CHECKPOINT};
+use peristome::study::sweep::{
+    sweep, values, Identity, Param, Row, Spec, StoppedAfter, SweepFile, CHECKPOINT,
+};
 
 use super::input::{out_dir, write_atomically, Bar};
 use super::options::{ConfigArg, SeedArgs};
@@ -161,7 +164,13 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         }
     })?;
     bar.finish();
-    peristome::study::sweep::write_files(&flaring_dir, Param::Flaring, &rows)?;
+    let file = SweepFile {
+        config: loaded.file.clone(),
+        identity: Identity::of(&loaded, &spec, &flaring_values),
+        rows,
+    };
+    peristome::study::sweep::write_files(&flaring_dir, Param::Flaring, &file)?;
+    let rows = file.rows;
     super::sweep::print_table(&loaded.label(), Param::Flaring, &flaring_values, &rows);
     figures.push(flaring_figure(&rows, args));
     timings.push(("flaring study", started.elapsed().as_secs_f64()));
@@ -169,7 +178,13 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let started = Instant::now();
     println!("\n== energetics of flaring ==");
     let curves = energetics(&rows)?;
-    peristome::study::energy::write_files(&out_dir(&dir.join("energy"))?, &rows, &curves)?;
+    let provenance = Provenance::of(&loaded, Some(args.seeding.delta), None);
+    let source = peristome::study::energy::Source {
+        config: loaded.file.clone(),
+        provenance: provenance.clone(),
+        sweep: None,
+    };
+    peristome::study::energy::write_files(&out_dir(&dir.join("energy"))?, &source, &rows, &curves)?;
     let verdicts: Vec<Verdict> = curves.into_iter().map(|c| c.verdict).collect();
     energy::print_verdicts(&rows, &verdicts, started.elapsed().as_secs_f64());
     figures.push(energy_figure(&verdicts, &rows));
@@ -185,7 +200,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         valleys: args.seeding.valleys(),
     };
     let steps = ribs::study(&loaded, &plan, quiet)?;
-    peristome::study::ribs::write_files(&out_dir(&dir.join("ribs"))?, &steps)?;
+    peristome::study::ribs::write_files(&out_dir(&dir.join("ribs"))?, &loaded, &plan, &steps)?;
     ribs::print_steps(&loaded.label(), &plan, &steps);
     figures.push(ribs_figure(&steps, args));
     timings.push(("ribs and teeth", started.elapsed().as_secs_f64()));
@@ -200,9 +215,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
 
     let header = Header {
         config: loaded.file.clone(),
-        config_hash: loaded.config_hash(),
-        model: loaded.model.name.to_string(),
-        model_hash: loaded.model_hash(),
+        provenance,
         command,
         timings,
     };

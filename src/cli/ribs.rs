@@ -44,7 +44,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Step>> {
     };
     let steps = study(&loaded, &plan, quiet)?;
     if let Some(dir) = &dir {
-        write_files(dir, &steps)?;
+        write_files(dir, &loaded, &plan, &steps)?;
     }
     if args.format.json {
         println!("{}", serde_json::to_string_pretty(&steps)?);

@@ -4,7 +4,8 @@
 use std::path::PathBuf;
 
 use peristome::study::sweep::{
-    sweep, values, write_files, Param, Row, Spec, StoppedAfter, CHECKPOINT,
+    resume_in, sweep, values, write_files, Identity, Param, Resume, Row, Spec, StoppedAfter,
+    SweepFile, CHECKPOINT,
 };
 
 use super::input::{out_dir, stopped_by_user, Bar};
@@ -90,34 +91,70 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Row>> {
     let values = values(args.from, args.to, args.steps);
     let dir = args.out.as_deref().map(out_dir).transpose()?;
     let checkpoint = dir.as_ref().map(|d| d.join(CHECKPOINT));
+    let identity = Identity::of(&loaded, &spec, &values);
+    let mut resume = args.resume;
+    if let (true, Some(dir)) = (args.resume, &dir) {
+        match resume_in(dir, &identity)? {
+            Resume::Checkpoint => {}
+            Resume::Fresh => {
+                eprintln!(
+                    "note: {} holds no checkpoint of this sweep: starting it from the first step",
+                    dir.display()
+                );
+                resume = false;
+            }
+            Resume::Finished(rows) => {
+                eprintln!(
+                    "{} holds this sweep finished: nothing to resume, nothing rewritten",
+                    dir.display()
+                );
+                show(args, &loaded.label(), param, &values, &rows)?;
+                return Ok(rows);
+            }
+        }
+    }
     let bar = Bar::new("sweep", quiet);
-    let rows = sweep(
-        &loaded,
-        &spec,
-        &values,
-        checkpoint.as_deref(),
-        args.resume,
-        &bar,
-    )
-    .map_err(|e| match e.downcast_ref::<StoppedAfter>() {
-        Some(s) => anyhow::anyhow!(
-            "interrupted after {} of {} steps; the finished ones are kept: run again with \
+    let rows =
+        sweep(&loaded, &spec, &values, checkpoint.as_deref(), resume, &bar).map_err(|e| {
+            match e.downcast_ref::<StoppedAfter>() {
+                Some(s) => anyhow::anyhow!(
+                    "interrupted after {} of {} steps; the finished ones are kept: run again with \
                  --resume to continue",
-            s.done,
-            s.total
-        ),
-        None => stopped_by_user(e),
-    })?;
+                    s.done,
+                    s.total
+                ),
+                None => stopped_by_user(e),
+            }
+        })?;
     bar.finish();
     if let Some(dir) = &dir {
-        write_files(dir, param, &rows)?;
+        let file = SweepFile {
+            config: loaded.file.clone(),
+            identity,
+            rows,
+        };
+        write_files(dir, param, &file)?;
+        show(args, &loaded.label(), param, &values, &file.rows)?;
+        return Ok(file.rows);
     }
-    if args.format.json {
-        println!("{}", serde_json::to_string_pretty(&rows)?);
-    } else {
-        print_table(&loaded.label(), param, &values, &rows);
-    }
+    show(args, &loaded.label(), param, &values, &rows)?;
     Ok(rows)
+}
+
+/// The rows as JSON or as a table.
+fn show(
+    args: &Args,
+    label: &str,
+    param: Param,
+    values: &[f64],
+    rows: &[Row],
+) -> anyhow::Result<()> {
+    if args.format.json {
+        println!("{}", serde_json::to_string_pretty(rows)?);
+    } else {
+        print_table(label, param, values, rows);
+    }
+    Ok(())
 }
 
 /// The table of a sweep over `values` of `param` on the config `file`.

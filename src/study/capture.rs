@@ -13,6 +13,7 @@ use peristome_runtime::{
 use serde::{Deserialize, Serialize};
 
 use super::control::{run_trajectories, Watch};
+use super::provenance::Provenance;
 use crate::loaded::Loaded;
 use crate::output::write_atomically;
 use crate::plot::{category_map, Category, Labels, OUTCOME_COLOURS};
@@ -57,12 +58,16 @@ pub struct Summary {
     /// The config text, hashed.
     pub config_hash: String,
     pub version: String,
+    /// The git commit of the build ("unknown" outside a git checkout).
+    pub commit: String,
     /// "K/N" for one shard of a run, absent for a whole run.
     pub shard: Option<String>,
     /// Seeds in this file, and in the whole run.
     pub seeds: usize,
     pub seeds_total: usize,
     pub delta: Option<f64>,
+    /// The seeds file, hashed, when the seeds were read from one.
+    pub seeds_hash: Option<String>,
     /// The valley rule of a ribbed model spread with `delta` ("true" or "reference").
     #[serde(default)]
     pub valleys: Option<String>,
@@ -84,10 +89,30 @@ pub struct Summary {
     pub rtol: f64,
     pub atol: f64,
     pub t_max: f64,
+    pub max_reflections: u32,
+    pub max_steps: u32,
     pub rhs_evaluations: u64,
 }
 
 impl Summary {
+    /// What this run's numbers depend on besides its seeds (see [`Provenance`]).
+    pub fn provenance(&self) -> Provenance {
+        Provenance {
+            model: self.model.clone(),
+            model_hash: self.model_hash.clone(),
+            config_hash: self.config_hash.clone(),
+            seeds_hash: self.seeds_hash.clone(),
+            version: self.version.clone(),
+            commit: self.commit.clone(),
+            delta: self.delta,
+            rtol: self.rtol,
+            atol: self.atol,
+            t_max: self.t_max,
+            max_reflections: self.max_reflections,
+            max_steps: self.max_steps,
+        }
+    }
+
     /// Sets the counts, percentages and A_in from `counts` (as the runtime's statistics do).
     pub fn set_counts(&mut self, counts: &Counts) {
         self.fell_in = counts.fell_in;
@@ -238,17 +263,24 @@ pub fn capture(
     let trajectories = run_trajectories(&surface, kernels, &seeds, &settings, watch)?;
     let seconds = start.elapsed().as_secs_f64();
     let capture = summarise(&surface, kernels, trajectories);
+    let seeds_text = match &options.seeding {
+        Seeding::Csv { text, .. } => Some(text.as_str()),
+        Seeding::Spread { .. } => None,
+    };
+    let provenance = Provenance::of(loaded, delta, seeds_text);
     let mut summary = Summary {
         config: loaded.file.clone(),
         name: surface.config.name.clone(),
-        model: loaded.model.name.to_string(),
-        model_hash: loaded.model_hash(),
-        config_hash: loaded.config_hash(),
-        version: env!("CARGO_PKG_VERSION").to_string(),
+        model: provenance.model,
+        model_hash: provenance.model_hash,
+        config_hash: provenance.config_hash,
+        version: provenance.version,
+        commit: provenance.commit,
         shard: options.shard.map(|(k, n)| format!("{k}/{n}")),
         seeds: seeds.len(),
         seeds_total: all.len(),
         delta,
+        seeds_hash: provenance.seeds_hash,
         valleys,
         fell_in: 0,
         fell_out: 0,
@@ -269,6 +301,8 @@ pub fn capture(
         rtol: settings.rtol,
         atol: settings.atol,
         t_max: settings.t_max,
+        max_reflections: settings.max_reflections,
+        max_steps: settings.max_steps,
         rhs_evaluations: capture.trajectories.iter().map(|t| t.rhs_evaluations).sum(),
     };
     summary.set_counts(&capture.counts);

@@ -8,6 +8,7 @@ use anyhow::Context;
 use serde::Serialize;
 
 use super::control::Watch;
+use super::provenance::Provenance;
 use super::sweep::{sweep, values, Param, Row, Spec};
 use crate::energy::{net_energy, Shape, BETAS, GAINS};
 use crate::loaded::Loaded;
@@ -92,8 +93,34 @@ pub fn energetics(rows: &[Row]) -> anyhow::Result<Vec<Curve>> {
     Ok(out)
 }
 
-/// Writes energy.csv (long form), energy.json (the verdicts) and the 3 x 3 figure into `dir`.
-pub fn write_files(dir: &Path, rows: &[Row], curves: &[Curve]) -> anyhow::Result<()> {
+/// Where the flaring study of the energetics came from.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct Source {
+    /// The config, and the provenance of the study's numbers.
+    pub config: String,
+    #[serde(flatten)]
+    pub provenance: Provenance,
+    /// The `sweep --out` folder the study was read from, absent when it ran here.
+    pub sweep: Option<String>,
+}
+
+/// What energy.json holds: the source, the flaring values and the verdicts.
+#[derive(Serialize)]
+struct EnergyFile<'a> {
+    #[serde(flatten)]
+    source: &'a Source,
+    flaring_values: Vec<f64>,
+    verdicts: Vec<&'a Verdict>,
+}
+
+/// Writes energy.csv (long form), energy.json (the source and the verdicts) and the 3 x 3
+/// figure into `dir`.
+pub fn write_files(
+    dir: &Path,
+    source: &Source,
+    rows: &[Row],
+    curves: &[Curve],
+) -> anyhow::Result<()> {
     let mut table = csv::Writer::from_writer(Vec::new());
     table.write_record([
         "beta_g",
@@ -121,10 +148,14 @@ pub fn write_files(dir: &Path, rows: &[Row], curves: &[Curve]) -> anyhow::Result
     }
     let csv = table.into_inner().context("the energy table")?;
     write_atomically(&dir.join("energy.csv"), &csv)?;
-    let verdicts: Vec<&Verdict> = curves.iter().map(|c| &c.verdict).collect();
+    let file = EnergyFile {
+        source,
+        flaring_values: rows.iter().map(|r| r.value).collect(),
+        verdicts: curves.iter().map(|c| &c.verdict).collect(),
+    };
     write_atomically(
         &dir.join("energy.json"),
-        serde_json::to_string_pretty(&verdicts)?.as_bytes(),
+        (serde_json::to_string_pretty(&file)? + "\n").as_bytes(),
     )?;
     let panels: Vec<Panel> = curves
         .chunks(GAINS.len())

@@ -9,6 +9,7 @@ use anyhow::{bail, ensure, Context};
 use peristome_runtime::{Counts, Outcome};
 
 use super::capture::{read_files, SeedRow, Summary};
+use super::provenance::{first_difference, shown};
 
 /// One shard's folder as read back.
 #[derive(Clone, Debug)]
@@ -28,26 +29,19 @@ pub fn read_shard(dir: &Path) -> anyhow::Result<Shard> {
     })
 }
 
-/// The parts of a summary every shard of one run shares.
-fn run_identity(s: &Summary) -> impl PartialEq + std::fmt::Debug {
-    (
-        (
-            s.config.clone(),
-            s.name.clone(),
-            s.model.clone(),
-            s.model_hash.clone(),
-            s.config_hash.clone(),
-            s.version.clone(),
-        ),
-        s.seeds_total,
-        s.delta.map(f64::to_bits),
-        s.valleys.clone(),
-        s.area.to_bits(),
-        s.area_error.to_bits(),
-        s.rtol.to_bits(),
-        s.atol.to_bits(),
-        s.t_max.to_bits(),
-    )
+/// The parts of a summary every shard of one run shares, by key: its provenance, and what
+/// the whole run's seeds and area are.
+fn run_identity(s: &Summary) -> Vec<(&'static str, String)> {
+    let mut fields = vec![("config", s.config.clone()), ("name", s.name.clone())];
+    fields.extend(s.provenance().fields());
+    fields.extend([
+        ("seeds_total", s.seeds_total.to_string()),
+        ("valleys", shown(&s.valleys)),
+        ("area", format!("{:?}", s.area)),
+        ("area_error", format!("{:?}", s.area_error)),
+        ("ribbed", s.ribbed.to_string()),
+    ]);
+    fields
 }
 
 /// The summary and rows of the whole run that `shards` are the parts of.
@@ -56,12 +50,19 @@ pub fn merge(shards: &[Shard]) -> anyhow::Result<(Summary, Vec<SeedRow>)> {
     let mut numbers = BTreeMap::new();
     let mut total_of = None;
     for shard in shards {
-        ensure!(
-            run_identity(&shard.summary) == run_identity(first),
-            "{} is from another run than {} (config, model, settings or seeds differ)",
-            shard.dir.display(),
-            shards[0].dir.display()
-        );
+        if let Some(d) = first_difference(&run_identity(&shard.summary), &run_identity(first)) {
+            bail!(
+                "{} is from another run than {}: `{}` is {} in {} but {} in {} (shards of one \
+                 run share the config, model, seeds, build and tolerances)",
+                shard.dir.display(),
+                shards[0].dir.display(),
+                d.field,
+                d.this,
+                shard.dir.display(),
+                d.other,
+                shards[0].dir.display()
+            );
+        }
         let Some(label) = &shard.summary.shard else {
             bail!("{} holds a whole run, not a shard", shard.dir.display());
         };

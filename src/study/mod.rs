@@ -10,6 +10,7 @@ pub mod fit;
 pub mod merge;
 pub mod prey;
 pub mod probe;
+pub mod provenance;
 pub mod ribs;
 pub mod stability;
 pub mod sweep;

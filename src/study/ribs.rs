@@ -9,6 +9,7 @@ use peristome_runtime::Valleys;
 use serde::Serialize;
 
 use super::control::Watch;
+use super::provenance::Provenance;
 use super::sweep::{sweep, values, Param, Row, Spec};
 use crate::energy::{net_energy, GAINS};
 use crate::loaded::Loaded;
@@ -86,8 +87,26 @@ pub fn net_energy_of(row: &Row, c_g: f64) -> f64 {
     net_energy(row.area_in, row.surface_area, c_g, 1.0, 1.0, 1.0)
 }
 
-/// Writes ribs.csv, ribs.json and the figure into `dir`.
-pub fn write_files(dir: &Path, steps: &[Step]) -> anyhow::Result<()> {
+/// What ribs.json holds: the config, the provenance of the numbers, the plan and the steps.
+#[derive(Serialize)]
+struct RibsFile<'a> {
+    config: &'a str,
+    #[serde(flatten)]
+    provenance: &'a Provenance,
+    to: f64,
+    wavenumber: f64,
+    valleys: &'static str,
+    steps: &'a [Step],
+}
+
+/// Writes ribs.csv, ribs.json and the figure of the study of `loaded` as `plan` says into
+/// `dir`.
+pub fn write_files(
+    dir: &Path,
+    loaded: &Loaded,
+    plan: &RibsPlan,
+    steps: &[Step],
+) -> anyhow::Result<()> {
     let mut table = csv::Writer::from_writer(Vec::new());
     let mut header: Vec<String> = [
         "sharpness",
@@ -121,9 +140,17 @@ pub fn write_files(dir: &Path, steps: &[Step]) -> anyhow::Result<()> {
     }
     let csv = table.into_inner().context("the ribs table")?;
     write_atomically(&dir.join("ribs.csv"), &csv)?;
+    let file = RibsFile {
+        config: &loaded.file,
+        provenance: &Provenance::of(loaded, Some(plan.delta), None),
+        to: plan.to,
+        wavenumber: plan.wavenumber,
+        valleys: plan.valleys.name(),
+        steps,
+    };
     write_atomically(
         &dir.join("ribs.json"),
-        serde_json::to_string_pretty(steps)?.as_bytes(),
+        (serde_json::to_string_pretty(&file)? + "\n").as_bytes(),
     )?;
     let per_family = |f: &dyn Fn(&Row) -> f64| -> Vec<(String, Vec<(f64, f64)>)> {
         FAMILIES

@@ -14,6 +14,7 @@ use peristome_runtime::{
 use serde::{Deserialize, Serialize};
 
 use super::control::{run_trajectories, Stopped, Watch};
+use super::provenance::{first_difference, shown, Provenance};
 use crate::loaded::Loaded;
 use crate::output::write_atomically;
 use crate::plot::{line_plot, Labels};
@@ -209,20 +210,96 @@ pub struct StoppedAfter {
 /// The file in a sweep's folder where finished steps are appended (and synced).
 pub const CHECKPOINT: &str = "sweep.checkpoint.jsonl";
 
-/// What identifies a sweep: a checkpoint resumes only the run it came from.
-#[derive(Debug, PartialEq, Serialize, Deserialize)]
-struct Identity {
-    model: String,
-    model_hash: String,
-    config_hash: String,
-    version: String,
-    param: String,
-    values: Vec<f64>,
-    delta: f64,
-    valleys: String,
-    mu: Option<f64>,
-    wavenumber: f64,
-    sharpness: u32,
+/// What identifies a sweep: its provenance and its own parameters. A checkpoint resumes only
+/// the run it came from, and sweep.json records it beside the steps.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Identity {
+    #[serde(flatten)]
+    pub provenance: Provenance,
+    /// The parameter stepped (`Flaring`, `Ribs` or `Mu`) and its values.
+    pub param: String,
+    pub values: Vec<f64>,
+    pub valleys: String,
+    pub mu: Option<f64>,
+    pub wavenumber: f64,
+    pub sharpness: u32,
+}
+
+impl Identity {
+    /// The identity of a sweep of `loaded` over `values` as `spec` says, by this build.
+    pub fn of(loaded: &Loaded, spec: &Spec, values: &[f64]) -> Identity {
+        Identity {
+            provenance: Provenance::of(loaded, Some(spec.delta), None),
+            param: format!("{:?}", spec.param),
+            values: values.to_vec(),
+            valleys: spec.valleys.name().to_string(),
+            mu: spec.mu,
+            wavenumber: spec.wavenumber,
+            sharpness: spec.sharpness,
+        }
+    }
+
+    /// Every field by its key (see [`Provenance::fields`]).
+    pub fn fields(&self) -> Vec<(&'static str, String)> {
+        let mut fields = self.provenance.fields();
+        fields.extend([
+            ("param", self.param.clone()),
+            ("values", format!("{:?}", self.values)),
+            ("valleys", self.valleys.clone()),
+            ("mu", shown(&self.mu)),
+            ("wavenumber", format!("{:?}", self.wavenumber)),
+            ("sharpness", self.sharpness.to_string()),
+        ]);
+        fields
+    }
+
+    /// Whether this is a sweep of the flaring scale.
+    pub fn is_flaring(&self) -> bool {
+        self.param == format!("{:?}", Param::Flaring)
+    }
+}
+
+/// What sweep.json holds: the config's name, the sweep's identity and its steps.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SweepFile {
+    pub config: String,
+    #[serde(flatten)]
+    pub identity: Identity,
+    pub rows: Vec<Row>,
+}
+
+/// How a `--resume` into a folder begins.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Resume {
+    /// A checkpoint is there: continue it.
+    Checkpoint,
+    /// Nothing of this sweep is there: start it.
+    Fresh,
+    /// The folder holds this sweep finished (its sweep.json): nothing to do.
+    Finished(Vec<Row>),
+}
+
+/// How `--resume` of the sweep `identity` into `dir` begins; an error when the folder holds a
+/// finished sweep of other arguments.
+pub fn resume_in(dir: &Path, identity: &Identity) -> anyhow::Result<Resume> {
+    if dir.join(CHECKPOINT).exists() {
+        return Ok(Resume::Checkpoint);
+    }
+    if !dir.join(SWEEP_JSON).exists() {
+        return Ok(Resume::Fresh);
+    }
+    let file = read_sweep(dir)?;
+    if let Some(d) = first_difference(&identity.fields(), &file.identity.fields()) {
+        anyhow::bail!(
+            "{} holds a finished sweep of other arguments: `{}` is {} there but {} here; \
+             nothing to resume (run without --resume to replace it, or choose another --out)",
+            dir.join(SWEEP_JSON).display(),
+            d.field,
+            d.other,
+            d.this
+        );
+    }
+    Ok(Resume::Finished(file.rows))
 }
 
 /// Runs every step of `values`, in order. With `checkpoint` (a file path) each finished step is
@@ -241,19 +318,7 @@ pub fn sweep(
             "the friction coefficient mu must be a non-negative number, got {mu}"
         );
     }
-    let identity = Identity {
-        model: loaded.model.name.to_string(),
-        model_hash: loaded.model_hash(),
-        config_hash: loaded.config_hash(),
-        version: env!("CARGO_PKG_VERSION").to_string(),
-        param: format!("{:?}", spec.param),
-        values: values.to_vec(),
-        delta: spec.delta,
-        valleys: spec.valleys.name().to_string(),
-        mu: spec.mu,
-        wavenumber: spec.wavenumber,
-        sharpness: spec.sharpness,
-    };
+    let identity = Identity::of(loaded, spec, values);
     let mut checkpoint = match checkpoint {
         Some(path) => Some(Checkpoint::open(path, &identity, resume)?),
         None => None,
@@ -307,9 +372,14 @@ const CSV_HEADER: [&str; 13] = [
     "stable_fraction",
 ];
 
+/// The file of a finished sweep: its identity and steps.
+pub const SWEEP_JSON: &str = "sweep.json";
+
 /// Writes sweep.csv, sweep.json and the plot of the sweep over `param` into `dir`, and
-/// removes the checkpoint there, which they replace.
-pub fn write_files(dir: &Path, param: Param, rows: &[Row]) -> anyhow::Result<()> {
+/// removes the checkpoint there, which they replace (sweep.json identifies the run, so a
+/// `--resume` finds it finished).
+pub fn write_files(dir: &Path, param: Param, file: &SweepFile) -> anyhow::Result<()> {
+    let rows = &file.rows;
     let mut table = csv::Writer::from_writer(Vec::new());
     table.write_record(CSV_HEADER)?;
     for r in rows {
@@ -332,8 +402,8 @@ pub fn write_files(dir: &Path, param: Param, rows: &[Row]) -> anyhow::Result<()>
     let csv = table.into_inner().context("the sweep table")?;
     write_atomically(&dir.join("sweep.csv"), &csv)?;
     write_atomically(
-        &dir.join("sweep.json"),
-        serde_json::to_string_pretty(rows)?.as_bytes(),
+        &dir.join(SWEEP_JSON),
+        (serde_json::to_string_pretty(file)? + "\n").as_bytes(),
     )?;
     let name = param.describe();
     let series = |f: fn(&Row) -> f64| rows.iter().map(|r| (r.value, f(r))).collect::<Vec<_>>();
@@ -360,13 +430,68 @@ pub fn write_files(dir: &Path, param: Param, rows: &[Row]) -> anyhow::Result<()>
     Ok(())
 }
 
-/// The steps of a flaring sweep written to `dir` by [`write_files`].
-pub fn read_rows(dir: &Path) -> anyhow::Result<Vec<Row>> {
-    let path = dir.join("sweep.json");
+/// The sweep written to `dir` by [`write_files`].
+pub fn read_sweep(dir: &Path) -> anyhow::Result<SweepFile> {
+    let path = dir.join(SWEEP_JSON);
     let text = std::fs::read_to_string(&path)
         .with_context(|| format!("cannot read {}", path.display()))?;
-    serde_json::from_str(&text)
-        .with_context(|| format!("{} is not the output of a sweep", path.display()))
+    if serde_json::from_str::<Vec<serde_json::Value>>(&text).is_ok() {
+        anyhow::bail!(
+            "{} is a bare list of steps, as builds before provenance wrote it: it does not say \
+             what was swept, or how; run the sweep again with this build",
+            path.display()
+        );
+    }
+    serde_json::from_str(&text).with_context(|| {
+        format!(
+            "{} is not the output of a sweep (written by `peristome sweep --out`)",
+            path.display()
+        )
+    })
+}
+
+/// The steps of the flaring sweep in `dir` (a `sweep --param flaring --out` folder) with its
+/// identity; an error naming the folder and what it holds otherwise.
+pub fn read_flaring_sweep(dir: &Path) -> anyhow::Result<SweepFile> {
+    let shown = dir.display();
+    anyhow::ensure!(
+        dir.is_dir(),
+        "{shown} is not a folder (expected the --out folder of `peristome sweep --param flaring`)"
+    );
+    if !dir.join(SWEEP_JSON).exists() {
+        let mut held: Vec<String> = std::fs::read_dir(dir)
+            .with_context(|| format!("cannot read the folder {shown}"))?
+            .filter_map(|e| e.ok().map(|e| e.file_name().to_string_lossy().into_owned()))
+            .collect();
+        held.sort();
+        let what = if held.iter().any(|f| f == CHECKPOINT) {
+            "an unfinished sweep (its checkpoint): finish it with the same `peristome sweep` \
+             command and --resume"
+                .to_string()
+        } else if held.iter().any(|f| f == "capture.json") {
+            "a capture run, not a sweep".to_string()
+        } else if held.is_empty() {
+            "nothing".to_string()
+        } else {
+            format!("no sweep.json, only {}", held.join(", "))
+        };
+        anyhow::bail!(
+            "{shown} is not a flaring sweep: it holds {what} (expected the --out folder of \
+             `peristome sweep --param flaring`)"
+        );
+    }
+    let file = read_sweep(dir)?;
+    anyhow::ensure!(
+        file.identity.is_flaring(),
+        "{shown} is not a flaring sweep: it holds a sweep of the {} (expected one of the \
+         flaring scale, `peristome sweep --param flaring`)",
+        match file.identity.param.as_str() {
+            "Ribs" => Param::Ribs.describe(),
+            "Mu" => Param::Mu.describe(),
+            other => other,
+        }
+    );
+    Ok(file)
 }
 
 /// Finished steps, appended one JSON line each and synced, after a first line that identifies
@@ -399,11 +524,15 @@ impl Checkpoint {
         let mut lines = text.lines();
         let first: Identity = serde_json::from_str(lines.next().unwrap_or(""))
             .map_err(|e| anyhow::anyhow!("{shown}:1: not a sweep checkpoint: {e}"))?;
-        anyhow::ensure!(
-            first == *identity,
-            "{shown} is the checkpoint of another sweep (model, parameter, values or settings \
-             differ): it cannot be resumed with these arguments"
-        );
+        if let Some(d) = first_difference(&identity.fields(), &first.fields()) {
+            anyhow::bail!(
+                "{shown} is the checkpoint of another sweep: `{}` is {} there but {} here; it \
+                 cannot be resumed with these arguments",
+                d.field,
+                d.other,
+                d.this
+            );
+        }
         let mut rows = Vec::new();
         // A line cut short by a kill is the step that did not finish: dropped.
         let complete = text.ends_with('\n');

@@ -535,10 +535,10 @@ fn reproduce_writes_every_figure_with_a_caption_and_an_index() {
     }
     // The captions carry this run's numbers: the three-step flaring sweep's first and last
     // W2/W1, and the energy verdict of all nine panels.
-    let rows: serde_json::Value =
+    let sweep: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("flaring/sweep.json")).unwrap())
             .unwrap();
-    let rows = rows.as_array().unwrap();
+    let rows = sweep["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 3);
     for row in [&rows[0], &rows[2]] {
         let w = format!("{:.3}", row["flaring_w2_w1"].as_f64().unwrap());
@@ -549,6 +549,10 @@ fn reproduce_writes_every_figure_with_a_caption_and_an_index() {
     // The ribs caption names the valley rule that ran (the true valleys by default).
     assert!(md.contains("(2n + 1) pi for m = 1, where it is -1"));
     assert!(md.contains("17.16% at alpha = pi/4"));
+    // The provenance of every study: the build and the tolerances.
+    let commit = sweep["commit"].as_str().unwrap();
+    assert!(md.contains(&format!("(commit `{commit}`)")), "{md}");
+    assert!(md.contains("rtol 1e-10"), "{md}");
     let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
     assert_eq!(html.matches("<figure ").count(), 6);
     assert_eq!(html.matches("<figcaption>").count(), 6);

@@ -13,6 +13,7 @@ mod models;
 mod output;
 mod presets;
 mod prey;
+mod provenance;
 mod resume;
 mod seeding;
 mod shards;

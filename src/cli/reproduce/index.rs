@@ -6,9 +6,8 @@ use super::*;
 /// What the index says about the run as a whole.
 pub(super) struct Header {
     pub(super) config: String,
-    pub(super) config_hash: String,
-    pub(super) model: String,
-    pub(super) model_hash: String,
+    /// The hashes, the build, delta and the tolerances of every study here.
+    pub(super) provenance: Provenance,
     /// The command line of this run.
     pub(super) command: String,
     pub(super) timings: Vec<(&'static str, f64)>,
@@ -290,15 +289,24 @@ pub(super) fn write_header(out: &mut String, header: &Header, code: impl Fn(&str
         .iter()
         .map(|(what, secs)| format!("{what} {secs:.1} s"))
         .collect();
+    let p = &header.provenance;
     writeln!(
         out,
-        "Config {} (hash {}), surface model {} (hash {}), peristome {}. Made by {}. Wall \
-         time: {}.",
+        "Config {} (hash {}), surface model {} (hash {}), peristome {} (commit {}); seeds every \
+         delta = {}, rtol {:e}, atol {:e}, t_max {}, at most {} reflections and {} steps per \
+         trajectory. Made by {}. Wall time: {}.",
         code(&header.config),
-        header.config_hash,
-        code(&header.model),
-        header.model_hash,
-        env!("CARGO_PKG_VERSION"),
+        p.config_hash,
+        code(&p.model),
+        p.model_hash,
+        p.version,
+        code(&p.commit),
+        peristome::study::provenance::shown(&p.delta),
+        p.rtol,
+        p.atol,
+        p.t_max,
+        p.max_reflections,
+        p.max_steps,
         code(&header.command),
         timings.join(", ")
     )
