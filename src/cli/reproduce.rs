@@ -199,7 +199,12 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         delta: args.seeding.delta,
         valleys: args.seeding.valleys(),
     };
-    let steps = ribs::study(&loaded, &plan, quiet)?;
+    let steps = ribs::study(
+        &loaded,
+        &plan,
+        peristome::study::ribs::DEFAULT_MAX_WORK,
+        quiet,
+    )?;
     peristome::study::ribs::write_files(&out_dir(&dir.join("ribs"))?, &loaded, &plan, &steps)?;
     ribs::print_steps(&loaded.label(), &plan, &steps);
     figures.push(ribs_figure(&steps, args));

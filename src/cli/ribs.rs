@@ -2,7 +2,9 @@
 
 use std::path::PathBuf;
 
-use peristome::study::ribs::{net_energy_of, ribs_study, write_files, RibsPlan, Step};
+use peristome::study::ribs::{
+    check_work, net_energy_of, ribs_study, ribs_work, write_files, RibsPlan, Step, DEFAULT_MAX_WORK,
+};
 
 use super::input::{out_dir, stopped_by_user, Bar, Loaded};
 use super::options::{ConfigArg, Format, SeedArgs};
@@ -28,6 +30,10 @@ pub struct Args {
     pub out: Option<PathBuf>,
     #[command(flatten)]
     pub format: Format,
+    /// The most right-hand-side evaluations the study may take (estimated before it runs);
+    /// 1e10 is about an hour of one core.
+    #[arg(long, default_value_t = DEFAULT_MAX_WORK)]
+    pub max_work: f64,
 }
 
 /// Runs the study, writes the outputs and returns the steps.
@@ -42,7 +48,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Step>> {
         delta: args.seeding.delta,
         valleys: args.seeding.valleys(),
     };
-    let steps = study(&loaded, &plan, quiet)?;
+    let steps = study(&loaded, &plan, args.max_work, quiet)?;
     if let Some(dir) = &dir {
         write_files(dir, &loaded, &plan, &steps)?;
     }
@@ -54,8 +60,22 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Step>> {
     Ok(steps)
 }
 
-/// The ribs study with a progress bar, stopped by Ctrl-C.
-pub fn study(loaded: &Loaded, plan: &RibsPlan, quiet: bool) -> anyhow::Result<Vec<Step>> {
+/// The ribs study with a progress bar, stopped by Ctrl-C, after its work is estimated (and
+/// refused above `max_work` evaluations).
+pub fn study(
+    loaded: &Loaded,
+    plan: &RibsPlan,
+    max_work: f64,
+    quiet: bool,
+) -> anyhow::Result<Vec<Step>> {
+    let work = ribs_work(loaded, plan, max_work)?;
+    check_work(&work, plan, max_work)?;
+    if !quiet {
+        eprintln!(
+            "ribs study: {} trajectories, about {:.1e} right-hand-side evaluations",
+            work.trajectories, work.rhs_evaluations
+        );
+    }
     let bar = Bar::new("ribs study", quiet);
     let steps = ribs_study(loaded, plan, &bar).map_err(stopped_by_user)?;
     bar.finish();

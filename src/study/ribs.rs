@@ -5,7 +5,9 @@
 use std::path::Path;
 
 use anyhow::Context;
-use peristome_runtime::Valleys;
+use peristome_runtime::{
+    run_trajectory, seed_surface_in, Ending, Ribs, Valleys, DEFAULT_SEED_LIMIT,
+};
 use serde::Serialize;
 
 use super::control::Watch;
@@ -42,12 +44,118 @@ pub struct RibsPlan {
     pub valleys: Valleys,
 }
 
-/// Runs the study on `loaded`, whose own `[ribs]` are replaced by the study's.
-pub fn ribs_study(
-    loaded: &Loaded,
-    plan: &RibsPlan,
-    watch: &dyn Watch,
-) -> anyhow::Result<Vec<Step>> {
+/// The most work a ribs study may take unless told otherwise: 1e10 right-hand-side
+/// evaluations, about an hour of one core of the development machine.
+pub const DEFAULT_MAX_WORK: f64 = 1e10;
+
+/// Trajectories sampled per family to estimate the cost of one.
+const WORK_SAMPLES: usize = 16;
+
+/// What a ribs study would cost, estimated before it runs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Work {
+    /// Trajectories in the whole study (every family, every height).
+    pub trajectories: usize,
+    /// Right-hand-side evaluations: each family's seeds times its heights times the mean cost
+    /// of sample trajectories at the largest height.
+    pub rhs_evaluations: f64,
+    /// True when a sample trajectory was cut off, so that `rhs_evaluations` is a lower bound.
+    pub lower_bound: bool,
+}
+
+/// Estimates the work of the study of `loaded` as `plan` says: seeds each family's surface
+/// (the valleys do not move with the height) and runs a few of its trajectories at the
+/// largest height. A sample trajectory is cut off at a few times the share of `max_work` a
+/// trajectory may take, so an estimate far over the limit stays cheap (it is then a lower
+/// bound, still over the limit).
+pub fn ribs_work(loaded: &Loaded, plan: &RibsPlan, max_work: f64) -> anyhow::Result<Work> {
+    check_plan(plan)?;
+    let kernels = loaded.kernels();
+    anyhow::ensure!(
+        kernels.interface().has_ribs(),
+        "the model `{}` has no ribs to study",
+        loaded.model.name
+    );
+    let mut work = Work {
+        trajectories: 0,
+        rhs_evaluations: 0.0,
+        lower_bound: false,
+    };
+    for (_, sharpness) in FAMILIES {
+        let mut config = loaded.config.clone();
+        config.ribs = Some(Ribs {
+            height: plan.to,
+            wavenumber: plan.wavenumber,
+            sharpness,
+        });
+        let (surface, settings) = loaded.surface_of(config)?;
+        let seeds = seed_surface_in(
+            &surface,
+            kernels,
+            plan.delta,
+            DEFAULT_SEED_LIMIT,
+            plan.valleys,
+        )?;
+        // A step costs 12 evaluations (DOP853); four times a trajectory's share of the limit.
+        let share = 4.0 * max_work / (seeds.len() * plan.steps * FAMILIES.len()).max(1) as f64;
+        let mut settings = settings;
+        settings.max_steps = settings
+            .max_steps
+            .min((share / 12.0).clamp(100.0, 4e9) as u32);
+        let sample: Vec<_> = (0..WORK_SAMPLES.min(seeds.len()))
+            .map(|i| seeds[i * seeds.len() / WORK_SAMPLES.min(seeds.len())])
+            .collect();
+        let mut rhs = 0;
+        for seed in &sample {
+            let t = run_trajectory(&surface, kernels, *seed, &settings);
+            rhs += t.rhs_evaluations;
+            work.lower_bound |= t.ending == Ending::StepLimit;
+        }
+        let mean = rhs as f64 / sample.len().max(1) as f64;
+        work.trajectories += seeds.len() * plan.steps;
+        work.rhs_evaluations += mean * (seeds.len() * plan.steps) as f64;
+    }
+    Ok(work)
+}
+
+/// Refuses `work` above `max_work` evaluations, with the number of heights that fits.
+pub fn check_work(work: &Work, plan: &RibsPlan, max_work: f64) -> anyhow::Result<()> {
+    if work.rhs_evaluations <= max_work {
+        return Ok(());
+    }
+    // The work is proportional to the number of heights.
+    let per_height = work.rhs_evaluations / plan.steps as f64;
+    let steps = (max_work / per_height).floor() as usize;
+    let fewer = if steps >= 2 && !work.lower_bound {
+        format!("--steps {steps} (or fewer) fits; ")
+    } else {
+        format!(
+            "{} heights need {:.1e}; a smaller --wavenumber (fewer valleys, shorter \
+             trajectories) or a larger --delta lowers it; ",
+            if steps >= 2 { "these" } else { "even 2" },
+            if steps >= 2 {
+                work.rhs_evaluations
+            } else {
+                2.0 * per_height
+            }
+        )
+    };
+    anyhow::bail!(
+        "the ribs study would run {} trajectories, {} {:.1e} right-hand-side evaluations \
+         (estimated from {WORK_SAMPLES} sample trajectories per family), more than the limit of \
+         {max_work:.1e} (about an hour of one core per 1e10): {fewer}or raise the limit with \
+         --max-work",
+        work.trajectories,
+        if work.lower_bound {
+            "at least"
+        } else {
+            "about"
+        },
+        work.rhs_evaluations
+    )
+}
+
+fn check_plan(plan: &RibsPlan) -> anyhow::Result<()> {
     anyhow::ensure!(
         (2..=100).contains(&plan.steps),
         "the ribs study needs between 2 and 100 heights, got {}",
@@ -58,6 +166,21 @@ pub fn ribs_study(
         "the largest rib height must be positive, got {}",
         plan.to
     );
+    anyhow::ensure!(
+        plan.wavenumber > 0.0 && plan.wavenumber.is_finite(),
+        "the rib wavenumber must be positive, got {}",
+        plan.wavenumber
+    );
+    Ok(())
+}
+
+/// Runs the study on `loaded`, whose own `[ribs]` are replaced by the study's.
+pub fn ribs_study(
+    loaded: &Loaded,
+    plan: &RibsPlan,
+    watch: &dyn Watch,
+) -> anyhow::Result<Vec<Step>> {
+    check_plan(plan)?;
     let mut loaded = loaded.clone();
     loaded.config.ribs = None;
     let heights = values(0.0, plan.to, plan.steps);

@@ -2,7 +2,7 @@
 //! the point and energy at each sample (what `peristome trajectory` writes, and the Python
 //! package's `Surface.trajectory`).
 
-use peristome_runtime::{check_inputs, run_recorded, State, Trajectory};
+use peristome_runtime::{check_inputs, run_from, run_recorded, State, Trajectory};
 
 use crate::loaded::Loaded;
 
@@ -16,6 +16,10 @@ pub struct Sample {
     pub point: [f64; 3],
     pub energy: f64,
 }
+
+/// The most samples a recorded trajectory keeps: about 120 bytes each in memory (the state
+/// and the sample) and 150 in trajectory.csv, so 250 MB at most.
+pub const MAX_SAMPLES: usize = 1_000_000;
 
 /// A trajectory and its samples, every `dt` and at the end.
 #[derive(Clone, Debug)]
@@ -49,6 +53,24 @@ pub fn record(
         "--dt must be positive, got {dt}"
     );
     let kernels = loaded.kernels();
+    // The trajectory without samples first (cheap, and the same steps): its duration says how
+    // many samples `dt` would keep, before any memory is spent on them.
+    let bare = run_from(&surface, kernels, [s, theta, sdot, thetadot], &settings);
+    let room = (MAX_SAMPLES - 2).saturating_sub(bare.reflections as usize);
+    let wanted = bare.time / dt;
+    if wanted > room as f64 {
+        let enough = bare.time / room as f64;
+        // Two significant digits, rounded up so that it fits.
+        let scale = 10f64.powf(enough.log10().floor() - 1.0);
+        let advised = (enough / scale).ceil() * scale;
+        anyhow::bail!(
+            "--dt {dt:e} would keep {wanted:.3e} samples of this trajectory (it lasts t = {}), more \
+             than the {MAX_SAMPLES} that fit (about {} MB in memory and on disk): use --dt {advised:e} \
+             or larger",
+            bare.time,
+            MAX_SAMPLES * 270 / 1_000_000
+        );
+    }
     let (trajectory, path) =
         run_recorded(&surface, kernels, [s, theta, sdot, thetadot], &settings, dt);
     let mut jets = vec![0.0; surface.len()];

@@ -15,8 +15,15 @@ pub use crate::motion::trajectory::Seed;
 pub enum SeedingError {
     #[error("the seed spacing delta must be a positive number, got {0}")]
     BadDelta(f64),
-    #[error("delta = {delta} would place more than {limit} seeds; choose a larger delta")]
-    TooMany { delta: f64, limit: usize },
+    #[error("delta = {delta} would place more than {limit} seeds; {advice}")]
+    TooMany {
+        delta: f64,
+        limit: usize,
+        /// What brings the count under the limit (checked by seeding with it).
+        advice: String,
+    },
+    #[error("{file}: no seeds: expected lines `s,theta` (after an optional header line; blank lines and # comments are skipped)")]
+    NoSeeds { file: String },
     #[error("the metric is degenerate at s = {s}, theta = {theta} ({which} = {value}): the surface folds or collapses there")]
     Degenerate {
         s: f64,
@@ -90,19 +97,157 @@ pub fn seed_surface_in(
     if !(delta > 0.0 && delta.is_finite()) {
         return Err(SeedingError::BadDelta(delta));
     }
+    match seeds_within(surface, kernels, delta, limit, valleys) {
+        Err(Overflow::Limit) => Err(SeedingError::TooMany {
+            delta,
+            limit,
+            advice: advice(surface, kernels, delta, limit, valleys),
+        }),
+        Err(Overflow::Seeding(e)) => Err(e),
+        Ok(seeds) => Ok(seeds),
+    }
+}
+
+/// Why [`seeds_within`] stopped.
+enum Overflow {
+    Limit,
+    Seeding(SeedingError),
+}
+
+impl From<SeedingError> for Overflow {
+    fn from(e: SeedingError) -> Overflow {
+        Overflow::Seeding(e)
+    }
+}
+
+/// The number of valley cross-sections of a ribbed surface, each seeded at least once
+/// whatever delta (`None` without ribs).
+fn valley_count(surface: &Surface, valleys: Valleys) -> Option<f64> {
+    let ribs = surface
+        .config
+        .ribs
+        .as_ref()
+        .filter(|r| r.wavenumber > 0.0)?;
+    let (first, spacing) = valleys.in_phase(ribs.sharpness);
+    let length = surface.arc_length.value(surface.sn());
+    Some(
+        ((length * ribs.wavenumber - first) / spacing)
+            .floor()
+            .max(-1.0)
+            + 1.0,
+    )
+}
+
+/// Advice that works for a seeding over `limit`: a delta that was tried and fits, or, where
+/// the ribs' valleys alone are too many, the wavenumber that fits them.
+fn advice(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    delta: f64,
+    limit: usize,
+    valleys: Valleys,
+) -> String {
+    if let (Some(count), Some(ribs)) = (valley_count(surface, valleys), &surface.config.ribs) {
+        if count > 0.5 * limit as f64 {
+            // At most half the limit in valleys, so that a few seeds fit in each.
+            let most = significant_down(ribs.wavenumber * 0.5 * limit as f64 / count);
+            return format!(
+                "the ribs' wavenumber {} puts {count} valley cross-sections on the surface, each \
+                 seeded at least once whatever delta, so a larger delta does not help: use a \
+                 wavenumber of at most {most}",
+                ribs.wavenumber
+            );
+        }
+    }
+    if let (Some(count), Some(ribs)) = (valley_count(surface, valleys), &surface.config.ribs) {
+        // Each valley is one cross-section: its seeds at a trial delta, counted on a sample of
+        // valleys, estimate the total (seeding the whole surface again per trial is slow when
+        // the valleys number in the millions); half the limit leaves room for the sample's
+        // error.
+        let (first, spacing) = valleys.in_phase(ribs.sharpness);
+        let (s1, sn) = (surface.s1(), surface.sn());
+        let samples: Vec<f64> = (0..64)
+            .filter_map(|k| {
+                let valley = (k as f64 * count / 64.0).floor();
+                invert_arc_length(
+                    surface,
+                    (first + valley * spacing) / ribs.wavenumber,
+                    s1,
+                    sn,
+                )
+            })
+            .collect();
+        let mut jets = vec![0.0; surface.len()];
+        let mut larger = delta;
+        for _ in 0..40 {
+            larger *= 1.5;
+            let mut seeds = 0usize;
+            for &s in &samples {
+                surface.fill(s, &mut jets);
+                let (t1, t2) = surface.edges(s);
+                let mut theta = t1;
+                while theta <= t2 && seeds < limit {
+                    seeds += 1;
+                    let g22 = kernels.metric(&jets, s, theta).g22;
+                    if !(g22 > 0.0 && g22.is_finite()) {
+                        break;
+                    }
+                    theta += larger / g22.sqrt();
+                }
+            }
+            let estimate = seeds as f64 / samples.len().max(1) as f64 * count;
+            if estimate <= 0.5 * limit as f64 {
+                return format!("delta = {} fits", significant_up(larger));
+            }
+        }
+        return "no delta fits".to_string();
+    }
+    let mut larger = delta;
+    for _ in 0..16 {
+        larger *= 1.5;
+        if seeds_within(surface, kernels, larger, limit, valleys).is_ok() {
+            return format!("delta = {} fits", significant_up(larger));
+        }
+    }
+    "no delta up to 600 times larger fits; the surface may be degenerate".to_string()
+}
+
+/// `x` rounded up to two significant digits.
+fn significant_up(x: f64) -> f64 {
+    let scale = 10f64.powf(x.abs().log10().floor() - 1.0);
+    (x / scale).ceil() * scale
+}
+
+/// `x` rounded down to two significant digits.
+fn significant_down(x: f64) -> f64 {
+    let scale = 10f64.powf(x.abs().log10().floor() - 1.0);
+    (x / scale).floor() * scale
+}
+
+/// The seeds of [`seed_surface_in`], or `Overflow::Limit` past `limit`.
+fn seeds_within(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    delta: f64,
+    limit: usize,
+    valleys: Valleys,
+) -> Result<Vec<Seed>, Overflow> {
+    if valley_count(surface, valleys).is_some_and(|c| c > limit as f64) {
+        return Err(Overflow::Limit);
+    }
     let knots = &surface.config.parameters.s;
     let (s1, sn) = (knots[0], knots[knots.len() - 1]);
     let mut jets = vec![0.0; surface.len()];
     let mut seeds = Vec::new();
     // Seeds one cross-section and returns the step in s to the next.
-    let mut cross_section = |s: f64, seeds: &mut Vec<Seed>| -> Result<f64, SeedingError> {
+    let mut cross_section = |s: f64, seeds: &mut Vec<Seed>| -> Result<f64, Overflow> {
         surface.fill(s, &mut jets);
         let (t1, t2) = surface.edges(s);
         let mut theta = t1;
         while theta <= t2 {
             seeds.push(Seed { s, theta });
             if seeds.len() > limit {
-                return Err(SeedingError::TooMany { delta, limit });
+                return Err(Overflow::Limit);
             }
             let g22 = kernels.metric(&jets, s, theta).g22;
             theta += delta / positive_root(g22, s, theta, "G22")?;
@@ -226,6 +371,11 @@ pub fn read_seeds_csv(
             )));
         }
         seeds.push(seed);
+    }
+    if seeds.is_empty() {
+        return Err(SeedingError::NoSeeds {
+            file: file.to_string(),
+        });
     }
     Ok(seeds)
 }

@@ -309,6 +309,25 @@ pub(crate) fn validate_at(
             "must be at least 1".into(),
         ));
     }
+    // A base curve through points must not cross itself: the surface around it would
+    // overlap. (An ellipse run over more than a turn is a ring covered several times, which
+    // the tests of reflections use on purpose.)
+    let crossing = match curve {
+        crate::surface::curve::BaseCurve::Points(_) => base_curve_crossing(&curve, knots),
+        crate::surface::curve::BaseCurve::Ellipse { .. } => None,
+    };
+    if let Some((a, b)) = crossing {
+        return Err(invalid(
+            file,
+            locator,
+            "base_curve",
+            "kind",
+            format!(
+                "the base curve crosses itself (near s = {a:.6} and s = {b:.6}), so the surface \
+                 around it overlaps itself: move its points (or axes) so that it does not"
+            ),
+        ));
+    }
     // Warnings: ends off the symmetry plane.
     let (s1, sn) = (knots[0], knots[knots.len() - 1]);
     for (end, s) in [("s1", s1), ("sn", sn)] {
@@ -325,16 +344,149 @@ pub(crate) fn validate_at(
     Ok(warnings)
 }
 
-/// A surface whose metric is degenerate somewhere.
+/// Two parameters s < s' where the base curve (x(s), y(s)) crosses itself, on a polyline of
+/// 16 points per spline piece (non-adjacent segments that intersect), or `None`.
+fn base_curve_crossing(
+    curve: &crate::surface::curve::BaseCurve,
+    knots: &[f64],
+) -> Option<(f64, f64)> {
+    let mut s_values = Vec::with_capacity(16 * knots.len());
+    for w in knots.windows(2) {
+        for k in 0..16 {
+            s_values.push(w[0] + (w[1] - w[0]) * k as f64 / 16.0);
+        }
+    }
+    s_values.push(knots[knots.len() - 1]);
+    let points: Vec<(f64, f64)> = s_values
+        .iter()
+        .map(|&s| {
+            let (x, y) = curve.jets(s);
+            (x[0], y[0])
+        })
+        .collect();
+    let side = |a: (f64, f64), b: (f64, f64), c: (f64, f64)| {
+        (b.0 - a.0) * (c.1 - a.1) - (b.1 - a.1) * (c.0 - a.0)
+    };
+    let n = points.len();
+    for i in 0..n.saturating_sub(1) {
+        for j in i + 2..n - 1 {
+            let (p, q, r, t) = (points[i], points[i + 1], points[j], points[j + 1]);
+            // Proper crossings only: a closed curve touching at its ends is not refused here.
+            let d1 = side(p, q, r) * side(p, q, t);
+            let d2 = side(r, t, p) * side(r, t, q);
+            if d1 < 0.0 && d2 < 0.0 {
+                return Some((s_values[i], s_values[j]));
+            }
+        }
+    }
+    None
+}
+
+/// A surface whose metric is degenerate somewhere, or that overlaps itself.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 #[error(
-    "the surface is degenerate near s = {s:.6}, theta = {theta:.6} ({what}): the cross-section \
-     folds onto itself or collapses there; change r0, f or the edges theta1, theta2"
+    "the surface is degenerate near s = {s:.6}, theta = {theta:.6}, between the knots {interval} \
+     ({what}): {hint}"
 )]
 pub struct DegenerateSurface {
     pub s: f64,
     pub theta: f64,
     pub what: String,
+    /// The knot interval, as `s[i] = a and s[i+1] = b`.
+    pub interval: String,
+    /// What goes wrong there and which parameters to look at.
+    pub hint: String,
+}
+
+/// What is wrong where, for [`check_metric`].
+enum Fault {
+    /// det G near 0, with G11 and G22 relative to their largest values on the cross-section.
+    Collapse {
+        g11: f64,
+        g22: f64,
+    },
+    FoldAround,
+    /// The cross-section turns through more than a full turn.
+    Winding {
+        turn: f64,
+    },
+}
+
+/// The error for a fault near (s, theta): the knot interval, and the parameters that shape
+/// the surface there with their values at its two knots.
+fn degenerate(
+    surface: &crate::surface::jets::Surface,
+    s: f64,
+    theta: f64,
+    what: String,
+    fault: Fault,
+) -> DegenerateSurface {
+    let knots = &surface.config.parameters.s;
+    let i = knots
+        .windows(2)
+        .position(|w| s <= w[1])
+        .unwrap_or(knots.len().saturating_sub(2));
+    let interval = format!("s[{i}] = {} and s[{}] = {}", knots[i], i + 1, knots[i + 1]);
+    let at_knots = |names: &mut dyn Iterator<Item = &String>| -> String {
+        let listed: Vec<String> = names
+            .filter_map(|name| {
+                let table = surface.config.parameters.table(name)?;
+                Some(format!(
+                    "{name} = {} and {}",
+                    table.get(i)?,
+                    table.get(i + 1)?
+                ))
+            })
+            .collect();
+        listed.join("; ")
+    };
+    let shape = at_knots(
+        &mut surface
+            .config
+            .parameters
+            .tables
+            .keys()
+            .filter(|k| !crate::surface::config::EDGES.contains(&k.as_str())),
+    );
+    let edges = at_knots(
+        &mut surface
+            .config
+            .parameters
+            .tables
+            .keys()
+            .filter(|k| crate::surface::config::EDGES.contains(&k.as_str())),
+    );
+    let hint = match fault {
+        Fault::Winding { turn } => format!(
+            "the cross-section turns through {turn:.3} rad, more than a full turn, so the surface \
+             overlaps itself: narrow the edges theta1, theta2 there ({edges})"
+        ),
+        Fault::Collapse { g22, .. } if g22 < 1e-6 => format!(
+            "the cross-section collapses to a point: look at the tables that set its size at \
+             these knots ({shape})"
+        ),
+        Fault::Collapse { g11, .. } if g11 < 1e-6 => format!(
+            "the surface collapses along s: the base curve turns tighter there than the \
+             cross-section is wide: look at the base curve near s = {s:.6} and at the tables \
+             at these knots ({shape})"
+        ),
+        Fault::Collapse { .. } => format!(
+            "the tangents P_s and P_theta become parallel: the cross-section folds onto the \
+             base curve's direction; look at the tables at these knots ({shape}) and the base \
+             curve near s = {s:.6}"
+        ),
+        Fault::FoldAround => format!(
+            "the cross-section folds back onto itself (its normal turns over): look at the \
+             tables at these knots ({shape}) and the edges ({edges})"
+        ),
+    };
+    DegenerateSurface {
+        s,
+        theta,
+        what,
+        interval,
+        hint,
+    }
 }
 
 /// Checks, before any integration, that the surface is regular on a grid (64 points per
@@ -359,22 +511,65 @@ pub fn check_metric(
         surface.fill(s, &mut jets);
         let (t1, t2) = surface.edges(s);
         let mut section = Vec::with_capacity(65);
-        for k in 0..=64 {
+        let mut along: Vec<[f64; 3]> = Vec::with_capacity(65);
+        let metrics: Vec<_> = (0..=64)
+            .map(|k| kernels.metric(&jets, s, t1 + (t2 - t1) * k as f64 / 64.0))
+            .collect();
+        let largest = |f: fn(&crate::surface::kernel::Metric) -> f64| {
+            metrics
+                .iter()
+                .map(f)
+                .filter(|x| x.is_finite())
+                .fold(0.0, f64::max)
+        };
+        let (g11_max, g22_max) = (largest(|m| m.g11), largest(|m| m.g22));
+        for (k, m) in metrics.iter().enumerate() {
             let theta = t1 + (t2 - t1) * k as f64 / 64.0;
             let t = kernels.tangents(&jets, s, theta);
             let n = cross(t.ps, t.pt);
-            let m = kernels.metric(&jets, s, theta);
             let det = m.g11 * m.g22 - m.g12 * m.g12;
-            let fail = |what: String| Err(DegenerateSurface { s, theta, what });
+            let fail = |what: String, fault| Err(degenerate(surface, s, theta, what, fault));
             if !(det.is_finite() && det > 1e-12 * (m.g11 * m.g22).abs()) {
-                return fail(format!("det G = {det:e}"));
+                let collapse = Fault::Collapse {
+                    g11: m.g11 / g11_max,
+                    g22: m.g22 / g22_max,
+                };
+                return fail(format!("det G = {det:e}"), collapse);
             }
             if let Some(&before) = section.last() {
                 if dot(before, n) <= 0.0 {
-                    return fail("the normal turns over around the cross-section".into());
+                    return fail(
+                        "the normal turns over around the cross-section".into(),
+                        Fault::FoldAround,
+                    );
                 }
             }
             section.push(n);
+            along.push(t.pt);
+        }
+        // The turning of the cross-section's tangent about the axis it turns around: more
+        // than a full turn means it winds over itself (as theta2 - theta1 > 2 pi does on a
+        // circle), which the local checks above cannot see.
+        let axis = along
+            .windows(2)
+            .map(|w| cross(w[0], w[1]))
+            .fold([0.0; 3], |a, c| [a[0] + c[0], a[1] + c[1], a[2] + c[2]]);
+        let norm = dot(axis, axis).sqrt();
+        if norm > 0.0 {
+            let axis = axis.map(|x| x / norm);
+            let turn: f64 = along
+                .windows(2)
+                .map(|w| dot(cross(w[0], w[1]), axis).atan2(dot(w[0], w[1])))
+                .sum();
+            if turn.abs() > 2.0 * std::f64::consts::PI + 1e-6 {
+                return Err(degenerate(
+                    surface,
+                    s,
+                    t1,
+                    format!("theta1 = {t1:.6}, theta2 = {t2:.6}"),
+                    Fault::Winding { turn: turn.abs() },
+                ));
+            }
         }
     }
     Ok(())

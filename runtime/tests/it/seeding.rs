@@ -65,13 +65,23 @@ fn bad_spacing_and_degenerate_surfaces_are_errors() {
             Err(SeedingError::BadDelta(_))
         ));
     }
-    assert_eq!(
-        seed_surface(&surface, &Torus, 0.001, 1000),
-        Err(SeedingError::TooMany {
-            delta: 0.001,
-            limit: 1000
-        })
-    );
+    // Too many seeds: the advice names a delta that was tried, and it does fit.
+    let Err(SeedingError::TooMany {
+        delta: 0.001,
+        limit: 1000,
+        advice,
+    }) = seed_surface(&surface, &Torus, 0.001, 1000)
+    else {
+        panic!("not refused")
+    };
+    let advised: f64 = advice
+        .strip_prefix("delta = ")
+        .and_then(|a| a.strip_suffix(" fits"))
+        .unwrap_or_else(|| panic!("{advice}"))
+        .parse()
+        .unwrap();
+    let seeds = seed_surface(&surface, &Torus, advised, 1000).unwrap();
+    assert!(seeds.len() <= 1000 && seeds.len() > 100, "{}", seeds.len());
     // A zero tube radius is refused when the config is read; built directly, the collapsed
     // surface is still caught by seeding.
     let mut collapsed = config(1.3, 0.2, "");
@@ -108,5 +118,51 @@ fn seeds_read_from_csv_with_line_numbers_in_errors() {
     assert!(
         e.starts_with("seeds.csv:1: theta = 2.5 is off the surface"),
         "{e}"
+    ); // An empty file, a header alone, comments and blank lines alone: no seeds, an error.
+    for empty in ["", "s,theta\n", "# nothing\n\n", "s,theta\n# none\n\n"] {
+        let e = read(empty).unwrap_err();
+        assert_eq!(
+            e,
+            SeedingError::NoSeeds {
+                file: "seeds.csv".into()
+            },
+            "{empty:?}"
+        );
+        assert!(e
+            .to_string()
+            .starts_with("seeds.csv: no seeds: expected lines `s,theta`"));
+    }
+}
+
+#[test]
+fn too_many_valleys_are_refused_with_a_wavenumber_that_fits() {
+    // Valleys at lambda = (2n + 1) pi / (2 omega) along lambda = R s, s in [0, pi]: about
+    // omega R valleys (counted here by hand), each seeded at least once whatever delta.
+    let (big, omega, limit) = (1.3, 2000.0, 1000);
+    let ribs = |w: f64| format!("[ribs]\nheight = 0.0\nwavenumber = {w:?}\nsharpness = 4\n");
+    let surface = Surface::new(config(big, 0.2, &ribs(omega)), "torus.toml", &Torus).unwrap();
+    let valleys = (omega * big + 0.5).floor();
+    assert!(valleys > limit as f64);
+    let Err(SeedingError::TooMany { advice, .. }) = seed_surface(&surface, &Torus, 10.0, limit)
+    else {
+        panic!("not refused")
+    };
+    assert!(
+        advice.contains(&format!("puts {valleys} valley cross-sections"))
+            && advice.contains("a larger delta does not help"),
+        "{advice}"
+    );
+    let most: f64 = advice
+        .rsplit("at most ")
+        .next()
+        .unwrap()
+        .parse()
+        .unwrap_or_else(|e| panic!("{advice}: {e}"));
+    let fits = Surface::new(config(big, 0.2, &ribs(most)), "torus.toml", &Torus).unwrap();
+    let seeds = seed_surface(&fits, &Torus, 10.0, limit).unwrap();
+    assert!(
+        seeds.len() <= limit && seeds.len() > limit / 4,
+        "{}",
+        seeds.len()
     );
 }

@@ -144,6 +144,39 @@ fn a_stalling_base_curve_is_an_error_and_ends_off_the_plane_a_warning() {
     };
     let e = error_of(&points("[0.0, 0.0, 0.0]", "[1.0, 1.0, 1.0]"));
     assert!(e.contains("base_curve.kind") && e.contains("stalls"), "{e}");
+    // A base curve through points that crosses itself: x = sin s, y = -1.5 cos s + 2 sin 2s
+    // meets itself where sin s = 3/8 (s and pi - s), as the test works out by hand.
+    let n = 33;
+    let s: Vec<f64> = (0..n)
+        .map(|i| std::f64::consts::PI * i as f64 / (n - 1) as f64)
+        .collect();
+    let x: Vec<f64> = s.iter().map(|s| s.sin()).collect();
+    let y: Vec<f64> = s
+        .iter()
+        .map(|s| -1.5 * s.cos() + 2.0 * (2.0 * s).sin())
+        .collect();
+    let crossing = EXAMPLE.replace(
+        "kind = \"ellipse\"\na = 1.0\nb = 1.5",
+        &format!("kind = \"points\"\ns = {s:?}\nx = {x:?}\ny = {y:?}"),
+    );
+    let e = error_of(&crossing);
+    assert!(
+        e.contains("base_curve.kind") && e.contains("crosses itself"),
+        "{e}"
+    );
+    let at = (3.0f64 / 8.0).asin();
+    let near = |text: &str| {
+        text.split("s = ")
+            .skip(1)
+            .filter_map(|t| t.split([' ', ')']).next()?.parse::<f64>().ok())
+            .collect::<Vec<f64>>()
+    };
+    let found = near(&e);
+    assert_eq!(found.len(), 2, "{e}");
+    assert!(
+        (found[0] - at).abs() < 0.1 && (found[1] - (std::f64::consts::PI - at)).abs() < 0.1,
+        "{e}"
+    );
     let (_, warnings) =
         ModelConfig::parse_with_warnings(&points("[0.0, 1.0, 0.2]", "[-1.0, 0.0, 1.0]"), "w.toml")
             .unwrap();
@@ -166,6 +199,26 @@ fn a_surface_that_folds_is_caught_before_integration() {
         e.contains("turns over around the cross-section") && e.contains("theta"),
         "{e}"
     );
+    // It names the knot interval and the tables there, not a fixed list.
+    assert!(
+        e.contains("between the knots s[0] = 0 and s[1] = 1.5") && e.contains("r0 = 1.5 and 1.5"),
+        "{e}"
+    );
+    // A cross-section wound almost twice (theta from -6 to 6 around a circular tube) is
+    // regular everywhere locally but overlaps itself: refused, naming the edges.
+    let wound = config_with(3.0, 1.0, &[0.0, 1.5, std::f64::consts::PI], (-6.0, 6.0), "");
+    let surface = Surface::new(wound, "wound.toml", &Torus).unwrap();
+    let e = check_metric(&surface, &Torus).unwrap_err().to_string();
+    assert!(
+        e.contains("turns through 12.000 rad, more than a full turn")
+            && e.contains("theta1 = -6 and -6; theta2 = 6 and 6"),
+        "{e}"
+    );
+    // A full turn (a closed tube) is not an overlap.
+    let pi = std::f64::consts::PI;
+    let closed = config_with(3.0, 1.0, &[0.0, 1.5, pi], (-pi, pi), "");
+    let surface = Surface::new(closed, "closed.toml", &Torus).unwrap();
+    assert!(check_metric(&surface, &Torus).is_ok());
     let fine = config_with(3.0, 1.0, &[0.0, 1.5, std::f64::consts::PI], (-1.0, 2.0), "");
     let surface = Surface::new(fine, "ok.toml", &Torus).unwrap();
     assert!(check_metric(&surface, &Torus).is_ok());
