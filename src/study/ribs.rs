@@ -65,7 +65,8 @@ pub struct Work {
 
 /// Estimates the work of the study of `loaded` as `plan` says: seeds each family's surface
 /// (the valleys do not move with the height) and runs a few of its trajectories at the
-/// largest height. A sample trajectory is cut off at a few times the share of `max_work` a
+/// largest height; the count of trajectories is an upper bound (exact for even m). A sample
+/// trajectory is cut off at a hundred times the share of `max_work` a
 /// trajectory may take, so an estimate far over the limit stays cheap (it is then a lower
 /// bound, still over the limit).
 pub fn ribs_work(loaded: &Loaded, plan: &RibsPlan, max_work: f64) -> anyhow::Result<Work> {
@@ -82,22 +83,23 @@ pub fn ribs_work(loaded: &Loaded, plan: &RibsPlan, max_work: f64) -> anyhow::Res
         lower_bound: false,
     };
     for (_, sharpness) in FAMILIES {
-        let mut config = loaded.config.clone();
-        config.ribs = Some(Ribs {
-            height: plan.to,
-            wavenumber: plan.wavenumber,
-            sharpness,
-        });
-        let (surface, settings) = loaded.surface_of(config)?;
-        let seeds = seed_surface_in(
-            &surface,
-            kernels,
-            plan.delta,
-            DEFAULT_SEED_LIMIT,
-            plan.valleys,
-        )?;
-        // A step costs 12 evaluations (DOP853); four times a trajectory's share of the limit.
-        let share = 4.0 * max_work / (seeds.len() * plan.steps * FAMILIES.len()).max(1) as f64;
+        let ribbed = |height| {
+            let mut config = loaded.config.clone();
+            config.ribs = Some(Ribs {
+                height,
+                wavenumber: plan.wavenumber,
+                sharpness,
+            });
+            loaded.surface_of(config)
+        };
+        // The seeds at height 0, the most any height has (odd m's valleys shorten as they
+        // deepen), and the trajectories from them at the largest height.
+        let (flat, _) = ribbed(0.0)?;
+        let (surface, settings) = ribbed(plan.to)?;
+        let seeds = seed_surface_in(&flat, kernels, plan.delta, DEFAULT_SEED_LIMIT, plan.valleys)?;
+        // A step costs 12 evaluations (DOP853); a hundred times a trajectory's share of the
+        // limit (the costs of trajectories spread widely).
+        let share = 100.0 * max_work / (seeds.len() * plan.steps * FAMILIES.len()).max(1) as f64;
         let mut settings = settings;
         settings.max_steps = settings
             .max_steps

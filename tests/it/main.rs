@@ -9,6 +9,7 @@ mod fit;
 mod fuzz_corpus;
 mod golden;
 mod kernels;
+mod limits;
 mod models;
 mod output;
 mod presets;
