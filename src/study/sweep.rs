@@ -494,6 +494,51 @@ pub fn read_flaring_sweep(dir: &Path) -> anyhow::Result<SweepFile> {
     Ok(file)
 }
 
+/// The finished steps of the checkpoint text `text` (named `shown` in messages) of the sweep
+/// `identity`: an error when it is another sweep's or not a checkpoint; a last line cut short
+/// by a kill is the step that did not finish, and is dropped.
+pub fn read_checkpoint(text: &str, shown: &str, identity: &Identity) -> anyhow::Result<Vec<Row>> {
+    let mut lines = text.lines();
+    let first: Identity = serde_json::from_str(lines.next().unwrap_or(""))
+        .map_err(|e| anyhow::anyhow!("{shown}:1: not a sweep checkpoint: {e}"))?;
+    if let Some(d) = first_difference(&identity.fields(), &first.fields()) {
+        anyhow::bail!(
+            "{shown} is the checkpoint of another sweep: `{}` is {} there but {} here; it \
+             cannot be resumed with these arguments",
+            d.field,
+            d.other,
+            d.this
+        );
+    }
+    let mut rows = Vec::new();
+    let complete = text.ends_with('\n');
+    let lines: Vec<&str> = lines.collect();
+    for (i, line) in lines.iter().enumerate() {
+        match serde_json::from_str::<Row>(line) {
+            Ok(row) => rows.push(row),
+            Err(_) if i + 1 == lines.len() && !complete => break,
+            Err(e) => anyhow::bail!("{shown}:{}: not a sweep step: {e}", i + 2),
+        }
+    }
+    anyhow::ensure!(
+        rows.len() <= identity.values.len(),
+        "{shown}: {} steps, more than the {} values of the sweep",
+        rows.len(),
+        identity.values.len()
+    );
+    for (i, (row, value)) in rows.iter().zip(&identity.values).enumerate() {
+        anyhow::ensure!(
+            row.value.to_bits() == value.to_bits(),
+            "{shown}:{}: step {} is at {}, but the sweep's value there is {value}: steps out \
+             of order",
+            i + 2,
+            i + 1,
+            row.value
+        );
+    }
+    Ok(rows)
+}
+
 /// Finished steps, appended one JSON line each and synced, after a first line that identifies
 /// the run.
 struct Checkpoint {
@@ -521,35 +566,7 @@ impl Checkpoint {
         }
         let text = std::fs::read_to_string(path)
             .map_err(|e| anyhow::anyhow!("--resume: cannot read {shown}: {e}"))?;
-        let mut lines = text.lines();
-        let first: Identity = serde_json::from_str(lines.next().unwrap_or(""))
-            .map_err(|e| anyhow::anyhow!("{shown}:1: not a sweep checkpoint: {e}"))?;
-        if let Some(d) = first_difference(&identity.fields(), &first.fields()) {
-            anyhow::bail!(
-                "{shown} is the checkpoint of another sweep: `{}` is {} there but {} here; it \
-                 cannot be resumed with these arguments",
-                d.field,
-                d.other,
-                d.this
-            );
-        }
-        let mut rows = Vec::new();
-        // A line cut short by a kill is the step that did not finish: dropped.
-        let complete = text.ends_with('\n');
-        let lines: Vec<&str> = lines.collect();
-        for (i, line) in lines.iter().enumerate() {
-            match serde_json::from_str::<Row>(line) {
-                Ok(row) => rows.push(row),
-                Err(_) if i + 1 == lines.len() && !complete => break,
-                Err(e) => anyhow::bail!("{shown}:{}: not a sweep step: {e}", i + 2),
-            }
-        }
-        for (row, value) in rows.iter().zip(&identity.values) {
-            anyhow::ensure!(
-                row.value.to_bits() == value.to_bits(),
-                "{shown}: steps out of order"
-            );
-        }
+        let rows = read_checkpoint(&text, &shown.to_string(), identity)?;
         // Rewrite without a cut-off last line, then append from there.
         let mut kept = serde_json::to_string(identity)? + "\n";
         for row in &rows {
