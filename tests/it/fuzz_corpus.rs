@@ -264,9 +264,10 @@ fn mutated_seeds_files_never_panic_the_reader() {
     let inputs = corpus("seeds");
     assert!(inputs.len() >= 2);
     for mutator in [mutate, mutate_numbers] {
-        let (tried, _) = survive_with(&inputs, cases(1000), 31, mutator, |text| {
+        let (tried, accepted) = survive_with(&inputs, cases(1000), 31, mutator, |text| {
             peristome_runtime::read_seeds_csv(&surface, text, "fuzz.csv").is_ok()
         });
+        eprintln!("fuzz seeds: {tried} mutated files, {accepted} read");
         assert!(tried >= 2 * cases(1000).min(1000));
     }
 }
@@ -309,13 +310,14 @@ fn mutated_shard_files_never_panic_merge() {
             std::fs::read_to_string(two.join(file)).unwrap(),
         )];
         for mutator in [mutate, mutate_numbers] {
-            let (tried, _) = survive_with(&inputs, cases(150), 41, mutator, |text| {
+            let (tried, accepted) = survive_with(&inputs, cases(150), 41, mutator, |text| {
                 std::fs::write(case.join(file), text).unwrap();
                 match read_shard(&case) {
                     Ok(shard) => merge(&[first.clone(), shard]).is_ok(),
                     Err(_) => false,
                 }
             });
+            eprintln!("fuzz merge: {tried} mutated {file}, {accepted} merged");
             assert!(tried >= cases(150).min(150));
         }
         std::fs::copy(two.join(file), case.join(file)).unwrap();
@@ -347,9 +349,10 @@ fn mutated_checkpoints_never_panic_the_reader() {
     assert_eq!(read_checkpoint(&text, "c", &identity).unwrap().len(), 3);
     let inputs = vec![("checkpoint".to_string(), text)];
     for mutator in [mutate, mutate_numbers] {
-        let (tried, _) = survive_with(&inputs, cases(1000), 53, mutator, |text| {
+        let (tried, accepted) = survive_with(&inputs, cases(1000), 53, mutator, |text| {
             read_checkpoint(text, "fuzz.jsonl", &identity).is_ok()
         });
+        eprintln!("fuzz checkpoint: {tried} mutated checkpoints, {accepted} read");
         assert!(tried >= cases(1000).min(1000));
     }
     // A checkpoint with a step repeated beyond the sweep's values is refused, not sliced past
