@@ -507,7 +507,8 @@ pub fn check_metric(
     };
     let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     let mut jets = vec![0.0; surface.len()];
-    for s in samples(&surface.config.parameters.s) {
+    let all = samples(&surface.config.parameters.s);
+    for (index, &s) in all.iter().enumerate() {
         surface.fill(s, &mut jets);
         let (t1, t2) = surface.edges(s);
         let mut section = Vec::with_capacity(65);
@@ -549,7 +550,12 @@ pub fn check_metric(
         }
         // The turning of the cross-section's tangent about the axis it turns around: more
         // than a full turn means it winds over itself (as theta2 - theta1 > 2 pi does on a
-        // circle), which the local checks above cannot see.
+        // circle), which the local checks above cannot see. A global property, which changes
+        // slowly along s: every eighth cross-section and the last (the atan2s would otherwise
+        // cost as much as the rest of the check).
+        if index % 8 != 0 && index + 1 != all.len() {
+            continue;
+        }
         let axis = along
             .windows(2)
             .map(|w| cross(w[0], w[1]))
