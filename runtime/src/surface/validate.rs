@@ -508,32 +508,31 @@ pub fn check_metric(
     let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     let mut jets = vec![0.0; surface.len()];
     let all = samples(&surface.config.parameters.s);
+    let mut along: Vec<[f64; 3]> = Vec::with_capacity(65);
     for (index, &s) in all.iter().enumerate() {
         surface.fill(s, &mut jets);
         let (t1, t2) = surface.edges(s);
         let mut section = Vec::with_capacity(65);
-        let mut along: Vec<[f64; 3]> = Vec::with_capacity(65);
-        let metrics: Vec<_> = (0..=64)
-            .map(|k| kernels.metric(&jets, s, t1 + (t2 - t1) * k as f64 / 64.0))
-            .collect();
-        let largest = |f: fn(&crate::surface::kernel::Metric) -> f64| {
-            metrics
-                .iter()
-                .map(f)
-                .filter(|x| x.is_finite())
-                .fold(0.0, f64::max)
-        };
-        let (g11_max, g22_max) = (largest(|m| m.g11), largest(|m| m.g22));
-        for (k, m) in metrics.iter().enumerate() {
+        along.clear();
+        for k in 0..=64 {
             let theta = t1 + (t2 - t1) * k as f64 / 64.0;
             let t = kernels.tangents(&jets, s, theta);
             let n = cross(t.ps, t.pt);
+            let m = kernels.metric(&jets, s, theta);
             let det = m.g11 * m.g22 - m.g12 * m.g12;
             let fail = |what: String, fault| Err(degenerate(surface, s, theta, what, fault));
             if !(det.is_finite() && det > 1e-12 * (m.g11 * m.g22).abs()) {
+                // G11 and G22 against their largest values on this cross-section say which
+                // way the surface collapses (computed only here, on the way to the error).
+                let largest = |f: fn(&crate::surface::kernel::Metric) -> f64| {
+                    (0..=64)
+                        .map(|j| f(&kernels.metric(&jets, s, t1 + (t2 - t1) * j as f64 / 64.0)))
+                        .filter(|x| x.is_finite())
+                        .fold(0.0, f64::max)
+                };
                 let collapse = Fault::Collapse {
-                    g11: m.g11 / g11_max,
-                    g22: m.g22 / g22_max,
+                    g11: m.g11 / largest(|m| m.g11),
+                    g22: m.g22 / largest(|m| m.g22),
                 };
                 return fail(format!("det G = {det:e}"), collapse);
             }
@@ -546,14 +545,16 @@ pub fn check_metric(
                 }
             }
             section.push(n);
-            along.push(t.pt);
+            if index % (SAMPLES_PER_PIECE / 4) == 0 || index + 1 == all.len() {
+                along.push(t.pt);
+            }
         }
         // The turning of the cross-section's tangent about the axis it turns around: more
         // than a full turn means it winds over itself (as theta2 - theta1 > 2 pi does on a
         // circle), which the local checks above cannot see. A global property, which changes
-        // slowly along s: every eighth cross-section and the last (the atan2s would otherwise
-        // cost as much as the rest of the check).
-        if index % 8 != 0 && index + 1 != all.len() {
+        // slowly along s: four cross-sections per spline piece and the last (the atan2s of
+        // every one would cost as much as the rest of the check).
+        if index % (SAMPLES_PER_PIECE / 4) != 0 && index + 1 != all.len() {
             continue;
         }
         let axis = along
