@@ -6,8 +6,9 @@
 use std::path::PathBuf;
 
 use peristome::energy::GAINS;
-use peristome::study::energy::{energetics, flaring_study, write_files, Verdict};
-use peristome::study::sweep::{read_rows, Row};
+use peristome::study::energy::{energetics, flaring_study, write_files, Source, Verdict};
+use peristome::study::provenance::Provenance;
+use peristome::study::sweep::{read_flaring_sweep, Row};
 
 use super::input::{out_dir, stopped_by_user, Bar};
 use super::options::{ConfigArg, Format, SeedArgs};
@@ -39,8 +40,18 @@ pub struct Args {
 /// Runs the study (or reads it), writes the outputs and returns the verdicts.
 pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Verdict>> {
     let start = std::time::Instant::now();
-    let rows: Vec<Row> = match &args.sweep {
-        Some(dir) => read_rows(dir)?,
+    // Locked, and known to be writable, before any computing.
+    let out = args.out.as_deref().map(out_dir).transpose()?;
+    let (rows, source): (Vec<Row>, Source) = match &args.sweep {
+        Some(dir) => {
+            let file = read_flaring_sweep(dir)?;
+            let source = Source {
+                config: file.config,
+                provenance: file.identity.provenance,
+                sweep: Some(dir.display().to_string()),
+            };
+            (file.rows, source)
+        }
         None => {
             let loaded = args.config.load()?;
             args.seeding.check_applies(&loaded)?;
@@ -49,12 +60,17 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Verdict>> {
             let rows = flaring_study(&loaded, args.to, args.steps, seeding, &bar)
                 .map_err(stopped_by_user)?;
             bar.finish();
-            rows
+            let source = Source {
+                config: loaded.file.clone(),
+                provenance: Provenance::of(&loaded, Some(args.seeding.delta), None),
+                sweep: None,
+            };
+            (rows, source)
         }
     };
     let curves = energetics(&rows)?;
-    if let Some(dir) = &args.out {
-        write_files(&out_dir(dir)?, &rows, &curves)?;
+    if let Some(dir) = &out {
+        write_files(dir, &source, &rows, &curves)?;
     }
     if args.format.json {
         println!("{}", serde_json::to_string_pretty(&curves)?);

@@ -13,9 +13,10 @@ use peristome::plot::render::{render_surface, Colouring};
 use peristome::prey::{gain, rho_star, Prey};
 use peristome::study::energy::{energetics, Verdict};
 use peristome::study::prey::{prey_report, write_figures};
+use peristome::study::provenance::Provenance;
 use peristome::study::ribs::{RibsPlan, Step, FAMILIES};
 use peristome::study::sweep::{
-    check_steps, sweep, values, Param, Row, Spec, StoppedAfter, CHECKPOINT,
+    check_steps, sweep, values, Identity, Param, Row, Spec, StoppedAfter, SweepFile, CHECKPOINT,
 };
 
 use super::input::{out_dir, write_atomically, Bar};
@@ -173,7 +174,13 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         }
     })?;
     bar.finish();
-    peristome::study::sweep::write_files(&flaring_dir, Param::Flaring, &rows)?;
+    let file = SweepFile {
+        config: loaded.file.clone(),
+        identity: Identity::of(&loaded, &spec, &flaring_values),
+        rows,
+    };
+    peristome::study::sweep::write_files(&flaring_dir, Param::Flaring, &file)?;
+    let rows = file.rows;
     if show {
         super::sweep::print_table(&loaded.label(), Param::Flaring, &flaring_values, &rows);
     }
@@ -183,7 +190,13 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let started = Instant::now();
     say("\n== energetics of flaring ==");
     let curves = energetics(&rows)?;
-    peristome::study::energy::write_files(&out_dir(&dir.join("energy"))?, &rows, &curves)?;
+    let provenance = Provenance::of(&loaded, Some(args.seeding.delta), None);
+    let source = peristome::study::energy::Source {
+        config: loaded.file.clone(),
+        provenance: provenance.clone(),
+        sweep: None,
+    };
+    peristome::study::energy::write_files(&out_dir(&dir.join("energy"))?, &source, &rows, &curves)?;
     let verdicts: Vec<Verdict> = curves.into_iter().map(|c| c.verdict).collect();
     if show {
         energy::print_verdicts(&rows, &verdicts, started.elapsed().as_secs_f64());
@@ -200,8 +213,13 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         delta: args.seeding.delta,
         valleys: args.seeding.valleys(),
     };
-    let steps = ribs::study(&loaded, &plan, quiet)?;
-    peristome::study::ribs::write_files(&out_dir(&dir.join("ribs"))?, &steps)?;
+    let steps = ribs::study(
+        &loaded,
+        &plan,
+        peristome::study::ribs::DEFAULT_MAX_WORK,
+        quiet,
+    )?;
+    peristome::study::ribs::write_files(&out_dir(&dir.join("ribs"))?, &loaded, &plan, &steps)?;
     if show {
         ribs::print_steps(&loaded.label(), &plan, &steps);
     }
@@ -246,9 +264,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
 
     let header = Header {
         config: loaded.file.clone(),
-        config_hash: loaded.config_hash(),
-        model: loaded.model.name.to_string(),
-        model_hash: loaded.model_hash(),
+        provenance,
         command,
         timings,
     };
@@ -258,11 +274,15 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     )?;
     write_atomically(&dir.join("index.html"), html(&header, &figures).as_bytes())?;
     if args.json {
-        let index = serde_json::json!({
-            "config": header.config,
-            "config_hash": header.config_hash,
-            "model": header.model,
-            "model_hash": header.model_hash,
+        // The config, then the provenance every study of the run shares, then the figures.
+        let mut index = serde_json::json!({ "config": header.config });
+        if let (Some(index), serde_json::Value::Object(provenance)) = (
+            index.as_object_mut(),
+            serde_json::to_value(&header.provenance)?,
+        ) {
+            index.extend(provenance);
+        }
+        let rest = serde_json::json!({
             "command": header.command,
             "index": [
                 dir.join("index.md").display().to_string(),
@@ -270,6 +290,9 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
             ],
             "figures": figures,
         });
+        if let (Some(index), serde_json::Value::Object(rest)) = (index.as_object_mut(), rest) {
+            index.extend(rest);
+        }
         println!("{}", serde_json::to_string_pretty(&index)?);
         return Ok(());
     }

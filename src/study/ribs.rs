@@ -5,10 +5,13 @@
 use std::path::Path;
 
 use anyhow::Context;
-use peristome_runtime::Valleys;
+use peristome_runtime::{
+    run_trajectory, seed_surface_in, Ending, Ribs, Valleys, DEFAULT_SEED_LIMIT,
+};
 use serde::Serialize;
 
 use super::control::Watch;
+use super::provenance::Provenance;
 use super::sweep::{sweep, values, Param, Row, Spec};
 use crate::energy::{net_energy, GAINS};
 use crate::loaded::Loaded;
@@ -41,12 +44,120 @@ pub struct RibsPlan {
     pub valleys: Valleys,
 }
 
-/// Runs the study on `loaded`, whose own `[ribs]` are replaced by the study's.
-pub fn ribs_study(
-    loaded: &Loaded,
-    plan: &RibsPlan,
-    watch: &dyn Watch,
-) -> anyhow::Result<Vec<Step>> {
+/// The most work a ribs study may take unless told otherwise: 1e10 right-hand-side
+/// evaluations, about an hour of one core of the development machine.
+pub const DEFAULT_MAX_WORK: f64 = 1e10;
+
+/// Trajectories sampled per family to estimate the cost of one.
+const WORK_SAMPLES: usize = 16;
+
+/// What a ribs study would cost, estimated before it runs.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Work {
+    /// Trajectories in the whole study (every family, every height).
+    pub trajectories: usize,
+    /// Right-hand-side evaluations: each family's seeds times its heights times the mean cost
+    /// of sample trajectories at the largest height.
+    pub rhs_evaluations: f64,
+    /// True when a sample trajectory was cut off, so that `rhs_evaluations` is a lower bound.
+    pub lower_bound: bool,
+}
+
+/// Estimates the work of the study of `loaded` as `plan` says: seeds each family's surface
+/// (the valleys do not move with the height) and runs a few of its trajectories at the
+/// largest height; the count of trajectories is an upper bound (exact for even m). A sample
+/// trajectory is cut off at a hundred times the share of `max_work` a
+/// trajectory may take, so an estimate far over the limit stays cheap (it is then a lower
+/// bound, still over the limit).
+pub fn ribs_work(loaded: &Loaded, plan: &RibsPlan, max_work: f64) -> anyhow::Result<Work> {
+    check_plan(plan)?;
+    let kernels = loaded.kernels();
+    anyhow::ensure!(
+        kernels.interface().has_ribs(),
+        "the model `{}` has no ribs to study",
+        loaded.model.name
+    );
+    let mut work = Work {
+        trajectories: 0,
+        rhs_evaluations: 0.0,
+        lower_bound: false,
+    };
+    for (_, sharpness) in FAMILIES {
+        let ribbed = |height| {
+            let mut config = loaded.config.clone();
+            config.ribs = Some(Ribs {
+                height,
+                wavenumber: plan.wavenumber,
+                sharpness,
+            });
+            loaded.surface_of(config)
+        };
+        // The seeds at height 0, the most any height has (odd m's valleys shorten as they
+        // deepen), and the trajectories from them at the largest height.
+        let (flat, _) = ribbed(0.0)?;
+        let (surface, settings) = ribbed(plan.to)?;
+        let seeds = seed_surface_in(&flat, kernels, plan.delta, DEFAULT_SEED_LIMIT, plan.valleys)?;
+        // A step costs 12 evaluations (DOP853); a hundred times a trajectory's share of the
+        // limit (the costs of trajectories spread widely).
+        let share = 100.0 * max_work / (seeds.len() * plan.steps * FAMILIES.len()).max(1) as f64;
+        let mut settings = settings;
+        settings.max_steps = settings
+            .max_steps
+            .min((share / 12.0).clamp(100.0, 4e9) as u32);
+        let sample: Vec<_> = (0..WORK_SAMPLES.min(seeds.len()))
+            .map(|i| seeds[i * seeds.len() / WORK_SAMPLES.min(seeds.len())])
+            .collect();
+        let mut rhs = 0;
+        for seed in &sample {
+            let t = run_trajectory(&surface, kernels, *seed, &settings);
+            rhs += t.rhs_evaluations;
+            work.lower_bound |= t.ending == Ending::StepLimit;
+        }
+        let mean = rhs as f64 / sample.len().max(1) as f64;
+        work.trajectories += seeds.len() * plan.steps;
+        work.rhs_evaluations += mean * (seeds.len() * plan.steps) as f64;
+    }
+    Ok(work)
+}
+
+/// Refuses `work` above `max_work` evaluations, with the number of heights that fits.
+pub fn check_work(work: &Work, plan: &RibsPlan, max_work: f64) -> anyhow::Result<()> {
+    if work.rhs_evaluations <= max_work {
+        return Ok(());
+    }
+    // The work is proportional to the number of heights.
+    let per_height = work.rhs_evaluations / plan.steps as f64;
+    let steps = (max_work / per_height).floor() as usize;
+    let fewer = if steps >= 2 && !work.lower_bound {
+        format!("--steps {steps} (or fewer) fits; ")
+    } else {
+        format!(
+            "{} heights need {:.1e}; a smaller --wavenumber (fewer valleys, shorter \
+             trajectories) or a larger --delta lowers it; ",
+            if steps >= 2 { "these" } else { "even 2" },
+            if steps >= 2 {
+                work.rhs_evaluations
+            } else {
+                2.0 * per_height
+            }
+        )
+    };
+    anyhow::bail!(
+        "the ribs study would run {} trajectories, {} {:.1e} right-hand-side evaluations \
+         (estimated from {WORK_SAMPLES} sample trajectories per family), more than the limit of \
+         {max_work:.1e} (about an hour of one core per 1e10): {fewer}or raise the limit with \
+         --max-work",
+        work.trajectories,
+        if work.lower_bound {
+            "at least"
+        } else {
+            "about"
+        },
+        work.rhs_evaluations
+    )
+}
+
+fn check_plan(plan: &RibsPlan) -> anyhow::Result<()> {
     super::sweep::check_steps("--steps", plan.steps)?;
     anyhow::ensure!(
         plan.to > 0.0 && plan.to.is_finite(),
@@ -59,6 +170,16 @@ pub fn ribs_study(
         "--wavenumber must be a positive number (at 0 the ribs are a uniform thickening), got {}",
         plan.wavenumber
     );
+    Ok(())
+}
+
+/// Runs the study on `loaded`, whose own `[ribs]` are replaced by the study's.
+pub fn ribs_study(
+    loaded: &Loaded,
+    plan: &RibsPlan,
+    watch: &dyn Watch,
+) -> anyhow::Result<Vec<Step>> {
+    check_plan(plan)?;
     let mut loaded = loaded.clone();
     loaded.config.ribs = None;
     let heights = values(0.0, plan.to, plan.steps);
@@ -88,8 +209,26 @@ pub fn net_energy_of(row: &Row, c_g: f64) -> f64 {
     net_energy(row.area_in, row.surface_area, c_g, 1.0, 1.0, 1.0)
 }
 
-/// Writes ribs.csv, ribs.json and the figure into `dir`.
-pub fn write_files(dir: &Path, steps: &[Step]) -> anyhow::Result<()> {
+/// What ribs.json holds: the config, the provenance of the numbers, the plan and the steps.
+#[derive(Serialize)]
+struct RibsFile<'a> {
+    config: &'a str,
+    #[serde(flatten)]
+    provenance: &'a Provenance,
+    to: f64,
+    wavenumber: f64,
+    valleys: &'static str,
+    steps: &'a [Step],
+}
+
+/// Writes ribs.csv, ribs.json and the figure of the study of `loaded` as `plan` says into
+/// `dir`.
+pub fn write_files(
+    dir: &Path,
+    loaded: &Loaded,
+    plan: &RibsPlan,
+    steps: &[Step],
+) -> anyhow::Result<()> {
     let mut table = csv::Writer::from_writer(Vec::new());
     let mut header: Vec<String> = [
         "sharpness",
@@ -129,9 +268,17 @@ pub fn write_files(dir: &Path, steps: &[Step]) -> anyhow::Result<()> {
     }
     let csv = table.into_inner().context("the ribs table")?;
     write_atomically(&dir.join("ribs.csv"), &csv)?;
+    let file = RibsFile {
+        config: &loaded.file,
+        provenance: &Provenance::of(loaded, Some(plan.delta), None),
+        to: plan.to,
+        wavenumber: plan.wavenumber,
+        valleys: plan.valleys.name(),
+        steps,
+    };
     write_atomically(
         &dir.join("ribs.json"),
-        serde_json::to_string_pretty(steps)?.as_bytes(),
+        (serde_json::to_string_pretty(&file)? + "\n").as_bytes(),
     )?;
     let per_family = |f: &dyn Fn(&Row) -> f64| -> Vec<Series> {
         FAMILIES

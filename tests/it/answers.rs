@@ -318,7 +318,7 @@ fn energy_refuses_a_sweep_of_another_parameter_and_prints_de() {
         .unwrap();
     assert_eq!(out.status.code(), Some(2));
     assert!(
-        stderr_of(&out).contains("need a flaring study"),
+        stderr_of(&out).contains("is not a flaring sweep"),
         "{}",
         stderr_of(&out)
     );

@@ -603,10 +603,10 @@ fn reproduce_writes_every_figure_with_a_caption_and_an_index() {
     }
     // The captions carry this run's numbers: the three-step flaring sweep's first and last
     // W2/W1, and the energy verdict of all nine panels.
-    let rows: serde_json::Value =
+    let sweep: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("flaring/sweep.json")).unwrap())
             .unwrap();
-    let rows = rows.as_array().unwrap();
+    let rows = sweep["rows"].as_array().unwrap();
     assert_eq!(rows.len(), 3);
     for row in [&rows[0], &rows[2]] {
         let w = format!("{:.3}", row["flaring"].as_f64().unwrap());
@@ -647,6 +647,10 @@ fn reproduce_writes_every_figure_with_a_caption_and_an_index() {
         }
     }
     assert_eq!(svgs, 6);
+    // The provenance of every study: the build and the tolerances.
+    let commit = sweep["commit"].as_str().unwrap();
+    assert!(md.contains(&format!("(commit `{commit}`)")), "{md}");
+    assert!(md.contains("rtol 1e-10"), "{md}");
     let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
     assert_eq!(html.matches("<figure ").count(), 7);
     assert_eq!(html.matches("<figcaption>").count(), 7);
