@@ -693,7 +693,7 @@ mod tests {
     #[test]
     fn a_row_written_before_the_errors_existed_gets_them_from_its_counts() {
         // 37 of 50 in, 13 out: the errors by hand, sqrt(p (1 - p) / n).
-        let old = r#"{"value":0.5,"flaring_w2_w1":1.6,"relative_width_w2_l":0.1,"area":2.0,
+        let old = r#"{"param":"flaring","value":0.5,"flaring_w2_w1":1.6,"relative_width_w2_l":0.1,"area":2.0,
             "area_in":1.48,"surface_area":2.0,"seeds":50,"percent_in":74.0,"percent_out":26.0,
             "percent_retained":0.0,"percent_failed":0.0,"mu":0.5,"stable_fraction":0.1}"#;
         let row: Row = serde_json::from_str::<Row>(old).unwrap().with_errors();

@@ -63,6 +63,37 @@ fn run(line: &str, dir: &Path) -> (Option<i32>, Vec<String>) {
     )
 }
 
+/// A `peristome tune` example, which serves until stopped: started without opening a browser
+/// and on a free port (so that a busy 8080 cannot fail it), it must print the page's URL as its
+/// first line; then it is stopped.
+fn serve_once(line: &str, dir: &Path) -> Result<(), String> {
+    use std::io::BufRead;
+    let mut words = shlex::split(line).unwrap_or_else(|| panic!("cannot split `{line}`"));
+    if let Some(at) = words.iter().position(|w| w == "--port") {
+        words[at + 1] = "0".to_string();
+    }
+    if !words.iter().any(|w| w == "--no-browser") {
+        words.push("--no-browser".to_string());
+    }
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_peristome"))
+        .args(&words[1..])
+        .current_dir(dir)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    let mut first = String::new();
+    let read = std::io::BufReader::new(child.stdout.take().unwrap()).read_line(&mut first);
+    let _ = child.kill();
+    let _ = child.wait();
+    match read {
+        Ok(_) if first.starts_with("http://127.0.0.1:") && first.contains("/?token=") => Ok(()),
+        _ => Err(format!(
+            "`{line}` printed {first:?} first, not the page's URL"
+        )),
+    }
+}
+
 /// Digits masked, for lines whose numbers vary.
 fn words_of(line: &str) -> String {
     let mut out = String::new();
@@ -203,6 +234,12 @@ fn every_help_example_runs() {
         }
         for example in examples {
             count += 1;
+            if command == "tune" {
+                if let Err(e) = serve_once(&example, &dir) {
+                    failures.push(e);
+                }
+                continue;
+            }
             let (code, printed) = run(&example, &dir);
             if code != Some(0) {
                 failures.push(format!(
