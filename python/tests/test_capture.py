@@ -74,9 +74,16 @@ def test_capture_from_given_seeds_equals_the_cli_with_a_seeds_file(cli, tmp_path
     assert capture.summary["fell_in"] == summary["fell_in"]
     assert capture.summary["seeds"] == len(seeds)
     mine = dict(capture.summary)
+    # seeds_hash is the hash of the seeds' text: the file's for the CLI, the package's own CSV
+    # rendering of the array for Python; both are there, and everything else is equal.
+    import re
+    for hashed in (mine.pop("seeds_hash"), summary.pop("seeds_hash")):
+        assert re.fullmatch("[0-9a-f]{16}", hashed), hashed
     assert mine == summary  # the seeds file's name is not in the summary
     # a list works as well as an array
-    assert peristome.load("example").capture(seeds=seeds.tolist()).summary == mine
+    again = dict(peristome.load("example").capture(seeds=seeds.tolist()).summary)
+    again.pop("seeds_hash")
+    assert again == mine
 
 
 def test_seeds_off_the_surface_raise():
