@@ -7,6 +7,7 @@ use serde::Serialize;
 
 use std::path::Path;
 
+use crate::format::shortest;
 use crate::loaded::Loaded;
 use crate::mesh::Mesh;
 use crate::plot::rim::{domain_overlay, mesh_cells, painted_from_above, top_outline};
@@ -118,7 +119,7 @@ pub fn draw_maps(
         bounds: (0.0, 2.0 * mu.max(0.05)),
         upper: (mu >= 0.05).then(|| format!("2 mu = {}", 2.0 * mu)),
     };
-    let title = format!("F/N on the surface; stable below mu = {mu}");
+    let title = format!("F/N on the surface; stable below mu = {}", shortest(mu));
     // The computed half on (s, theta) (the mirror image has the same coordinates).
     let right = |t: &[usize; 3]| t.iter().map(|&k| mesh.points[k][0]).sum::<f64>() >= 0.0;
     let mut files = Vec::new();
