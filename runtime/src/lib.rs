@@ -59,7 +59,7 @@ pub use motion::crossing::{first_crossing, StepEnds};
 pub use motion::reflection::reflect;
 pub use motion::trajectory::{
     check_inputs, run_from, run_recorded, run_trajectory, Ending, Outcome, Settings, TooManyInputs,
-    Trajectory, MAX_INPUTS,
+    Trajectory,
 };
 pub use numerics::hermite::cubic_hermite;
 pub use numerics::quadrature::{Rule, GAUSS_LEGENDRE_4, GAUSS_LEGENDRE_8};
@@ -88,7 +88,8 @@ pub use surface::inputs::{
 };
 pub use surface::jets::{Surface, SurfaceSetupError, UnknownInput};
 pub use surface::kernel::{
-    Constant, Input, Interface, Metric, Normal, Position, SurfaceKernels, Tangents,
+    Constant, Input, Interface, Lanes, Metric, Normal, Position, SurfaceKernels, Tangents, LANES,
+    MAX_INPUTS,
 };
 pub use surface::quintic::{Parity, QuinticSpline};
 pub use surface::spline::{EndCondition, Spline, SplineError};

@@ -8,7 +8,7 @@ use crate::motion::reflection::reflect;
 use crate::ode::dop853::{Dop853, Step};
 use crate::surface::config::Dynamics;
 use crate::surface::jets::Surface;
-use crate::surface::kernel::SurfaceKernels;
+use crate::surface::kernel::{SurfaceKernels, MAX_INPUTS};
 
 /// A starting point on the surface.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -16,9 +16,6 @@ pub struct Seed {
     pub s: f64,
     pub theta: f64,
 }
-
-/// The most kernel inputs a model may read (the jets live on the stack in the step loop).
-pub const MAX_INPUTS: usize = 96;
 
 /// Integration settings.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -4,7 +4,7 @@
 use crate::surface::config::{ConfigError, ModelConfig, NamedSplines};
 use crate::surface::curve::{ArcLength, BaseCurve};
 use crate::surface::inputs::{constant_value, BASE_CURVE, FLARING};
-use crate::surface::kernel::{Input, Interface, SurfaceKernels};
+use crate::surface::kernel::{Input, Interface, Lanes, SurfaceKernels, LANES, MAX_INPUTS};
 use crate::surface::spline_table::SplineTable;
 
 /// Where one input comes from.
@@ -221,6 +221,34 @@ fn plan(
             }
         })
         .collect()
+}
+
+impl Surface {
+    /// [`Surface::fill_constants`] for [`LANES`] points: `out[slot][lane]`.
+    pub fn fill_constants_lanes(&self, out: &mut [Lanes]) {
+        for (slot, src) in out.iter_mut().zip(&self.plan) {
+            if let Source::Constant(c) = *src {
+                *slot = [c; LANES];
+            }
+        }
+    }
+
+    /// [`Surface::fill_varying`] for [`LANES`] points at once, lane `l` at `s[l]`, into
+    /// `out[slot][l]`: every lane's values equal `fill_varying`'s at its s to the bit.
+    pub fn fill_varying_lanes(&self, s: Lanes, out: &mut [Lanes]) {
+        assert!(out.len() <= MAX_INPUTS, "at most MAX_INPUTS inputs");
+        let mut scalar = [0.0; MAX_INPUTS];
+        let scalar = &mut scalar[..out.len()];
+        for (lane, &s) in s.iter().enumerate() {
+            for (value, lanes) in scalar.iter_mut().zip(out.iter()) {
+                *value = lanes[lane];
+            }
+            self.fill_varying(s, scalar);
+            for (lanes, value) in out.iter_mut().zip(scalar.iter()) {
+                lanes[lane] = *value;
+            }
+        }
+    }
 }
 
 /// The s-dependent part of the plan, grouped by source so that filling does not branch.

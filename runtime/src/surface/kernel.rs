@@ -1,6 +1,16 @@
 //! The kernel trait: what the runtime needs from a generated surface model. Generated code
 //! implements it (in the root crate); the runtime never sees generated code.
 
+/// The most kernel inputs a model may read (the jets live on the stack in the step loop).
+pub const MAX_INPUTS: usize = 96;
+
+/// How many trajectories the batched integrator advances together: the f64 lanes of one AVX2
+/// register.
+pub const LANES: usize = 4;
+
+/// One value per lane.
+pub type Lanes = [f64; LANES];
+
 /// Position on the surface: components in the frame {T, N, B} and Cartesian (x, y, z).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Position {
@@ -111,4 +121,32 @@ pub trait SurfaceKernels: Sync {
     fn accel(&self, jets: &[f64], s: f64, theta: f64, sdot: f64, thetadot: f64) -> [f64; 2];
     /// The energy E = (1/2) q'^T G q' + g P_z.
     fn energy(&self, jets: &[f64], s: f64, theta: f64, sdot: f64, thetadot: f64) -> f64;
+
+    /// [`SurfaceKernels::accel`] at [`LANES`] points at once: `jets[slot][lane]` holds input
+    /// `slot` of lane `lane`'s point. Every lane's result must equal `accel`'s at that lane's
+    /// point to the bit (the batched integrator's outcomes are the scalar one's). This default
+    /// calls `accel` lane by lane; generated models override it with one vectorised kernel.
+    fn accel_lanes(
+        &self,
+        jets: &[Lanes],
+        s: Lanes,
+        theta: Lanes,
+        sdot: Lanes,
+        thetadot: Lanes,
+    ) -> [Lanes; 2] {
+        assert!(jets.len() <= MAX_INPUTS, "at most MAX_INPUTS inputs");
+        let mut scalar = [0.0; MAX_INPUTS];
+        let scalar = &mut scalar[..jets.len()];
+        let mut out = [[0.0; LANES]; 2];
+        for lane in 0..LANES {
+            for (value, lanes) in scalar.iter_mut().zip(jets) {
+                *value = lanes[lane];
+            }
+            let [sdd, thetadd] =
+                self.accel(scalar, s[lane], theta[lane], sdot[lane], thetadot[lane]);
+            out[0][lane] = sdd;
+            out[1][lane] = thetadd;
+        }
+        out
+    }
 }
