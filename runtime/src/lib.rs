@@ -24,6 +24,7 @@ mod surface {
 /// The integrator: DOP853 with its step control and dense output.
 mod ode {
     pub mod dop853;
+    pub mod dop853_lanes;
     pub mod dop853_tableau;
 }
 
@@ -32,6 +33,7 @@ mod ode {
 mod motion {
     pub mod boundary;
     pub mod crossing;
+    pub mod lanes;
     pub mod reflection;
     pub mod trajectory;
 }

@@ -146,16 +146,35 @@ impl Trajectory {
     }
 }
 
-/// The right-hand side y' = (s', theta', s'', theta''); `jets` holds the constant inputs.
-fn point_mass(
-    surface: &Surface,
-    kernels: &dyn SurfaceKernels,
-    jets: &mut [f64],
-    y: &State,
-) -> State {
-    surface.fill_varying(y[0], jets);
-    let [sdd, thetadd] = kernels.accel(jets, y[0], y[1], y[2], y[3]);
-    [y[2], y[3], sdd, thetadd]
+/// The right-hand side y' = (s', theta', s'', theta'') of one point mass, with its own jets
+/// (the constant inputs filled once).
+pub(crate) struct PointMass<'a> {
+    surface: &'a Surface,
+    kernels: &'a dyn SurfaceKernels,
+    jets: [f64; MAX_INPUTS],
+}
+
+impl<'a> PointMass<'a> {
+    pub(crate) fn new(surface: &'a Surface, kernels: &'a dyn SurfaceKernels) -> PointMass<'a> {
+        assert!(
+            surface.len() <= MAX_INPUTS,
+            "check_inputs must accept the surface before integration"
+        );
+        let mut jets = [0.0; MAX_INPUTS];
+        surface.fill_constants(&mut jets[..surface.len()]);
+        PointMass {
+            surface,
+            kernels,
+            jets,
+        }
+    }
+
+    pub(crate) fn eval(&mut self, y: &State) -> State {
+        let jets = &mut self.jets[..self.surface.len()];
+        self.surface.fill_varying(y[0], jets);
+        let [sdd, thetadd] = self.kernels.accel(jets, y[0], y[1], y[2], y[3]);
+        [y[2], y[3], sdd, thetadd]
+    }
 }
 
 /// A model whose kernels read more inputs than the step loop holds.
@@ -227,67 +246,112 @@ fn integrate(
     kernels: &dyn SurfaceKernels,
     y0: State,
     settings: &Settings,
-    mut record: Option<(f64, &mut Vec<(f64, State)>)>,
+    record: Option<(f64, &mut Vec<(f64, State)>)>,
 ) -> Trajectory {
-    let seed = Seed {
-        s: y0[0],
-        theta: y0[1],
+    let mut rhs = PointMass::new(surface, kernels);
+    let mut rhs = |y: &State| rhs.eval(y);
+    let mut integration = match Integration::start(surface, kernels, y0, settings, &mut rhs) {
+        Ok(integration) => integration,
+        Err(done) => return done,
     };
-    assert!(
-        surface.len() <= MAX_INPUTS,
-        "check_inputs must accept the surface before integration"
-    );
-    let mut jet_buffer = [0.0; MAX_INPUTS];
-    let jets = &mut jet_buffer[..surface.len()];
-    surface.fill_constants(jets);
-    let mut rhs = |y: &State| point_mass(surface, kernels, jets, y);
-    let mut run = Run {
-        surface,
-        kernels,
-        seed,
-        energy_start: energy(surface, kernels, &y0),
-        reflections: 0,
-        accepted: 0,
-        rejected: 0,
-    };
-    let mut solver = Dop853::new(
-        &mut rhs,
-        0.0,
-        y0,
-        settings.t_max,
-        settings.rtol,
-        settings.atol,
-    );
-    // A reflecting end is armed once the mass has been strictly inside it at a step end, so a
-    // seed on the plane, or a mass just reflected there, does not trigger it again at once.
-    let mut armed = Boundary::ALL.map(|b| !b.reflects() || b.gap(surface, &y0).0 > 0.0);
-    // A start on the plane moving outward is reflected before the first step.
-    let mut y0 = y0;
-    for boundary in [Boundary::Distal, Boundary::Proximal] {
-        let (gap, rate) = boundary.gap(surface, &y0);
-        if gap <= 0.0 && rate < 0.0 {
-            y0 = with_jets(surface, y0[0], |jets| reflect(kernels, jets, &y0));
-            run.reflections += 1;
+    integration.record = record;
+    loop {
+        let step = integration.solver.step(&mut rhs);
+        if let Some(done) = integration.after_step(step, &mut rhs) {
+            return done;
         }
     }
-    if run.reflections > 0 {
-        solver.restart(&mut rhs, 0.0, y0);
+}
+
+/// One trajectory between its steps: everything the step loop keeps, so that the steps
+/// themselves can be taken one at a time (by [`Dop853::step`], or by the lane-batched step
+/// with other trajectories) while the events, reflections and limits stay here.
+pub(crate) struct Integration<'a, 'r> {
+    surface: &'a Surface,
+    settings: &'a Settings,
+    run: Run<'a>,
+    pub(crate) solver: Dop853,
+    /// Whether each boundary is armed (see [`Integration::start`]).
+    armed: [bool; 4],
+    /// The gaps and rates of the boundaries at the state the next step starts from.
+    gaps_start: [(f64, f64); 4],
+    interior_knots: &'a [f64],
+    /// How far past a disarmed end the mass may drift (rounding) before it is reflected.
+    plane_slack: f64,
+    /// The step size the controller wanted before the pending step was shortened to land on
+    /// a knot, if it was.
+    shortened_from: Option<f64>,
+    pub(crate) record: Option<(f64, &'r mut Vec<(f64, State)>)>,
+}
+
+impl<'a, 'r> Integration<'a, 'r> {
+    /// Starts the mass at `y0`, ready for its first step, or its ending if it has one before.
+    pub(crate) fn start(
+        surface: &'a Surface,
+        kernels: &'a dyn SurfaceKernels,
+        y0: State,
+        settings: &'a Settings,
+        rhs: &mut impl FnMut(&State) -> State,
+    ) -> Result<Integration<'a, 'r>, Trajectory> {
+        let seed = Seed {
+            s: y0[0],
+            theta: y0[1],
+        };
+        let mut run = Run {
+            surface,
+            kernels,
+            seed,
+            energy_start: energy(surface, kernels, &y0),
+            reflections: 0,
+            accepted: 0,
+            rejected: 0,
+        };
+        let mut solver = Dop853::new(rhs, 0.0, y0, settings.t_max, settings.rtol, settings.atol);
+        // A reflecting end is armed once the mass has been strictly inside it at a step end,
+        // so a seed on the plane, or a mass just reflected there, does not trigger it again at
+        // once.
+        let armed = Boundary::ALL.map(|b| !b.reflects() || b.gap(surface, &y0).0 > 0.0);
+        // A start on the plane moving outward is reflected before the first step.
+        let mut y0 = y0;
+        for boundary in [Boundary::Distal, Boundary::Proximal] {
+            let (gap, rate) = boundary.gap(surface, &y0);
+            if gap <= 0.0 && rate < 0.0 {
+                y0 = with_jets(surface, y0[0], |jets| reflect(kernels, jets, &y0));
+                run.reflections += 1;
+            }
+        }
+        if run.reflections > 0 {
+            solver.restart(rhs, 0.0, y0);
+        }
+        let knots = &surface.config.parameters.s;
+        let mut integration = Integration {
+            surface,
+            settings,
+            run,
+            solver,
+            armed,
+            gaps_start: gaps_at(surface, &y0),
+            interior_knots: &knots[1..knots.len() - 1],
+            plane_slack: 1e-12 * (surface.sn() - surface.s1()),
+            shortened_from: None,
+            record: None,
+        };
+        match integration.before_step() {
+            Some(done) => Err(done),
+            None => Ok(integration),
+        }
     }
-    // The gaps and rates of the boundaries at the state the next step starts from: those at
-    // the end of the step before, computed once (the step loop reads them three times).
-    let gaps_at = |y: &State| Boundary::ALL.map(|b| b.gap(surface, y));
-    let mut gaps_start = gaps_at(&y0);
-    let knots = &surface.config.parameters.s;
-    let interior_knots = &knots[1..knots.len() - 1];
-    // How far past a disarmed end the mass may drift (rounding) before it is reflected.
-    let plane_slack = 1e-12 * (surface.sn() - surface.s1());
-    loop {
+
+    /// The checks and the step size before a step; the ending if there is one instead.
+    fn before_step(&mut self) -> Option<Trajectory> {
+        let settings = self.settings;
+        let solver = &mut self.solver;
         let (t0, y_start) = (solver.t(), *solver.y());
         if t0 >= settings.t_max {
-            return run.finish(&solver, Ending::TimeLimit, t0, y_start);
+            return Some(self.run.finish(solver, Ending::TimeLimit, t0, y_start));
         }
-        if run.accepted >= settings.max_steps {
-            return run.finish(&solver, Ending::StepLimit, t0, y_start);
+        if self.run.accepted >= settings.max_steps {
+            return Some(self.run.finish(solver, Ending::StepLimit, t0, y_start));
         }
         let h = solver.h();
         if h.is_nan() || h <= 4.0 * f64::EPSILON * t0.abs().max(1.0) {
@@ -298,7 +362,7 @@ fn integrate(
             } else {
                 Ending::StepUnderflow
             };
-            return run.finish(&solver, ending, t0, y_start);
+            return Some(self.run.finish(solver, ending, t0, y_start));
         }
         if t0 + h > settings.t_max {
             solver.set_h(settings.t_max - t0);
@@ -307,32 +371,51 @@ fn integrate(
         // at the knots: a step that ends near a knot keeps the kink out of the next steps'
         // interiors, where it would make the error estimate reject them.
         let proposed = solver.h();
-        let to_knot = time_to_knot(interior_knots, &y_start, solver.derivative(), proposed);
-        if let Some(tau) = to_knot {
+        let to_knot = time_to_knot(self.interior_knots, &y_start, solver.derivative(), proposed);
+        self.shortened_from = to_knot.map(|tau| {
             solver.set_h(tau);
-        }
-        match solver.step(&mut rhs) {
-            Step::Accepted if to_knot.is_some() => {
-                run.accepted += 1;
-                // Resume the step size the controller wanted before the shortened step.
-                solver.set_h(solver.h().max(proposed));
+            proposed
+        });
+        None
+    }
+
+    /// What follows a step taken from the state [`Integration::before_step`] left: the
+    /// crossings inside it, a reflection, and the checks before the next; the ending if the
+    /// trajectory has one. `rhs` evaluates the dense output's extra stages.
+    pub(crate) fn after_step(
+        &mut self,
+        step: Step,
+        rhs: &mut impl FnMut(&State) -> State,
+    ) -> Option<Trajectory> {
+        let (surface, settings) = (self.surface, self.settings);
+        let t0 = self.solver.t_prev();
+        match step {
+            Step::Accepted => {
+                self.run.accepted += 1;
+                if let Some(proposed) = self.shortened_from {
+                    // Resume the step size the controller wanted before the shortened step.
+                    self.solver.set_h(self.solver.h().max(proposed));
+                }
             }
-            Step::Accepted => run.accepted += 1,
             Step::Rejected => {
-                run.rejected += 1;
-                continue;
+                self.run.rejected += 1;
+                return self.before_step();
             }
-            Step::NonFinite => return run.finish(&solver, Ending::NonFinite, t0, y_start),
+            Step::NonFinite => {
+                let (t, y) = (self.solver.t(), *self.solver.y());
+                return Some(self.run.finish(&self.solver, Ending::NonFinite, t, y));
+            }
         }
+        let solver = &mut self.solver;
         let (t1, y_end) = (solver.t(), *solver.y());
-        let gaps_end = gaps_at(&y_end);
+        let gaps_end = gaps_at(surface, &y_end);
         // The earliest crossing of an armed boundary inside the step.
         let mut first: Option<(f64, Boundary)> = None;
         for (i, boundary) in Boundary::ALL.into_iter().enumerate() {
             // A disarmed end (just reflected from, or started on) fires only once the mass is
             // past it by more than the slack, which rounding on the plane never reaches.
-            let shift = if armed[i] { 0.0 } else { plane_slack };
-            let (g0, rate0) = gaps_start[i];
+            let shift = if self.armed[i] { 0.0 } else { self.plane_slack };
+            let (g0, rate0) = self.gaps_start[i];
             let (g1, rate1) = gaps_end[i];
             let ends = StepEnds {
                 t0,
@@ -343,7 +426,7 @@ fn integrate(
                 rate1,
             };
             let hit = first_crossing(&ends, |t| {
-                boundary.gap(surface, &solver.interpolate(&mut rhs, t)).0 + shift
+                boundary.gap(surface, &solver.interpolate(rhs, t)).0 + shift
             });
             if let Some(t) = hit {
                 if first.is_none_or(|(earliest, _)| t < earliest) {
@@ -351,47 +434,54 @@ fn integrate(
                 }
             }
         }
-        if let Some((dt, path)) = record.as_mut() {
+        if let Some((dt, path)) = self.record.as_mut() {
             // Samples at multiples of dt inside the step, up to the crossing if there is one.
             let until = first.map_or(t1, |(t, _)| t);
             let mut k = (t0 / *dt).floor() + 1.0;
             while k * *dt < until {
-                path.push((k * *dt, solver.interpolate(&mut rhs, k * *dt)));
+                path.push((k * *dt, solver.interpolate(rhs, k * *dt)));
                 k += 1.0;
             }
         }
         let Some((te, boundary)) = first else {
-            for (armed, gap) in armed.iter_mut().zip(&gaps_end) {
+            for (armed, gap) in self.armed.iter_mut().zip(&gaps_end) {
                 *armed = *armed || gap.0 > 0.0;
             }
-            gaps_start = gaps_end;
-            continue;
+            self.gaps_start = gaps_end;
+            return self.before_step();
         };
-        let mut ye = solver.interpolate(&mut rhs, te);
+        let mut ye = solver.interpolate(rhs, te);
         match boundary {
-            Boundary::Inside => return run.finish(&solver, Ending::FellIn, te, ye),
-            Boundary::Outside => return run.finish(&solver, Ending::FellOut, te, ye),
+            Boundary::Inside => Some(self.run.finish(solver, Ending::FellIn, te, ye)),
+            Boundary::Outside => Some(self.run.finish(solver, Ending::FellOut, te, ye)),
             Boundary::Distal | Boundary::Proximal => {
-                run.reflections += 1;
-                if run.reflections > settings.max_reflections {
-                    return run.finish(&solver, Ending::ReflectionLimit, te, ye);
+                self.run.reflections += 1;
+                if self.run.reflections > settings.max_reflections {
+                    return Some(self.run.finish(solver, Ending::ReflectionLimit, te, ye));
                 }
                 ye[0] = if boundary == Boundary::Distal {
                     surface.s1()
                 } else {
                     surface.sn()
                 };
-                if let Some((_, path)) = record.as_mut() {
+                if let Some((_, path)) = self.record.as_mut() {
                     path.push((te, ye));
                 }
+                let kernels = self.run.kernels;
                 ye = with_jets(surface, ye[0], |jets| reflect(kernels, jets, &ye));
-                solver.restart(&mut rhs, te, ye);
-                gaps_start = gaps_at(&ye);
+                solver.restart(rhs, te, ye);
+                self.gaps_start = gaps_at(surface, &ye);
                 let index = Boundary::ALL.iter().position(|b| *b == boundary);
-                armed[index.expect("ALL lists every boundary")] = false;
+                self.armed[index.expect("ALL lists every boundary")] = false;
+                self.before_step()
             }
         }
     }
+}
+
+/// The gaps and rates of the four boundaries at `y`.
+fn gaps_at(surface: &Surface, y: &State) -> [(f64, f64); 4] {
+    Boundary::ALL.map(|b| b.gap(surface, y))
 }
 
 /// The time within `h` at which s, predicted to second order from the state and its
@@ -433,7 +523,7 @@ struct Run<'a> {
 }
 
 impl Run<'_> {
-    fn finish(self, solver: &Dop853, ending: Ending, time: f64, end: State) -> Trajectory {
+    fn finish(&self, solver: &Dop853, ending: Ending, time: f64, end: State) -> Trajectory {
         let (end_point, energy_end) = if end.iter().all(|v| v.is_finite()) {
             with_jets(self.surface, end[0], |jets| {
                 (

@@ -32,6 +32,15 @@ pub const NON_FINITE_RETRIES: u32 = 50;
 const MAX_GROW: f64 = 6.0;
 const MAX_SHRINK: f64 = 3.0;
 
+/// What the error estimate made of a step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Judgement {
+    /// Accepted, with the next step size; f at the new state is still to be evaluated.
+    Accept(f64),
+    /// Rejected or not finite: the step ends here.
+    Done(Step),
+}
+
 /// An integrator over one autonomous system y' = f(y) with y in R^4.
 #[derive(Clone, Debug)]
 pub struct Dop853 {
@@ -188,8 +197,6 @@ impl Dop853 {
     }
 
     /// Attempts one step of size `h()`.
-    // Component loops index four parallel arrays (y, y_new, the stages): clearer than zips.
-    #[allow(clippy::needless_range_loop)]
     pub fn step(&mut self, rhs: &mut impl FnMut(&State) -> State) -> Step {
         let h = self.h;
         self.k[0] = self.f;
@@ -202,8 +209,35 @@ impl Dop853 {
             )*};
         }
         stages!(1 2 3 4 5 6 7 8 9 10 11);
-        self.evaluations += 11;
         let y_new = axpy(&self.y, h, &B, &self.k[..12]);
+        match self.judge(&y_new) {
+            Judgement::Accept(h_new) => {
+                let f_new = rhs(&y_new);
+                self.accept(y_new, h_new, f_new)
+            }
+            Judgement::Done(step) => step,
+        }
+    }
+
+    /// The stages of a step computed elsewhere (the lane-batched step): `k[1..12]` of the
+    /// step from the current state with step `h()`; `k[0]` is the current derivative.
+    pub(crate) fn set_stages(&mut self, k: &[State; 12]) {
+        self.k[..12].copy_from_slice(k);
+    }
+
+    /// The current state and its derivative, and the step size: what a step starts from.
+    pub(crate) fn step_start(&self) -> (&State, &State, f64) {
+        (&self.y, &self.f, self.h)
+    }
+
+    /// The error estimate and step-size control of a step whose twelve stages are in `k`
+    /// and whose result is `y_new`: either the step is accepted (then f(y_new) is needed, and
+    /// [`Dop853::accept`] finishes it) or it ends here.
+    // Component loops index four parallel arrays (y, y_new, the stages): clearer than zips.
+    #[allow(clippy::needless_range_loop)]
+    pub(crate) fn judge(&mut self, y_new: &State) -> Judgement {
+        let h = self.h;
+        self.evaluations += 11;
         let mut err = 0.0;
         let mut err2 = 0.0;
         for i in 0..4 {
@@ -222,7 +256,7 @@ impl Dop853 {
         }
         let err = h.abs() * err * (1.0 / (4.0 * deno)).sqrt();
         if !err.is_finite() || !y_new.iter().all(|v| v.is_finite()) {
-            return self.retry_shorter(h);
+            return Judgement::Done(self.retry_shorter(h));
         }
         let fac11 = err.powf(0.125);
         if err <= 1.0 {
@@ -232,27 +266,32 @@ impl Dop853 {
                 h_new = h_new.min(h);
             }
             self.last_rejected = false;
-            let f_new = rhs(&y_new);
-            self.evaluations += 1;
-            if !f_new.iter().all(|v| v.is_finite()) {
-                // The step lands where the right-hand side is not finite.
-                return self.retry_shorter(h);
-            }
-            self.k[12] = f_new;
-            self.t_prev = self.t;
-            self.y_prev = self.y;
-            self.h_prev = h;
-            self.t += h;
-            self.y = y_new;
-            self.f = f_new;
-            self.h = h_new.min(self.h_max);
-            self.dense_ready = false;
-            Step::Accepted
+            Judgement::Accept(h_new)
         } else {
             self.h = h / (fac11 / SAFETY).min(MAX_SHRINK);
             self.last_rejected = true;
-            Step::Rejected
+            Judgement::Done(Step::Rejected)
         }
+    }
+
+    /// Finishes an accepted step: `f_new` is f(y_new), `h_new` the step [`Dop853::judge`] chose.
+    pub(crate) fn accept(&mut self, y_new: State, h_new: f64, f_new: State) -> Step {
+        let h = self.h;
+        self.evaluations += 1;
+        if !f_new.iter().all(|v| v.is_finite()) {
+            // The step lands where the right-hand side is not finite.
+            return self.retry_shorter(h);
+        }
+        self.k[12] = f_new;
+        self.t_prev = self.t;
+        self.y_prev = self.y;
+        self.h_prev = h;
+        self.t += h;
+        self.y = y_new;
+        self.f = f_new;
+        self.h = h_new.min(self.h_max);
+        self.dense_ready = false;
+        Step::Accepted
     }
 
     /// The start of the last accepted step.

@@ -6,6 +6,7 @@ use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use rayon::prelude::*;
 
+use crate::motion::lanes::run_in_lanes;
 use crate::motion::trajectory::{
     check_inputs, run_trajectory, Ending, Outcome, Settings, TooManyInputs, Trajectory,
 };
@@ -105,6 +106,12 @@ pub fn run_trajectories(
 
 /// [`run_trajectories`], calling `done` after each trajectory (for progress bars). Once
 /// `stop()` is true, the seeds not yet started end as [`Ending::Interrupted`] at once.
+///
+/// The seeds go to the rayon pool in chunks of [`CHUNK`], and each chunk runs [`LANES`](crate::LANES)
+/// trajectories at a time in the lane-batched integrator, whose trajectories equal the scalar
+/// [`run_trajectory`]'s to the bit. If anything in a chunk panics, its seeds without a result
+/// are run again one by one on the scalar path, where the panic becomes that seed's
+/// [`Ending::Panic`].
 pub fn run_trajectories_with(
     surface: &Surface,
     kernels: &dyn SurfaceKernels,
@@ -114,18 +121,56 @@ pub fn run_trajectories_with(
     stop: &(dyn Fn() -> bool + Sync),
 ) -> Result<Vec<Trajectory>, TooManyInputs> {
     check_inputs(surface)?;
-    Ok(seeds
-        .par_iter()
-        .map(|&seed| {
-            let t = if stop() {
-                not_run(seed, Ending::Interrupted)
-            } else {
-                guarded(surface, kernels, seed, settings)
-            };
-            done();
-            t
+    let chunks: Vec<Vec<Trajectory>> = seeds
+        .par_chunks(CHUNK)
+        .map(|chunk| run_chunk(surface, kernels, chunk, settings, done, stop))
+        .collect();
+    Ok(chunks.into_iter().flatten().collect())
+}
+
+/// Seeds per task of the rayon pool: enough to keep the lanes full most of the time, few
+/// enough that the tasks balance over the threads.
+pub const CHUNK: usize = 64;
+
+/// The trajectories of `seeds`, in their order, in lanes.
+fn run_chunk(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    seeds: &[Seed],
+    settings: &Settings,
+    done: &(dyn Fn() + Sync),
+    stop: &(dyn Fn() -> bool + Sync),
+) -> Vec<Trajectory> {
+    let mut results: Vec<Option<Trajectory>> = vec![None; seeds.len()];
+    let batched = catch_unwind(AssertUnwindSafe(|| {
+        run_in_lanes(
+            surface,
+            kernels,
+            seeds,
+            settings,
+            &mut |index| stop().then(|| not_run(seeds[index], Ending::Interrupted)),
+            &mut |index, trajectory| {
+                results[index] = Some(trajectory);
+                done();
+            },
+        )
+    }));
+    let _ = batched;
+    seeds
+        .iter()
+        .zip(results)
+        .map(|(&seed, result)| {
+            result.unwrap_or_else(|| {
+                let t = if stop() {
+                    not_run(seed, Ending::Interrupted)
+                } else {
+                    guarded(surface, kernels, seed, settings)
+                };
+                done();
+                t
+            })
         })
-        .collect())
+        .collect()
 }
 
 /// A trajectory that did not run.
