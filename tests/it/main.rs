@@ -12,6 +12,7 @@ mod fit;
 mod fuzz_corpus;
 mod golden;
 mod kernels;
+mod lanes;
 mod limits;
 mod mesh;
 mod models;

@@ -71,7 +71,7 @@ pub(crate) fn run_in_lanes(
                 let y0 = [seed.s, seed.theta, 0.0, 0.0];
                 match Integration::start(surface, kernels, y0, settings, &mut scalar) {
                     Ok(integration) => *lane = Some((index, integration)),
-                    Err(done) => finished(index, done),
+                    Err(done) => finished(index, *done),
                 }
             }
         }

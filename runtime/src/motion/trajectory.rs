@@ -252,7 +252,7 @@ fn integrate(
     let mut rhs = |y: &State| rhs.eval(y);
     let mut integration = match Integration::start(surface, kernels, y0, settings, &mut rhs) {
         Ok(integration) => integration,
-        Err(done) => return done,
+        Err(done) => return *done,
     };
     integration.record = record;
     loop {
@@ -292,7 +292,7 @@ impl<'a, 'r> Integration<'a, 'r> {
         y0: State,
         settings: &'a Settings,
         rhs: &mut impl FnMut(&State) -> State,
-    ) -> Result<Integration<'a, 'r>, Trajectory> {
+    ) -> Result<Integration<'a, 'r>, Box<Trajectory>> {
         let seed = Seed {
             s: y0[0],
             theta: y0[1],
@@ -337,7 +337,8 @@ impl<'a, 'r> Integration<'a, 'r> {
             record: None,
         };
         match integration.before_step() {
-            Some(done) => Err(done),
+            // Boxed: an ending before the first step is rare, and a trajectory is large.
+            Some(done) => Err(Box::new(done)),
             None => Ok(integration),
         }
     }
