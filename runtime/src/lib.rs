@@ -70,8 +70,8 @@ pub use numerics::roots::{bisect_increasing, golden_section, illinois};
 pub use ode::dop853::{Dop853, Step, NON_FINITE_RETRIES};
 pub use statistics::area::{area, area_converged, stable_area, Estimate};
 pub use statistics::capture::{
-    capture, guarded, run_trajectories, run_trajectories_with, summarise, Capture, Counts,
-    AREA_MAX_PANELS, AREA_PANELS, CHUNK,
+    capture, capture_area, guarded, run_trajectories, run_trajectories_with, summarise,
+    summarise_with, Capture, Counts, AREA_MAX_PANELS, AREA_PANELS, CHUNK,
 };
 pub use statistics::measures::{measures, width, Measures};
 pub use statistics::seeding::{

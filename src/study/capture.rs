@@ -7,8 +7,8 @@ use std::time::Instant;
 
 use anyhow::Context;
 use peristome_runtime::{
-    area_in_standard_error, read_seeds_csv, seed_surface_in, summarise, Counts, Outcome, Seed,
-    Surface, SurfaceKernels, Trajectory, Valleys, DEFAULT_SEED_LIMIT,
+    area_in_standard_error, capture_area, read_seeds_csv, seed_surface_in, summarise_with, Counts,
+    Outcome, Seed, Surface, SurfaceKernels, Trajectory, Valleys, DEFAULT_SEED_LIMIT,
 };
 use serde::{Deserialize, Serialize};
 
@@ -302,9 +302,13 @@ pub fn capture(
     let mine = shard_of(&all, options.shard);
     let seeds: Vec<Seed> = mine.iter().map(|m| m.1).collect();
     let start = Instant::now();
-    let trajectories = run_trajectories(&surface, kernels, &seeds, &settings, watch)?;
+    // The area beside the trajectories: on two threads it costs no wall time.
+    let (trajectories, area) = rayon::join(
+        || run_trajectories(&surface, kernels, &seeds, &settings, watch),
+        || capture_area(&surface, kernels),
+    );
     let seconds = start.elapsed().as_secs_f64();
-    let capture = summarise(&surface, kernels, trajectories);
+    let capture = summarise_with(trajectories?, area);
     let seeds_text = match &options.seeding {
         Seeding::Csv { text, .. } => Some(text.as_str()),
         Seeding::Spread { .. } => None,

@@ -9,9 +9,9 @@ use std::path::Path;
 
 use anyhow::Context;
 use peristome_runtime::{
-    area, area_converged, area_in_standard_error, measures, seed_surface_in, stable_area,
-    summarise, Capture, Counts, Outcome, Ribs, Surface, Valleys, AREA_MAX_PANELS, AREA_PANELS,
-    DEFAULT_SEED_LIMIT, FLARING,
+    area, area_converged, area_in_standard_error, capture_area, measures, seed_surface_in,
+    stable_area, summarise_with, Capture, Counts, Outcome, Ribs, Surface, Valleys, AREA_MAX_PANELS,
+    AREA_PANELS, DEFAULT_SEED_LIMIT, FLARING,
 };
 use serde::{Deserialize, Serialize};
 
@@ -235,8 +235,11 @@ pub fn step(
                 spec.valleys,
             )?;
             // The caller's stop request ends a step too, not only the loop between steps.
-            let runs = run_trajectories(&surface, kernels, &seeds, &settings, &StopOnly(watch))?;
-            summarise(&surface, kernels, runs)
+            let (runs, area) = rayon::join(
+                || run_trajectories(&surface, kernels, &seeds, &settings, &StopOnly(watch)),
+                || capture_area(&surface, kernels),
+            );
+            summarise_with(runs?, area)
         }
     };
     // The stable share of the surface itself (ribbed if it has ribs), at equal panels.

@@ -210,15 +210,24 @@ pub fn guarded(
     })
 }
 
-/// Runs every seed and gathers the statistics.
+/// Runs every seed and gathers the statistics; the area is computed beside the trajectories
+/// (on another thread of the pool when it has one).
 pub fn capture(
     surface: &Surface,
     kernels: &dyn SurfaceKernels,
     seeds: &[Seed],
     settings: &Settings,
 ) -> Result<Capture, TooManyInputs> {
-    let trajectories = run_trajectories(surface, kernels, seeds, settings)?;
-    Ok(summarise(surface, kernels, trajectories))
+    let (trajectories, area) = rayon::join(
+        || run_trajectories(surface, kernels, seeds, settings),
+        || capture_area(surface, kernels),
+    );
+    Ok(summarise_with(trajectories?, area))
+}
+
+/// A of the surface without ribs (SI eq. 17), the area A_in is measured on, to 1e-9.
+pub fn capture_area(surface: &Surface, kernels: &dyn SurfaceKernels) -> Estimate {
+    area_converged(&surface.without_ribs(), kernels, 1e-9, AREA_MAX_PANELS)
 }
 
 /// The statistics of finished trajectories.
@@ -227,8 +236,12 @@ pub fn summarise(
     kernels: &dyn SurfaceKernels,
     trajectories: Vec<Trajectory>,
 ) -> Capture {
+    summarise_with(trajectories, capture_area(surface, kernels))
+}
+
+/// The statistics of finished trajectories on a surface whose [`capture_area`] is `area`.
+pub fn summarise_with(trajectories: Vec<Trajectory>, area: Estimate) -> Capture {
     let counts = Counts::of(&trajectories);
-    let area = area_converged(&surface.without_ribs(), kernels, 1e-9, AREA_MAX_PANELS);
     let fraction = counts.percent(Outcome::In) / 100.0;
     Capture {
         trajectories,
