@@ -490,3 +490,33 @@ fn a_mass_bouncing_on_the_plane_is_reflected_every_time() {
         }
     }
 }
+
+#[test]
+fn a_panic_in_one_lane_leaves_the_trajectories_beside_it_as_the_scalar_path_runs_them() {
+    let (surface, settings) = half_ring((-1.0, 2.0));
+    // Seeds below theta = 1.05 slide into the broken region; those above slide off the
+    // outside edge: the lanes hold both kinds at once.
+    let seeds: Vec<Seed> = (0..12)
+        .map(|i| Seed {
+            s: 0.5 + 0.1 * f64::from(i),
+            theta: if i % 3 == 0 { 1.0 } else { 1.9 },
+        })
+        .collect();
+    let panics = Broken {
+        at: 0.9,
+        panics: true,
+    };
+    let runs = run_trajectories(&surface, &panics, &seeds, &settings).unwrap();
+    for (i, (seed, run)) in seeds.iter().zip(&runs).enumerate() {
+        assert_eq!(run.seed, *seed);
+        if i % 3 == 0 {
+            assert!(matches!(&run.ending, Ending::Panic(m) if m.contains("blew up")));
+        } else {
+            let scalar = run_trajectory(&surface, &panics, *seed, &settings);
+            assert_eq!(run.ending, Ending::FellOut, "seed {i}");
+            assert_eq!(run.time.to_bits(), scalar.time.to_bits(), "seed {i}");
+            assert_eq!(run.end.map(f64::to_bits), scalar.end.map(f64::to_bits));
+            assert_eq!(run.rhs_evaluations, scalar.rhs_evaluations, "seed {i}");
+        }
+    }
+}
