@@ -133,6 +133,7 @@ pub fn bindings_module(src: &str, file: &str) -> Result<Generated, GenerateError
             doc: "Every definition of the model.".into(),
             args: model.variables(),
             outputs,
+            lanes: false,
         }],
     };
     let emitted = emit(&model.graph, &module).map_err(|reason| GenerateError::Emit {

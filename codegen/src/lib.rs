@@ -42,16 +42,17 @@ mod back {
 }
 
 /// The elementary functions generated code calls instead of libm's: batched sines and
-/// cosines, a table-driven exponential and integer powers.
+/// cosines, a table-driven exponential, integer powers and four f64 lanes.
 pub mod math {
     pub mod exp;
+    pub mod f64x4;
     pub mod powi;
     pub mod sincos;
 }
 
 mod generate;
 
-pub use math::{exp, powi, sincos};
+pub use math::{exp, f64x4, powi, sincos};
 
 pub use back::emit::{emit, emit_with, EmitError, Emitted, Kernel, MathSource, Module};
 pub use back::hoist::{hoist_constant_calls, hoisted_name};

@@ -267,6 +267,8 @@ impl Surface {
                 doc: doc.into(),
                 args: args.to_vec(),
                 outputs,
+                // The batched integrator calls accel alone at four points at once.
+                lanes: name == "accel",
             };
         let mut position = comps("p", &self.position);
         position.extend(
@@ -371,6 +373,7 @@ impl Surface {
             doc: "The op-count target set.".into(),
             args: vec![self.u, self.v, self.u_dot, self.v_dot],
             outputs,
+            lanes: false,
         }
     }
 }

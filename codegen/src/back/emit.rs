@@ -4,17 +4,19 @@
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
-use crate::back::lower::{Op, OpCount, Program, Value};
+use crate::back::lower::{operands, Op, OpCount, Program, Value};
 use crate::back::schedule::{schedule, Step};
 use crate::expr::graph::Graph;
 use crate::expr::node::{Func, Id, SymId};
 
 /// The elementary functions generated code calls instead of libm's, by module name: copied
-/// into every generated file ([`crate::math::sincos`], [`crate::math::exp`], [`crate::math::powi`]).
-const INLINE_MATH: [(&str, &str); 3] = [
+/// into every generated file ([`crate::math::sincos`], [`crate::math::exp`], [`crate::math::powi`],
+/// [`crate::math::f64x4`]).
+const INLINE_MATH: [(&str, &str); 4] = [
     ("sincos", include_str!("../math/sincos.rs")),
     ("exp", include_str!("../math/exp.rs")),
     ("powi", include_str!("../math/powi.rs")),
+    ("f64x4", include_str!("../math/f64x4.rs")),
 ];
 
 /// One generated function.
@@ -31,6 +33,21 @@ pub struct Kernel {
     pub args: Vec<SymId>,
     /// Output field names and their expressions.
     pub outputs: Vec<(String, Id)>,
+    /// Also emit `<name>_lanes_using`: the kernel at four points at once over
+    /// [`crate::math::f64x4::F64x4`], each lane the scalar kernel's operations (see
+    /// [`Mode::Lanes`]).
+    pub lanes: bool,
+}
+
+/// Whether a kernel is emitted over `f64` or over four lanes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Mode {
+    Scalar,
+    /// Over `f64x4::F64x4`: the same program, every operation element-wise (constants stay
+    /// `f64` until an operation meets a lane value), the sines and cosines of a batch as one
+    /// `sin_cos` over all their lanes, `exp` and `powi` the scalar functions' operations lane
+    /// by lane.
+    Lanes,
 }
 
 /// A generated source file: one inputs struct shared by its kernels.
@@ -102,7 +119,7 @@ pub enum MathSource {
     /// Copies of the modules in the file: it needs nothing but `std` (for reading, for a dump,
     /// for compiling it on its own).
     Inline,
-    /// `pub use PATH::{exp, powi, sincos};`: one compiled copy, such as
+    /// `pub use PATH::{exp, f64x4, powi, sincos};`: one compiled copy, such as
     /// `::peristome_codegen::math`, shared by every generated module of a crate.
     Path(String),
 }
@@ -119,17 +136,27 @@ pub fn emit_with(g: &Graph, module: &Module, math: &MathSource) -> Result<Emitte
     let per_kernel = kernel_inputs(g, module);
     let used_inputs = module_inputs(g, module);
     let mut reports = Vec::new();
+    let lanes_type = format_ident!("{}Lanes", input_type);
     for (k, needs) in module.kernels.iter().zip(&per_kernel) {
-        let (tokens, count) = emit_kernel(g, k, &input_type, needs)?;
+        let (tokens, count) = emit_kernel(g, k, &input_type, needs, Mode::Scalar)?;
         reports.push((k.name.clone(), count));
         kernels.push(tokens);
+        if k.lanes {
+            // Not reported: the same program as the scalar kernel's, op for op.
+            kernels.push(emit_kernel(g, k, &lanes_type, needs, Mode::Lanes)?.0);
+        }
     }
+    let lanes_struct = if module.kernels.iter().any(|k| k.lanes) {
+        lanes_inputs(g, &input_type, &lanes_type, &used_inputs)?
+    } else {
+        TokenStream::new()
+    };
     let inline_math = match math {
         MathSource::Inline => inline_math_modules()?,
         MathSource::Path(path) => {
             let path: syn::Path =
                 syn::parse_str(path).map_err(|_| EmitError::BadIdent(path.clone()))?;
-            quote!(pub use #path::{exp, powi, sincos};)
+            quote!(pub use #path::{exp, f64x4, powi, sincos};)
         }
     };
     let fields = used_inputs
@@ -187,6 +214,8 @@ pub fn emit_with(g: &Graph, module: &Module, math: &MathSource) -> Result<Emitte
             }
         }
 
+        #lanes_struct
+
         #(#kernels)*
 
         #inline_math
@@ -198,11 +227,52 @@ pub fn emit_with(g: &Graph, module: &Module, math: &MathSource) -> Result<Emitte
     Ok(Emitted { code, reports })
 }
 
+/// The inputs struct of the lane kernels: each field of `input_type` as four lanes.
+fn lanes_inputs(
+    g: &Graph,
+    input_type: &Ident,
+    lanes_type: &Ident,
+    used_inputs: &[SymId],
+) -> Result<TokenStream, EmitError> {
+    let count = Literal::usize_unsuffixed(used_inputs.len());
+    let mut fields = Vec::new();
+    let mut from_fields = Vec::new();
+    for (i, &s) in used_inputs.iter().enumerate() {
+        let sym = g.symbol(s);
+        let name = ident(&sym.ident)?;
+        let doc = format!(" `{}` of each lane", sym.name);
+        fields.push(quote!(#[doc = #doc] pub #name: f64x4::F64x4,));
+        let i = Literal::usize_unsuffixed(i);
+        from_fields.push(quote!(#name: f64x4::F64x4(v[#i]),));
+    }
+    let v_name = if used_inputs.is_empty() {
+        format_ident!("_v")
+    } else {
+        format_ident!("v")
+    };
+    let doc = format!(" [`{input_type}`] at four points: each field holds one value per lane.");
+    Ok(quote! {
+        #[doc = #doc]
+        #[derive(Clone, Copy, Debug, Default, PartialEq)]
+        #[allow(non_snake_case)]
+        pub struct #lanes_type { #(#fields)* }
+
+        impl #lanes_type {
+            /// The inputs from values in [`INPUT_FIELDS`] order, one array of lanes each.
+            #[inline(always)]
+            pub fn from_fields(#v_name: &[[f64; 4]; #count]) -> #lanes_type {
+                #lanes_type { #(#from_fields)* }
+            }
+        }
+    })
+}
+
 fn emit_kernel(
     g: &Graph,
     k: &Kernel,
     input_type: &Ident,
     needs: &[SymId],
+    mode: Mode,
 ) -> Result<(TokenStream, OpCount), EmitError> {
     let mut seen = std::collections::BTreeSet::new();
     for (name, _) in &k.outputs {
@@ -213,6 +283,7 @@ fn emit_kernel(
             });
         }
     }
+    let lanes_mode = mode == Mode::Lanes;
     let mut program = Program::new();
     let roots: Vec<Id> = k.outputs.iter().map(|(_, id)| *id).collect();
     program.prepare(g, &roots);
@@ -224,6 +295,9 @@ fn emit_kernel(
     let count = program.count(&outputs);
     let live = crate::back::schedule::pressure_order(&program, &outputs);
     let mut names: Vec<Option<TokenStream>> = vec![None; program.ops().len()];
+    // In lane mode, whether a value is four lanes (else an `f64`: a constant, or an operation
+    // on constants only, computed as in the scalar kernel).
+    let mut is_lane = vec![false; program.ops().len()];
     let mut lets = Vec::new();
     let mut next = 0usize;
     let mut uses_sincos = false;
@@ -243,15 +317,31 @@ fn emit_kernel(
                 let bind = |used: bool, id: &Ident| if used { quote!(#id) } else { quote!(_) };
                 let sin_pat = bind(batch_lanes().any(|l| l.sine), &sin);
                 let cos_pat = bind(batch_lanes().any(|l| !l.sine), &cos);
-                let args = args
-                    .iter()
-                    .map(|&a| names[a.0 as usize].clone().expect("arguments come first"));
-                lets.push(quote!(let (#sin_pat, #cos_pat) = lanes.sin_cos([#(#args),*]);));
+                let n_args = args.len();
+                let args = args.iter().map(|&a| {
+                    let name = names[a.0 as usize].clone().expect("arguments come first");
+                    if lanes_mode && !is_lane[a.0 as usize] {
+                        quote!(f64x4::F64x4::splat(#name))
+                    } else {
+                        name
+                    }
+                });
+                if lanes_mode {
+                    let k_args = Literal::usize_unsuffixed(n_args);
+                    let n_lanes = Literal::usize_unsuffixed(4 * n_args);
+                    lets.push(quote!(
+                        let (#sin_pat, #cos_pat) =
+                            f64x4::sin_cos::<_, #k_args, #n_lanes>(lanes, [#(#args),*]);
+                    ));
+                } else {
+                    lets.push(quote!(let (#sin_pat, #cos_pat) = lanes.sin_cos([#(#args),*]);));
+                }
                 for (i, lane) in lanes.iter().enumerate() {
                     if let Some(l) = lane.filter(|l| l.batch == batch) {
                         let index = Literal::usize_unsuffixed(l.lane);
                         let array = if l.sine { &sin } else { &cos };
                         names[i] = Some(quote!(#array[#index]));
+                        is_lane[i] = true;
                     }
                 }
                 uses_sincos = true;
@@ -269,7 +359,19 @@ fn emit_kernel(
             }
             _ => name(v, names),
         };
-        let rhs = match program.op(v) {
+        // In lane mode: whether any operand is four lanes (then so is the result), and an
+        // operand as four lanes.
+        let op = program.op(v);
+        let lane = lanes_mode && operands(op).iter().any(|a| is_lane[a.0 as usize]);
+        let wide = |v: Value, names: &[Option<TokenStream>]| {
+            let n = typed(v, names);
+            if is_lane[v.0 as usize] {
+                n
+            } else {
+                quote!(f64x4::F64x4::splat(#n))
+            }
+        };
+        let rhs = match op {
             Op::Input(s) => {
                 let id = ident(&g.symbol(s).ident)?;
                 names[v.0 as usize] = Some(if k.args.contains(&s) {
@@ -277,6 +379,7 @@ fn emit_kernel(
                 } else {
                     quote!(inp.#id)
                 });
+                is_lane[v.0 as usize] = lanes_mode;
                 continue;
             }
             Op::Const(c) => {
@@ -303,7 +406,11 @@ fn emit_kernel(
                     }
                     n => {
                         let n = Literal::i32_unsuffixed(n as i32);
-                        quote!(#a.powi(#n))
+                        if lane {
+                            quote!(#a.map(|x| x.powi(#n)))
+                        } else {
+                            quote!(#a.powi(#n))
+                        }
                     }
                 }
             }
@@ -311,22 +418,44 @@ fn emit_kernel(
                 let a = typed(a, &names);
                 quote!(#a.sqrt())
             }
+            Op::Powf(a, b) if lane => {
+                let (a, b) = (wide(a, &names), wide(b, &names));
+                quote!(#a.map2(#b, f64::powf))
+            }
             Op::Powf(a, b) => {
                 let (a, b) = (typed(a, &names), name(b, &names));
                 quote!(#a.powf(#b))
+            }
+            Op::PowiDyn(a, b) if lane => {
+                let (a, b) = (wide(a, &names), wide(b, &names));
+                quote!(#a.powi(#b))
             }
             Op::PowiDyn(a, b) => {
                 let (a, b) = (name(a, &names), name(b, &names));
                 quote!(powi::powi(#a, #b as i32))
             }
+            Op::Call(Func::Exp, a) if lane => {
+                let a = name(a, &names);
+                quote!(f64x4::exp(#a))
+            }
             Op::Call(Func::Exp, a) => {
                 let a = name(a, &names);
                 quote!(exp::exp(#a))
+            }
+            Op::Call(f, a) if lane => {
+                let a = name(a, &names);
+                let m = method(f);
+                quote!(#a.map(f64::#m))
             }
             Op::Call(f, a) => {
                 let a = typed(a, &names);
                 let m = method(f);
                 quote!(#a.#m())
+            }
+            Op::Call2(f, a, b) if lane => {
+                let (a, b) = (wide(a, &names), wide(b, &names));
+                let m = method(f);
+                quote!(#a.map2(#b, f64::#m))
             }
             Op::Call2(f, a, b) => {
                 let (a, b) = (typed(a, &names), name(b, &names));
@@ -337,15 +466,29 @@ fn emit_kernel(
         let var = fresh();
         lets.push(quote!(let #var = #rhs;));
         names[v.0 as usize] = Some(quote!(#var));
+        is_lane[v.0 as usize] = lane;
     }
-    let fn_name = ident(&k.name)?;
-    let out_type = ident(&k.output_type)?;
+    let (name, out_name) = match mode {
+        Mode::Scalar => (k.name.clone(), k.output_type.clone()),
+        Mode::Lanes => (format!("{}_lanes", k.name), format!("{}Lanes", k.output_type)),
+    };
+    let value_type = match mode {
+        Mode::Scalar => quote!(f64),
+        Mode::Lanes => quote!(f64x4::F64x4),
+    };
+    let fn_name = ident(&name)?;
+    let out_type = ident(&out_name)?;
     let mut fields = Vec::new();
     let mut inits = Vec::new();
     for ((field, _), v) in k.outputs.iter().zip(&outputs) {
         let f = ident(field)?;
         let value = names[v.0 as usize].clone().expect("outputs are live");
-        fields.push(quote!(pub #f: f64,));
+        let value = if lanes_mode && !is_lane[v.0 as usize] {
+            quote!(f64x4::F64x4::splat(#value))
+        } else {
+            value
+        };
+        fields.push(quote!(pub #f: #value_type,));
         inits.push(quote!(#f: #value,));
     }
     // Arguments the outputs do not read keep a leading underscore.
@@ -361,7 +504,10 @@ fn emit_kernel(
             }
         })
         .collect::<Result<Vec<_>, EmitError>>()?;
-    let args: Vec<TokenStream> = arg_names.iter().map(|id| quote!(#id: f64)).collect();
+    let args: Vec<TokenStream> = arg_names
+        .iter()
+        .map(|id| quote!(#id: #value_type))
+        .collect();
     let inp = if needs.is_empty() {
         format_ident!("_inp")
     } else {
@@ -372,25 +518,39 @@ fn emit_kernel(
     } else {
         format_ident!("_lanes")
     };
-    let doc = format!(" {}", k.doc);
+    let doc = match mode {
+        Mode::Scalar => format!(" {}", k.doc),
+        Mode::Lanes => format!(
+            " [`{}`] at four points at once, one per lane: each lane performs the scalar \
+             kernel's operations in its order, so it equals [`{}`] at that lane's point to \
+             the bit.",
+            k.name, k.name
+        ),
+    };
     let counts = format!(" Cost: {count}.");
-    let using_name = format_ident!("{}_using", k.name);
+    let using_name = format_ident!("{}_using", name);
     let using_doc = format!(
         " [`{}`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).",
-        k.name
+        name
     );
-    let struct_doc = format!(" Outputs of [`{}`].", k.name);
+    let struct_doc = format!(" Outputs of [`{}`].", name);
     let needs_const = format_ident!("{}_INPUTS", k.name.to_uppercase());
     let needs_doc = format!(" The inputs [`{}`] reads.", k.name);
     let need_names: Vec<&str> = needs.iter().map(|&s| g.symbol(s).ident.as_str()).collect();
+    let needs_item = match mode {
+        Mode::Scalar => quote! {
+            #[doc = #needs_doc]
+            pub const #needs_const: &[&str] = &[#(#need_names),*];
+        },
+        Mode::Lanes => TokenStream::new(),
+    };
     let tokens = quote! {
         #[doc = #struct_doc]
         #[derive(Clone, Copy, Debug, Default, PartialEq)]
         #[allow(non_snake_case)]
         pub struct #out_type { #(#fields)* }
 
-        #[doc = #needs_doc]
-        pub const #needs_const: &[&str] = &[#(#need_names),*];
+        #needs_item
 
         #[doc = #doc]
         #[doc = ""]

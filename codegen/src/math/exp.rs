@@ -295,6 +295,18 @@ pub fn exp(x: f64) -> f64 {
     }
 }
 
+/// [`exp`] of every lane: when every lane is below [`LIMIT`], [`tabulated`] lane by lane (the
+/// same operations as [`exp`]'s, in a loop the compiler may vectorise, the table read per
+/// lane), else [`exp`] lane by lane.
+#[inline(always)]
+pub fn exp_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
+    if x.iter().all(|v| v.abs() < LIMIT) {
+        x.map(tabulated)
+    } else {
+        x.map(exp)
+    }
+}
+
 /// e^x for |x| < [`LIMIT`]: x = m ln 2 / 128 + r.
 #[inline(always)]
 fn tabulated(x: f64) -> f64 {

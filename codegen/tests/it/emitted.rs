@@ -51,6 +51,7 @@ fn module(exprs: &[E]) -> (Model, Module) {
             doc: "Every random expression and its x-derivative.".into(),
             args: vec![x, y],
             outputs,
+            lanes: false,
         }],
     };
     (m, module)
@@ -112,6 +113,7 @@ fn kernel_of(m: &Model, header: &str, names: &[&str]) -> Module {
                 .iter()
                 .map(|n| (n.to_string(), m.scalar(n).unwrap()))
                 .collect(),
+            lanes: false,
         }],
     }
 }
@@ -127,6 +129,7 @@ fn all_of(m: &Model, header: &str, outputs: &[(String, peristome_codegen::Id)]) 
             doc: header.into(),
             args: vec![m.variable("x").unwrap(), m.variable("y").unwrap()],
             outputs: outputs.to_vec(),
+            lanes: false,
         }],
     }
 }

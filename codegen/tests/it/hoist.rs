@@ -28,6 +28,7 @@ fn module(m: &Model) -> Module {
                 .iter()
                 .map(|n| (n.to_string(), m.scalar(n).unwrap()))
                 .collect(),
+            lanes: false,
         }],
     }
 }
