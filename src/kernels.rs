@@ -2,7 +2,7 @@
 //! generated code and the runtime meet.
 
 use peristome_runtime::{
-    Constant, Input, Interface, Metric, Normal, Position, SurfaceKernels, Tangents,
+    Constant, Input, Interface, Lanes, Metric, Normal, Position, SurfaceKernels, Tangents,
 };
 
 use crate::generated;
@@ -81,6 +81,33 @@ macro_rules! accel_for {
         ) -> generated::$module::Accel {
             let jets = generated::$module::Jets::from_fields(fields);
             generated::$module::accel_using($lanes, &jets, s, theta, sdot, thetadot)
+        }
+    };
+}
+
+/// Defines `$name`, the generated `accel_lanes` of `$module` (four points at once) compiled
+/// like [`accel_for`]'s: in an AVX2 version the lanes' element-wise operations are 256-bit
+/// instructions.
+macro_rules! accel_lanes_for {
+    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
+        $(#[target_feature(enable = $feature)])*
+        fn $name(
+            fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
+            s: Lanes,
+            theta: Lanes,
+            sdot: Lanes,
+            thetadot: Lanes,
+        ) -> generated::$module::AccelLanes {
+            use generated::$module::f64x4::F64x4;
+            let jets = generated::$module::JetsLanes::from_fields(fields);
+            generated::$module::accel_lanes_using(
+                $lanes,
+                &jets,
+                F64x4(s),
+                F64x4(theta),
+                F64x4(sdot),
+                F64x4(thetadot),
+            )
         }
     };
 }
@@ -201,6 +228,92 @@ macro_rules! surface_kernels {
                 {
                     let _ = set; // Only the baseline exists here.
                     accel_baseline(fields, s, theta, sdot, thetadot)
+                }
+            }
+        }
+
+        impl $ty {
+            /// The generated `accel_lanes` (four points at once, each lane `accel`'s bits at
+            /// its point) in the widest instruction set this CPU has: what the batched
+            /// integrator calls.
+            #[inline]
+            pub fn dispatched_accel_lanes(
+                fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
+                s: Lanes,
+                theta: Lanes,
+                sdot: Lanes,
+                thetadot: Lanes,
+            ) -> generated::$module::AccelLanes {
+                let set = InstructionSet::of_this_cpu();
+                // SAFETY: `of_this_cpu` returns a set this CPU runs.
+                unsafe { Self::accel_lanes_unchecked(set, fields, s, theta, sdot, thetadot) }
+            }
+
+            /// The generated `accel_lanes` compiled for `set`, or `None` if this CPU lacks
+            /// it (the same bits in every set, as for [`Self::accel_with`]).
+            #[inline]
+            pub fn accel_lanes_with(
+                set: InstructionSet,
+                fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
+                s: Lanes,
+                theta: Lanes,
+                sdot: Lanes,
+                thetadot: Lanes,
+            ) -> Option<generated::$module::AccelLanes> {
+                // SAFETY: checked by `runs_here` first.
+                set.runs_here().then(|| unsafe {
+                    Self::accel_lanes_unchecked(set, fields, s, theta, sdot, thetadot)
+                })
+            }
+
+            /// # Safety
+            /// `set.runs_here()` must hold.
+            #[inline]
+            unsafe fn accel_lanes_unchecked(
+                set: InstructionSet,
+                fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
+                s: Lanes,
+                theta: Lanes,
+                sdot: Lanes,
+                thetadot: Lanes,
+            ) -> generated::$module::AccelLanes {
+                use generated::$module::sincos;
+                accel_lanes_for!($module, accel_lanes_baseline, sincos::Baseline::default());
+                #[cfg(target_arch = "x86_64")]
+                {
+                    // SAFETY (both): compiled for AVX2 or wider, run only where the CPU has
+                    // it (the callers' promise).
+                    accel_lanes_for!(
+                        $module,
+                        accel_lanes_avx512,
+                        unsafe { sincos::Avx2::new_unchecked() },
+                        "avx512f",
+                        "avx512vl"
+                    );
+                    accel_lanes_for!(
+                        $module,
+                        accel_lanes_avx2,
+                        unsafe { sincos::Avx2::new_unchecked() },
+                        "avx2"
+                    );
+                    match set {
+                        // SAFETY: the caller promises the CPU runs AVX-512 F, VL, AVX2, FMA.
+                        InstructionSet::Avx512 => unsafe {
+                            accel_lanes_avx512(fields, s, theta, sdot, thetadot)
+                        },
+                        // SAFETY: the caller promises the CPU runs AVX2.
+                        InstructionSet::Avx2 => unsafe {
+                            accel_lanes_avx2(fields, s, theta, sdot, thetadot)
+                        },
+                        InstructionSet::Baseline => {
+                            accel_lanes_baseline(fields, s, theta, sdot, thetadot)
+                        }
+                    }
+                }
+                #[cfg(not(target_arch = "x86_64"))]
+                {
+                    let _ = set; // Only the baseline exists here.
+                    accel_lanes_baseline(fields, s, theta, sdot, thetadot)
                 }
             }
         }
@@ -379,6 +492,21 @@ macro_rules! surface_kernels {
             ) -> [f64; 2] {
                 let a = Self::dispatched_accel(Self::fields(jets), s, theta, sdot, thetadot);
                 [a.sdd, a.thetadd]
+            }
+
+            fn accel_lanes(
+                &self,
+                jets: &[Lanes],
+                s: Lanes,
+                theta: Lanes,
+                sdot: Lanes,
+                thetadot: Lanes,
+            ) -> [Lanes; 2] {
+                let fields = jets
+                    .try_into()
+                    .expect("the runtime fills one value per input in every lane");
+                let a = Self::dispatched_accel_lanes(fields, s, theta, sdot, thetadot);
+                [a.sdd.0, a.thetadd.0]
             }
 
             fn energy(&self, jets: &[f64], s: f64, theta: f64, sdot: f64, thetadot: f64) -> f64 {

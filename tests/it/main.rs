@@ -1,6 +1,7 @@
 //! The integration tests of the root crate: the generated kernels, the studies and the command line
 //! (one binary, so the crate is linked once; `cargo test --test it NAME` runs a part).
 
+mod accel_lanes;
 mod answers;
 mod base_curve;
 mod cli;
