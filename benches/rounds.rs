@@ -4,7 +4,8 @@
 //! version and the one dispatched to this CPU, as the integrator calls them), the jets of one
 //! point, the base curve's sine and cosine inside them (libm), one right-hand side (the jets
 //! then the dispatched accel, as the integrator's right-hand side runs them), and the example
-//! preset's median trajectory at rtol 1e-10.
+//! preset's median trajectory at rtol 1e-10. And the accel at four points at once (the
+//! batched integrator's `accel_lanes`, dispatched), per point.
 
 mod common;
 
@@ -14,7 +15,7 @@ use std::time::Instant;
 use common::example;
 use peristome::generated::peristome as k;
 use peristome::kernels::{InstructionSet, Peristome};
-use peristome_runtime::{run_trajectory, seed_surface, Seed, Settings, Surface};
+use peristome_runtime::{run_trajectory, seed_surface, Lanes, Seed, Settings, Surface, LANES};
 
 /// The seed with the median number of RHS evaluations among every 20th seed (the
 /// `trajectory` bench's choice).
@@ -90,6 +91,18 @@ fn main() {
         ("accel, smooth point, dispatched", None, &fields),
     ];
     let mut accel_times: [Vec<f64>; 4] = Default::default();
+    // The lanes rows: each point's jets in all four lanes, theta different in each lane.
+    let in_lanes = |f: &[f64; k::INPUT_FIELDS.len()]| -> [Lanes; k::INPUT_FIELDS.len()] {
+        f.map(|v| [v; LANES])
+    };
+    let lane_rows = [
+        (
+            "accel in 4 lanes, ribbed, per lane",
+            in_lanes(&ribbed_fields),
+        ),
+        ("accel in 4 lanes, smooth, per lane", in_lanes(&fields)),
+    ];
+    let mut lane_times: [Vec<f64>; 2] = Default::default();
     let (mut fill, mut trajectory) = (Vec::new(), Vec::new());
     let (mut sin_cos, mut rhs_times) = (Vec::new(), Vec::new());
     for _ in 0..rounds {
@@ -115,6 +128,17 @@ fn main() {
                     ));
                 }),
             });
+        }
+        for ((_, point), times) in lane_rows.iter().zip(&mut lane_times) {
+            times.push(round(2000, || {
+                black_box(Peristome::dispatched_accel_lanes(
+                    black_box(point),
+                    [1.1; LANES],
+                    black_box([0.4, 0.5, 0.6, 0.7]),
+                    [0.2; LANES],
+                    [-0.3; LANES],
+                ));
+            }));
         }
         fill.push(round(2000, || {
             surface.fill_varying(black_box(1.1), black_box(&mut jets))
@@ -148,6 +172,9 @@ fn main() {
     );
     for ((what, _, _), times) in rows.iter().zip(&mut accel_times) {
         report(what, 1.0, "ns", times);
+    }
+    for ((what, _), times) in lane_rows.iter().zip(&mut lane_times) {
+        report(what, LANES as f64, "ns", times);
     }
     report("jets of one point (fill_varying)", 1.0, "ns", &mut fill);
     report("  of which sin_cos of s (libm)", 1.0, "ns", &mut sin_cos);

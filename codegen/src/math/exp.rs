@@ -295,16 +295,21 @@ pub fn exp(x: f64) -> f64 {
     }
 }
 
-/// [`exp`] of every lane: when every lane is below [`LIMIT`], [`tabulated`] lane by lane (the
-/// same operations as [`exp`]'s, in a loop the compiler may vectorise, the table read per
-/// lane), else [`exp`] lane by lane.
+/// [`exp`] of every lane: when every lane is below [`LIMIT`], [`tabulated`]'s operations on
+/// every lane ([`tabulated_lanes`]), else [`exp`] lane by lane.
 #[inline(always)]
 pub fn exp_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
+    // Loops, not `array::map`: its `try_map` is not always inlined, and a call out of an AVX2
+    // kernel spills every register.
+    let mut out = [0.0; N];
     if x.iter().all(|v| v.abs() < LIMIT) {
-        x.map(tabulated)
+        out = tabulated_lanes(x);
     } else {
-        x.map(exp)
+        for (o, &x) in out.iter_mut().zip(&x) {
+            *o = exp(x);
+        }
     }
+    out
 }
 
 /// e^x for |x| < [`LIMIT`]: x = m ln 2 / 128 + r.
@@ -321,6 +326,38 @@ fn tabulated(x: f64) -> f64 {
     let r2 = r * r;
     let em1 = r + r2 * (0.5 + r * (1.0 / 6.0)) + r2 * r2 * (1.0 / 24.0 + r * (1.0 / 120.0));
     scale + scale * (TAIL[k] + em1)
+}
+
+/// [`tabulated`] of every lane, its operations split into one loop per step (so that the
+/// compiler vectorises all but the table reads): the same operations on each lane in the
+/// same order.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)] // One loop body per lane, several arrays read.
+fn tabulated_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
+    let mut t = [0.0; N];
+    let mut r = [0.0; N];
+    for i in 0..N {
+        t[i] = x[i] * BY_LN2_128 + ROUND;
+        let m = t[i] - ROUND;
+        r[i] = (x[i] - m * LN2_BY_128[0]) - m * LN2_BY_128[1];
+    }
+    let mut scale = [0.0; N];
+    let mut tail = [0.0; N];
+    for i in 0..N {
+        let bits = t[i].to_bits().wrapping_sub(ROUND.to_bits());
+        let k = (bits & 127) as usize;
+        let n = (bits as i64) >> 7;
+        scale[i] = f64::from_bits(SCALE[k].to_bits().wrapping_add((n as u64) << 52));
+        tail[i] = TAIL[k];
+    }
+    let mut out = [0.0; N];
+    for i in 0..N {
+        let r = r[i];
+        let r2 = r * r;
+        let em1 = r + r2 * (0.5 + r * (1.0 / 6.0)) + r2 * r2 * (1.0 / 24.0 + r * (1.0 / 120.0));
+        out[i] = scale[i] + scale[i] * (tail[i] + em1);
+    }
+    out
 }
 
 /// |x| >= [`LIMIT`], infinite or NaN.

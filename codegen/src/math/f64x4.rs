@@ -25,7 +25,9 @@ impl F64x4 {
     /// `f` lane by lane.
     #[inline(always)]
     pub fn map(self, f: impl Fn(f64) -> f64) -> F64x4 {
-        F64x4(self.0.map(f))
+        // Written out, not `array::map`: its `try_map` is not always inlined.
+        let a = self.0;
+        F64x4([f(a[0]), f(a[1]), f(a[2]), f(a[3])])
     }
 
     /// `f(self, other)` lane by lane.
@@ -41,15 +43,19 @@ impl F64x4 {
         self.map(f64::sqrt)
     }
 
-    /// `powi::powi(self, n as i32)` in every lane: the same multiplications in the same order
-    /// in each lane (squaring and multiplying from the exponent's lowest bit); a lane whose
-    /// exponent has run out of bits only squares its base further, which its result never
-    /// reads.
+    /// `powi::powi` of every lane, its exponent the lane of `n` cast to `i32`: the same
+    /// multiplications in the same order in each lane (squaring and multiplying from the
+    /// exponent's lowest bit); a lane whose exponent has run out of bits only squares its base
+    /// further, which its result never reads.
     #[inline(always)]
     #[allow(clippy::needless_range_loop)] // One loop body per lane, three arrays read.
     pub fn powi(self, n: F64x4) -> F64x4 {
-        let n = n.0.map(|n| n as i32);
-        let mut e = n.map(i32::unsigned_abs);
+        let n = n.0;
+        let n = [n[0] as i32, n[1] as i32, n[2] as i32, n[3] as i32];
+        let mut e = [0u32; 4];
+        for i in 0..4 {
+            e[i] = n[i].unsigned_abs();
+        }
         let mut base = self.0;
         let mut r = [1.0; 4];
         loop {
@@ -94,7 +100,7 @@ pub fn sin_cos<L: super::sincos::SinCos, const K: usize, const N: usize>(
     for (k, v) in x.iter().enumerate() {
         flat[4 * k..4 * k + 4].copy_from_slice(&v.0);
     }
-    let (sin, cos) = lanes.sin_cos(flat);
+    let (sin, cos) = super::sincos::SinCos::sin_cos(lanes, flat);
     let mut s = [F64x4::default(); K];
     let mut c = [F64x4::default(); K];
     for k in 0..K {

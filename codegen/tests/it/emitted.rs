@@ -57,6 +57,78 @@ fn module(exprs: &[E]) -> (Model, Module) {
     (m, module)
 }
 
+/// The lane kernel (`all_lanes`) of the random expressions and their derivatives, compiled
+/// for the baseline and (where this CPU has it) for AVX2, against the scalar kernel at each
+/// lane's point: the same bits in every lane (any NaN counting as one), at points where every
+/// form is finite and at lanes of NaN, infinite and huge values beside ordinary ones.
+#[test]
+fn lane_kernels_give_the_scalar_kernels_bits_in_every_lane() {
+    let exprs = random_exprs(CASES);
+    let (m, mut module) = module(&exprs);
+    module.kernels[0].lanes = true;
+    let emitted = emit(&m.graph, &module).expect("emits");
+    let names: Vec<String> = module.kernels[0]
+        .outputs
+        .iter()
+        .map(|(n, _)| n.clone())
+        .collect();
+    let checks: String = names
+        .iter()
+        .map(|n| {
+            format!(
+                "  if bits(got.{n}.0[l]) != bits(want.{n}) {{ println!(\"{n} lane {{l}}: {{:?}} vs {{:?}}\", got.{n}.0[l], want.{n}); bad += 1; }}\n"
+            )
+        })
+        .collect();
+    let quads = [
+        POINTS,
+        [
+            [f64::NAN, 0.7, 1.1],
+            [1.25, f64::INFINITY, 0.6],
+            [0.8, 1.2, 0.35],
+            [1.0e6, -0.0, -750.0],
+        ],
+    ];
+    let main = format!(
+        "{code}\nfn bits(x: f64) -> u64 {{ if x.is_nan() {{ f64::NAN.to_bits() }} else {{ x.to_bits() }} }}\n\
+         fn main() {{\n let quads: [[[f64; 3]; 4]; 2] = {quads:?};\n let mut bad = 0;\n\
+         for p in quads {{\n\
+          let lane = |c: usize| f64x4::F64x4(std::array::from_fn(|l| p[l][c]));\n\
+          let got = all_lanes(&InputsLanes {{ a: lane(2) }}, lane(0), lane(1));\n\
+          for l in 0..4 {{\n let want = all(&Inputs {{ a: p[l][2] }}, p[l][0], p[l][1]);\n{checks} }}\n\
+         }}\n println!(\"mismatches: {{bad}}\");\n}}\n",
+        code = emitted.code,
+        quads = quads.map(|q| q.map(|p| p.map(Lit))),
+    );
+    let mut flags: Vec<&[&str]> = vec![&[]];
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        flags.push(&["-C", "target-feature=+avx2"]);
+    }
+    for flags in flags {
+        let (dir, bin) = compile_with("lanes", &main, flags);
+        let out = Command::new(&bin).output().expect("runs");
+        let text = String::from_utf8(out.stdout).unwrap();
+        assert!(out.status.success(), "{flags:?}: {text}");
+        assert!(text.ends_with("mismatches: 0\n"), "{flags:?}:\n{text}");
+        std::fs::remove_dir_all(&dir).ok();
+    }
+}
+
+/// A number written as a Rust expression (`f64::NAN` and the infinities by name).
+struct Lit(f64);
+
+impl std::fmt::Debug for Lit {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self.0 {
+            x if x.is_nan() => write!(f, "f64::NAN"),
+            x if x == f64::INFINITY => write!(f, "f64::INFINITY"),
+            x if x == f64::NEG_INFINITY => write!(f, "f64::NEG_INFINITY"),
+            x => write!(f, "{x:?}"),
+        }
+    }
+}
+
 #[test]
 fn emitted_code_agrees_with_interpreter() {
     let exprs = random_exprs(CASES);
@@ -156,10 +228,20 @@ fn kernel_of_exprs(
 /// Compiles `source` (a program with `main`) with rustc in a fresh directory and returns the
 /// directory and the binary.
 fn compile(tag: &str, source: &str) -> (std::path::PathBuf, std::path::PathBuf) {
+    compile_with(tag, source, &[])
+}
+
+/// [`compile`] with extra rustc flags.
+fn compile_with(
+    tag: &str,
+    source: &str,
+    flags: &[&str],
+) -> (std::path::PathBuf, std::path::PathBuf) {
     let dir = std::env::temp_dir().join(format!("peristome-{tag}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("main.rs"), source).unwrap();
     let status = Command::new(rustc())
+        .args(flags)
         .args(["--edition", "2021", "-O", "-o"])
         .arg(dir.join("bin"))
         .arg(dir.join("main.rs"))

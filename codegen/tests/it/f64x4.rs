@@ -71,9 +71,11 @@ fn sin_cos_and_exp_are_the_scalar_functions_in_every_lane() {
         F64x4([0.3, -2.0, 1.0e6, f64::NAN]),
         F64x4([701.0, -0.0, 5.5, -1.0e-9]),
         F64x4([3.0, 1.0e-300, -709.0, 12.25]),
+        // Every lane inside the sines' and the exponential's tables.
+        F64x4([0.25, -40.0, 699.0, -1.0e-12]),
     ];
-    let (s, c) = sin_cos::<_, 3, 12>(sincos::Portable, x);
-    for k in 0..3 {
+    let (s, c) = sin_cos::<_, 4, 16>(sincos::Portable, x);
+    for k in 0..4 {
         let e = exp(x[k]);
         for l in 0..4 {
             let v = x[k].0[l];
