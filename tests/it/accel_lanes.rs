@@ -81,7 +81,10 @@ macro_rules! check_model {
     ($ty:ident, $label:expr, $text:expr, $trials:expr) => {{
         let loaded = Loaded::from_text($text, $label).expect("the config loads");
         let kernels = loaded.kernels();
-        assert_eq!(kernels.interface().name, peristome::kernels::$ty.interface().name);
+        assert_eq!(
+            kernels.interface().name,
+            peristome::kernels::$ty.interface().name
+        );
         let (surface, _) = loaded.surface().expect("the surface prepares");
         let n = kernels.interface().inputs.len();
         let mut rng = Lcg(0x5eed ^ n as u64);
@@ -129,8 +132,20 @@ macro_rules! check_model {
                 let mut moved = points.clone();
                 moved[3] = points[0].clone();
                 let again = lanes(set, &moved);
-                assert_eq!(again[3], got[0], "{}, {}, trial {trial}", $label, set.name());
-                assert_eq!(again[0], got[0], "{}, {}, trial {trial}", $label, set.name());
+                assert_eq!(
+                    again[3],
+                    got[0],
+                    "{}, {}, trial {trial}",
+                    $label,
+                    set.name()
+                );
+                assert_eq!(
+                    again[0],
+                    got[0],
+                    "{}, {}, trial {trial}",
+                    $label,
+                    set.name()
+                );
             }
             // What the integrator calls: the trait's dispatched versions.
             let (jets, [s, theta, sdot, thetadot]) = in_lanes(&points);
@@ -146,7 +161,11 @@ macro_rules! check_model {
                 );
             }
         }
-        assert!(odd_lanes > 0, "{}: some lanes must be far off the surface", $label);
+        assert!(
+            odd_lanes > 0,
+            "{}: some lanes must be far off the surface",
+            $label
+        );
     }};
 }
 
@@ -167,7 +186,12 @@ fn every_lane_of_the_peristome_accel_is_the_scalar_accel() {
 fn every_lane_of_the_other_models_accel_is_the_scalar_accel() {
     for name in ["example", "ribbed"] {
         let (_, text) = peristome::presets::by_name(name).unwrap();
-        check_model!(PeristomeExpanded, name, &as_model(text, "peristome_expanded"), 150);
+        check_model!(
+            PeristomeExpanded,
+            name,
+            &as_model(text, "peristome_expanded"),
+            150
+        );
     }
     let elliptic = include_str!("../../presets/elliptic.toml");
     check_model!(Elliptic, "elliptic", elliptic, 150);

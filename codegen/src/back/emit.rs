@@ -470,7 +470,10 @@ fn emit_kernel(
     }
     let (name, out_name) = match mode {
         Mode::Scalar => (k.name.clone(), k.output_type.clone()),
-        Mode::Lanes => (format!("{}_lanes", k.name), format!("{}Lanes", k.output_type)),
+        Mode::Lanes => (
+            format!("{}_lanes", k.name),
+            format!("{}Lanes", k.output_type),
+        ),
     };
     let value_type = match mode {
         Mode::Scalar => quote!(f64),

@@ -52,7 +52,19 @@ fn every_operation_is_the_scalar_one_in_every_lane() {
 
 #[test]
 fn powi_is_the_scalar_powi_in_every_lane_whatever_the_other_exponents() {
-    let exponents = [0.0, 1.0, 2.0, 3.0, 7.0, 30.0, -1.0, -4.0, -13.0, 1.0e10, f64::NAN];
+    let exponents = [
+        0.0,
+        1.0,
+        2.0,
+        3.0,
+        7.0,
+        30.0,
+        -1.0,
+        -4.0,
+        -13.0,
+        1.0e10,
+        f64::NAN,
+    ];
     for a in quads() {
         for (i, _) in exponents.iter().enumerate() {
             let n: [f64; 4] = std::array::from_fn(|l| exponents[(i + 3 * l) % exponents.len()]);
