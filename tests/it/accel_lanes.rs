@@ -55,14 +55,9 @@ fn point(surface: &Surface, n_inputs: usize, rng: &mut Lcg) -> Point {
     Point { jets, state }
 }
 
-/// The bits of a value; any NaN counts as one: IEEE 754 leaves open which of two NaN operands
-/// a sum or product passes on, and the compiler may swap the operands of either.
+/// The bits of a value: NaNs too must agree to the payload.
 fn bits(x: f64) -> u64 {
-    if x.is_nan() {
-        f64::NAN.to_bits()
-    } else {
-        x.to_bits()
-    }
+    x.to_bits()
 }
 
 /// Four points as the runtime passes them: `jets[slot][lane]`, and each coordinate by lane.

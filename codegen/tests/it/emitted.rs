@@ -59,8 +59,13 @@ fn module(exprs: &[E]) -> (Model, Module) {
 
 /// The lane kernel (`all_lanes`) of the random expressions and their derivatives, compiled
 /// for the baseline and (where this CPU has it) for AVX2, against the scalar kernel at each
-/// lane's point: the same bits in every lane (any NaN counting as one), at points where every
-/// form is finite and at lanes of NaN, infinite and huge values beside ordinary ones.
+/// lane's point: the same bits in every lane, at points where every
+/// form is finite and at lanes of NaN, infinite and huge values beside ordinary ones. Any NaN
+/// counts as one here: where two NaNs meet (the input's and one made by libm's `tanh`, `ln` or
+/// `atan`), IEEE 754 leaves open which one a sum or product passes on, and the compiler may
+/// swap the operands of either (seen: two outputs of 120 at the NaN lane differ in their NaN's
+/// bits). The models' accels keep even the NaNs' bits in every lane in the root crate's
+/// `tests/it/accel_lanes.rs`.
 #[test]
 fn lane_kernels_give_the_scalar_kernels_bits_in_every_lane() {
     let exprs = random_exprs(CASES);
