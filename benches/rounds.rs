@@ -2,7 +2,8 @@
 //! shared machine whose other tenants slow a run by up to 2x, the minimum is the cost of the code
 //! and the median what a user sees. One acceleration evaluation given its jets (the baseline
 //! version and the one dispatched to this CPU, as the integrator calls them), the jets of one
-//! point, the base curve's sine and cosine inside them (libm), one right-hand side (the jets
+//! point, the base curve's sine and cosine inside them (libm), the jets of 4 points at once as
+//! the lane-batched integrator fills them (per lane), one right-hand side (the jets
 //! then the dispatched accel, as the integrator's right-hand side runs them), and the example
 //! preset's median trajectory at rtol 1e-10.
 
@@ -14,7 +15,7 @@ use std::time::Instant;
 use common::example;
 use peristome::generated::peristome as k;
 use peristome::kernels::{InstructionSet, Peristome};
-use peristome_runtime::{run_trajectory, seed_surface, Seed, Settings, Surface};
+use peristome_runtime::{run_trajectory, seed_surface, Lanes, Seed, Settings, Surface, LANES};
 
 /// The seed with the median number of RHS evaluations among every 20th seed (the
 /// `trajectory` bench's choice).
@@ -92,6 +93,11 @@ fn main() {
     let mut accel_times: [Vec<f64>; 4] = Default::default();
     let (mut fill, mut trajectory) = (Vec::new(), Vec::new());
     let (mut sin_cos, mut rhs_times) = (Vec::new(), Vec::new());
+    let mut fill_lanes = Vec::new();
+    let mut lanes = vec![[0.0; LANES]; surface.len()];
+    surface.fill_constants_lanes(&mut lanes);
+    // Four points on different pieces of the knots, as independent trajectories are.
+    let lane_s: Lanes = std::array::from_fn(|l| 1.1 + 0.37 * l as f64 - 0.5);
     for _ in 0..rounds {
         for ((_, set, point), times) in rows.iter().zip(&mut accel_times) {
             times.push(match set {
@@ -118,6 +124,9 @@ fn main() {
         }
         fill.push(round(2000, || {
             surface.fill_varying(black_box(1.1), black_box(&mut jets))
+        }));
+        fill_lanes.push(round(2000, || {
+            surface.fill_varying_lanes(black_box(lane_s), black_box(&mut lanes))
         }));
         sin_cos.push(round(2000, || {
             black_box(black_box(1.1f64).sin_cos());
@@ -151,6 +160,12 @@ fn main() {
     }
     report("jets of one point (fill_varying)", 1.0, "ns", &mut fill);
     report("  of which sin_cos of s (libm)", 1.0, "ns", &mut sin_cos);
+    report(
+        "jets of 4 points (fill_varying_lanes), per lane",
+        LANES as f64,
+        "ns",
+        &mut fill_lanes,
+    );
     report(
         "one RHS (jets, dispatched accel)",
         1.0,

@@ -11,6 +11,7 @@ mod figures;
 mod fit;
 mod fuzz_corpus;
 mod golden;
+mod jets_lanes;
 mod kernels;
 mod limits;
 mod mesh;

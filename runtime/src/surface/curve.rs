@@ -3,6 +3,7 @@
 
 use crate::numerics::hermite::cubic_hermite;
 use crate::numerics::quadrature::GAUSS_LEGENDRE_4;
+use crate::surface::kernel::Lanes;
 use crate::surface::quintic::QuinticSpline;
 
 /// A plane base curve.
@@ -26,6 +27,25 @@ impl BaseCurve {
                 )
             }
             BaseCurve::Points(ref xy) => (xy.0.jet(s), xy.1.jet(s)),
+        }
+    }
+
+    /// [`BaseCurve::jets`] for [`LANES`](crate::surface::kernel::LANES) points, `[derivative][lane]`: every lane equals
+    /// `jets` at its s to the bit.
+    pub fn jets_lanes(&self, s: Lanes) -> ([Lanes; 4], [Lanes; 4]) {
+        match *self {
+            BaseCurve::Ellipse { a, b } => {
+                // libm lane by lane, as `jets` calls it.
+                let sin_cos = s.map(f64::sin_cos);
+                let sn: Lanes = sin_cos.map(|sc| sc.0);
+                let cs: Lanes = sin_cos.map(|sc| sc.1);
+                let times = |k: f64, v: Lanes| v.map(|v| k * v);
+                (
+                    [times(a, sn), times(a, cs), times(-a, sn), times(-a, cs)],
+                    [times(-b, cs), times(b, sn), times(b, cs), times(-b, sn)],
+                )
+            }
+            BaseCurve::Points(ref xy) => (xy.0.jet_lanes(s), xy.1.jet_lanes(s)),
         }
     }
 
@@ -82,5 +102,21 @@ impl ArcLength {
         let (p0, p1) = (self.values[i], self.values[i + 1]);
         let (m0, m1) = (self.speeds[i] * self.step, self.speeds[i + 1] * self.step);
         cubic_hermite(p0, m0, p1, m1, t)
+    }
+
+    /// [`ArcLength::value`] for [`LANES`](crate::surface::kernel::LANES) points: each lane its own cell, the same operations.
+    pub fn value_lanes(&self, s: Lanes) -> Lanes {
+        let cells = self.values.len() - 1;
+        let u: Lanes = s.map(|s| (s - self.start) * self.inverse_step);
+        let i = u.map(|u| (u as usize).min(cells - 1));
+        std::array::from_fn(|l| {
+            let t = u[l] - i[l] as f64;
+            let (p0, p1) = (self.values[i[l]], self.values[i[l] + 1]);
+            let (m0, m1) = (
+                self.speeds[i[l]] * self.step,
+                self.speeds[i[l] + 1] * self.step,
+            );
+            cubic_hermite(p0, m0, p1, m1, t)
+        })
     }
 }

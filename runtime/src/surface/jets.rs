@@ -4,7 +4,7 @@
 use crate::surface::config::{ConfigError, ModelConfig, NamedSplines};
 use crate::surface::curve::{ArcLength, BaseCurve};
 use crate::surface::inputs::{constant_value, BASE_CURVE, FLARING};
-use crate::surface::kernel::{Input, Interface, Lanes, SurfaceKernels, LANES, MAX_INPUTS};
+use crate::surface::kernel::{Input, Interface, Lanes, SurfaceKernels, LANES};
 use crate::surface::spline_table::SplineTable;
 
 /// Where one input comes from.
@@ -234,18 +234,21 @@ impl Surface {
     }
 
     /// [`Surface::fill_varying`] for [`LANES`] points at once, lane `l` at `s[l]`, into
-    /// `out[slot][l]`: every lane's values equal `fill_varying`'s at its s to the bit.
+    /// `out[slot][l]`: every lane's values equal `fill_varying`'s at its s to the bit (each
+    /// lane performs its operations; the lanes are element-wise arithmetic on `[f64; LANES]`).
     pub fn fill_varying_lanes(&self, s: Lanes, out: &mut [Lanes]) {
-        assert!(out.len() <= MAX_INPUTS, "at most MAX_INPUTS inputs");
-        let mut scalar = [0.0; MAX_INPUTS];
-        let scalar = &mut scalar[..out.len()];
-        for (lane, &s) in s.iter().enumerate() {
-            for (value, lanes) in scalar.iter_mut().zip(out.iter()) {
-                *value = lanes[lane];
+        if !self.varying.curve.is_empty() {
+            let (x, y) = self.curve.jets_lanes(s);
+            let xy = [x[0], x[1], x[2], x[3], y[0], y[1], y[2], y[3]];
+            for &(slot, index) in &self.varying.curve {
+                out[slot] = xy[index];
             }
-            self.fill_varying(s, scalar);
-            for (lanes, value) in out.iter_mut().zip(scalar.iter()) {
-                lanes[lane] = *value;
+        }
+        self.varying.splines.fill_lanes(s, out);
+        if !self.varying.arc_length.is_empty() {
+            let lambda = self.arc_length.value_lanes(s);
+            for &slot in &self.varying.arc_length {
+                out[slot] = lambda;
             }
         }
     }

@@ -5,6 +5,7 @@
 
 use nalgebra::{DMatrix, DVector};
 
+use crate::surface::kernel::{Lanes, LANES};
 use crate::surface::spline::SplineError;
 
 /// How a coordinate behaves under the mirror at the ends.
@@ -132,5 +133,28 @@ impl QuinticSpline {
     pub fn jet(&self, s: f64) -> [f64; 4] {
         let d = self.derivatives(s);
         [d[0], d[1], d[2], d[3]]
+    }
+
+    /// [`QuinticSpline::jet`] for [`LANES`] points, `[derivative][lane]`: each lane performs
+    /// [`QuinticSpline::derivatives`]' operations for its s (so equals `jet` to the bit), the
+    /// lanes element-wise.
+    pub fn jet_lanes(&self, s: Lanes) -> [Lanes; 4] {
+        let knots = &self.knots;
+        let i = s.map(|s| crate::surface::spline::interval(knots, s));
+        let h: Lanes = std::array::from_fn(|l| knots[i[l] + 1] - knots[i[l]]);
+        let u: Lanes = std::array::from_fn(|l| (s[l] - knots[i[l]]) / h[l]);
+        let c: [&[f64; 6]; LANES] = std::array::from_fn(|l| &self.pieces[i[l]]);
+        let mut out = [[0.0; LANES]; 4];
+        let mut scale = [1.0; LANES];
+        for (j, slot) in out.iter_mut().enumerate() {
+            let mut acc = [0.0; LANES];
+            for k in (j..6).rev() {
+                let factor = at_one(k, j);
+                acc = std::array::from_fn(|l| acc[l] * u[l] + c[l][k] * factor);
+            }
+            *slot = std::array::from_fn(|l| acc[l] * scale[l]);
+            scale = std::array::from_fn(|l| scale[l] / h[l]);
+        }
+        out
     }
 }

@@ -5,7 +5,13 @@
 //!
 //! Each slot performs the same floating-point operations in the same order as
 //! [`Spline::jet_in`] followed by the flaring scale, so the values are the same to the bit.
+//!
+//! [`SplineTable::fill_lanes`] does the same for [`LANES`] points at once: one knot search per
+//! lane, then each row of the table for all lanes, each lane reading the row of its own piece
+//! (a gather: row `j` of piece `p` sits at `p * count + j`), with the arithmetic element-wise
+//! on `[f64; LANES]` so that it runs in one vector register.
 
+use crate::surface::kernel::{Lanes, LANES};
 use crate::surface::spline::{interval, Spline};
 
 /// One input slot on one piece: the coefficients of the derivative it reads (`4 - order` of
@@ -99,6 +105,48 @@ impl SplineTable {
         }
         for r in &self.third[rows(3)] {
             out[r.slot] = r.scale * r.c[0];
+        }
+    }
+}
+
+impl SplineTable {
+    /// [`SplineTable::fill`] for [`LANES`] points, lane `l` at `s[l]`, into `out[slot][l]`:
+    /// every lane's values equal `fill`'s at its s to the bit.
+    #[inline]
+    pub fn fill_lanes(&self, s: Lanes, out: &mut [Lanes]) {
+        let piece: [usize; LANES] = std::array::from_fn(|l| interval(&self.knots, s[l]));
+        let u: Lanes = std::array::from_fn(|l| s[l] - self.knots[piece[l]]);
+        // Each lane's rows of order k: those of its piece.
+        let n = self.counts;
+        let rows = |k: usize| piece.map(|p| p * n[k]..(p + 1) * n[k]);
+        let values = rows(0).map(|r| &self.values[r]);
+        for j in 0..n[0] {
+            let r: [&Row<4>; LANES] = std::array::from_fn(|l| &values[l][j]);
+            out[r[0].slot] = std::array::from_fn(|l| {
+                let [c0, c1, c2, c3] = r[l].c;
+                r[l].scale * (c0 + u[l] * (c1 + u[l] * (c2 + u[l] * c3)))
+            });
+        }
+        let first = rows(1).map(|r| &self.first[r]);
+        for j in 0..n[1] {
+            let r: [&Row<3>; LANES] = std::array::from_fn(|l| &first[l][j]);
+            out[r[0].slot] = std::array::from_fn(|l| {
+                let [c1, d2, d3] = r[l].c;
+                r[l].scale * (c1 + u[l] * (d2 + d3 * u[l]))
+            });
+        }
+        let second = rows(2).map(|r| &self.second[r]);
+        for j in 0..n[2] {
+            let r: [&Row<2>; LANES] = std::array::from_fn(|l| &second[l][j]);
+            out[r[0].slot] = std::array::from_fn(|l| {
+                let [d2, d3] = r[l].c;
+                r[l].scale * (d2 + d3 * u[l])
+            });
+        }
+        let third = rows(3).map(|r| &self.third[r]);
+        for j in 0..n[3] {
+            let r: [&Row<1>; LANES] = std::array::from_fn(|l| &third[l][j]);
+            out[r[0].slot] = std::array::from_fn(|l| r[l].scale * r[l].c[0]);
         }
     }
 }

@@ -1,0 +1,117 @@
+//! The jets of 4 points at once (`fill_varying_lanes`, for the lane-batched integrator) equal
+//! the scalar `fill_varying` at each lane's s to the bit, on every preset and on a base curve
+//! through points, at random s and at the awkward ones (knots, ends, beyond them, NaN), in
+//! every lane position.
+
+use std::f64::consts::PI;
+
+use peristome::loaded::Loaded;
+use peristome_runtime::{Lanes, Surface, LANES};
+use proptest::prelude::*;
+
+/// Every preset's surface, and the example's with its ellipse replaced by a curve through
+/// points (the quintic splines' lanes).
+fn surfaces() -> Vec<(String, Surface)> {
+    let mut texts: Vec<(String, String)> = peristome::presets::ALL
+        .iter()
+        .map(|(name, _, text)| (name.to_string(), text.to_string()))
+        .collect();
+    let (_, example) = peristome::presets::DEFAULT;
+    let n = 9;
+    let s: Vec<f64> = (0..n).map(|i| PI * i as f64 / (n - 1) as f64).collect();
+    let x: Vec<f64> = s.iter().map(|s| s.sin()).collect();
+    let y: Vec<f64> = s.iter().map(|s| -1.5 * s.cos() + 0.1 * s * s).collect();
+    let points = example.replace(
+        "kind = \"ellipse\"\na = 1.0\nb = 1.5",
+        &format!("kind = \"points\"\ns = {s:?}\nx = {x:?}\ny = {y:?}"),
+    );
+    assert_ne!(
+        points, example,
+        "the example's base curve should be replaced"
+    );
+    texts.push(("example through points".to_string(), points));
+    texts
+        .into_iter()
+        .map(|(name, text)| {
+            let loaded = Loaded::from_text(&text, "preset.toml").unwrap();
+            (name, loaded.surface().unwrap().0)
+        })
+        .collect()
+}
+
+/// Every slot of every lane against the scalar fill at that lane's s, bit for bit.
+fn assert_lanes_equal_scalar(name: &str, surface: &Surface, s: Lanes) {
+    let mut lanes = vec![[0.0; LANES]; surface.len()];
+    surface.fill_constants_lanes(&mut lanes);
+    surface.fill_varying_lanes(s, &mut lanes);
+    let mut scalar = vec![0.0; surface.len()];
+    for (lane, &s) in s.iter().enumerate() {
+        surface.fill(s, &mut scalar);
+        for (slot, (value, lanes)) in scalar.iter().zip(&lanes).enumerate() {
+            assert_eq!(
+                value.to_bits(),
+                lanes[lane].to_bits(),
+                "{name}: slot {slot}, lane {lane} at s = {s:e}: scalar {value:e}, lanes {:e}",
+                lanes[lane]
+            );
+        }
+    }
+}
+
+#[test]
+fn jets_in_lanes_equal_the_scalar_jets_at_knots_ends_beyond_and_nan() {
+    let surfaces = surfaces();
+    assert_eq!(
+        surfaces.len(),
+        10,
+        "nine presets and the curve through points"
+    );
+    for (name, surface) in &surfaces {
+        let (s1, sn) = (surface.s1(), surface.sn());
+        let mut awkward: Vec<f64> = surface.config.parameters.s.clone();
+        awkward.extend([
+            s1.next_down(),
+            s1.next_up(),
+            sn.next_down(),
+            sn.next_up(),
+            s1 - 0.25,
+            sn + 0.25,
+            -0.0,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        ]);
+        let middle = 0.5 * (s1 + sn);
+        for &odd in &awkward {
+            // The awkward s in every lane position, the others on other pieces.
+            for position in 0..LANES {
+                let mut s: Lanes = std::array::from_fn(|l| s1 + (sn - s1) * (0.1 + 0.2 * l as f64));
+                s[position] = odd;
+                assert_lanes_equal_scalar(name, surface, s);
+            }
+            assert_lanes_equal_scalar(name, surface, [odd; LANES]);
+            assert_lanes_equal_scalar(name, surface, [odd, middle, odd, middle]);
+        }
+    }
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+    #[test]
+    fn jets_in_lanes_equal_the_scalar_jets_at_random_s(
+        u in prop::array::uniform4(-0.05f64..1.05),
+        rotation in 0..LANES,
+    ) {
+        thread_local! { static SURFACES: Vec<(String, Surface)> = surfaces(); }
+        SURFACES.with(|surfaces| {
+            for (name, surface) in surfaces {
+                let (s1, sn) = (surface.s1(), surface.sn());
+                let mut s: Lanes = u.map(|u| s1 + (sn - s1) * u);
+                assert_lanes_equal_scalar(name, surface, s);
+                // The lane a point sits in does not matter.
+                s.rotate_left(rotation);
+                assert_lanes_equal_scalar(name, surface, s);
+            }
+        });
+    }
+}
