@@ -1,7 +1,7 @@
 //! The jets of 4 points at once (`fill_varying_lanes`, for the lane-batched integrator) equal
 //! the scalar `fill_varying` at each lane's s to the bit, on every preset and on a base curve
 //! through points, at random s and at the awkward ones (knots, ends, beyond them, NaN), in
-//! every lane position.
+//! every lane position, in the dispatched (AVX2 where the CPU has it) and the baseline copy.
 
 use std::f64::consts::PI;
 
@@ -44,6 +44,17 @@ fn assert_lanes_equal_scalar(name: &str, surface: &Surface, s: Lanes) {
     let mut lanes = vec![[0.0; LANES]; surface.len()];
     surface.fill_constants_lanes(&mut lanes);
     surface.fill_varying_lanes(s, &mut lanes);
+    // The baseline copy (SSE2 on x86-64) gives the same bits as the dispatched one (AVX2 where
+    // the CPU has it).
+    let mut baseline = lanes.clone();
+    surface.fill_varying_lanes_baseline(s, &mut baseline);
+    for (slot, (a, b)) in lanes.iter().zip(&baseline).enumerate() {
+        assert_eq!(
+            a.map(f64::to_bits),
+            b.map(f64::to_bits),
+            "{name}: slot {slot} at {s:?}, dispatched and baseline"
+        );
+    }
     let mut scalar = vec![0.0; surface.len()];
     for (lane, &s) in s.iter().enumerate() {
         surface.fill(s, &mut scalar);

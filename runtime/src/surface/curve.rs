@@ -32,6 +32,8 @@ impl BaseCurve {
 
     /// [`BaseCurve::jets`] for [`LANES`](crate::surface::kernel::LANES) points, `[derivative][lane]`: every lane equals
     /// `jets` at its s to the bit.
+    // Inlined into the AVX2 copy of `Surface::fill_varying_lanes`, so compiled for it there.
+    #[inline(always)]
     pub fn jets_lanes(&self, s: Lanes) -> ([Lanes; 4], [Lanes; 4]) {
         match *self {
             BaseCurve::Ellipse { a, b } => {
@@ -105,6 +107,8 @@ impl ArcLength {
     }
 
     /// [`ArcLength::value`] for [`LANES`](crate::surface::kernel::LANES) points: each lane its own cell, the same operations.
+    // Inlined into the AVX2 copy of `Surface::fill_varying_lanes`, so compiled for it there.
+    #[inline(always)]
     pub fn value_lanes(&self, s: Lanes) -> Lanes {
         let cells = self.values.len() - 1;
         let u: Lanes = s.map(|s| (s - self.start) * self.inverse_step);

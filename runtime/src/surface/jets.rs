@@ -235,8 +235,34 @@ impl Surface {
 
     /// [`Surface::fill_varying`] for [`LANES`] points at once, lane `l` at `s[l]`, into
     /// `out[slot][l]`: every lane's values equal `fill_varying`'s at its s to the bit (each
-    /// lane performs its operations; the lanes are element-wise arithmetic on `[f64; LANES]`).
+    /// lane performs its operations; the lanes are element-wise arithmetic on `[f64; LANES]`),
+    /// in AVX2 registers where the CPU has them. Rust never contracts `a * b + c` into a fused
+    /// multiply-add, so the AVX2 copy and [`Surface::fill_varying_lanes_baseline`] give the
+    /// same bits.
     pub fn fill_varying_lanes(&self, s: Lanes, out: &mut [Lanes]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            /// # Safety
+            /// The CPU must run AVX2.
+            #[target_feature(enable = "avx2")]
+            unsafe fn in_avx2(surface: &Surface, s: Lanes, out: &mut [Lanes]) {
+                surface.fill_lanes_inlined(s, out)
+            }
+            // SAFETY: checked just above.
+            return unsafe { in_avx2(self, s, out) };
+        }
+        self.fill_lanes_inlined(s, out)
+    }
+
+    /// [`Surface::fill_varying_lanes`] compiled for the target's baseline (SSE2 on x86-64)
+    /// whatever the CPU: the same bits (tested).
+    pub fn fill_varying_lanes_baseline(&self, s: Lanes, out: &mut [Lanes]) {
+        self.fill_lanes_inlined(s, out)
+    }
+
+    /// The body of [`Surface::fill_varying_lanes`], inlined into each instruction set's copy.
+    #[inline(always)]
+    fn fill_lanes_inlined(&self, s: Lanes, out: &mut [Lanes]) {
         if !self.varying.curve.is_empty() {
             let (x, y) = self.curve.jets_lanes(s);
             let xy = [x[0], x[1], x[2], x[3], y[0], y[1], y[2], y[3]];

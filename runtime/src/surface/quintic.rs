@@ -138,6 +138,8 @@ impl QuinticSpline {
     /// [`QuinticSpline::jet`] for [`LANES`] points, `[derivative][lane]`: each lane performs
     /// [`QuinticSpline::derivatives`]' operations for its s (so equals `jet` to the bit), the
     /// lanes element-wise.
+    // Inlined into the AVX2 copy of `Surface::fill_varying_lanes`, so compiled for it there.
+    #[inline(always)]
     pub fn jet_lanes(&self, s: Lanes) -> [Lanes; 4] {
         let knots = &self.knots;
         let i = s.map(|s| crate::surface::spline::interval(knots, s));

@@ -112,41 +112,43 @@ impl SplineTable {
 impl SplineTable {
     /// [`SplineTable::fill`] for [`LANES`] points, lane `l` at `s[l]`, into `out[slot][l]`:
     /// every lane's values equal `fill`'s at its s to the bit.
-    #[inline]
+    // Inlined into the AVX2 copy of `Surface::fill_varying_lanes`, so compiled for it there.
+    #[inline(always)]
     pub fn fill_lanes(&self, s: Lanes, out: &mut [Lanes]) {
         let piece: [usize; LANES] = std::array::from_fn(|l| interval(&self.knots, s[l]));
         let u: Lanes = std::array::from_fn(|l| s[l] - self.knots[piece[l]]);
         // Each lane's rows of order k: those of its piece.
         let n = self.counts;
         let rows = |k: usize| piece.map(|p| p * n[k]..(p + 1) * n[k]);
+        // Every piece has the same slots in the same order with the same scales (see `new`):
+        // those of piece 0, one for all lanes; only the coefficients are gathered.
         let values = rows(0).map(|r| &self.values[r]);
-        for j in 0..n[0] {
-            let r: [&Row<4>; LANES] = std::array::from_fn(|l| &values[l][j]);
-            out[r[0].slot] = std::array::from_fn(|l| {
-                let [c0, c1, c2, c3] = r[l].c;
-                r[l].scale * (c0 + u[l] * (c1 + u[l] * (c2 + u[l] * c3)))
+        for (j, row) in self.values[..n[0]].iter().enumerate() {
+            let c: [[f64; 4]; LANES] = std::array::from_fn(|l| values[l][j].c);
+            out[row.slot] = std::array::from_fn(|l| {
+                let [c0, c1, c2, c3] = c[l];
+                row.scale * (c0 + u[l] * (c1 + u[l] * (c2 + u[l] * c3)))
             });
         }
         let first = rows(1).map(|r| &self.first[r]);
-        for j in 0..n[1] {
-            let r: [&Row<3>; LANES] = std::array::from_fn(|l| &first[l][j]);
-            out[r[0].slot] = std::array::from_fn(|l| {
-                let [c1, d2, d3] = r[l].c;
-                r[l].scale * (c1 + u[l] * (d2 + d3 * u[l]))
+        for (j, row) in self.first[..n[1]].iter().enumerate() {
+            let c: [[f64; 3]; LANES] = std::array::from_fn(|l| first[l][j].c);
+            out[row.slot] = std::array::from_fn(|l| {
+                let [c1, d2, d3] = c[l];
+                row.scale * (c1 + u[l] * (d2 + d3 * u[l]))
             });
         }
         let second = rows(2).map(|r| &self.second[r]);
-        for j in 0..n[2] {
-            let r: [&Row<2>; LANES] = std::array::from_fn(|l| &second[l][j]);
-            out[r[0].slot] = std::array::from_fn(|l| {
-                let [d2, d3] = r[l].c;
-                r[l].scale * (d2 + d3 * u[l])
+        for (j, row) in self.second[..n[2]].iter().enumerate() {
+            let c: [[f64; 2]; LANES] = std::array::from_fn(|l| second[l][j].c);
+            out[row.slot] = std::array::from_fn(|l| {
+                let [d2, d3] = c[l];
+                row.scale * (d2 + d3 * u[l])
             });
         }
         let third = rows(3).map(|r| &self.third[r]);
-        for j in 0..n[3] {
-            let r: [&Row<1>; LANES] = std::array::from_fn(|l| &third[l][j]);
-            out[r[0].slot] = std::array::from_fn(|l| r[l].scale * r[l].c[0]);
+        for (j, row) in self.third[..n[3]].iter().enumerate() {
+            out[row.slot] = std::array::from_fn(|l| row.scale * third[l][j].c[0]);
         }
     }
 }
