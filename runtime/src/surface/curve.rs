@@ -3,7 +3,7 @@
 
 use crate::numerics::hermite::cubic_hermite;
 use crate::numerics::quadrature::GAUSS_LEGENDRE_4;
-use crate::surface::kernel::Lanes;
+use crate::surface::kernel::{Lanes, LANES};
 use crate::surface::quintic::QuinticSpline;
 
 /// A plane base curve.
@@ -38,10 +38,10 @@ impl BaseCurve {
         match *self {
             BaseCurve::Ellipse { a, b } => {
                 // libm lane by lane, as `jets` calls it.
-                let sin_cos = s.map(f64::sin_cos);
-                let sn: Lanes = sin_cos.map(|sc| sc.0);
-                let cs: Lanes = sin_cos.map(|sc| sc.1);
-                let times = |k: f64, v: Lanes| v.map(|v| k * v);
+                let sin_cos: [(f64, f64); LANES] = std::array::from_fn(|l| s[l].sin_cos());
+                let sn: Lanes = std::array::from_fn(|l| sin_cos[l].0);
+                let cs: Lanes = std::array::from_fn(|l| sin_cos[l].1);
+                let times = |k: f64, v: Lanes| -> Lanes { std::array::from_fn(|l| k * v[l]) };
                 (
                     [times(a, sn), times(a, cs), times(-a, sn), times(-a, cs)],
                     [times(-b, cs), times(b, sn), times(b, cs), times(-b, sn)],
@@ -111,8 +111,8 @@ impl ArcLength {
     #[inline(always)]
     pub fn value_lanes(&self, s: Lanes) -> Lanes {
         let cells = self.values.len() - 1;
-        let u: Lanes = s.map(|s| (s - self.start) * self.inverse_step);
-        let i = u.map(|u| (u as usize).min(cells - 1));
+        let u: Lanes = std::array::from_fn(|l| (s[l] - self.start) * self.inverse_step);
+        let i: [usize; LANES] = std::array::from_fn(|l| (u[l] as usize).min(cells - 1));
         std::array::from_fn(|l| {
             let t = u[l] - i[l] as f64;
             let (p0, p1) = (self.values[i[l]], self.values[i[l] + 1]);

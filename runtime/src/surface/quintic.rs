@@ -142,7 +142,8 @@ impl QuinticSpline {
     #[inline(always)]
     pub fn jet_lanes(&self, s: Lanes) -> [Lanes; 4] {
         let knots = &self.knots;
-        let i = s.map(|s| crate::surface::spline::interval(knots, s));
+        let i: [usize; LANES] =
+            std::array::from_fn(|l| crate::surface::spline::interval(knots, s[l]));
         let h: Lanes = std::array::from_fn(|l| knots[i[l] + 1] - knots[i[l]]);
         let u: Lanes = std::array::from_fn(|l| (s[l] - knots[i[l]]) / h[l]);
         let c: [&[f64; 6]; LANES] = std::array::from_fn(|l| &self.pieces[i[l]]);

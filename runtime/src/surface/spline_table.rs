@@ -119,10 +119,17 @@ impl SplineTable {
         let u: Lanes = std::array::from_fn(|l| s[l] - self.knots[piece[l]]);
         // Each lane's rows of order k: those of its piece.
         let n = self.counts;
-        let rows = |k: usize| piece.map(|p| p * n[k]..(p + 1) * n[k]);
+        // (`std::array::from_fn` rather than `map`, which is not always inlined into the AVX2
+        // copy.)
+        let rows = |k: usize| -> [std::ops::Range<usize>; LANES] {
+            std::array::from_fn(|l| piece[l] * n[k]..(piece[l] + 1) * n[k])
+        };
         // Every piece has the same slots in the same order with the same scales (see `new`):
         // those of piece 0, one for all lanes; only the coefficients are gathered.
-        let values = rows(0).map(|r| &self.values[r]);
+        let values: [&[Row<4>]; LANES] = {
+            let rows = rows(0);
+            std::array::from_fn(|l| &self.values[rows[l].clone()])
+        };
         for (j, row) in self.values[..n[0]].iter().enumerate() {
             let c: [[f64; 4]; LANES] = std::array::from_fn(|l| values[l][j].c);
             out[row.slot] = std::array::from_fn(|l| {
@@ -130,7 +137,10 @@ impl SplineTable {
                 row.scale * (c0 + u[l] * (c1 + u[l] * (c2 + u[l] * c3)))
             });
         }
-        let first = rows(1).map(|r| &self.first[r]);
+        let first: [&[Row<3>]; LANES] = {
+            let rows = rows(1);
+            std::array::from_fn(|l| &self.first[rows[l].clone()])
+        };
         for (j, row) in self.first[..n[1]].iter().enumerate() {
             let c: [[f64; 3]; LANES] = std::array::from_fn(|l| first[l][j].c);
             out[row.slot] = std::array::from_fn(|l| {
@@ -138,7 +148,10 @@ impl SplineTable {
                 row.scale * (c1 + u[l] * (d2 + d3 * u[l]))
             });
         }
-        let second = rows(2).map(|r| &self.second[r]);
+        let second: [&[Row<2>]; LANES] = {
+            let rows = rows(2);
+            std::array::from_fn(|l| &self.second[rows[l].clone()])
+        };
         for (j, row) in self.second[..n[2]].iter().enumerate() {
             let c: [[f64; 2]; LANES] = std::array::from_fn(|l| second[l][j].c);
             out[row.slot] = std::array::from_fn(|l| {
@@ -146,7 +159,10 @@ impl SplineTable {
                 row.scale * (d2 + d3 * u[l])
             });
         }
-        let third = rows(3).map(|r| &self.third[r]);
+        let third: [&[Row<1>]; LANES] = {
+            let rows = rows(3);
+            std::array::from_fn(|l| &self.third[rows[l].clone()])
+        };
         for (j, row) in self.third[..n[3]].iter().enumerate() {
             out[row.slot] = std::array::from_fn(|l| row.scale * third[l][j].c[0]);
         }
