@@ -5,6 +5,7 @@ use crate::numerics::hermite::cubic_hermite;
 use crate::numerics::quadrature::GAUSS_LEGENDRE_4;
 use crate::surface::kernel::{Lanes, LANES};
 use crate::surface::quintic::QuinticSpline;
+use peristome_codegen::math::sincos::{self, SinCos};
 
 /// A plane base curve.
 #[derive(Clone, Debug, PartialEq)]
@@ -20,7 +21,10 @@ impl BaseCurve {
     pub fn jets(&self, s: f64) -> ([f64; 4], [f64; 4]) {
         match *self {
             BaseCurve::Ellipse { a, b } => {
-                let (sn, cs) = s.sin_cos();
+                // The generated kernels' fdlibm-style sine and cosine (within 2 ulp of libm's,
+                // whose `sin_cos` costs about 21 ns a point), as `jets_lanes` computes them for
+                // 4 points in one register: every implementation gives the same bits.
+                let ([sn], [cs]) = sincos::sin_cos([s]);
                 (
                     [a * sn, a * cs, -a * sn, -a * cs],
                     [-b * cs, b * sn, b * cs, -b * sn],
@@ -30,17 +34,15 @@ impl BaseCurve {
         }
     }
 
-    /// [`BaseCurve::jets`] for [`LANES`](crate::surface::kernel::LANES) points, `[derivative][lane]`: every lane equals
-    /// `jets` at its s to the bit.
-    // Inlined into the AVX2 copy of `Surface::fill_varying_lanes`, so compiled for it there.
+    /// [`BaseCurve::jets`] for [`LANES`](crate::surface::kernel::LANES) points,
+    /// `[derivative][lane]`, the ellipse's sines and cosines from `sincos` (any implementation:
+    /// the same bits): every lane equals `jets` at its s to the bit.
+    // Inlined into each instruction set's copy of `Surface::fill_varying_lanes`.
     #[inline(always)]
-    pub fn jets_lanes(&self, s: Lanes) -> ([Lanes; 4], [Lanes; 4]) {
+    pub fn jets_lanes<L: SinCos>(&self, s: Lanes, sincos: L) -> ([Lanes; 4], [Lanes; 4]) {
         match *self {
             BaseCurve::Ellipse { a, b } => {
-                // libm lane by lane, as `jets` calls it.
-                let sin_cos: [(f64, f64); LANES] = std::array::from_fn(|l| s[l].sin_cos());
-                let sn: Lanes = std::array::from_fn(|l| sin_cos[l].0);
-                let cs: Lanes = std::array::from_fn(|l| sin_cos[l].1);
+                let (sn, cs) = sincos.sin_cos(s);
                 let times = |k: f64, v: Lanes| -> Lanes { std::array::from_fn(|l| k * v[l]) };
                 (
                     [times(a, sn), times(a, cs), times(-a, sn), times(-a, cs)],
@@ -122,5 +124,87 @@ impl ArcLength {
             );
             cubic_hermite(p0, m0, p1, m1, t)
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    type Jets = ([Lanes; 4], [Lanes; 4]);
+
+    /// Units in the last place between `a` and `b` (along the doubles in order).
+    fn ulps(a: f64, b: f64) -> u64 {
+        let ordered = |x: f64| {
+            let bits = x.to_bits() as i64;
+            if bits < 0 {
+                i64::MIN - bits
+            } else {
+                bits
+            }
+        };
+        ordered(a).abs_diff(ordered(b))
+    }
+
+    #[test]
+    fn the_ellipse_jets_are_within_a_few_ulp_of_libms_sine_and_cosine() {
+        let (a, b) = (1.0, 1.5);
+        let curve = BaseCurve::Ellipse { a, b };
+        let mut worst = 0;
+        for i in -200..=1200 {
+            let s = std::f64::consts::PI * f64::from(i) / 1000.0 + 1e-3 * f64::from(i % 7);
+            // The independent route: libm's sine and cosine, the curve's formulas.
+            let (sn, cs) = s.sin_cos();
+            let expected = (
+                [a * sn, a * cs, -a * sn, -a * cs],
+                [-b * cs, b * sn, b * cs, -b * sn],
+            );
+            let (x, y) = curve.jets(s);
+            for (got, want) in x.iter().chain(&y).zip(expected.0.iter().chain(&expected.1)) {
+                worst = worst.max(ulps(*got, *want));
+                assert!(
+                    ulps(*got, *want) <= 3,
+                    "at s = {s}: {got:e} against libm's {want:e}"
+                );
+            }
+        }
+        // Beyond the reduction's range, and NaN: libm's own answer.
+        for s in [1e6, -3e7, f64::INFINITY, f64::NAN] {
+            let (x, _) = curve.jets(s);
+            assert_eq!(x[0].to_bits(), (a * s.sin()).to_bits(), "at s = {s}");
+        }
+        assert!(worst <= 3, "{worst} ulp");
+    }
+
+    #[test]
+    fn the_ellipse_jets_in_lanes_equal_the_scalar_jets_to_the_bit() {
+        let curve = BaseCurve::Ellipse { a: 0.7, b: 1.3 };
+        for i in 0..500 {
+            let s: Lanes = std::array::from_fn(|l| -1.0 + 0.0131 * f64::from(i) + 1.7 * l as f64);
+            let mut implementations = vec![curve.jets_lanes(s, sincos::Portable)];
+            #[cfg(target_arch = "x86_64")]
+            {
+                implementations.push(curve.jets_lanes(s, sincos::Sse2));
+                if let Some(avx2) = sincos::Avx2::new() {
+                    /// # Safety
+                    /// The CPU must run AVX2.
+                    #[target_feature(enable = "avx2")]
+                    unsafe fn in_avx2(curve: &BaseCurve, s: Lanes, avx2: sincos::Avx2) -> Jets {
+                        curve.jets_lanes(s, avx2)
+                    }
+                    // SAFETY: `Avx2::new` found AVX2.
+                    implementations.push(unsafe { in_avx2(&curve, s, avx2) });
+                }
+            }
+            for (x, y) in implementations {
+                for (lane, &s) in s.iter().enumerate() {
+                    let (sx, sy) = curve.jets(s);
+                    for k in 0..4 {
+                        assert_eq!(x[k][lane].to_bits(), sx[k].to_bits(), "x{k} at {s}");
+                        assert_eq!(y[k][lane].to_bits(), sy[k].to_bits(), "y{k} at {s}");
+                    }
+                }
+            }
+        }
     }
 }

@@ -6,6 +6,7 @@ use crate::surface::curve::{ArcLength, BaseCurve};
 use crate::surface::inputs::{constant_value, BASE_CURVE, FLARING};
 use crate::surface::kernel::{Input, Interface, Lanes, SurfaceKernels, LANES};
 use crate::surface::spline_table::SplineTable;
+use peristome_codegen::math::sincos::{self, SinCos};
 
 /// Where one input comes from.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -246,25 +247,26 @@ impl Surface {
             /// The CPU must run AVX2.
             #[target_feature(enable = "avx2")]
             unsafe fn in_avx2(surface: &Surface, s: Lanes, out: &mut [Lanes]) {
-                surface.fill_lanes_inlined(s, out)
+                // SAFETY: the caller promises AVX2.
+                surface.fill_lanes_inlined(s, out, unsafe { sincos::Avx2::new_unchecked() })
             }
             // SAFETY: checked just above.
             return unsafe { in_avx2(self, s, out) };
         }
-        self.fill_lanes_inlined(s, out)
+        self.fill_lanes_inlined(s, out, sincos::Baseline::default())
     }
 
     /// [`Surface::fill_varying_lanes`] compiled for the target's baseline (SSE2 on x86-64)
     /// whatever the CPU: the same bits (tested).
     pub fn fill_varying_lanes_baseline(&self, s: Lanes, out: &mut [Lanes]) {
-        self.fill_lanes_inlined(s, out)
+        self.fill_lanes_inlined(s, out, sincos::Baseline::default())
     }
 
     /// The body of [`Surface::fill_varying_lanes`], inlined into each instruction set's copy.
     #[inline(always)]
-    fn fill_lanes_inlined(&self, s: Lanes, out: &mut [Lanes]) {
+    fn fill_lanes_inlined<L: SinCos>(&self, s: Lanes, out: &mut [Lanes], sincos: L) {
         if !self.varying.curve.is_empty() {
-            let (x, y) = self.curve.jets_lanes(s);
+            let (x, y) = self.curve.jets_lanes(s, sincos);
             let xy = [x[0], x[1], x[2], x[3], y[0], y[1], y[2], y[3]];
             for &(slot, index) in &self.varying.curve {
                 out[slot] = xy[index];
