@@ -12,6 +12,7 @@ mod figures;
 mod fit;
 mod fuzz_corpus;
 mod golden;
+mod jets_lanes;
 mod kernels;
 mod lanes;
 mod limits;

@@ -4,8 +4,9 @@
 use crate::surface::config::{ConfigError, ModelConfig, NamedSplines};
 use crate::surface::curve::{ArcLength, BaseCurve};
 use crate::surface::inputs::{constant_value, BASE_CURVE, FLARING};
-use crate::surface::kernel::{Input, Interface, Lanes, SurfaceKernels, LANES, MAX_INPUTS};
+use crate::surface::kernel::{Input, Interface, Lanes, SurfaceKernels, LANES};
 use crate::surface::spline_table::SplineTable;
+use peristome_codegen::math::sincos::{self, SinCos};
 
 /// Where one input comes from.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -234,18 +235,48 @@ impl Surface {
     }
 
     /// [`Surface::fill_varying`] for [`LANES`] points at once, lane `l` at `s[l]`, into
-    /// `out[slot][l]`: every lane's values equal `fill_varying`'s at its s to the bit.
+    /// `out[slot][l]`: every lane's values equal `fill_varying`'s at its s to the bit (each
+    /// lane performs its operations; the lanes are element-wise arithmetic on `[f64; LANES]`),
+    /// in AVX2 registers where the CPU has them. Rust never contracts `a * b + c` into a fused
+    /// multiply-add, so the AVX2 copy and [`Surface::fill_varying_lanes_baseline`] give the
+    /// same bits.
     pub fn fill_varying_lanes(&self, s: Lanes, out: &mut [Lanes]) {
-        assert!(out.len() <= MAX_INPUTS, "at most MAX_INPUTS inputs");
-        let mut scalar = [0.0; MAX_INPUTS];
-        let scalar = &mut scalar[..out.len()];
-        for (lane, &s) in s.iter().enumerate() {
-            for (value, lanes) in scalar.iter_mut().zip(out.iter()) {
-                *value = lanes[lane];
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            /// # Safety
+            /// The CPU must run AVX2.
+            #[target_feature(enable = "avx2")]
+            unsafe fn in_avx2(surface: &Surface, s: Lanes, out: &mut [Lanes]) {
+                // SAFETY: the caller promises AVX2.
+                surface.fill_lanes_inlined(s, out, unsafe { sincos::Avx2::new_unchecked() })
             }
-            self.fill_varying(s, scalar);
-            for (lanes, value) in out.iter_mut().zip(scalar.iter()) {
-                lanes[lane] = *value;
+            // SAFETY: checked just above.
+            return unsafe { in_avx2(self, s, out) };
+        }
+        self.fill_lanes_inlined(s, out, sincos::Baseline::default())
+    }
+
+    /// [`Surface::fill_varying_lanes`] compiled for the target's baseline (SSE2 on x86-64)
+    /// whatever the CPU: the same bits (tested).
+    pub fn fill_varying_lanes_baseline(&self, s: Lanes, out: &mut [Lanes]) {
+        self.fill_lanes_inlined(s, out, sincos::Baseline::default())
+    }
+
+    /// The body of [`Surface::fill_varying_lanes`], inlined into each instruction set's copy.
+    #[inline(always)]
+    fn fill_lanes_inlined<L: SinCos>(&self, s: Lanes, out: &mut [Lanes], sincos: L) {
+        if !self.varying.curve.is_empty() {
+            let (x, y) = self.curve.jets_lanes(s, sincos);
+            let xy = [x[0], x[1], x[2], x[3], y[0], y[1], y[2], y[3]];
+            for &(slot, index) in &self.varying.curve {
+                out[slot] = xy[index];
+            }
+        }
+        self.varying.splines.fill_lanes(s, out);
+        if !self.varying.arc_length.is_empty() {
+            let lambda = self.arc_length.value_lanes(s);
+            for &slot in &self.varying.arc_length {
+                out[slot] = lambda;
             }
         }
     }

@@ -5,7 +5,13 @@
 //!
 //! Each slot performs the same floating-point operations in the same order as
 //! [`Spline::jet_in`] followed by the flaring scale, so the values are the same to the bit.
+//!
+//! [`SplineTable::fill_lanes`] does the same for [`LANES`] points at once: one knot search per
+//! lane, then each row of the table for all lanes, each lane reading the row of its own piece
+//! (a gather: row `j` of piece `p` sits at `p * count + j`), with the arithmetic element-wise
+//! on `[f64; LANES]` so that it runs in one vector register.
 
+use crate::surface::kernel::{Lanes, LANES};
 use crate::surface::spline::{interval, Spline};
 
 /// One input slot on one piece: the coefficients of the derivative it reads (`4 - order` of
@@ -99,6 +105,66 @@ impl SplineTable {
         }
         for r in &self.third[rows(3)] {
             out[r.slot] = r.scale * r.c[0];
+        }
+    }
+}
+
+impl SplineTable {
+    /// [`SplineTable::fill`] for [`LANES`] points, lane `l` at `s[l]`, into `out[slot][l]`:
+    /// every lane's values equal `fill`'s at its s to the bit.
+    // Inlined into the AVX2 copy of `Surface::fill_varying_lanes`, so compiled for it there.
+    #[inline(always)]
+    pub fn fill_lanes(&self, s: Lanes, out: &mut [Lanes]) {
+        let piece: [usize; LANES] = std::array::from_fn(|l| interval(&self.knots, s[l]));
+        let u: Lanes = std::array::from_fn(|l| s[l] - self.knots[piece[l]]);
+        // Each lane's rows of order k: those of its piece.
+        let n = self.counts;
+        // (`std::array::from_fn` rather than `map`, which is not always inlined into the AVX2
+        // copy.)
+        let rows = |k: usize| -> [std::ops::Range<usize>; LANES] {
+            std::array::from_fn(|l| piece[l] * n[k]..(piece[l] + 1) * n[k])
+        };
+        // Every piece has the same slots in the same order with the same scales (see `new`):
+        // those of piece 0, one for all lanes; only the coefficients are gathered.
+        let values: [&[Row<4>]; LANES] = {
+            let rows = rows(0);
+            std::array::from_fn(|l| &self.values[rows[l].clone()])
+        };
+        for (j, row) in self.values[..n[0]].iter().enumerate() {
+            let c: [[f64; 4]; LANES] = std::array::from_fn(|l| values[l][j].c);
+            out[row.slot] = std::array::from_fn(|l| {
+                let [c0, c1, c2, c3] = c[l];
+                row.scale * (c0 + u[l] * (c1 + u[l] * (c2 + u[l] * c3)))
+            });
+        }
+        let first: [&[Row<3>]; LANES] = {
+            let rows = rows(1);
+            std::array::from_fn(|l| &self.first[rows[l].clone()])
+        };
+        for (j, row) in self.first[..n[1]].iter().enumerate() {
+            let c: [[f64; 3]; LANES] = std::array::from_fn(|l| first[l][j].c);
+            out[row.slot] = std::array::from_fn(|l| {
+                let [c1, d2, d3] = c[l];
+                row.scale * (c1 + u[l] * (d2 + d3 * u[l]))
+            });
+        }
+        let second: [&[Row<2>]; LANES] = {
+            let rows = rows(2);
+            std::array::from_fn(|l| &self.second[rows[l].clone()])
+        };
+        for (j, row) in self.second[..n[2]].iter().enumerate() {
+            let c: [[f64; 2]; LANES] = std::array::from_fn(|l| second[l][j].c);
+            out[row.slot] = std::array::from_fn(|l| {
+                let [d2, d3] = c[l];
+                row.scale * (d2 + d3 * u[l])
+            });
+        }
+        let third: [&[Row<1>]; LANES] = {
+            let rows = rows(3);
+            std::array::from_fn(|l| &self.third[rows[l].clone()])
+        };
+        for (j, row) in self.third[..n[3]].iter().enumerate() {
+            out[row.slot] = std::array::from_fn(|l| row.scale * third[l][j].c[0]);
         }
     }
 }
