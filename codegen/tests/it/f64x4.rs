@@ -4,6 +4,9 @@
 use peristome_codegen::f64x4::{exp, sin_cos, F64x4};
 use peristome_codegen::{powi, sincos};
 
+/// A scalar operation of two values.
+type Scalar = fn(f64, f64) -> f64;
+
 /// Awkward values: signed zeros, subnormals, huge, infinite, NaN, ordinary.
 const VALUES: [f64; 12] = [
     0.0,
@@ -29,7 +32,7 @@ fn every_operation_is_the_scalar_one_in_every_lane() {
     for a in quads() {
         for b in quads() {
             let (x, y) = (F64x4(a), F64x4(b));
-            let lanes: [(F64x4, fn(f64, f64) -> f64); 4] = [
+            let lanes: [(F64x4, Scalar); 4] = [
                 (x + y, |a, b| a + b),
                 (x - y, |a, b| a - b),
                 (x * y, |a, b| a * b),
