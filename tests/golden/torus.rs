@@ -36,6 +36,34 @@ impl Jets {
         [self.a, self.r, self.g, self._cos_phi, self._sin_phi]
     }
 }
+/// [`Jets`] at four points: each field holds one value per lane.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_snake_case)]
+pub struct JetsLanes {
+    /// `a` of each lane
+    pub a: f64x4::F64x4,
+    /// `r` of each lane
+    pub r: f64x4::F64x4,
+    /// `g` of each lane
+    pub g: f64x4::F64x4,
+    /// `cos(phi)` of each lane
+    pub _cos_phi: f64x4::F64x4,
+    /// `sin(phi)` of each lane
+    pub _sin_phi: f64x4::F64x4,
+}
+impl JetsLanes {
+    /// The inputs from values in [`INPUT_FIELDS`] order, one array of lanes each.
+    #[inline(always)]
+    pub fn from_fields(v: &[[f64; 4]; 5]) -> JetsLanes {
+        JetsLanes {
+            a: f64x4::F64x4(v[0]),
+            r: f64x4::F64x4(v[1]),
+            g: f64x4::F64x4(v[2]),
+            _cos_phi: f64x4::F64x4(v[3]),
+            _sin_phi: f64x4::F64x4(v[4]),
+        }
+    }
+}
 /// Outputs of [`position`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[allow(non_snake_case)]
@@ -372,6 +400,73 @@ pub fn accel_using<L: sincos::SinCos>(
     let v22 = inp.r * inp.r;
     let v23 = v21 / v22;
     Accel { sdd: v13, thetadd: v23 }
+}
+/// Outputs of [`accel_lanes`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_snake_case)]
+pub struct AccelLanes {
+    pub sdd: f64x4::F64x4,
+    pub thetadd: f64x4::F64x4,
+}
+/// [`accel`] at four points at once, one per lane: each lane performs the scalar kernel's operations in its order, so it equals [`accel`] at that lane's point to the bit.
+///
+/// Cost: 28 ops: 4 add, 14 mul, 2 div, 1 neg, 3 pow, 2 cos, 2 sin.
+#[inline(always)]
+#[allow(non_snake_case)]
+pub fn accel_lanes(
+    inp: &JetsLanes,
+    s: f64x4::F64x4,
+    theta: f64x4::F64x4,
+    sdot: f64x4::F64x4,
+    thetadot: f64x4::F64x4,
+) -> AccelLanes {
+    accel_lanes_using(sincos::Baseline::default(), inp, s, theta, sdot, thetadot)
+}
+/// [`accel_lanes`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
+#[inline(always)]
+#[allow(
+    clippy::approx_constant,
+    clippy::too_many_lines,
+    clippy::let_and_return,
+    non_snake_case
+)]
+pub fn accel_lanes_using<L: sincos::SinCos>(
+    lanes: L,
+    inp: &JetsLanes,
+    s: f64x4::F64x4,
+    theta: f64x4::F64x4,
+    sdot: f64x4::F64x4,
+    thetadot: f64x4::F64x4,
+) -> AccelLanes {
+    let (sin0, cos0) = f64x4::sin_cos::<_, 2, 8>(lanes, [theta, s]);
+    let v0 = inp.r * sin0[0];
+    let v1 = inp.r * cos0[0];
+    let v2 = inp.a - v1;
+    let v3 = v2 * v0;
+    let v4 = sdot * v3;
+    let v5 = thetadot * v4;
+    let v6 = v5 * 2.0;
+    let v7 = v2 * inp.g;
+    let v8 = sin0[1] * inp._sin_phi;
+    let v9 = v8 * v7;
+    let v10 = v9 + v6;
+    let v11 = v2 * v2;
+    let v12 = v10 / v11;
+    let v13 = -v12;
+    let v14 = inp._sin_phi * cos0[1];
+    let v15 = v0 * v14;
+    let v16 = v1 * inp._cos_phi;
+    let v17 = v15 - v16;
+    let v18 = inp.g * v17;
+    let v19 = sdot * sdot;
+    let v20 = v3 * v19;
+    let v21 = v20 + v18;
+    let v22 = inp.r * inp.r;
+    let v23 = v21 / v22;
+    AccelLanes {
+        sdd: v13,
+        thetadd: v23,
+    }
 }
 /// Outputs of [`energy`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -1110,6 +1205,20 @@ pub mod exp {
     pub fn exp(x: f64) -> f64 {
         if x.abs() < LIMIT { tabulated(x) } else { beyond(x) }
     }
+    /// [`exp`] of every lane: when every lane is below [`LIMIT`], [`tabulated`]'s operations on
+    /// every lane ([`tabulated_lanes`]), else [`exp`] lane by lane.
+    #[inline(always)]
+    pub fn exp_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
+        let mut out = [0.0; N];
+        if x.iter().all(|v| v.abs() < LIMIT) {
+            out = tabulated_lanes(x);
+        } else {
+            for (o, &x) in out.iter_mut().zip(&x) {
+                *o = exp(x);
+            }
+        }
+        out
+    }
     /// e^x for |x| < [`LIMIT`]: x = m ln 2 / 128 + r.
     #[inline(always)]
     fn tabulated(x: f64) -> f64 {
@@ -1124,6 +1233,38 @@ pub mod exp {
         let em1 = r + r2 * (0.5 + r * (1.0 / 6.0))
             + r2 * r2 * (1.0 / 24.0 + r * (1.0 / 120.0));
         scale + scale * (TAIL[k] + em1)
+    }
+    /// [`tabulated`] of every lane, its operations split into one loop per step (so that the
+    /// compiler vectorises all but the table reads): the same operations on each lane in the
+    /// same order.
+    #[inline(always)]
+    #[allow(clippy::needless_range_loop)]
+    fn tabulated_lanes<const N: usize>(x: [f64; N]) -> [f64; N] {
+        let mut t = [0.0; N];
+        let mut r = [0.0; N];
+        for i in 0..N {
+            t[i] = x[i] * BY_LN2_128 + ROUND;
+            let m = t[i] - ROUND;
+            r[i] = (x[i] - m * LN2_BY_128[0]) - m * LN2_BY_128[1];
+        }
+        let mut scale = [0.0; N];
+        let mut tail = [0.0; N];
+        for i in 0..N {
+            let bits = t[i].to_bits().wrapping_sub(ROUND.to_bits());
+            let k = (bits & 127) as usize;
+            let n = (bits as i64) >> 7;
+            scale[i] = f64::from_bits(SCALE[k].to_bits().wrapping_add((n as u64) << 52));
+            tail[i] = TAIL[k];
+        }
+        let mut out = [0.0; N];
+        for i in 0..N {
+            let r = r[i];
+            let r2 = r * r;
+            let em1 = r + r2 * (0.5 + r * (1.0 / 6.0))
+                + r2 * r2 * (1.0 / 24.0 + r * (1.0 / 120.0));
+            out[i] = scale[i] + scale[i] * (tail[i] + em1);
+        }
+        out
     }
     /// |x| >= [`LIMIT`], infinite or NaN.
     #[cold]
@@ -1162,6 +1303,137 @@ pub mod powi {
             base *= base;
         }
         if n < 0 { 1.0 / r } else { r }
+    }
+}
+pub mod f64x4 {
+    //! Four f64 lanes, for the emitted kernels that advance four points at once (`*_lanes_using`):
+    //! every operation is the scalar one lane by lane (element-wise `+ - * /`, `sqrt`, negation;
+    //! never a fused multiply-add), so each lane's result is the scalar kernel's to the bit, and
+    //! LLVM turns the element-wise array operations into one 256-bit instruction where the caller
+    //! is compiled for AVX2. Hand-written: the portable SIMD crates either need nightly
+    //! (`std::simd`) or do not promise the element-wise IEEE operations with no contraction.
+    //!
+    //! Like `sincos.rs`, this file is compiled twice: as a module of the code generator (tested
+    //! there) and verbatim as a module of every generated file, beside `sincos`, `exp` and `powi`.
+    use std::ops::{Add, Div, Mul, Neg, Sub};
+    /// One f64 per lane.
+    #[derive(Clone, Copy, Debug, Default, PartialEq)]
+    #[repr(transparent)]
+    pub struct F64x4(pub [f64; 4]);
+    impl F64x4 {
+        /// `x` in every lane.
+        #[inline(always)]
+        pub fn splat(x: f64) -> F64x4 {
+            F64x4([x; 4])
+        }
+        /// `f` lane by lane.
+        #[inline(always)]
+        pub fn map(self, f: impl Fn(f64) -> f64) -> F64x4 {
+            let a = self.0;
+            F64x4([f(a[0]), f(a[1]), f(a[2]), f(a[3])])
+        }
+        /// `f(self, other)` lane by lane.
+        #[inline(always)]
+        pub fn map2(self, other: F64x4, f: impl Fn(f64, f64) -> f64) -> F64x4 {
+            let (a, b) = (self.0, other.0);
+            F64x4([f(a[0], b[0]), f(a[1], b[1]), f(a[2], b[2]), f(a[3], b[3])])
+        }
+        /// The square root of every lane (correctly rounded, like `f64::sqrt`).
+        #[inline(always)]
+        pub fn sqrt(self) -> F64x4 {
+            self.map(f64::sqrt)
+        }
+        /// `powi::powi` of every lane, its exponent the lane of `n` cast to `i32`: the same
+        /// multiplications in the same order in each lane (squaring and multiplying from the
+        /// exponent's lowest bit); a lane whose exponent has run out of bits only squares its base
+        /// further, which its result never reads.
+        #[inline(always)]
+        #[allow(clippy::needless_range_loop)]
+        pub fn powi(self, n: F64x4) -> F64x4 {
+            let n = n.0;
+            let n = [n[0] as i32, n[1] as i32, n[2] as i32, n[3] as i32];
+            let mut e = [0u32; 4];
+            for i in 0..4 {
+                e[i] = n[i].unsigned_abs();
+            }
+            let mut base = self.0;
+            let mut r = [1.0; 4];
+            loop {
+                for i in 0..4 {
+                    r[i] = if e[i] & 1 == 1 { r[i] * base[i] } else { r[i] };
+                    e[i] >>= 1;
+                }
+                if e == [0; 4] {
+                    break;
+                }
+                for b in &mut base {
+                    *b *= *b;
+                }
+            }
+            for i in 0..4 {
+                if n[i] < 0 {
+                    r[i] = 1.0 / r[i];
+                }
+            }
+            F64x4(r)
+        }
+    }
+    impl From<f64> for F64x4 {
+        #[inline(always)]
+        fn from(x: f64) -> F64x4 {
+            F64x4::splat(x)
+        }
+    }
+    /// `(sin x, cos x)` of every lane of `K` values by `lanes`, as one call over their `N = 4 K`
+    /// lanes (so that a 4-wide implementation fills whole registers); each lane's result does not
+    /// depend on the others (see [`super::sincos`]).
+    #[inline(always)]
+    #[allow(clippy::needless_range_loop)]
+    pub fn sin_cos<L: super::sincos::SinCos, const K: usize, const N: usize>(
+        lanes: L,
+        x: [F64x4; K],
+    ) -> ([F64x4; K], [F64x4; K]) {
+        const { assert!(N == 4 * K, "N is the number of lanes of K values") };
+        let mut flat = [0.0; N];
+        for (k, v) in x.iter().enumerate() {
+            flat[4 * k..4 * k + 4].copy_from_slice(&v.0);
+        }
+        let (sin, cos) = super::sincos::SinCos::sin_cos(lanes, flat);
+        let mut s = [F64x4::default(); K];
+        let mut c = [F64x4::default(); K];
+        for k in 0..K {
+            s[k].0.copy_from_slice(&sin[4 * k..4 * k + 4]);
+            c[k].0.copy_from_slice(&cos[4 * k..4 * k + 4]);
+        }
+        (s, c)
+    }
+    /// `exp::exp` of every lane: the same operations as the scalar function lane by lane (see
+    /// [`super::exp::exp_lanes`]).
+    #[inline(always)]
+    pub fn exp(x: F64x4) -> F64x4 {
+        F64x4(super::exp::exp_lanes(x.0))
+    }
+    macro_rules! binary {
+        ($trait:ident, $method:ident, $op:tt) => {
+            impl $trait for F64x4 { type Output = F64x4; #[inline(always)] fn $method
+            (self, b : F64x4) -> F64x4 { let a = self.0; let b = b.0; F64x4([a[0] $op
+            b[0], a[1] $op b[1], a[2] $op b[2], a[3] $op b[3]]) } } impl $trait < f64 >
+            for F64x4 { type Output = F64x4; #[inline(always)] fn $method (self, b : f64)
+            -> F64x4 { self $op F64x4::splat(b) } } impl $trait < F64x4 > for f64 { type
+            Output = F64x4; #[inline(always)] fn $method (self, b : F64x4) -> F64x4 {
+            F64x4::splat(self) $op b } }
+        };
+    }
+    binary!(Add, add, +);
+    binary!(Sub, sub, -);
+    binary!(Mul, mul, *);
+    binary!(Div, div, /);
+    impl Neg for F64x4 {
+        type Output = F64x4;
+        #[inline(always)]
+        fn neg(self) -> F64x4 {
+            self.map(|x| -x)
+        }
     }
 }
 
