@@ -42,13 +42,9 @@ mod back {
 }
 
 /// The elementary functions generated code calls instead of libm's: batched sines and
-/// cosines, a table-driven exponential, integer powers and four f64 lanes.
-pub mod math {
-    pub mod exp;
-    pub mod f64x4;
-    pub mod powi;
-    pub mod sincos;
-}
+/// cosines, a table-driven exponential, integer powers and four f64 lanes (the crate
+/// `peristome-math`, which the runtime shares).
+pub use peristome_math as math;
 
 mod generate;
 

@@ -13,10 +13,10 @@ use crate::expr::node::{Func, Id, SymId};
 /// into every generated file ([`crate::math::sincos`], [`crate::math::exp`], [`crate::math::powi`],
 /// [`crate::math::f64x4`]).
 const INLINE_MATH: [(&str, &str); 4] = [
-    ("sincos", include_str!("../math/sincos.rs")),
-    ("exp", include_str!("../math/exp.rs")),
-    ("powi", include_str!("../math/powi.rs")),
-    ("f64x4", include_str!("../math/f64x4.rs")),
+    ("sincos", include_str!("../../../math/src/sincos.rs")),
+    ("exp", include_str!("../../../math/src/exp.rs")),
+    ("powi", include_str!("../../../math/src/powi.rs")),
+    ("f64x4", include_str!("../../../math/src/f64x4.rs")),
 ];
 
 /// One generated function.

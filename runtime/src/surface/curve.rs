@@ -5,7 +5,7 @@ use crate::numerics::hermite::cubic_hermite;
 use crate::numerics::quadrature::GAUSS_LEGENDRE_4;
 use crate::surface::kernel::{Lanes, LANES};
 use crate::surface::quintic::QuinticSpline;
-use peristome_codegen::math::sincos::{self, SinCos};
+use peristome_math::sincos::{self, SinCos};
 
 /// A plane base curve.
 #[derive(Clone, Debug, PartialEq)]

@@ -6,7 +6,7 @@ use crate::surface::curve::{ArcLength, BaseCurve};
 use crate::surface::inputs::{constant_value, BASE_CURVE, FLARING};
 use crate::surface::kernel::{Input, Interface, Lanes, SurfaceKernels, LANES};
 use crate::surface::spline_table::SplineTable;
-use peristome_codegen::math::sincos::{self, SinCos};
+use peristome_math::sincos::{self, SinCos};
 
 /// Where one input comes from.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -5,7 +5,7 @@
 //! is compiled for AVX2. Hand-written: the portable SIMD crates either need nightly
 //! (`std::simd`) or do not promise the element-wise IEEE operations with no contraction.
 //!
-//! Like `sincos.rs`, this file is compiled twice: as a module of the code generator (tested
+//! Like `sincos.rs`, this file is compiled twice: as a module of the crate `peristome-math` (tested
 //! there) and verbatim as a module of every generated file, beside `sincos`, `exp` and `powi`.
 
 use std::ops::{Add, Div, Mul, Neg, Sub};

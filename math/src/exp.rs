@@ -1,7 +1,7 @@
 //! The exponential for the emitted kernels, inline: a libm call spills every live vector
 //! register of the kernel around it, and an inline exp keeps them.
 //!
-//! Like `sincos.rs`, this file is compiled twice: as a module of the code generator (tested
+//! Like `sincos.rs`, this file is compiled twice: as a module of the crate `peristome-math` (tested
 //! there) and verbatim as a module of every generated file.
 //!
 //! Method (the table-driven scheme of Tang, ACM TOMS 1989, with 128 entries): x = (n + k/128)

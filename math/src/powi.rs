@@ -2,7 +2,7 @@
 //! parameter m), inline: `f64::powi` with a variable exponent is a call, which spills every
 //! live vector register of the kernel around it.
 //!
-//! Like `sincos.rs`, this file is compiled twice: as a module of the code generator (tested
+//! Like `sincos.rs`, this file is compiled twice: as a module of the crate `peristome-math` (tested
 //! there) and verbatim as a module of every generated file.
 
 /// x^n by squaring and multiplying from the exponent's lowest bit, the order of

@@ -3,8 +3,9 @@
 //! vector register): lane by lane on any target, two lanes to a register with SSE2 (every
 //! x86-64 CPU) or four with AVX2.
 //!
-//! This file is compiled twice: as a module of the code generator (where its tests live) and,
-//! verbatim, as a module of every generated file (see `emit.rs`), so that generated code stays
+//! This file is compiled twice: as a module of the crate `peristome-math` (its tests are the
+//! code generator's, `codegen/tests/`) and,
+//! verbatim, as a module of every generated file (see `codegen/src/back/emit.rs`), so that generated code stays
 //! self-contained. A kernel is generic over [`SinCos`]; the caller picks the implementation.
 //!
 //! Method: fdlibm's (Sun Microsystems, 1993): the argument is reduced by the nearest multiple
