@@ -525,9 +525,9 @@ pub mod sincos {
     //! vector register): lane by lane on any target, two lanes to a register with SSE2 (every
     //! x86-64 CPU) or four with AVX2.
     //!
-    //! This file is compiled twice: as a module of the code generator (where its tests live) and,
-    //! verbatim, as a module of every generated file (see `emit.rs`), so that generated code stays
-    //! self-contained. A kernel is generic over [`SinCos`]; the caller picks the implementation.
+    //! This file is compiled twice: as a module of the crate `peristome-math` (its tests are the
+    //! code generator's, in `codegen/tests/`) and, verbatim, as a module of every generated file
+    //! (see `codegen/src/back/emit.rs`), so that generated code stays self-contained. A kernel is generic over [`SinCos`]; the caller picks the implementation.
     //!
     //! Method: fdlibm's (Sun Microsystems, 1993): the argument is reduced by the nearest multiple
     //! n pi/2, with pi/2 split in three parts of at most 33 bits (so n * part is exact for
@@ -918,7 +918,7 @@ pub mod exp {
     //! The exponential for the emitted kernels, inline: a libm call spills every live vector
     //! register of the kernel around it, and an inline exp keeps them.
     //!
-    //! Like `sincos.rs`, this file is compiled twice: as a module of the code generator (tested
+    //! Like `sincos.rs`, this file is compiled twice: as a module of the crate `peristome-math` (tested
     //! there) and verbatim as a module of every generated file.
     //!
     //! Method (the table-driven scheme of Tang, ACM TOMS 1989, with 128 entries): x = (n + k/128)
@@ -1282,7 +1282,7 @@ pub mod powi {
     //! parameter m), inline: `f64::powi` with a variable exponent is a call, which spills every
     //! live vector register of the kernel around it.
     //!
-    //! Like `sincos.rs`, this file is compiled twice: as a module of the code generator (tested
+    //! Like `sincos.rs`, this file is compiled twice: as a module of the crate `peristome-math` (tested
     //! there) and verbatim as a module of every generated file.
     /// x^n by squaring and multiplying from the exponent's lowest bit, the order of
     /// `compiler-builtins`' `__powidf2` (what `f64::powi` calls), so the results are the same to
@@ -1313,7 +1313,7 @@ pub mod f64x4 {
     //! is compiled for AVX2. Hand-written: the portable SIMD crates either need nightly
     //! (`std::simd`) or do not promise the element-wise IEEE operations with no contraction.
     //!
-    //! Like `sincos.rs`, this file is compiled twice: as a module of the code generator (tested
+    //! Like `sincos.rs`, this file is compiled twice: as a module of the crate `peristome-math` (tested
     //! there) and verbatim as a module of every generated file, beside `sincos`, `exp` and `powi`.
     use std::ops::{Add, Div, Mul, Neg, Sub};
     /// One f64 per lane.
