@@ -527,7 +527,8 @@ pub mod sincos {
     //!
     //! This file is compiled twice: as a module of the crate `peristome-math` (its tests are the
     //! code generator's, in `codegen/tests/`) and, verbatim, as a module of every generated file
-    //! (see `codegen/src/back/emit.rs`), so that generated code stays self-contained. A kernel is generic over [`SinCos`]; the caller picks the implementation.
+    //! (see `codegen/src/back/emit.rs`), so that generated code stays self-contained. A kernel is
+    //! generic over [`SinCos`]; the caller picks the implementation.
     //!
     //! Method: fdlibm's (Sun Microsystems, 1993): the argument is reduced by the nearest multiple
     //! n pi/2, with pi/2 split in three parts of at most 33 bits (so n * part is exact for
