@@ -33,7 +33,34 @@ fn axpy_lanes(y: &StateLanes, h: &Lanes, coefficients: &[f64], k: &[StateLanes])
 /// [`Dop853::step`] would on each. `rhs` evaluates f for all lanes at once; lanes without an
 /// integrator are given a copy of an occupied lane's state, and their results are dropped.
 /// Returns each occupied lane's [`Step`].
+///
+/// Compiled a second time for AVX2 and run in it where the CPU has it (the runtime crate is
+/// built for the target's baseline, where a register holds two lanes): element-wise
+/// arithmetic gives the same bits in either.
 pub fn step_lanes(
+    solvers: [Option<&mut Dop853>; LANES],
+    rhs: &mut impl FnMut(&StateLanes) -> StateLanes,
+) -> [Option<Step>; LANES] {
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx2") {
+        /// # Safety
+        /// The CPU must run AVX2.
+        #[target_feature(enable = "avx2")]
+        unsafe fn in_avx2(
+            solvers: [Option<&mut Dop853>; LANES],
+            rhs: &mut impl FnMut(&StateLanes) -> StateLanes,
+        ) -> [Option<Step>; LANES] {
+            step_lanes_inlined(solvers, rhs)
+        }
+        // SAFETY: checked just above.
+        return unsafe { in_avx2(solvers, rhs) };
+    }
+    step_lanes_inlined(solvers, rhs)
+}
+
+/// The body of [`step_lanes`], inlined into each instruction set's copy.
+#[inline(always)]
+fn step_lanes_inlined(
     solvers: [Option<&mut Dop853>; LANES],
     rhs: &mut impl FnMut(&StateLanes) -> StateLanes,
 ) -> [Option<Step>; LANES] {
