@@ -2,7 +2,8 @@
 //! generated code and the runtime meet.
 
 use peristome_runtime::{
-    Constant, Input, Interface, Lanes, Metric, Normal, Position, SurfaceKernels, Tangents,
+    Constant, Input, Interface, Lanes, Metric, MetricLanes, Normal, Position, SurfaceKernels,
+    Tangents,
 };
 
 use crate::generated;
@@ -124,6 +125,23 @@ macro_rules! metric_for {
         ) -> generated::$module::Metric {
             let jets = generated::$module::Jets::from_fields(fields);
             generated::$module::metric_using($lanes, &jets, s, theta)
+        }
+    };
+}
+
+/// Defines `$name`, the generated `metric_lanes` of `$module` (four points at once) compiled
+/// like [`accel_lanes_for`]'s: the area's quadrature evaluates four theta nodes at once.
+macro_rules! metric_lanes_for {
+    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
+        $(#[target_feature(enable = $feature)])*
+        fn $name(
+            fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
+            s: Lanes,
+            theta: Lanes,
+        ) -> generated::$module::MetricLanes {
+            use generated::$module::f64x4::F64x4;
+            let jets = generated::$module::JetsLanes::from_fields(fields);
+            generated::$module::metric_lanes_using($lanes, &jets, F64x4(s), F64x4(theta))
         }
     };
 }
@@ -389,6 +407,79 @@ macro_rules! surface_kernels {
             }
         }
 
+        impl $ty {
+            /// The generated `metric_lanes` (four points at once, each lane `metric`'s bits
+            /// at its point) in the widest instruction set this CPU has: what the area's
+            /// quadrature calls.
+            #[inline]
+            pub fn dispatched_metric_lanes(
+                fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
+                s: Lanes,
+                theta: Lanes,
+            ) -> generated::$module::MetricLanes {
+                let set = InstructionSet::of_this_cpu();
+                // SAFETY: `of_this_cpu` returns a set this CPU runs.
+                unsafe { Self::metric_lanes_unchecked(set, fields, s, theta) }
+            }
+
+            /// The generated `metric_lanes` compiled for `set`, or `None` if this CPU lacks
+            /// it (the same bits in every set, as for [`Self::accel_with`]).
+            #[inline]
+            pub fn metric_lanes_with(
+                set: InstructionSet,
+                fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
+                s: Lanes,
+                theta: Lanes,
+            ) -> Option<generated::$module::MetricLanes> {
+                // SAFETY: checked by `runs_here` first.
+                set.runs_here()
+                    .then(|| unsafe { Self::metric_lanes_unchecked(set, fields, s, theta) })
+            }
+
+            /// # Safety
+            /// `set.runs_here()` must hold.
+            #[inline]
+            unsafe fn metric_lanes_unchecked(
+                set: InstructionSet,
+                fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
+                s: Lanes,
+                theta: Lanes,
+            ) -> generated::$module::MetricLanes {
+                use generated::$module::sincos;
+                metric_lanes_for!($module, metric_lanes_baseline, sincos::Baseline::default());
+                #[cfg(target_arch = "x86_64")]
+                {
+                    // SAFETY (both): compiled for AVX2 or wider, run only where the CPU has
+                    // it (the callers' promise).
+                    metric_lanes_for!(
+                        $module,
+                        metric_lanes_avx512,
+                        unsafe { sincos::Avx2::new_unchecked() },
+                        "avx512f",
+                        "avx512vl"
+                    );
+                    metric_lanes_for!(
+                        $module,
+                        metric_lanes_avx2,
+                        unsafe { sincos::Avx2::new_unchecked() },
+                        "avx2"
+                    );
+                    match set {
+                        // SAFETY: the caller promises the CPU runs AVX-512 F, VL, AVX2, FMA.
+                        InstructionSet::Avx512 => unsafe { metric_lanes_avx512(fields, s, theta) },
+                        // SAFETY: the caller promises the CPU runs AVX2.
+                        InstructionSet::Avx2 => unsafe { metric_lanes_avx2(fields, s, theta) },
+                        InstructionSet::Baseline => metric_lanes_baseline(fields, s, theta),
+                    }
+                }
+                #[cfg(not(target_arch = "x86_64"))]
+                {
+                    let _ = set; // Only the baseline exists here.
+                    metric_lanes_baseline(fields, s, theta)
+                }
+            }
+        }
+
         impl SurfaceKernels for $ty {
             fn interface(&self) -> &'static Interface {
                 use generated::$module::interface as generated_interface;
@@ -507,6 +598,19 @@ macro_rules! surface_kernels {
                     .expect("the runtime fills one value per input in every lane");
                 let a = Self::dispatched_accel_lanes(fields, s, theta, sdot, thetadot);
                 [a.sdd.0, a.thetadd.0]
+            }
+
+            fn metric_lanes(&self, jets: &[Lanes], s: Lanes, theta: Lanes) -> MetricLanes {
+                let fields = jets
+                    .try_into()
+                    .expect("the runtime fills one value per input in every lane");
+                let m = Self::dispatched_metric_lanes(fields, s, theta);
+                MetricLanes {
+                    g11: m.g11.0,
+                    g12: m.g12.0,
+                    g22: m.g22.0,
+                    sqrt_det: m.sqrt_det.0,
+                }
             }
 
             fn energy(&self, jets: &[f64], s: f64, theta: f64, sdot: f64, thetadot: f64) -> f64 {

@@ -267,8 +267,9 @@ impl Surface {
                 doc: doc.into(),
                 args: args.to_vec(),
                 outputs,
-                // The batched integrator calls accel alone at four points at once.
-                lanes: name == "accel",
+                // The batched integrator calls accel at four points at once, and the area's
+                // quadrature the metric at four nodes at once.
+                lanes: name == "accel" || name == "metric",
             };
         let mut position = comps("p", &self.position);
         position.extend(

@@ -68,7 +68,9 @@ pub use numerics::quadrature::{Rule, GAUSS_LEGENDRE_4, GAUSS_LEGENDRE_8};
 pub use numerics::random::Lcg;
 pub use numerics::roots::{bisect_increasing, golden_section, illinois};
 pub use ode::dop853::{Dop853, Step, NON_FINITE_RETRIES};
-pub use statistics::area::{area, area_converged, stable_area, Estimate};
+pub use statistics::area::{
+    area, area_converged, area_converged_scalar, area_scalar, stable_area, Estimate,
+};
 pub use statistics::capture::{
     capture, capture_area, guarded, run_trajectories, run_trajectories_with, summarise,
     summarise_with, Capture, Counts, AREA_MAX_PANELS, AREA_PANELS, CHUNK,
@@ -90,8 +92,8 @@ pub use surface::inputs::{
 };
 pub use surface::jets::{Surface, SurfaceSetupError, UnknownInput};
 pub use surface::kernel::{
-    Constant, Input, Interface, Lanes, Metric, Normal, Position, SurfaceKernels, Tangents, LANES,
-    MAX_INPUTS,
+    Constant, Input, Interface, Lanes, Metric, MetricLanes, Normal, Position, SurfaceKernels,
+    Tangents, LANES, MAX_INPUTS,
 };
 pub use surface::quintic::{Parity, QuinticSpline};
 pub use surface::spline::{EndCondition, Spline, SplineError};

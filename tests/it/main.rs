@@ -17,6 +17,7 @@ mod kernels;
 mod lanes;
 mod limits;
 mod mesh;
+mod metric_lanes;
 mod models;
 mod output;
 mod outputs;

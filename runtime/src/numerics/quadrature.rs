@@ -70,4 +70,32 @@ impl<const N: usize> Rule<N> {
         }
         0.5 * h * total
     }
+
+    /// [`Rule::integrate`] with `f` taking `L` nodes at once: the same nodes in the same order
+    /// (panel by panel), `L` per call (a last call's spare lanes repeat its last node and are
+    /// dropped), their weighted values summed in that order, so that the result is
+    /// `integrate`'s to the bit when each lane of `f` is the scalar `f` at that lane's node.
+    pub fn integrate_lanes<const L: usize>(
+        &self,
+        a: f64,
+        b: f64,
+        panels: usize,
+        mut f: impl FnMut([f64; L]) -> [f64; L],
+    ) -> f64 {
+        let h = (b - a) / panels as f64;
+        let count = panels * N;
+        let node = |k: usize| {
+            let (p, i) = (k / N, k % N);
+            let mid = a + (p as f64 + 0.5) * h;
+            mid + 0.5 * h * self.nodes[i]
+        };
+        let mut total = 0.0;
+        for first in (0..count).step_by(L.max(1)) {
+            let values = f(std::array::from_fn(|j| node((first + j).min(count - 1))));
+            for (j, value) in values.iter().enumerate().take(count - first) {
+                total += self.weights[(first + j) % N] * value;
+            }
+        }
+        0.5 * h * total
+    }
 }

@@ -6,7 +6,7 @@ use std::f64::consts::PI;
 
 use crate::numerics::quadrature::GAUSS_LEGENDRE_8;
 use crate::surface::jets::Surface;
-use crate::surface::kernel::SurfaceKernels;
+use crate::surface::kernel::{Lanes, SurfaceKernels, LANES};
 
 /// An integral and an estimate of its error (the change when the panels are doubled).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -64,6 +64,40 @@ fn integral_on(
     })
 }
 
+/// The area integral `integral_on` gives with the weight 1: the inner theta nodes four at a
+/// time by [`SurfaceKernels::metric_lanes`] at the same s (its jets in every lane), summed in
+/// [`integral_on`]'s order, so that it is that integral's to the bit (each lane of
+/// `metric_lanes` is `metric`'s bits, and `1 * x` is `x`).
+fn area_on(surface: &Surface, kernels: &dyn SurfaceKernels, along_s: usize, around: usize) -> f64 {
+    let knots = &surface.config.parameters.s;
+    let (s1, sn) = (knots[0], knots[knots.len() - 1]);
+    let mut jets = vec![0.0; surface.len()];
+    let mut jets_lanes: Vec<Lanes> = vec![[0.0; LANES]; surface.len()];
+    integrate(s1, sn, along_s, |s| {
+        surface.fill(s, &mut jets);
+        for (lanes, &value) in jets_lanes.iter_mut().zip(&jets) {
+            *lanes = [value; LANES];
+        }
+        let (t1, t2) = surface.edges(s);
+        GAUSS_LEGENDRE_8.integrate_lanes(t1, t2, around, |t: Lanes| {
+            kernels.metric_lanes(&jets_lanes, [s; LANES], t).sqrt_det
+        })
+    })
+}
+
+/// The area integral with `along_s` panels in s and `around` in theta.
+type AreaOn = fn(&Surface, &dyn SurfaceKernels, usize, usize) -> f64;
+
+/// [`area_on`]'s reference: the scalar route, one `metric` per node.
+fn area_on_scalar(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    along_s: usize,
+    around: usize,
+) -> f64 {
+    integral_on(surface, kernels, along_s, around, &|_, _, _| 1.0)
+}
+
 fn estimate(f: impl Fn(usize) -> f64, panels: usize) -> Estimate {
     let coarse = f(panels);
     let fine = f(2 * panels);
@@ -75,10 +109,17 @@ fn estimate(f: impl Fn(usize) -> f64, panels: usize) -> Estimate {
 
 /// The area A of the right half (SI eq. 17).
 pub fn area(surface: &Surface, kernels: &dyn SurfaceKernels, panels: usize) -> Estimate {
-    estimate(
-        |p| surface_integral(surface, kernels, p, &|_, _, _| 1.0),
-        panels,
-    )
+    area_by(area_on, surface, kernels, panels)
+}
+
+/// [`area`] by the scalar route (one `metric` per node): the reference that `area` equals to
+/// the bit.
+pub fn area_scalar(surface: &Surface, kernels: &dyn SurfaceKernels, panels: usize) -> Estimate {
+    area_by(area_on_scalar, surface, kernels, panels)
+}
+
+fn area_by(on: AreaOn, surface: &Surface, kernels: &dyn SurfaceKernels, panels: usize) -> Estimate {
+    estimate(|p| on(surface, kernels, s_panels(surface, p), p), panels)
 }
 
 /// The area A, with the panels along s doubled (from [`s_panels`] of 16) until the change is
@@ -90,18 +131,38 @@ pub fn area_converged(
     relative: f64,
     max_panels: usize,
 ) -> Estimate {
-    let one = |_: &[f64], _: f64, _: f64| 1.0;
+    area_converged_by(area_on, surface, kernels, relative, max_panels)
+}
+
+/// [`area_converged`] by the scalar route (one `metric` per node): the reference that
+/// `area_converged` equals to the bit.
+pub fn area_converged_scalar(
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    relative: f64,
+    max_panels: usize,
+) -> Estimate {
+    area_converged_by(area_on_scalar, surface, kernels, relative, max_panels)
+}
+
+fn area_converged_by(
+    on: AreaOn,
+    surface: &Surface,
+    kernels: &dyn SurfaceKernels,
+    relative: f64,
+    max_panels: usize,
+) -> Estimate {
     let (start, limit) = (s_panels(surface, 16), s_panels(surface, max_panels));
     let mut along = start;
-    let mut coarse = integral_on(surface, kernels, along, 16, &one);
+    let mut coarse = on(surface, kernels, along, 16);
     loop {
-        let fine = integral_on(surface, kernels, 2 * along, 32, &one);
+        let fine = on(surface, kernels, 2 * along, 32);
         let error = (fine - coarse).abs();
         if error <= relative * fine.abs() || 2 * along >= limit {
             return Estimate { value: fine, error };
         }
         along *= 2;
-        coarse = integral_on(surface, kernels, along, 16, &one);
+        coarse = on(surface, kernels, along, 16);
     }
 }
 

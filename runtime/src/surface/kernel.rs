@@ -34,6 +34,15 @@ pub struct Metric {
     pub sqrt_det: f64,
 }
 
+/// [`Metric`] at [`LANES`] points at once: each field one value per lane.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MetricLanes {
+    pub g11: Lanes,
+    pub g12: Lanes,
+    pub g22: Lanes,
+    pub sqrt_det: Lanes,
+}
+
 /// The unit normal (frame components), e_z . n and the dry-friction ratio F/N.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Normal {
@@ -146,6 +155,33 @@ pub trait SurfaceKernels: Sync {
                 self.accel(scalar, s[lane], theta[lane], sdot[lane], thetadot[lane]);
             out[0][lane] = sdd;
             out[1][lane] = thetadd;
+        }
+        out
+    }
+
+    /// [`SurfaceKernels::metric`] at [`LANES`] points at once (`jets[slot][lane]` as for
+    /// [`SurfaceKernels::accel_lanes`]): every lane must equal `metric`'s at that lane's point
+    /// to the bit (the area's quadrature sums them as the scalar route would). This default
+    /// calls `metric` lane by lane; generated models override it with one vectorised kernel.
+    fn metric_lanes(&self, jets: &[Lanes], s: Lanes, theta: Lanes) -> MetricLanes {
+        assert!(jets.len() <= MAX_INPUTS, "at most MAX_INPUTS inputs");
+        let mut scalar = [0.0; MAX_INPUTS];
+        let scalar = &mut scalar[..jets.len()];
+        let mut out = MetricLanes {
+            g11: [0.0; LANES],
+            g12: [0.0; LANES],
+            g22: [0.0; LANES],
+            sqrt_det: [0.0; LANES],
+        };
+        for lane in 0..LANES {
+            for (value, lanes) in scalar.iter_mut().zip(jets) {
+                *value = lanes[lane];
+            }
+            let m = self.metric(scalar, s[lane], theta[lane]);
+            out.g11[lane] = m.g11;
+            out.g12[lane] = m.g12;
+            out.g22[lane] = m.g22;
+            out.sqrt_det[lane] = m.sqrt_det;
         }
         out
     }

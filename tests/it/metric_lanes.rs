@@ -1,0 +1,204 @@
+//! The metric at four points at once (`metric_lanes`, what the area's quadrature calls) against
+//! the scalar `metric` at each lane's point: the same bits in every lane, for every model and
+//! every instruction set this CPU runs; and the area by lanes against the scalar route, to the
+//! bit, on every preset.
+
+use peristome::kernels::{Elliptic, InstructionSet, Peristome, PeristomeExpanded, Torus};
+use peristome::loaded::Loaded;
+use peristome_runtime::{
+    area, area_converged, area_converged_scalar, area_scalar, Lanes, Lcg, Surface, SurfaceKernels,
+    AREA_MAX_PANELS, LANES,
+};
+
+/// Values that stress every operation (NaN, infinities, huge and tiny, signed zeros, arguments
+/// past the sines' tabulated range).
+const ODD: [f64; 8] = [
+    f64::NAN,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    1.0e300,
+    -1.0e-310,
+    -0.0,
+    2.0e5,
+    -3.0,
+];
+
+/// One lane's point: its jets and (s, theta).
+#[derive(Clone)]
+struct Point {
+    jets: Vec<f64>,
+    state: [f64; 2],
+}
+
+/// A random point of `surface`: mostly on it, some with the jets scaled, some with one jet or
+/// coordinate an odd value.
+fn point(surface: &Surface, n_inputs: usize, rng: &mut Lcg) -> Point {
+    let (s1, sn) = (surface.s1(), surface.sn());
+    let s = s1 + (sn - s1) * rng.next_f64();
+    let mut jets = vec![0.0; n_inputs];
+    surface.fill(s, &mut jets);
+    let mut state = [s, -3.0 + 6.0 * rng.next_f64()];
+    match rng.below(6) {
+        0 => {
+            for j in &mut jets {
+                *j *= 0.25 + 3.75 * rng.next_f64();
+            }
+        }
+        1 => jets[rng.below(n_inputs)] = ODD[rng.below(ODD.len())],
+        2 => state[rng.below(2)] = ODD[rng.below(ODD.len())],
+        _ => {}
+    }
+    Point { jets, state }
+}
+
+/// Four points as the runtime passes them: `jets[slot][lane]`, and each coordinate by lane.
+fn in_lanes(points: &[Point; LANES]) -> (Vec<Lanes>, [Lanes; 2]) {
+    let n = points[0].jets.len();
+    let jets = (0..n)
+        .map(|slot| std::array::from_fn(|lane| points[lane].jets[slot]))
+        .collect();
+    let state = std::array::from_fn(|c| std::array::from_fn(|lane| points[lane].state[c]));
+    (jets, state)
+}
+
+/// Checks `$ty`'s `metric_lanes` against its scalar `metric` in every set (and the trait's
+/// dispatched versions) at `$trials` random quadruples of points of the config `$text`; every
+/// other trial the four points share one s and its jets, as in the area's quadrature.
+macro_rules! check_model {
+    ($ty:ident, $label:expr, $text:expr, $trials:expr) => {{
+        let loaded = Loaded::from_text($text, $label).expect("the config loads");
+        let kernels = loaded.kernels();
+        assert_eq!(
+            kernels.interface().name,
+            peristome::kernels::$ty.interface().name
+        );
+        let (surface, _) = loaded.surface().expect("the surface prepares");
+        let n = kernels.interface().inputs.len();
+        let mut rng = Lcg(0xa4ea ^ n as u64);
+        let sets: Vec<InstructionSet> = InstructionSet::ALL
+            .into_iter()
+            .filter(|set| set.runs_here())
+            .collect();
+        assert!(sets.contains(&InstructionSet::Baseline));
+        let bits = |m: [f64; 4]| m.map(f64::to_bits);
+        let mut odd_lanes = 0;
+        for trial in 0..$trials {
+            let mut points: [Point; LANES] = std::array::from_fn(|_| point(&surface, n, &mut rng));
+            if trial % 2 == 1 {
+                for lane in 1..LANES {
+                    points[lane].jets = points[0].jets.clone();
+                    points[lane].state[0] = points[0].state[0];
+                }
+            }
+            odd_lanes += points
+                .iter()
+                .filter(|p| !p.jets.iter().chain(&p.state).all(|v| v.abs() < 1.0e5))
+                .count();
+            let (jets, [s, theta]) = in_lanes(&points);
+            let fields = jets.as_slice().try_into().unwrap();
+            for &set in &sets {
+                let m = $ty::metric_lanes_with(set, fields, s, theta).unwrap();
+                for (lane, p) in points.iter().enumerate() {
+                    let want = $ty::metric_with(
+                        set,
+                        p.jets.as_slice().try_into().unwrap(),
+                        p.state[0],
+                        p.state[1],
+                    )
+                    .unwrap();
+                    assert_eq!(
+                        bits([
+                            m.g11.0[lane],
+                            m.g12.0[lane],
+                            m.g22.0[lane],
+                            m.sqrt_det.0[lane]
+                        ]),
+                        bits([want.g11, want.g12, want.g22, want.sqrt_det]),
+                        "{} ({}), {}, trial {trial}, lane {lane}: jets {:?}, state {:?}",
+                        $label,
+                        stringify!($ty),
+                        set.name(),
+                        p.jets,
+                        p.state
+                    );
+                }
+            }
+            // What the area calls: the trait's dispatched versions.
+            let m = kernels.metric_lanes(&jets, s, theta);
+            for (lane, p) in points.iter().enumerate() {
+                let want = kernels.metric(&p.jets, p.state[0], p.state[1]);
+                assert_eq!(
+                    bits([m.g11[lane], m.g12[lane], m.g22[lane], m.sqrt_det[lane]]),
+                    bits([want.g11, want.g12, want.g22, want.sqrt_det]),
+                    "{}, dispatched, trial {trial}, lane {lane}",
+                    $label
+                );
+            }
+        }
+        assert!(
+            odd_lanes > 0,
+            "{}: some lanes must be far off the surface",
+            $label
+        );
+    }};
+}
+
+/// A peristome preset written for another model of the same surface.
+fn as_model(text: &str, model: &str) -> String {
+    text.replacen("\n[", &format!("\nmodel = \"{model}\"\n\n["), 1)
+}
+
+#[test]
+fn every_lane_of_the_metric_is_the_scalar_metric() {
+    for name in ["example", "ribbed", "toothed", "raised"] {
+        let (_, text) = peristome::presets::by_name(name).unwrap();
+        check_model!(Peristome, name, text, 100);
+    }
+    for name in ["example", "ribbed"] {
+        let (_, text) = peristome::presets::by_name(name).unwrap();
+        let text = as_model(text, "peristome_expanded");
+        check_model!(PeristomeExpanded, name, &text, 100);
+    }
+    let elliptic = include_str!("../../presets/elliptic.toml");
+    check_model!(Elliptic, "elliptic", elliptic, 100);
+    let torus = include_str!("../../presets/torus.toml");
+    check_model!(Torus, "torus", torus, 100);
+}
+
+#[test]
+fn the_area_by_lanes_is_the_scalar_area_to_the_bit_on_every_preset() {
+    let mut names = 0;
+    for entry in std::fs::read_dir(concat!(env!("CARGO_MANIFEST_DIR"), "/presets")).unwrap() {
+        let path = entry.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        let label = path.display().to_string();
+        let loaded = Loaded::from_text(&text, &label).expect("the preset loads");
+        let kernels = loaded.kernels();
+        let (surface, _) = loaded.surface().expect("the surface prepares");
+        // As a capture computes it (ribs removed), and on the surface itself.
+        for surface in [surface.without_ribs(), surface] {
+            let lanes = area_converged(&surface, kernels, 1e-9, AREA_MAX_PANELS);
+            let scalar = area_converged_scalar(&surface, kernels, 1e-9, AREA_MAX_PANELS);
+            assert!(lanes.value > 0.0, "{label}: {lanes:?}");
+            assert_eq!(
+                [lanes.value.to_bits(), lanes.error.to_bits()],
+                [scalar.value.to_bits(), scalar.error.to_bits()],
+                "{label}: {lanes:?} against {scalar:?}"
+            );
+            // An odd number of panels: a panel's 8 nodes straddle two calls of four.
+            for panels in [5, 16] {
+                let (lanes, scalar) = (
+                    area(&surface, kernels, panels),
+                    area_scalar(&surface, kernels, panels),
+                );
+                assert_eq!(
+                    [lanes.value.to_bits(), lanes.error.to_bits()],
+                    [scalar.value.to_bits(), scalar.error.to_bits()],
+                    "{label}, {panels} panels: {lanes:?} against {scalar:?}"
+                );
+            }
+        }
+        names += 1;
+    }
+    assert_eq!(names, 9, "every preset");
+}
