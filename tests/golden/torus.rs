@@ -272,6 +272,56 @@ pub fn metric_using<L: sincos::SinCos>(
         sqrt_det: v6,
     }
 }
+/// Outputs of [`metric_lanes`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_snake_case)]
+pub struct MetricLanes {
+    pub g11: f64x4::F64x4,
+    pub g12: f64x4::F64x4,
+    pub g22: f64x4::F64x4,
+    pub sqrt_det: f64x4::F64x4,
+}
+/// [`metric`] at four points at once, one per lane: each lane performs the scalar kernel's operations in its order, so it equals [`metric`] at that lane's point to the bit.
+///
+/// Cost: 8 ops: 1 add, 2 mul, 0 div, 0 neg, 4 pow, 1 cos.
+#[inline(always)]
+#[allow(non_snake_case)]
+pub fn metric_lanes(
+    inp: &JetsLanes,
+    _s: f64x4::F64x4,
+    theta: f64x4::F64x4,
+) -> MetricLanes {
+    metric_lanes_using(sincos::Baseline::default(), inp, _s, theta)
+}
+/// [`metric_lanes`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
+#[inline(always)]
+#[allow(
+    clippy::approx_constant,
+    clippy::too_many_lines,
+    clippy::let_and_return,
+    non_snake_case
+)]
+pub fn metric_lanes_using<L: sincos::SinCos>(
+    lanes: L,
+    inp: &JetsLanes,
+    _s: f64x4::F64x4,
+    theta: f64x4::F64x4,
+) -> MetricLanes {
+    let (_, cos0) = f64x4::sin_cos::<_, 1, 4>(lanes, [theta]);
+    let v0 = inp.r * cos0[0];
+    let v1 = inp.a - v0;
+    let v2 = v1 * v1;
+    let v3 = inp.r * inp.r;
+    let v4 = inp.r * v1;
+    let v5 = v4 * v4;
+    let v6 = v5.sqrt();
+    MetricLanes {
+        g11: v2,
+        g12: f64x4::F64x4::splat(0.0),
+        g22: v3,
+        sqrt_det: v6,
+    }
+}
 /// Outputs of [`normal`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[allow(non_snake_case)]
