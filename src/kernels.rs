@@ -146,6 +146,23 @@ macro_rules! metric_lanes_for {
     };
 }
 
+/// Defines `$name`, the generated `metric_lanes_of_arg1` of `$module` (four values of theta at
+/// one s, the jets shared) compiled like [`accel_for`]'s.
+macro_rules! metric_lanes_at_s_for {
+    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
+        $(#[target_feature(enable = $feature)])*
+        fn $name(
+            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+            s: f64,
+            theta: Lanes,
+        ) -> generated::$module::MetricLanes {
+            use generated::$module::f64x4::F64x4;
+            let jets = generated::$module::Jets::from_fields(fields);
+            generated::$module::metric_lanes_of_arg1_using($lanes, &jets, s, F64x4(theta))
+        }
+    };
+}
+
 /// Implements [`SurfaceKernels`] for a generated module (all surface modules share one shape).
 macro_rules! surface_kernels {
     ($ty:ident, $module:ident) => {
@@ -480,6 +497,79 @@ macro_rules! surface_kernels {
             }
         }
 
+        impl $ty {
+            /// The generated `metric_lanes_of_arg1` (four values of theta at one s, each lane
+            /// `metric`'s bits at its point) in the widest instruction set this CPU has: what
+            /// the area's quadrature calls.
+            #[inline]
+            pub fn dispatched_metric_lanes_at_s(
+                fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                s: f64,
+                theta: Lanes,
+            ) -> generated::$module::MetricLanes {
+                let set = InstructionSet::of_this_cpu();
+                // SAFETY: `of_this_cpu` returns a set this CPU runs.
+                unsafe { Self::metric_lanes_at_s_unchecked(set, fields, s, theta) }
+            }
+
+            /// The generated `metric_lanes_of_arg1` compiled for `set`, or `None` if this CPU
+            /// lacks it (the same bits in every set, as for [`Self::accel_with`]).
+            #[inline]
+            pub fn metric_lanes_at_s_with(
+                set: InstructionSet,
+                fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                s: f64,
+                theta: Lanes,
+            ) -> Option<generated::$module::MetricLanes> {
+                // SAFETY: checked by `runs_here` first.
+                set.runs_here()
+                    .then(|| unsafe { Self::metric_lanes_at_s_unchecked(set, fields, s, theta) })
+            }
+
+            /// # Safety
+            /// `set.runs_here()` must hold.
+            #[inline]
+            unsafe fn metric_lanes_at_s_unchecked(
+                set: InstructionSet,
+                fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                s: f64,
+                theta: Lanes,
+            ) -> generated::$module::MetricLanes {
+                use generated::$module::sincos;
+                metric_lanes_at_s_for!($module, baseline, sincos::Baseline::default());
+                #[cfg(target_arch = "x86_64")]
+                {
+                    // SAFETY (both): compiled for AVX2 or wider, run only where the CPU has
+                    // it (the callers' promise).
+                    metric_lanes_at_s_for!(
+                        $module,
+                        avx512,
+                        unsafe { sincos::Avx2::new_unchecked() },
+                        "avx512f",
+                        "avx512vl"
+                    );
+                    metric_lanes_at_s_for!(
+                        $module,
+                        avx2,
+                        unsafe { sincos::Avx2::new_unchecked() },
+                        "avx2"
+                    );
+                    match set {
+                        // SAFETY: the caller promises the CPU runs AVX-512 F, VL, AVX2, FMA.
+                        InstructionSet::Avx512 => unsafe { avx512(fields, s, theta) },
+                        // SAFETY: the caller promises the CPU runs AVX2.
+                        InstructionSet::Avx2 => unsafe { avx2(fields, s, theta) },
+                        InstructionSet::Baseline => baseline(fields, s, theta),
+                    }
+                }
+                #[cfg(not(target_arch = "x86_64"))]
+                {
+                    let _ = set; // Only the baseline exists here.
+                    baseline(fields, s, theta)
+                }
+            }
+        }
+
         impl SurfaceKernels for $ty {
             fn interface(&self) -> &'static Interface {
                 use generated::$module::interface as generated_interface;
@@ -605,6 +695,16 @@ macro_rules! surface_kernels {
                     .try_into()
                     .expect("the runtime fills one value per input in every lane");
                 let m = Self::dispatched_metric_lanes(fields, s, theta);
+                MetricLanes {
+                    g11: m.g11.0,
+                    g12: m.g12.0,
+                    g22: m.g22.0,
+                    sqrt_det: m.sqrt_det.0,
+                }
+            }
+
+            fn metric_lanes_at_s(&self, jets: &[f64], s: f64, theta: Lanes) -> MetricLanes {
+                let m = Self::dispatched_metric_lanes_at_s(Self::fields(jets), s, theta);
                 MetricLanes {
                     g11: m.g11.0,
                     g12: m.g12.0,

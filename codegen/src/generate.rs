@@ -134,6 +134,7 @@ pub fn bindings_module(src: &str, file: &str) -> Result<Generated, GenerateError
             args: model.variables(),
             outputs,
             lanes: false,
+            lanes_of: None,
         }],
     };
     let emitted = emit(&model.graph, &module).map_err(|reason| GenerateError::Emit {

@@ -270,6 +270,8 @@ impl Surface {
                 // The batched integrator calls accel at four points at once, and the area's
                 // quadrature the metric at four nodes at once.
                 lanes: name == "accel" || name == "metric",
+                // The area's quadrature: four theta nodes at one s.
+                lanes_of: (name == "metric").then_some(self.v),
             };
         let mut position = comps("p", &self.position);
         position.extend(
@@ -375,6 +377,7 @@ impl Surface {
             args: vec![self.u, self.v, self.u_dot, self.v_dot],
             outputs,
             lanes: false,
+            lanes_of: None,
         }
     }
 }

@@ -322,6 +322,44 @@ pub fn metric_lanes_using<L: sincos::SinCos>(
         sqrt_det: v6,
     }
 }
+/// [`metric`] at four values of `theta`, one per lane, the inputs and the other arguments shared: what does not read `theta` is computed once; each lane equals [`metric`] at its point to the bit.
+///
+/// Cost: 8 ops: 1 add, 2 mul, 0 div, 0 neg, 4 pow, 1 cos.
+#[inline(always)]
+#[allow(non_snake_case)]
+pub fn metric_lanes_of_arg1(inp: &Jets, _s: f64, theta: f64x4::F64x4) -> MetricLanes {
+    metric_lanes_of_arg1_using(sincos::Baseline::default(), inp, _s, theta)
+}
+/// [`metric_lanes_of_arg1`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
+#[inline(always)]
+#[allow(
+    clippy::approx_constant,
+    clippy::too_many_lines,
+    clippy::let_and_return,
+    non_snake_case
+)]
+pub fn metric_lanes_of_arg1_using<L: sincos::SinCos>(
+    lanes: L,
+    inp: &Jets,
+    _s: f64,
+    theta: f64x4::F64x4,
+) -> MetricLanes {
+    let (_, cos0) = lanes.sin_cos([theta.0[0], theta.0[1], theta.0[2], theta.0[3]]);
+    let v0 = f64x4::F64x4([cos0[0], cos0[1], cos0[2], cos0[3]]);
+    let v1 = inp.r * v0;
+    let v2 = inp.a - v1;
+    let v3 = v2 * v2;
+    let v4 = inp.r * inp.r;
+    let v5 = inp.r * v2;
+    let v6 = v5 * v5;
+    let v7 = v6.sqrt();
+    MetricLanes {
+        g11: v3,
+        g12: f64x4::F64x4::splat(0.0),
+        g22: f64x4::F64x4::splat(v4),
+        sqrt_det: v7,
+    }
+}
 /// Outputs of [`normal`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[allow(non_snake_case)]

@@ -1,7 +1,7 @@
-//! The metric at four points at once (`metric_lanes`, what the area's quadrature calls) against
-//! the scalar `metric` at each lane's point: the same bits in every lane, for every model and
-//! every instruction set this CPU runs; and the area by lanes against the scalar route, to the
-//! bit, on every preset.
+//! The metric at four points at once (`metric_lanes`) and at four values of theta at one s
+//! (`metric_lanes_at_s`, what the area's quadrature calls) against the scalar `metric` at each
+//! lane's point: the same bits in every lane, for every model and every instruction set this
+//! CPU runs; and the area by lanes against the scalar route, to the bit, on every preset.
 
 use peristome::kernels::{Elliptic, InstructionSet, Peristome, PeristomeExpanded, Torus};
 use peristome::loaded::Loaded;
@@ -123,7 +123,40 @@ macro_rules! check_model {
                     );
                 }
             }
-            // What the area calls: the trait's dispatched versions.
+            // Four values of theta at lane 0's s and jets (what the area's quadrature calls).
+            let (at_jets, at_s) = (points[0].jets.as_slice(), points[0].state[0]);
+            for &set in &sets {
+                let fields = at_jets.try_into().unwrap();
+                let m = $ty::metric_lanes_at_s_with(set, fields, at_s, theta).unwrap();
+                for lane in 0..LANES {
+                    let want = $ty::metric_with(set, fields, at_s, theta[lane]).unwrap();
+                    assert_eq!(
+                        bits([
+                            m.g11.0[lane],
+                            m.g12.0[lane],
+                            m.g22.0[lane],
+                            m.sqrt_det.0[lane]
+                        ]),
+                        bits([want.g11, want.g12, want.g22, want.sqrt_det]),
+                        "{} ({}), {}, at one s, trial {trial}, lane {lane}: s {at_s}, theta {:?}",
+                        $label,
+                        stringify!($ty),
+                        set.name(),
+                        theta
+                    );
+                }
+            }
+            let m = kernels.metric_lanes_at_s(at_jets, at_s, theta);
+            for lane in 0..LANES {
+                let want = kernels.metric(at_jets, at_s, theta[lane]);
+                assert_eq!(
+                    bits([m.g11[lane], m.g12[lane], m.g22[lane], m.sqrt_det[lane]]),
+                    bits([want.g11, want.g12, want.g22, want.sqrt_det]),
+                    "{}, dispatched at one s, trial {trial}, lane {lane}",
+                    $label
+                );
+            }
+            // What the trait dispatches for points anywhere.
             let m = kernels.metric_lanes(&jets, s, theta);
             for (lane, p) in points.iter().enumerate() {
                 let want = kernels.metric(&p.jets, p.state[0], p.state[1]);

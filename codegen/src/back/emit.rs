@@ -37,6 +37,10 @@ pub struct Kernel {
     /// [`crate::math::f64x4::F64x4`], each lane the scalar kernel's operations (see
     /// [`Mode::Lanes`]).
     pub lanes: bool,
+    /// Also emit `<name>_lanes_of_arg<i>` (with `lanes`): the kernel at four values of this
+    /// argument (`args[i]`), the inputs and the other arguments one `f64` each, shared by the lanes
+    /// (see [`Mode::LanesOf`]).
+    pub lanes_of: Option<SymId>,
 }
 
 /// Whether a kernel is emitted over `f64` or over four lanes.
@@ -48,6 +52,11 @@ enum Mode {
     /// `sin_cos` over all their lanes, `exp` and `powi` the scalar functions' operations lane
     /// by lane.
     Lanes,
+    /// As [`Mode::Lanes`], but only the argument is four lanes: the inputs and the other
+    /// arguments are `f64`s shared by the lanes, so an operation that does not read the
+    /// argument is computed once, as in the scalar kernel (its value is every lane's). The
+    /// outputs are [`Mode::Lanes`]'s struct.
+    LanesOf(SymId),
 }
 
 /// A generated source file: one inputs struct shared by its kernels.
@@ -144,6 +153,9 @@ pub fn emit_with(g: &Graph, module: &Module, math: &MathSource) -> Result<Emitte
         if k.lanes {
             // Not reported: the same program as the scalar kernel's, op for op.
             kernels.push(emit_kernel(g, k, &lanes_type, needs, Mode::Lanes)?.0);
+            if let Some(arg) = k.lanes_of {
+                kernels.push(emit_kernel(g, k, &input_type, needs, Mode::LanesOf(arg))?.0);
+            }
         }
     }
     let lanes_struct = if module.kernels.iter().any(|k| k.lanes) {
@@ -283,7 +295,21 @@ fn emit_kernel(
             });
         }
     }
-    let lanes_mode = mode == Mode::Lanes;
+    let lanes_mode = mode != Mode::Scalar;
+    if let Mode::LanesOf(arg) = mode {
+        if !k.args.contains(&arg) {
+            return Err(EmitError::BadIdent(format!(
+                "{}: lanes_of names no argument of the kernel",
+                k.name
+            )));
+        }
+    }
+    // In lane mode, whether a kernel input or argument is four lanes.
+    let lane_input = |s: SymId| match mode {
+        Mode::Scalar => false,
+        Mode::Lanes => true,
+        Mode::LanesOf(arg) => s == arg,
+    };
     let mut program = Program::new();
     let roots: Vec<Id> = k.outputs.iter().map(|(_, id)| *id).collect();
     program.prepare(g, &roots);
@@ -317,6 +343,47 @@ fn emit_kernel(
                 let bind = |used: bool, id: &Ident| if used { quote!(#id) } else { quote!(_) };
                 let sin_pat = bind(batch_lanes().any(|l| l.sine), &sin);
                 let cos_pat = bind(batch_lanes().any(|l| !l.sine), &cos);
+                if let Mode::LanesOf(_) = mode {
+                    // One call over the lanes of the lane arguments and the shared ones once
+                    // each (a shared argument's sine is every lane's): each result does not
+                    // depend on the others (see `sincos`).
+                    let mut flat = Vec::new();
+                    let mut offset = Vec::new();
+                    for &a in args.iter() {
+                        let name = names[a.0 as usize].clone().expect("arguments come first");
+                        offset.push((flat.len(), is_lane[a.0 as usize]));
+                        if is_lane[a.0 as usize] {
+                            flat.extend((0..4).map(|j| {
+                                let j = Literal::usize_unsuffixed(j);
+                                quote!(#name.0[#j])
+                            }));
+                        } else {
+                            flat.push(name);
+                        }
+                    }
+                    lets.push(quote!(let (#sin_pat, #cos_pat) = lanes.sin_cos([#(#flat),*]);));
+                    for (i, lane) in lanes.iter().enumerate() {
+                        if let Some(l) = lane.filter(|l| l.batch == batch) {
+                            let array = if l.sine { &sin } else { &cos };
+                            let (at, wide) = offset[l.lane];
+                            let value = if wide {
+                                let at = (at..at + 4).map(Literal::usize_unsuffixed);
+                                let var = fresh();
+                                lets.push(quote!(
+                                    let #var = f64x4::F64x4([#(#array[#at]),*]);
+                                ));
+                                quote!(#var)
+                            } else {
+                                let at = Literal::usize_unsuffixed(at);
+                                quote!(#array[#at])
+                            };
+                            names[i] = Some(value);
+                            is_lane[i] = wide;
+                        }
+                    }
+                    uses_sincos = true;
+                    continue;
+                }
                 let n_args = args.len();
                 let args = args.iter().map(|&a| {
                     let name = names[a.0 as usize].clone().expect("arguments come first");
@@ -379,7 +446,7 @@ fn emit_kernel(
                 } else {
                     quote!(inp.#id)
                 });
-                is_lane[v.0 as usize] = lanes_mode;
+                is_lane[v.0 as usize] = lane_input(s);
                 continue;
             }
             Op::Const(c) => {
@@ -474,10 +541,22 @@ fn emit_kernel(
             format!("{}_lanes", k.name),
             format!("{}Lanes", k.output_type),
         ),
+        Mode::LanesOf(arg) => (
+            // By the argument's place: a model names its variables as it likes.
+            format!(
+                "{}_lanes_of_arg{}",
+                k.name,
+                k.args
+                    .iter()
+                    .position(|&a| a == arg)
+                    .expect("checked above")
+            ),
+            format!("{}Lanes", k.output_type),
+        ),
     };
     let value_type = match mode {
         Mode::Scalar => quote!(f64),
-        Mode::Lanes => quote!(f64x4::F64x4),
+        Mode::Lanes | Mode::LanesOf(_) => quote!(f64x4::F64x4),
     };
     let fn_name = ident(&name)?;
     let out_type = ident(&out_name)?;
@@ -509,7 +588,14 @@ fn emit_kernel(
         .collect::<Result<Vec<_>, EmitError>>()?;
     let args: Vec<TokenStream> = arg_names
         .iter()
-        .map(|id| quote!(#id: #value_type))
+        .zip(&k.args)
+        .map(|(id, &s)| {
+            if lane_input(s) {
+                quote!(#id: f64x4::F64x4)
+            } else {
+                quote!(#id: f64)
+            }
+        })
         .collect();
     let inp = if needs.is_empty() {
         format_ident!("_inp")
@@ -529,6 +615,15 @@ fn emit_kernel(
              the bit.",
             k.name, k.name
         ),
+        Mode::LanesOf(arg) => format!(
+            " [`{}`] at four values of `{}`, one per lane, the inputs and the other arguments \
+             shared: what does not read `{}` is computed once; each lane equals [`{}`] at its \
+             point to the bit.",
+            k.name,
+            g.symbol(arg).ident,
+            g.symbol(arg).ident,
+            k.name
+        ),
     };
     let counts = format!(" Cost: {count}.");
     let using_name = format_ident!("{}_using", name);
@@ -545,13 +640,20 @@ fn emit_kernel(
             #[doc = #needs_doc]
             pub const #needs_const: &[&str] = &[#(#need_names),*];
         },
-        Mode::Lanes => TokenStream::new(),
+        Mode::Lanes | Mode::LanesOf(_) => TokenStream::new(),
+    };
+    // [`Mode::LanesOf`] returns [`Mode::Lanes`]'s struct.
+    let out_struct = match mode {
+        Mode::LanesOf(_) => TokenStream::new(),
+        _ => quote! {
+            #[doc = #struct_doc]
+            #[derive(Clone, Copy, Debug, Default, PartialEq)]
+            #[allow(non_snake_case)]
+            pub struct #out_type { #(#fields)* }
+        },
     };
     let tokens = quote! {
-        #[doc = #struct_doc]
-        #[derive(Clone, Copy, Debug, Default, PartialEq)]
-        #[allow(non_snake_case)]
-        pub struct #out_type { #(#fields)* }
+        #out_struct
 
         #needs_item
 

@@ -52,6 +52,7 @@ fn module(exprs: &[E]) -> (Model, Module) {
             args: vec![x, y],
             outputs,
             lanes: false,
+            lanes_of: None,
         }],
     };
     (m, module)
@@ -191,6 +192,7 @@ fn kernel_of(m: &Model, header: &str, names: &[&str]) -> Module {
                 .map(|n| (n.to_string(), m.scalar(n).unwrap()))
                 .collect(),
             lanes: false,
+            lanes_of: None,
         }],
     }
 }
@@ -207,6 +209,7 @@ fn all_of(m: &Model, header: &str, outputs: &[(String, peristome_codegen::Id)]) 
             args: vec![m.variable("x").unwrap(), m.variable("y").unwrap()],
             outputs: outputs.to_vec(),
             lanes: false,
+            lanes_of: None,
         }],
     }
 }

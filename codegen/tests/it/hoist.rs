@@ -29,6 +29,7 @@ fn module(m: &Model) -> Module {
                 .map(|n| (n.to_string(), m.scalar(n).unwrap()))
                 .collect(),
             lanes: false,
+            lanes_of: None,
         }],
     }
 }

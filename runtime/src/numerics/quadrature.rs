@@ -99,3 +99,41 @@ impl<const N: usize> Rule<N> {
         0.5 * h * total
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A function with no closed form the rule could hit exactly, so that any other order of
+    /// the sum would show in the last bits.
+    fn f(x: f64) -> f64 {
+        (1.3 * x).sin() * (0.7 * x).exp() + 1.0 / (2.0 + x * x)
+    }
+
+    #[test]
+    fn the_lanes_give_the_scalar_composite_rule_to_the_bit() {
+        for panels in [1, 3, 5, 16] {
+            let scalar = GAUSS_LEGENDRE_8.integrate(-0.4, 2.9, panels, f);
+            // 4 lanes fill whole calls; 3 leave a last call with spare lanes.
+            let four = GAUSS_LEGENDRE_8.integrate_lanes(-0.4, 2.9, panels, |x: [f64; 4]| x.map(f));
+            let three = GAUSS_LEGENDRE_8.integrate_lanes(-0.4, 2.9, panels, |x: [f64; 3]| x.map(f));
+            assert_eq!(four.to_bits(), scalar.to_bits(), "{panels} panels");
+            assert_eq!(three.to_bits(), scalar.to_bits(), "{panels} panels");
+            let four = GAUSS_LEGENDRE_4.integrate_lanes(-0.4, 2.9, panels, |x: [f64; 4]| x.map(f));
+            let scalar = GAUSS_LEGENDRE_4.integrate(-0.4, 2.9, panels, f);
+            assert_eq!(
+                four.to_bits(),
+                scalar.to_bits(),
+                "{panels} panels, 4-point rule"
+            );
+        }
+        // And the integral itself, against its value by an independent route (the same
+        // integrand on a 2,000-panel 4-point rule).
+        let reference = GAUSS_LEGENDRE_4.integrate(-0.4, 2.9, 2000, f);
+        let four = GAUSS_LEGENDRE_8.integrate_lanes(-0.4, 2.9, 16, |x: [f64; 4]| x.map(f));
+        assert!(
+            (four - reference).abs() < 1e-12,
+            "{four} against {reference}"
+        );
+    }
+}

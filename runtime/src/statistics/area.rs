@@ -6,7 +6,7 @@ use std::f64::consts::PI;
 
 use crate::numerics::quadrature::GAUSS_LEGENDRE_8;
 use crate::surface::jets::Surface;
-use crate::surface::kernel::{Lanes, SurfaceKernels, LANES};
+use crate::surface::kernel::{Lanes, SurfaceKernels};
 
 /// An integral and an estimate of its error (the change when the panels are doubled).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -65,22 +65,18 @@ fn integral_on(
 }
 
 /// The area integral `integral_on` gives with the weight 1: the inner theta nodes four at a
-/// time by [`SurfaceKernels::metric_lanes`] at the same s (its jets in every lane), summed in
-/// [`integral_on`]'s order, so that it is that integral's to the bit (each lane of
-/// `metric_lanes` is `metric`'s bits, and `1 * x` is `x`).
+/// time by [`SurfaceKernels::metric_lanes_at_s`] at the same s, summed in [`integral_on`]'s
+/// order, so that it is that integral's to the bit (each lane is `metric`'s bits, and `1 * x`
+/// is `x`).
 fn area_on(surface: &Surface, kernels: &dyn SurfaceKernels, along_s: usize, around: usize) -> f64 {
     let knots = &surface.config.parameters.s;
     let (s1, sn) = (knots[0], knots[knots.len() - 1]);
     let mut jets = vec![0.0; surface.len()];
-    let mut jets_lanes: Vec<Lanes> = vec![[0.0; LANES]; surface.len()];
     integrate(s1, sn, along_s, |s| {
         surface.fill(s, &mut jets);
-        for (lanes, &value) in jets_lanes.iter_mut().zip(&jets) {
-            *lanes = [value; LANES];
-        }
         let (t1, t2) = surface.edges(s);
         GAUSS_LEGENDRE_8.integrate_lanes(t1, t2, around, |t: Lanes| {
-            kernels.metric_lanes(&jets_lanes, [s; LANES], t).sqrt_det
+            kernels.metric_lanes_at_s(&jets, s, t).sqrt_det
         })
     })
 }

@@ -185,4 +185,25 @@ pub trait SurfaceKernels: Sync {
         }
         out
     }
+
+    /// [`SurfaceKernels::metric`] at [`LANES`] values of theta at one s (`jets` that s's, as
+    /// for `metric`): every lane must equal `metric`'s at `(s, theta[lane])` to the bit. This
+    /// default calls `metric` lane by lane; generated models override it with one kernel that
+    /// computes what does not depend on theta once.
+    fn metric_lanes_at_s(&self, jets: &[f64], s: f64, theta: Lanes) -> MetricLanes {
+        let mut out = MetricLanes {
+            g11: [0.0; LANES],
+            g12: [0.0; LANES],
+            g22: [0.0; LANES],
+            sqrt_det: [0.0; LANES],
+        };
+        for (lane, &theta) in theta.iter().enumerate() {
+            let m = self.metric(jets, s, theta);
+            out.g11[lane] = m.g11;
+            out.g12[lane] = m.g12;
+            out.g22[lane] = m.g22;
+            out.sqrt_det[lane] = m.sqrt_det;
+        }
+        out
+    }
 }
