@@ -80,6 +80,11 @@ fn jets_in_lanes_equal_the_scalar_jets_at_knots_ends_beyond_and_nan() {
     for (name, surface) in &surfaces {
         let (s1, sn) = (surface.s1(), surface.sn());
         let mut awkward: Vec<f64> = surface.config.parameters.s.clone();
+        // Just beside every knot (the count of knots at or below s in the lanes' search
+        // against the scalar binary search).
+        for &k in &surface.config.parameters.s {
+            awkward.extend([k.next_down(), k.next_up()]);
+        }
         awkward.extend([
             s1.next_down(),
             s1.next_up(),

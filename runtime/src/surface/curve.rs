@@ -113,17 +113,27 @@ impl ArcLength {
     #[inline(always)]
     pub fn value_lanes(&self, s: Lanes) -> Lanes {
         let cells = self.values.len() - 1;
-        let u: Lanes = std::array::from_fn(|l| (s[l] - self.start) * self.inverse_step);
-        let i: [usize; LANES] = std::array::from_fn(|l| (u[l] as usize).min(cells - 1));
-        std::array::from_fn(|l| {
-            let t = u[l] - i[l] as f64;
-            let (p0, p1) = (self.values[i[l]], self.values[i[l] + 1]);
-            let (m0, m1) = (
-                self.speeds[i[l]] * self.step,
-                self.speeds[i[l] + 1] * self.step,
-            );
-            cubic_hermite(p0, m0, p1, m1, t)
-        })
+        assert_eq!(self.speeds.len(), self.values.len(), "a speed per value");
+        let mut lambda = [0.0; LANES];
+        // (A loop over the lanes rather than `std::array::from_fn`, whose closure here was not
+        // inlined into the AVX2 copy: four calls, each with its bounds checks.)
+        for (lambda, &s) in lambda.iter_mut().zip(&s) {
+            let u = (s - self.start) * self.inverse_step;
+            let i = (u as usize).min(cells - 1);
+            let t = u - i as f64;
+            // SAFETY: i + 1 <= cells = values.len() - 1, and speeds has as many (checked above).
+            let (p0, p1, v0, v1) = unsafe {
+                (
+                    *self.values.get_unchecked(i),
+                    *self.values.get_unchecked(i + 1),
+                    *self.speeds.get_unchecked(i),
+                    *self.speeds.get_unchecked(i + 1),
+                )
+            };
+            let (m0, m1) = (v0 * self.step, v1 * self.step);
+            *lambda = cubic_hermite(p0, m0, p1, m1, t);
+        }
+        lambda
     }
 }
 

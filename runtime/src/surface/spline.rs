@@ -4,6 +4,8 @@
 use nalgebra::{DMatrix, DVector};
 use serde::Deserialize;
 
+use crate::surface::kernel::{Lanes, LANES};
+
 /// How a spline ends at the first and last knots.
 #[derive(Clone, Copy, Debug, Default, Deserialize, PartialEq, Eq)]
 #[serde(rename_all = "kebab-case")]
@@ -135,6 +137,25 @@ pub fn check_table(knots: &[f64], values: &[f64]) -> Result<(), SplineError> {
     Ok(())
 }
 
+/// [`interval`] for [`LANES`] points without a branch: for
+/// increasing knots (as [`Spline`] checks them) `partition_point(k <= s)` is the number of
+/// knots at or below s, so the piece is the number of interior knots at or below s (0 below
+/// the second knot and for NaN, the last piece from the last interior knot on): the same
+/// piece as `interval`'s (tested). One compare of all lanes per interior knot, cheaper than
+/// four binary searches over the few knots of a surface's parameters.
+// Inlined into the AVX2 copy of `Surface::fill_varying_lanes`, so compiled for it there.
+#[inline(always)]
+pub fn intervals_lanes(knots: &[f64], s: Lanes) -> [usize; LANES] {
+    let interior = &knots[1..knots.len() - 1];
+    let mut piece = [0usize; LANES];
+    for &k in interior {
+        for (p, &s) in piece.iter_mut().zip(&s) {
+            *p += usize::from(k <= s);
+        }
+    }
+    piece
+}
+
 /// The piece of `knots` that holds `s` (the end pieces extend beyond the knots).
 pub fn interval(knots: &[f64], s: f64) -> usize {
     let n = knots.len();
@@ -202,4 +223,55 @@ fn moments(x: &[f64], y: &[f64], end: EndCondition) -> Vec<f64> {
         .solve(&r)
         .expect("spline systems with increasing knots are regular");
     m.iter().copied().collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The count of interior knots gives `interval`'s binary-search piece at the knots, just
+    /// beside them, between them, at and beyond the ends, at the infinities and NaN, in every
+    /// lane, for knot tables of 2 to 6 knots.
+    #[test]
+    fn intervals_lanes_finds_the_pieces_interval_finds() {
+        for n in 2..=6 {
+            let knots: Vec<f64> = (0..n).map(|i| -0.3 + 0.7 * (i as f64).powf(1.3)).collect();
+            let mut s = vec![
+                f64::NAN,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                -0.0,
+                0.0,
+                -1e300,
+            ];
+            for &k in &knots {
+                s.extend([k, k.next_down(), k.next_up(), k - 0.1, k + 0.1]);
+            }
+            let mut checked = 0;
+            for &a in &s {
+                for (position, &b) in s.iter().cycle().skip(checked % 7).take(LANES).enumerate() {
+                    let mut lanes: Lanes = [b, a, 0.25, f64::NAN];
+                    lanes[position] = a;
+                    let found = intervals_lanes(&knots, lanes);
+                    for (l, &s) in lanes.iter().enumerate() {
+                        assert_eq!(
+                            found[l],
+                            interval(&knots, s),
+                            "{n} knots, lane {l}, s = {s:e}"
+                        );
+                        assert!(found[l] + 1 < n, "a piece of {n} knots");
+                    }
+                    checked += 1;
+                }
+            }
+            assert!(checked >= 4 * 16, "{checked} cases");
+        }
+        // By hand: pieces [0, 1) and [1, 2] of the knots 0, 1, 2, extended beyond the ends.
+        let knots = [0.0, 1.0, 2.0];
+        assert_eq!(intervals_lanes(&knots, [-1.0, 0.0, 0.5, 1.0]), [0, 0, 0, 1]);
+        assert_eq!(
+            intervals_lanes(&knots, [1.5, 2.0, 3.0, f64::NAN]),
+            [1, 1, 1, 0]
+        );
+    }
 }

@@ -6,13 +6,14 @@
 //! Each slot performs the same floating-point operations in the same order as
 //! [`Spline::jet_in`] followed by the flaring scale, so the values are the same to the bit.
 //!
-//! [`SplineTable::fill_lanes`] does the same for [`LANES`] points at once: one knot search per
-//! lane, then each row of the table for all lanes, each lane reading the row of its own piece
-//! (a gather: row `j` of piece `p` sits at `p * count + j`), with the arithmetic element-wise
-//! on `[f64; LANES]` so that it runs in one vector register.
+//! [`SplineTable::fill_lanes`] does the same for [`LANES`] points at once: one branch-free
+//! knot search for all lanes ([`intervals_lanes`]), then each slot for all lanes from a copy of
+//! the table laid out for lanes ([`LaneRows`]: each coefficient of a slot over all pieces
+//! contiguous, so that a lane's coefficient is one load at its piece), with the arithmetic
+//! element-wise on `[f64; LANES]` so that it runs in one vector register.
 
 use crate::surface::kernel::{Lanes, LANES};
-use crate::surface::spline::{interval, Spline};
+use crate::surface::spline::{interval, intervals_lanes, Spline};
 
 /// One input slot on one piece: the coefficients of the derivative it reads (`4 - order` of
 /// them, see [`coefficients_of`]) and the scale.
@@ -33,6 +34,20 @@ pub struct SplineTable {
     second: Vec<Row<2>>,
     third: Vec<Row<1>>,
     counts: [usize; 4],
+    /// The same slots laid out for [`SplineTable::fill_lanes`], one per order.
+    lanes: [LaneRows; 4],
+    /// One more than the largest slot (0 without slots): `fill_lanes` checks `out` once.
+    slot_end: usize,
+}
+
+/// The slots of one derivative order laid out for lanes: slot after slot (those of one
+/// piece, in order), its `4 - order` coefficients (see [`coefficients_of`]), each over all
+/// pieces: coefficient `i` of slot `j` on piece `p` at `(j * (4 - order) + i) * pieces + p`.
+#[derive(Clone, Debug, PartialEq, Default)]
+struct LaneRows {
+    slots: Vec<usize>,
+    scales: Vec<f64>,
+    columns: Vec<f64>,
 }
 
 /// The coefficients of derivative `order` of the cubic c0 + c1 u + c2 u^2 + c3 u^3, as
@@ -82,6 +97,21 @@ impl SplineTable {
                 }
             }
         }
+        let pieces = knots.len().saturating_sub(1);
+        for &(slot, spline, order, scale) in slots {
+            let k = order.min(3);
+            let lanes = &mut table.lanes[k];
+            lanes.slots.push(slot);
+            lanes.scales.push(scale);
+            for i in 0..4 - k {
+                lanes.columns.extend(
+                    spline.pieces()[..pieces]
+                        .iter()
+                        .map(|&piece| coefficients_of(order, piece)[i]),
+                );
+            }
+            table.slot_end = table.slot_end.max(slot + 1);
+        }
         table
     }
 
@@ -111,60 +141,70 @@ impl SplineTable {
 
 impl SplineTable {
     /// [`SplineTable::fill`] for [`LANES`] points, lane `l` at `s[l]`, into `out[slot][l]`:
-    /// every lane's values equal `fill`'s at its s to the bit.
+    /// every lane's values equal `fill`'s at its s to the bit (each lane performs `fill`'s
+    /// operations in its order on the same coefficients).
     // Inlined into the AVX2 copy of `Surface::fill_varying_lanes`, so compiled for it there.
     #[inline(always)]
     pub fn fill_lanes(&self, s: Lanes, out: &mut [Lanes]) {
-        let piece: [usize; LANES] = std::array::from_fn(|l| interval(&self.knots, s[l]));
-        let u: Lanes = std::array::from_fn(|l| s[l] - self.knots[piece[l]]);
-        // Each lane's rows of order k: those of its piece.
-        let n = self.counts;
-        // (`std::array::from_fn` rather than `map`, which is not always inlined into the AVX2
-        // copy.)
-        let rows = |k: usize| -> [std::ops::Range<usize>; LANES] {
-            std::array::from_fn(|l| piece[l] * n[k]..(piece[l] + 1) * n[k])
-        };
-        // Every piece has the same slots in the same order with the same scales (see `new`):
-        // those of piece 0, one for all lanes; only the coefficients are gathered.
-        let values: [&[Row<4>]; LANES] = {
-            let rows = rows(0);
-            std::array::from_fn(|l| &self.values[rows[l].clone()])
-        };
-        for (j, row) in self.values[..n[0]].iter().enumerate() {
-            let c: [[f64; 4]; LANES] = std::array::from_fn(|l| values[l][j].c);
-            out[row.slot] = std::array::from_fn(|l| {
-                let [c0, c1, c2, c3] = c[l];
-                row.scale * (c0 + u[l] * (c1 + u[l] * (c2 + u[l] * c3)))
-            });
+        assert!(
+            self.slot_end <= out.len(),
+            "{} inputs for slots up to {}",
+            out.len(),
+            self.slot_end
+        );
+        let pieces = self.knots.len() - 1;
+        let piece = intervals_lanes(&self.knots, s);
+        let mut u = [0.0; LANES];
+        for ((u, &s), &p) in u.iter_mut().zip(&s).zip(&piece) {
+            // SAFETY: `intervals_lanes` gives a piece below `pieces`, a knot's index.
+            *u = s - unsafe { *self.knots.get_unchecked(p) };
         }
-        let first: [&[Row<3>]; LANES] = {
-            let rows = rows(1);
-            std::array::from_fn(|l| &self.first[rows[l].clone()])
-        };
-        for (j, row) in self.first[..n[1]].iter().enumerate() {
-            let c: [[f64; 3]; LANES] = std::array::from_fn(|l| first[l][j].c);
-            out[row.slot] = std::array::from_fn(|l| {
-                let [c1, d2, d3] = c[l];
-                row.scale * (c1 + u[l] * (d2 + d3 * u[l]))
-            });
+        let [values, first, second, third] = &self.lanes;
+        // (Loops over the lanes rather than `std::array::from_fn` or `map`, which are not always
+        // inlined into the AVX2 copy.)
+        fill_order::<4>(values, pieces, &piece, &u, out, |[c0, c1, c2, c3], u| {
+            c0 + u * (c1 + u * (c2 + u * c3))
+        });
+        fill_order::<3>(first, pieces, &piece, &u, out, |[c1, d2, d3], u| {
+            c1 + u * (d2 + d3 * u)
+        });
+        fill_order::<2>(second, pieces, &piece, &u, out, |[d2, d3], u| d2 + d3 * u);
+        fill_order::<1>(third, pieces, &piece, &u, out, |[d3], _| d3);
+    }
+}
+
+/// The slots of one order (`N = 4 - order` coefficients) for all lanes: `out[slot][l] = scale
+/// * cubic(coefficients of piece[l], u[l])`, as [`SplineTable::fill`] computes each. The caller
+/// checked that every slot is in `out` and every piece below `pieces`.
+#[inline(always)]
+fn fill_order<const N: usize>(
+    rows: &LaneRows,
+    pieces: usize,
+    piece: &[usize; LANES],
+    u: &Lanes,
+    out: &mut [Lanes],
+    cubic: impl Fn([f64; N], f64) -> f64,
+) {
+    // (An index rather than `chunks_exact`, whose count is a division per call.)
+    let columns = rows.columns.as_slice();
+    assert_eq!(
+        columns.len(),
+        rows.slots.len() * N * pieces,
+        "N columns a slot"
+    );
+    for (j, (&slot, &scale)) in rows.slots.iter().zip(&rows.scales).enumerate() {
+        let start = j * N * pieces;
+        let mut value = [0.0; LANES];
+        for ((value, &p), &u) in value.iter_mut().zip(piece).zip(u) {
+            let mut c = [0.0; N];
+            for (i, c) in c.iter_mut().enumerate() {
+                // SAFETY: slot j's N columns of `pieces` values are in `columns` (checked
+                // above), and `p < pieces`.
+                *c = unsafe { *columns.get_unchecked(start + i * pieces + p) };
+            }
+            *value = scale * cubic(c, u);
         }
-        let second: [&[Row<2>]; LANES] = {
-            let rows = rows(2);
-            std::array::from_fn(|l| &self.second[rows[l].clone()])
-        };
-        for (j, row) in self.second[..n[2]].iter().enumerate() {
-            let c: [[f64; 2]; LANES] = std::array::from_fn(|l| second[l][j].c);
-            out[row.slot] = std::array::from_fn(|l| {
-                let [d2, d3] = c[l];
-                row.scale * (d2 + d3 * u[l])
-            });
-        }
-        let third: [&[Row<1>]; LANES] = {
-            let rows = rows(3);
-            std::array::from_fn(|l| &self.third[rows[l].clone()])
-        };
-        for (j, row) in self.third[..n[3]].iter().enumerate() {
-            out[row.slot] = std::array::from_fn(|l| row.scale * third[l][j].c[0]);
-        }
+        // SAFETY: `fill_lanes` checked that every slot is below `out.len()`.
+        unsafe { *out.get_unchecked_mut(slot) = value };
     }
 }
