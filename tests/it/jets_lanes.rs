@@ -1,7 +1,8 @@
 //! The jets of 4 points at once (`fill_varying_lanes`, for the lane-batched integrator) equal
 //! the scalar `fill_varying` at each lane's s to the bit, on every preset and on a base curve
 //! through points, at random s and at the awkward ones (knots, ends, beyond them, NaN), in
-//! every lane position, in the dispatched (AVX2 where the CPU has it) and the baseline copy.
+//! every lane position, in the dispatched (AVX2 where the CPU has it) and the baseline copy,
+//! with at most 4 pieces (the presets) and more (the example on 7 knots).
 
 use std::f64::consts::PI;
 
@@ -30,6 +31,36 @@ fn surfaces() -> Vec<(String, Surface)> {
         "the example's base curve should be replaced"
     );
     texts.push(("example through points".to_string(), points));
+    // More than 4 pieces (the lane table's columns padded from 6 to 8 pieces, read by a load
+    // per lane rather than one permute of 4).
+    let seven = (0..7).map(|i| PI * f64::from(i) / 6.0).collect::<Vec<_>>();
+    let of = |values: [f64; 7]| format!("{values:?}");
+    let many_knots = example.replace(
+        "s      = [0.0, 0.7853981633974483, 1.5707963267948966, 2.356194490192345, 3.141592653589793]\n\
+         h2     = [0.0, 0.01, 0.03, 0.08, 0.15]\n\
+         r0     = [0.10, 0.11, 0.12, 0.14, 0.16]\n\
+         f      = [0.0, 0.15, 0.30, 0.20, 0.10]\n\
+         varphi = [0.0, 0.03, 0.06, 0.03, 0.0]\n\
+         Theta  = [0.0, 0.08, 0.12, 0.08, 0.0]\n\
+         theta1 = [-1.4, -1.35, -1.3, -1.3, -1.3]\n\
+         theta2 = [2.3, 2.4, 2.6, 2.5, 2.4]\n",
+        &format!(
+            "s = {seven:?}\nh2 = {}\nr0 = {}\nf = {}\nvarphi = {}\nTheta = {}\ntheta1 = {}\n\
+             theta2 = {}\n",
+            of([0.0, 0.01, 0.02, 0.03, 0.06, 0.1, 0.15]),
+            of([0.10, 0.105, 0.11, 0.12, 0.13, 0.14, 0.16]),
+            of([0.0, 0.1, 0.2, 0.3, 0.25, 0.2, 0.1]),
+            of([0.0, 0.02, 0.04, 0.06, 0.04, 0.02, 0.0]),
+            of([0.0, 0.05, 0.1, 0.12, 0.1, 0.05, 0.0]),
+            of([-1.4, -1.38, -1.35, -1.3, -1.3, -1.3, -1.3]),
+            of([2.3, 2.35, 2.4, 2.6, 2.55, 2.5, 2.4]),
+        ),
+    );
+    assert_ne!(
+        many_knots, example,
+        "the example's parameters should be replaced"
+    );
+    texts.push(("example on 7 knots".to_string(), many_knots));
     texts
         .into_iter()
         .map(|(name, text)| {
@@ -74,8 +105,8 @@ fn jets_in_lanes_equal_the_scalar_jets_at_knots_ends_beyond_and_nan() {
     let surfaces = surfaces();
     assert_eq!(
         surfaces.len(),
-        10,
-        "nine presets and the curve through points"
+        11,
+        "nine presets, the curve through points and the example on 7 knots"
     );
     for (name, surface) in &surfaces {
         let (s1, sn) = (surface.s1(), surface.sn());

@@ -5,7 +5,7 @@ use crate::surface::config::{ConfigError, ModelConfig, NamedSplines};
 use crate::surface::curve::{ArcLength, BaseCurve};
 use crate::surface::inputs::{constant_value, BASE_CURVE, FLARING};
 use crate::surface::kernel::{Input, Interface, Lanes, SurfaceKernels, LANES};
-use crate::surface::spline_table::SplineTable;
+use crate::surface::spline_table::{self, Gather, SplineTable};
 use peristome_math::sincos::{self, SinCos};
 
 /// Where one input comes from.
@@ -248,23 +248,35 @@ impl Surface {
             #[target_feature(enable = "avx2")]
             unsafe fn in_avx2(surface: &Surface, s: Lanes, out: &mut [Lanes]) {
                 // SAFETY: the caller promises AVX2.
-                surface.fill_lanes_inlined(s, out, unsafe { sincos::Avx2::new_unchecked() })
+                let (sincos, gather) = unsafe {
+                    (
+                        sincos::Avx2::new_unchecked(),
+                        spline_table::Avx2::new_unchecked(),
+                    )
+                };
+                surface.fill_lanes_inlined(s, out, sincos, gather)
             }
             // SAFETY: checked just above.
             return unsafe { in_avx2(self, s, out) };
         }
-        self.fill_lanes_inlined(s, out, sincos::Baseline::default())
+        self.fill_lanes_inlined(s, out, sincos::Baseline::default(), spline_table::Loads)
     }
 
     /// [`Surface::fill_varying_lanes`] compiled for the target's baseline (SSE2 on x86-64)
     /// whatever the CPU: the same bits (tested).
     pub fn fill_varying_lanes_baseline(&self, s: Lanes, out: &mut [Lanes]) {
-        self.fill_lanes_inlined(s, out, sincos::Baseline::default())
+        self.fill_lanes_inlined(s, out, sincos::Baseline::default(), spline_table::Loads)
     }
 
     /// The body of [`Surface::fill_varying_lanes`], inlined into each instruction set's copy.
     #[inline(always)]
-    fn fill_lanes_inlined<L: SinCos>(&self, s: Lanes, out: &mut [Lanes], sincos: L) {
+    fn fill_lanes_inlined<L: SinCos, G: Gather>(
+        &self,
+        s: Lanes,
+        out: &mut [Lanes],
+        sincos: L,
+        gather: G,
+    ) {
         if !self.varying.curve.is_empty() {
             let (x, y) = self.curve.jets_lanes(s, sincos);
             let xy = [x[0], x[1], x[2], x[3], y[0], y[1], y[2], y[3]];
@@ -272,7 +284,7 @@ impl Surface {
                 out[slot] = xy[index];
             }
         }
-        self.varying.splines.fill_lanes(s, out);
+        self.varying.splines.fill_lanes(s, out, gather);
         if !self.varying.arc_length.is_empty() {
             let lambda = self.arc_length.value_lanes(s);
             for &slot in &self.varying.arc_length {

@@ -42,7 +42,9 @@ pub struct SplineTable {
 
 /// The slots of one derivative order laid out for lanes: slot after slot (those of one
 /// piece, in order), its `4 - order` coefficients (see [`coefficients_of`]), each over all
-/// pieces: coefficient `i` of slot `j` on piece `p` at `(j * (4 - order) + i) * pieces + p`.
+/// pieces padded with zeros to a multiple of 4 (`stride`): coefficient `i` of slot `j` on
+/// piece `p` at `(j * (4 - order) + i) * stride + p`. With at most 4 pieces a coefficient is
+/// then one vector, which [`Avx2`] permutes into the lanes' pieces.
 #[derive(Clone, Debug, PartialEq, Default)]
 struct LaneRows {
     slots: Vec<usize>,
@@ -98,6 +100,7 @@ impl SplineTable {
             }
         }
         let pieces = knots.len().saturating_sub(1);
+        let stride = stride(pieces);
         for &(slot, spline, order, scale) in slots {
             let k = order.min(3);
             let lanes = &mut table.lanes[k];
@@ -107,7 +110,9 @@ impl SplineTable {
                 lanes.columns.extend(
                     spline.pieces()[..pieces]
                         .iter()
-                        .map(|&piece| coefficients_of(order, piece)[i]),
+                        .map(|&piece| coefficients_of(order, piece)[i])
+                        .chain(std::iter::repeat(0.0))
+                        .take(stride),
                 );
             }
             table.slot_end = table.slot_end.max(slot + 1);
@@ -145,7 +150,7 @@ impl SplineTable {
     /// operations in its order on the same coefficients).
     // Inlined into the AVX2 copy of `Surface::fill_varying_lanes`, so compiled for it there.
     #[inline(always)]
-    pub fn fill_lanes(&self, s: Lanes, out: &mut [Lanes]) {
+    pub fn fill_lanes<G: Gather>(&self, s: Lanes, out: &mut [Lanes], gather: G) {
         assert!(
             self.slot_end <= out.len(),
             "{} inputs for slots up to {}",
@@ -153,58 +158,168 @@ impl SplineTable {
             self.slot_end
         );
         let pieces = self.knots.len() - 1;
+        let stride = stride(pieces);
         let piece = intervals_lanes(&self.knots, s);
         let mut u = [0.0; LANES];
         for ((u, &s), &p) in u.iter_mut().zip(&s).zip(&piece) {
             // SAFETY: `intervals_lanes` gives a piece below `pieces`, a knot's index.
             *u = s - unsafe { *self.knots.get_unchecked(p) };
         }
+        if stride == 4 {
+            // (The same fill with the stride a constant, so that the permute's check of the
+            // column's length folds away.)
+            self.fill_orders(4, gather, &piece, &u, out);
+        } else {
+            self.fill_orders(stride, gather, &piece, &u, out);
+        }
+    }
+
+    /// Every order's slots for all lanes, `piece` and `u` each lane's.
+    #[inline(always)]
+    fn fill_orders<G: Gather>(
+        &self,
+        stride: usize,
+        gather: G,
+        piece: &[usize; LANES],
+        u: &Lanes,
+        out: &mut [Lanes],
+    ) {
         let [values, first, second, third] = &self.lanes;
-        // (Loops over the lanes rather than `std::array::from_fn` or `map`, which are not always
-        // inlined into the AVX2 copy.)
-        fill_order::<4>(values, pieces, &piece, &u, out, |[c0, c1, c2, c3], u| {
-            c0 + u * (c1 + u * (c2 + u * c3))
-        });
-        fill_order::<3>(first, pieces, &piece, &u, out, |[c1, d2, d3], u| {
+        fill_order::<4, G>(
+            values,
+            stride,
+            gather,
+            piece,
+            u,
+            out,
+            |[c0, c1, c2, c3], u| c0 + u * (c1 + u * (c2 + u * c3)),
+        );
+        fill_order::<3, G>(first, stride, gather, piece, u, out, |[c1, d2, d3], u| {
             c1 + u * (d2 + d3 * u)
         });
-        fill_order::<2>(second, pieces, &piece, &u, out, |[d2, d3], u| d2 + d3 * u);
-        fill_order::<1>(third, pieces, &piece, &u, out, |[d3], _| d3);
+        fill_order::<2, G>(second, stride, gather, piece, u, out, |[d2, d3], u| {
+            d2 + d3 * u
+        });
+        fill_order::<1, G>(third, stride, gather, piece, u, out, |[d3], _| d3);
     }
+}
+
+/// The values per piece, padded: `pieces` rounded up to a multiple of 4.
+fn stride(pieces: usize) -> usize {
+    pieces.div_ceil(4).max(1) * 4
 }
 
 /// The slots of one order (`N = 4 - order` coefficients) for all lanes: `out[slot][l] = scale
 /// * cubic(coefficients of piece[l], u[l])`, as [`SplineTable::fill`] computes each. The caller
-/// checked that every slot is in `out` and every piece below `pieces`.
+/// checked that every slot is in `out` and every piece below the pieces in `stride`.
 #[inline(always)]
-fn fill_order<const N: usize>(
+fn fill_order<const N: usize, G: Gather>(
     rows: &LaneRows,
-    pieces: usize,
+    stride: usize,
+    gather: G,
     piece: &[usize; LANES],
     u: &Lanes,
     out: &mut [Lanes],
     cubic: impl Fn([f64; N], f64) -> f64,
 ) {
-    // (An index rather than `chunks_exact`, whose count is a division per call.)
     let columns = rows.columns.as_slice();
     assert_eq!(
         columns.len(),
-        rows.slots.len() * N * pieces,
+        rows.slots.len() * N * stride,
         "N columns a slot"
     );
+    // (An index rather than `chunks_exact`, whose count is a division per call.)
     for (j, (&slot, &scale)) in rows.slots.iter().zip(&rows.scales).enumerate() {
-        let start = j * N * pieces;
+        let mut c = [[0.0; LANES]; N];
+        for (i, c) in c.iter_mut().enumerate() {
+            let start = (j * N + i) * stride;
+            // SAFETY: slot j's N columns of `stride` values are in `columns` (checked above).
+            *c = gather.gather(
+                unsafe { columns.get_unchecked(start..start + stride) },
+                piece,
+            );
+        }
         let mut value = [0.0; LANES];
-        for ((value, &p), &u) in value.iter_mut().zip(piece).zip(u) {
-            let mut c = [0.0; N];
-            for (i, c) in c.iter_mut().enumerate() {
-                // SAFETY: slot j's N columns of `pieces` values are in `columns` (checked
-                // above), and `p < pieces`.
-                *c = unsafe { *columns.get_unchecked(start + i * pieces + p) };
+        for (l, (value, &u)) in value.iter_mut().zip(u).enumerate() {
+            let mut cl = [0.0; N];
+            for (cl, c) in cl.iter_mut().zip(&c) {
+                *cl = c[l];
             }
-            *value = scale * cubic(c, u);
+            *value = scale * cubic(cl, u);
         }
         // SAFETY: `fill_lanes` checked that every slot is below `out.len()`.
         unsafe { *out.get_unchecked_mut(slot) = value };
+    }
+}
+
+/// How [`SplineTable::fill_lanes`] reads a column of the lane table (one value per piece,
+/// padded to a multiple of 4) at each lane's piece: the same values however it is done.
+pub trait Gather: Copy {
+    /// `[column[piece[0]], ..., column[piece[LANES - 1]]]`; every piece is below `column.len()`.
+    fn gather(self, column: &[f64], piece: &[usize; LANES]) -> Lanes;
+}
+
+/// A load per lane, on any CPU.
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Loads;
+
+impl Gather for Loads {
+    #[inline(always)]
+    fn gather(self, column: &[f64], piece: &[usize; LANES]) -> Lanes {
+        let mut lanes = [0.0; LANES];
+        for (lane, &p) in lanes.iter_mut().zip(piece) {
+            debug_assert!(p < column.len());
+            // SAFETY: the caller promises every piece below `column.len()`.
+            *lane = unsafe { *column.get_unchecked(p) };
+        }
+        lanes
+    }
+}
+
+/// With at most 4 pieces, one vector load of the column and one AVX2 permute (`vpermd`,
+/// each f64 as two 32-bit halves) instead of 4 loads and 3 inserts; [`Loads`] otherwise.
+/// Only for code compiled for AVX2 (hand-written: no crate permutes by a run-time index).
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy, Debug)]
+pub struct Avx2(());
+
+#[cfg(target_arch = "x86_64")]
+impl Avx2 {
+    /// # Safety
+    /// The CPU must run AVX2, and the code calling [`Gather::gather`] be compiled for it.
+    #[inline(always)]
+    pub unsafe fn new_unchecked() -> Avx2 {
+        Avx2(())
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+impl Gather for Avx2 {
+    #[inline(always)]
+    fn gather(self, column: &[f64], piece: &[usize; LANES]) -> Lanes {
+        use std::arch::x86_64::*;
+        if column.len() != 4 {
+            return Loads.gather(column, piece);
+        }
+        let half = |l: usize| (2 * piece[l]) as i32;
+        // SAFETY: `Avx2` exists only where the CPU runs AVX2 (see `new_unchecked`); the load
+        // reads the column's 4 values, and `vpermd` reads only the low 3 bits of each index.
+        unsafe {
+            let index = _mm256_setr_epi32(
+                half(0),
+                half(0) + 1,
+                half(1),
+                half(1) + 1,
+                half(2),
+                half(2) + 1,
+                half(3),
+                half(3) + 1,
+            );
+            let values = _mm256_castpd_si256(_mm256_loadu_pd(column.as_ptr()));
+            let lanes = _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(values, index));
+            let mut out = [0.0; LANES];
+            _mm256_storeu_pd(out.as_mut_ptr(), lanes);
+            out
+        }
     }
 }
