@@ -163,6 +163,77 @@ macro_rules! metric_lanes_at_s_for {
     };
 }
 
+/// Defines, inside an `impl` of a model's kernels, a generated kernel (compiled by the macro
+/// `$for`, such as [`accel_for`]) in every instruction set, and three functions over it:
+/// `$dispatched` (the widest set this CPU has), `$with` (a given set, or `None` if this CPU
+/// lacks it) and `$unchecked`. Rust never contracts `a * b + c` into a fused multiply-add
+/// (AVX-512 enables the instruction, but only an explicit `mul_add` would use it, and the
+/// generated code has none), and every `sincos` implementation performs the portable lanes'
+/// operations in their order, so every version gives the same results to the bit.
+macro_rules! dispatch {
+    (
+        $module:ident,
+        $for:ident,
+        $(#[$doc:meta])*
+        $dispatched:ident,
+        $with:ident,
+        $unchecked:ident,
+        ($($arg:ident: $arg_type:ty),* $(,)?) -> $output:ty
+    ) => {
+        $(#[$doc])*
+        #[inline]
+        pub fn $dispatched($($arg: $arg_type),*) -> $output {
+            let set = InstructionSet::of_this_cpu();
+            // SAFETY: `of_this_cpu` returns a set this CPU runs.
+            unsafe { Self::$unchecked(set, $($arg),*) }
+        }
+
+        #[doc = concat!(
+            "[`Self::",
+            stringify!($dispatched),
+            "`] compiled for `set`, or `None` if this CPU lacks it (the same bits in every set)."
+        )]
+        #[inline]
+        pub fn $with(set: InstructionSet, $($arg: $arg_type),*) -> Option<$output> {
+            // SAFETY: checked by `runs_here` first.
+            set.runs_here().then(|| unsafe { Self::$unchecked(set, $($arg),*) })
+        }
+
+        /// # Safety
+        /// `set.runs_here()` must hold.
+        #[inline]
+        unsafe fn $unchecked(set: InstructionSet, $($arg: $arg_type),*) -> $output {
+            use generated::$module::sincos;
+            $for!($module, baseline, sincos::Baseline::default());
+            #[cfg(target_arch = "x86_64")]
+            {
+                // SAFETY (both): compiled for AVX2 or wider, run only where the CPU has it
+                // (the callers' promise).
+                $for!(
+                    $module,
+                    avx512,
+                    unsafe { sincos::Avx2::new_unchecked() },
+                    "avx512f",
+                    "avx512vl"
+                );
+                $for!($module, avx2, unsafe { sincos::Avx2::new_unchecked() }, "avx2");
+                match set {
+                    // SAFETY: the caller promises the CPU runs AVX-512 F, VL, AVX2, FMA.
+                    InstructionSet::Avx512 => unsafe { avx512($($arg),*) },
+                    // SAFETY: the caller promises the CPU runs AVX2.
+                    InstructionSet::Avx2 => unsafe { avx2($($arg),*) },
+                    InstructionSet::Baseline => baseline($($arg),*),
+                }
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            {
+                let _ = set; // Only the baseline exists here.
+                baseline($($arg),*)
+            }
+        }
+    };
+}
+
 /// Implements [`SurfaceKernels`] for a generated module (all surface modules share one shape).
 macro_rules! surface_kernels {
     ($ty:ident, $module:ident) => {
@@ -180,394 +251,86 @@ macro_rules! surface_kernels {
                 generated::$module::Jets::from_fields(Self::fields(jets))
             }
 
-            /// The generated `accel` from the runtime's jets, in the widest instruction set
-            /// this CPU has: what the integrator calls.
-            #[inline]
-            pub fn dispatched_accel(
-                fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-                s: f64,
-                theta: f64,
-                sdot: f64,
-                thetadot: f64,
-            ) -> generated::$module::Accel {
-                let set = InstructionSet::of_this_cpu();
-                // SAFETY: `of_this_cpu` returns a set this CPU runs.
-                unsafe { Self::accel_unchecked(set, fields, s, theta, sdot, thetadot) }
-            }
+            dispatch!(
+                $module,
+                accel_for,
+                /// The generated `accel` from the runtime's jets, in the widest instruction
+                /// set this CPU has: what the integrator calls.
+                dispatched_accel,
+                accel_with,
+                accel_unchecked,
+                (
+                    fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                    s: f64,
+                    theta: f64,
+                    sdot: f64,
+                    thetadot: f64,
+                ) -> generated::$module::Accel
+            );
 
-            /// The generated `accel` compiled for `set`, or `None` if this CPU lacks it.
-            /// Rust never contracts `a * b + c` into a fused multiply-add (AVX-512 enables
-            /// the instruction, but only an explicit `mul_add` would use it, and the generated
-            /// code has none), and every `sincos` implementation performs the portable lanes'
-            /// operations in their order, so every version gives the same results to the bit.
-            #[inline]
-            pub fn accel_with(
-                set: InstructionSet,
-                fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-                s: f64,
-                theta: f64,
-                sdot: f64,
-                thetadot: f64,
-            ) -> Option<generated::$module::Accel> {
-                // SAFETY: checked by `runs_here` first.
-                set.runs_here().then(|| unsafe {
-                    Self::accel_unchecked(set, fields, s, theta, sdot, thetadot)
-                })
-            }
+            dispatch!(
+                $module,
+                accel_lanes_for,
+                /// The generated `accel_lanes` (four points at once, each lane `accel`'s bits
+                /// at its point) in the widest instruction set this CPU has: what the batched
+                /// integrator calls.
+                dispatched_accel_lanes,
+                accel_lanes_with,
+                accel_lanes_unchecked,
+                (
+                    fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
+                    s: Lanes,
+                    theta: Lanes,
+                    sdot: Lanes,
+                    thetadot: Lanes,
+                ) -> generated::$module::AccelLanes
+            );
 
-            /// # Safety
-            /// `set.runs_here()` must hold.
-            #[inline]
-            unsafe fn accel_unchecked(
-                set: InstructionSet,
-                fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-                s: f64,
-                theta: f64,
-                sdot: f64,
-                thetadot: f64,
-            ) -> generated::$module::Accel {
-                use generated::$module::sincos;
-                accel_for!($module, accel_baseline, sincos::Baseline::default());
-                #[cfg(target_arch = "x86_64")]
-                {
-                    // SAFETY (both): these versions are compiled for AVX2 or wider and run
-                    // only where the CPU has it (the callers' promise).
-                    accel_for!(
-                        $module,
-                        accel_avx512,
-                        unsafe { sincos::Avx2::new_unchecked() },
-                        "avx512f",
-                        "avx512vl"
-                    );
-                    accel_for!(
-                        $module,
-                        accel_avx2,
-                        unsafe { sincos::Avx2::new_unchecked() },
-                        "avx2"
-                    );
-                    match set {
-                        // SAFETY: the caller promises the CPU runs AVX-512 F, VL, AVX2, FMA.
-                        InstructionSet::Avx512 => unsafe {
-                            accel_avx512(fields, s, theta, sdot, thetadot)
-                        },
-                        // SAFETY: the caller promises the CPU runs AVX2.
-                        InstructionSet::Avx2 => unsafe {
-                            accel_avx2(fields, s, theta, sdot, thetadot)
-                        },
-                        InstructionSet::Baseline => {
-                            accel_baseline(fields, s, theta, sdot, thetadot)
-                        }
-                    }
-                }
-                #[cfg(not(target_arch = "x86_64"))]
-                {
-                    let _ = set; // Only the baseline exists here.
-                    accel_baseline(fields, s, theta, sdot, thetadot)
-                }
-            }
-        }
+            dispatch!(
+                $module,
+                metric_for,
+                /// The generated `metric` in the widest instruction set this CPU has (the
+                /// same bits in every set): what the fold check and seeding call.
+                dispatched_metric,
+                metric_with,
+                metric_unchecked,
+                (
+                    fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                    s: f64,
+                    theta: f64,
+                ) -> generated::$module::Metric
+            );
 
-        impl $ty {
-            /// The generated `accel_lanes` (four points at once, each lane `accel`'s bits at
-            /// its point) in the widest instruction set this CPU has: what the batched
-            /// integrator calls.
-            #[inline]
-            pub fn dispatched_accel_lanes(
-                fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
-                s: Lanes,
-                theta: Lanes,
-                sdot: Lanes,
-                thetadot: Lanes,
-            ) -> generated::$module::AccelLanes {
-                let set = InstructionSet::of_this_cpu();
-                // SAFETY: `of_this_cpu` returns a set this CPU runs.
-                unsafe { Self::accel_lanes_unchecked(set, fields, s, theta, sdot, thetadot) }
-            }
+            dispatch!(
+                $module,
+                metric_lanes_for,
+                /// The generated `metric_lanes` (four points at once, each lane `metric`'s
+                /// bits at its point) in the widest instruction set this CPU has.
+                dispatched_metric_lanes,
+                metric_lanes_with,
+                metric_lanes_unchecked,
+                (
+                    fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
+                    s: Lanes,
+                    theta: Lanes,
+                ) -> generated::$module::MetricLanes
+            );
 
-            /// The generated `accel_lanes` compiled for `set`, or `None` if this CPU lacks
-            /// it (the same bits in every set, as for [`Self::accel_with`]).
-            #[inline]
-            pub fn accel_lanes_with(
-                set: InstructionSet,
-                fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
-                s: Lanes,
-                theta: Lanes,
-                sdot: Lanes,
-                thetadot: Lanes,
-            ) -> Option<generated::$module::AccelLanes> {
-                // SAFETY: checked by `runs_here` first.
-                set.runs_here().then(|| unsafe {
-                    Self::accel_lanes_unchecked(set, fields, s, theta, sdot, thetadot)
-                })
-            }
-
-            /// # Safety
-            /// `set.runs_here()` must hold.
-            #[inline]
-            unsafe fn accel_lanes_unchecked(
-                set: InstructionSet,
-                fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
-                s: Lanes,
-                theta: Lanes,
-                sdot: Lanes,
-                thetadot: Lanes,
-            ) -> generated::$module::AccelLanes {
-                use generated::$module::sincos;
-                accel_lanes_for!($module, accel_lanes_baseline, sincos::Baseline::default());
-                #[cfg(target_arch = "x86_64")]
-                {
-                    // SAFETY (both): compiled for AVX2 or wider, run only where the CPU has
-                    // it (the callers' promise).
-                    accel_lanes_for!(
-                        $module,
-                        accel_lanes_avx512,
-                        unsafe { sincos::Avx2::new_unchecked() },
-                        "avx512f",
-                        "avx512vl"
-                    );
-                    accel_lanes_for!(
-                        $module,
-                        accel_lanes_avx2,
-                        unsafe { sincos::Avx2::new_unchecked() },
-                        "avx2"
-                    );
-                    match set {
-                        // SAFETY: the caller promises the CPU runs AVX-512 F, VL, AVX2, FMA.
-                        InstructionSet::Avx512 => unsafe {
-                            accel_lanes_avx512(fields, s, theta, sdot, thetadot)
-                        },
-                        // SAFETY: the caller promises the CPU runs AVX2.
-                        InstructionSet::Avx2 => unsafe {
-                            accel_lanes_avx2(fields, s, theta, sdot, thetadot)
-                        },
-                        InstructionSet::Baseline => {
-                            accel_lanes_baseline(fields, s, theta, sdot, thetadot)
-                        }
-                    }
-                }
-                #[cfg(not(target_arch = "x86_64"))]
-                {
-                    let _ = set; // Only the baseline exists here.
-                    accel_lanes_baseline(fields, s, theta, sdot, thetadot)
-                }
-            }
-        }
-
-        impl $ty {
-            /// The generated `metric` in the widest instruction set this CPU has (the same
-            /// bits in every set, as for [`Self::dispatched_accel`]).
-            #[inline]
-            pub fn dispatched_metric(
-                fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-                s: f64,
-                theta: f64,
-            ) -> generated::$module::Metric {
-                let set = InstructionSet::of_this_cpu();
-                // SAFETY: `of_this_cpu` returns a set this CPU runs.
-                unsafe { Self::metric_unchecked(set, fields, s, theta) }
-            }
-
-            /// The generated `metric` compiled for `set`, or `None` if this CPU lacks it.
-            #[inline]
-            pub fn metric_with(
-                set: InstructionSet,
-                fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-                s: f64,
-                theta: f64,
-            ) -> Option<generated::$module::Metric> {
-                // SAFETY: checked by `runs_here` first.
-                set.runs_here()
-                    .then(|| unsafe { Self::metric_unchecked(set, fields, s, theta) })
-            }
-
-            /// # Safety
-            /// `set.runs_here()` must hold.
-            #[inline]
-            unsafe fn metric_unchecked(
-                set: InstructionSet,
-                fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-                s: f64,
-                theta: f64,
-            ) -> generated::$module::Metric {
-                use generated::$module::sincos;
-                metric_for!($module, metric_baseline, sincos::Baseline::default());
-                #[cfg(target_arch = "x86_64")]
-                {
-                    // SAFETY (both): compiled for AVX2 or wider, run only where the CPU has
-                    // it (the callers' promise).
-                    metric_for!(
-                        $module,
-                        metric_avx512,
-                        unsafe { sincos::Avx2::new_unchecked() },
-                        "avx512f",
-                        "avx512vl"
-                    );
-                    metric_for!(
-                        $module,
-                        metric_avx2,
-                        unsafe { sincos::Avx2::new_unchecked() },
-                        "avx2"
-                    );
-                    match set {
-                        // SAFETY: the caller promises the CPU runs AVX-512 F, VL, AVX2, FMA.
-                        InstructionSet::Avx512 => unsafe { metric_avx512(fields, s, theta) },
-                        // SAFETY: the caller promises the CPU runs AVX2.
-                        InstructionSet::Avx2 => unsafe { metric_avx2(fields, s, theta) },
-                        InstructionSet::Baseline => metric_baseline(fields, s, theta),
-                    }
-                }
-                #[cfg(not(target_arch = "x86_64"))]
-                {
-                    let _ = set; // Only the baseline exists here.
-                    metric_baseline(fields, s, theta)
-                }
-            }
-        }
-
-        impl $ty {
-            /// The generated `metric_lanes` (four points at once, each lane `metric`'s bits
-            /// at its point) in the widest instruction set this CPU has: what the area's
-            /// quadrature calls.
-            #[inline]
-            pub fn dispatched_metric_lanes(
-                fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
-                s: Lanes,
-                theta: Lanes,
-            ) -> generated::$module::MetricLanes {
-                let set = InstructionSet::of_this_cpu();
-                // SAFETY: `of_this_cpu` returns a set this CPU runs.
-                unsafe { Self::metric_lanes_unchecked(set, fields, s, theta) }
-            }
-
-            /// The generated `metric_lanes` compiled for `set`, or `None` if this CPU lacks
-            /// it (the same bits in every set, as for [`Self::accel_with`]).
-            #[inline]
-            pub fn metric_lanes_with(
-                set: InstructionSet,
-                fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
-                s: Lanes,
-                theta: Lanes,
-            ) -> Option<generated::$module::MetricLanes> {
-                // SAFETY: checked by `runs_here` first.
-                set.runs_here()
-                    .then(|| unsafe { Self::metric_lanes_unchecked(set, fields, s, theta) })
-            }
-
-            /// # Safety
-            /// `set.runs_here()` must hold.
-            #[inline]
-            unsafe fn metric_lanes_unchecked(
-                set: InstructionSet,
-                fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
-                s: Lanes,
-                theta: Lanes,
-            ) -> generated::$module::MetricLanes {
-                use generated::$module::sincos;
-                metric_lanes_for!($module, metric_lanes_baseline, sincos::Baseline::default());
-                #[cfg(target_arch = "x86_64")]
-                {
-                    // SAFETY (both): compiled for AVX2 or wider, run only where the CPU has
-                    // it (the callers' promise).
-                    metric_lanes_for!(
-                        $module,
-                        metric_lanes_avx512,
-                        unsafe { sincos::Avx2::new_unchecked() },
-                        "avx512f",
-                        "avx512vl"
-                    );
-                    metric_lanes_for!(
-                        $module,
-                        metric_lanes_avx2,
-                        unsafe { sincos::Avx2::new_unchecked() },
-                        "avx2"
-                    );
-                    match set {
-                        // SAFETY: the caller promises the CPU runs AVX-512 F, VL, AVX2, FMA.
-                        InstructionSet::Avx512 => unsafe { metric_lanes_avx512(fields, s, theta) },
-                        // SAFETY: the caller promises the CPU runs AVX2.
-                        InstructionSet::Avx2 => unsafe { metric_lanes_avx2(fields, s, theta) },
-                        InstructionSet::Baseline => metric_lanes_baseline(fields, s, theta),
-                    }
-                }
-                #[cfg(not(target_arch = "x86_64"))]
-                {
-                    let _ = set; // Only the baseline exists here.
-                    metric_lanes_baseline(fields, s, theta)
-                }
-            }
-        }
-
-        impl $ty {
-            /// The generated `metric_lanes_of_arg1` (four values of theta at one s, each lane
-            /// `metric`'s bits at its point) in the widest instruction set this CPU has: what
-            /// the area's quadrature calls.
-            #[inline]
-            pub fn dispatched_metric_lanes_at_s(
-                fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-                s: f64,
-                theta: Lanes,
-            ) -> generated::$module::MetricLanes {
-                let set = InstructionSet::of_this_cpu();
-                // SAFETY: `of_this_cpu` returns a set this CPU runs.
-                unsafe { Self::metric_lanes_at_s_unchecked(set, fields, s, theta) }
-            }
-
-            /// The generated `metric_lanes_of_arg1` compiled for `set`, or `None` if this CPU
-            /// lacks it (the same bits in every set, as for [`Self::accel_with`]).
-            #[inline]
-            pub fn metric_lanes_at_s_with(
-                set: InstructionSet,
-                fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-                s: f64,
-                theta: Lanes,
-            ) -> Option<generated::$module::MetricLanes> {
-                // SAFETY: checked by `runs_here` first.
-                set.runs_here()
-                    .then(|| unsafe { Self::metric_lanes_at_s_unchecked(set, fields, s, theta) })
-            }
-
-            /// # Safety
-            /// `set.runs_here()` must hold.
-            #[inline]
-            unsafe fn metric_lanes_at_s_unchecked(
-                set: InstructionSet,
-                fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-                s: f64,
-                theta: Lanes,
-            ) -> generated::$module::MetricLanes {
-                use generated::$module::sincos;
-                metric_lanes_at_s_for!($module, baseline, sincos::Baseline::default());
-                #[cfg(target_arch = "x86_64")]
-                {
-                    // SAFETY (both): compiled for AVX2 or wider, run only where the CPU has
-                    // it (the callers' promise).
-                    metric_lanes_at_s_for!(
-                        $module,
-                        avx512,
-                        unsafe { sincos::Avx2::new_unchecked() },
-                        "avx512f",
-                        "avx512vl"
-                    );
-                    metric_lanes_at_s_for!(
-                        $module,
-                        avx2,
-                        unsafe { sincos::Avx2::new_unchecked() },
-                        "avx2"
-                    );
-                    match set {
-                        // SAFETY: the caller promises the CPU runs AVX-512 F, VL, AVX2, FMA.
-                        InstructionSet::Avx512 => unsafe { avx512(fields, s, theta) },
-                        // SAFETY: the caller promises the CPU runs AVX2.
-                        InstructionSet::Avx2 => unsafe { avx2(fields, s, theta) },
-                        InstructionSet::Baseline => baseline(fields, s, theta),
-                    }
-                }
-                #[cfg(not(target_arch = "x86_64"))]
-                {
-                    let _ = set; // Only the baseline exists here.
-                    baseline(fields, s, theta)
-                }
-            }
+            dispatch!(
+                $module,
+                metric_lanes_at_s_for,
+                /// The generated `metric_lanes_of_arg1` (four values of theta at one s, each
+                /// lane `metric`'s bits at its point) in the widest instruction set this CPU
+                /// has: what the area's quadrature calls.
+                dispatched_metric_lanes_at_s,
+                metric_lanes_at_s_with,
+                metric_lanes_at_s_unchecked,
+                (
+                    fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                    s: f64,
+                    theta: Lanes,
+                ) -> generated::$module::MetricLanes
+            );
         }
 
         impl SurfaceKernels for $ty {

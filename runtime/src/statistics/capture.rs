@@ -107,9 +107,9 @@ pub fn run_trajectories(
 /// [`run_trajectories`], calling `done` after each trajectory (for progress bars). Once
 /// `stop()` is true, the seeds not yet started end as [`Ending::Interrupted`] at once.
 ///
-/// The seeds go to the rayon pool in chunks of [`CHUNK`], and each chunk runs [`LANES`](crate::LANES)
-/// trajectories at a time in the lane-batched integrator, whose trajectories equal the scalar
-/// [`run_trajectory`]'s to the bit. If anything in a chunk panics, its seeds without a result
+/// The seeds go to the rayon pool in chunks of [`CHUNK`], and each chunk runs
+/// [`LANES`](crate::LANES) trajectories at a time in the lane-batched integrator, whose
+/// trajectories equal the scalar [`run_trajectory`]'s to the bit. If anything in a chunk panics, its seeds without a result
 /// are run again one by one on the scalar path, where the panic becomes that seed's
 /// [`Ending::Panic`].
 pub fn run_trajectories_with(
@@ -142,7 +142,8 @@ fn run_chunk(
     stop: &(dyn Fn() -> bool + Sync),
 ) -> Vec<Trajectory> {
     let mut results: Vec<Option<Trajectory>> = vec![None; seeds.len()];
-    let batched = catch_unwind(AssertUnwindSafe(|| {
+    // A panic leaves the seeds it interrupted without a result: they run again below.
+    let _panicked = catch_unwind(AssertUnwindSafe(|| {
         run_in_lanes(
             surface,
             kernels,
@@ -155,7 +156,6 @@ fn run_chunk(
             },
         )
     }));
-    let _ = batched;
     seeds
         .iter()
         .zip(results)
