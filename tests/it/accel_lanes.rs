@@ -5,69 +5,13 @@
 
 use peristome::kernels::{Elliptic, InstructionSet, Peristome, PeristomeExpanded, Torus};
 use peristome::loaded::Loaded;
-use peristome_runtime::{Lanes, Lcg, Surface, SurfaceKernels, LANES};
+use peristome_runtime::{Lcg, SurfaceKernels, LANES};
 
-/// Values that stress every operation: NaN, infinities, huge and tiny, signed zeros, and
-/// arguments past the sines' and the exponential's tabulated ranges.
-const ODD: [f64; 10] = [
-    f64::NAN,
-    f64::INFINITY,
-    f64::NEG_INFINITY,
-    1.0e300,
-    -1.0e-310,
-    0.0,
-    -0.0,
-    2.0e5,
-    -750.0,
-    -3.0,
-];
-
-/// One lane's point: its jets and (s, theta, s', theta').
-#[derive(Clone)]
-struct Point {
-    jets: Vec<f64>,
-    state: [f64; 4],
-}
-
-/// A random point of `surface`: mostly on it (s within its knots, the jets it fills), some with
-/// the jets scaled by up to 4 either way, some with one jet or coordinate an odd value.
-fn point(surface: &Surface, n_inputs: usize, rng: &mut Lcg) -> Point {
-    let (s1, sn) = (surface.s1(), surface.sn());
-    let s = s1 + (sn - s1) * rng.next_f64();
-    let mut jets = vec![0.0; n_inputs];
-    surface.fill(s, &mut jets);
-    let mut state = [
-        s,
-        -3.0 + 6.0 * rng.next_f64(),
-        -4.0 + 8.0 * rng.next_f64(),
-        -6.0 + 12.0 * rng.next_f64(),
-    ];
-    match rng.below(6) {
-        0 => {
-            for j in &mut jets {
-                *j *= 0.25 + 3.75 * rng.next_f64();
-            }
-        }
-        1 => jets[rng.below(n_inputs)] = ODD[rng.below(ODD.len())],
-        2 => state[rng.below(4)] = ODD[rng.below(ODD.len())],
-        _ => {}
-    }
-    Point { jets, state }
-}
+use crate::support::lanes::{in_lanes, point, Point};
 
 /// The bits of a value: NaNs too must agree to the payload.
 fn bits(x: f64) -> u64 {
     x.to_bits()
-}
-
-/// Four points as the runtime passes them: `jets[slot][lane]`, and each coordinate by lane.
-fn in_lanes(points: &[Point; LANES]) -> (Vec<Lanes>, [Lanes; 4]) {
-    let n = points[0].jets.len();
-    let jets = (0..n)
-        .map(|slot| std::array::from_fn(|lane| points[lane].jets[slot]))
-        .collect();
-    let state = std::array::from_fn(|c| std::array::from_fn(|lane| points[lane].state[c]));
-    (jets, state)
 }
 
 /// Checks `$ty`'s `accel_lanes` against its scalar `accel` in every set at `$trials` random
@@ -88,13 +32,13 @@ macro_rules! check_model {
             .filter(|set| set.runs_here())
             .collect();
         assert!(sets.contains(&InstructionSet::Baseline));
-        let scalar = |set: InstructionSet, p: &Point| {
+        let scalar = |set: InstructionSet, p: &Point<4>| {
             let fields = p.jets.as_slice().try_into().unwrap();
             let [s, theta, sdot, thetadot] = p.state;
             let a = $ty::accel_with(set, fields, s, theta, sdot, thetadot).unwrap();
             [bits(a.sdd), bits(a.thetadd)]
         };
-        let lanes = |set: InstructionSet, points: &[Point; LANES]| {
+        let lanes = |set: InstructionSet, points: &[Point<4>; LANES]| {
             let (jets, [s, theta, sdot, thetadot]) = in_lanes(points);
             let fields = jets.as_slice().try_into().unwrap();
             let a = $ty::accel_lanes_with(set, fields, s, theta, sdot, thetadot).unwrap();
@@ -104,7 +48,7 @@ macro_rules! check_model {
         };
         let mut odd_lanes = 0;
         for trial in 0..$trials {
-            let points: [Point; LANES] = std::array::from_fn(|_| point(&surface, n, &mut rng));
+            let points: [Point<4>; LANES] = std::array::from_fn(|_| point(&surface, n, &mut rng));
             odd_lanes += points
                 .iter()
                 .filter(|p| !p.jets.iter().chain(&p.state).all(|v| v.abs() < 1.0e5))

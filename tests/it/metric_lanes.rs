@@ -6,60 +6,11 @@
 use peristome::kernels::{Elliptic, InstructionSet, Peristome, PeristomeExpanded, Torus};
 use peristome::loaded::Loaded;
 use peristome_runtime::{
-    area, area_converged, area_converged_scalar, area_scalar, Lanes, Lcg, Surface, SurfaceKernels,
-    AREA_MAX_PANELS, LANES,
+    area, area_converged, area_converged_scalar, area_scalar, Lcg, SurfaceKernels, AREA_MAX_PANELS,
+    LANES,
 };
 
-/// Values that stress every operation (NaN, infinities, huge and tiny, signed zeros, arguments
-/// past the sines' tabulated range).
-const ODD: [f64; 8] = [
-    f64::NAN,
-    f64::INFINITY,
-    f64::NEG_INFINITY,
-    1.0e300,
-    -1.0e-310,
-    -0.0,
-    2.0e5,
-    -3.0,
-];
-
-/// One lane's point: its jets and (s, theta).
-#[derive(Clone)]
-struct Point {
-    jets: Vec<f64>,
-    state: [f64; 2],
-}
-
-/// A random point of `surface`: mostly on it, some with the jets scaled, some with one jet or
-/// coordinate an odd value.
-fn point(surface: &Surface, n_inputs: usize, rng: &mut Lcg) -> Point {
-    let (s1, sn) = (surface.s1(), surface.sn());
-    let s = s1 + (sn - s1) * rng.next_f64();
-    let mut jets = vec![0.0; n_inputs];
-    surface.fill(s, &mut jets);
-    let mut state = [s, -3.0 + 6.0 * rng.next_f64()];
-    match rng.below(6) {
-        0 => {
-            for j in &mut jets {
-                *j *= 0.25 + 3.75 * rng.next_f64();
-            }
-        }
-        1 => jets[rng.below(n_inputs)] = ODD[rng.below(ODD.len())],
-        2 => state[rng.below(2)] = ODD[rng.below(ODD.len())],
-        _ => {}
-    }
-    Point { jets, state }
-}
-
-/// Four points as the runtime passes them: `jets[slot][lane]`, and each coordinate by lane.
-fn in_lanes(points: &[Point; LANES]) -> (Vec<Lanes>, [Lanes; 2]) {
-    let n = points[0].jets.len();
-    let jets = (0..n)
-        .map(|slot| std::array::from_fn(|lane| points[lane].jets[slot]))
-        .collect();
-    let state = std::array::from_fn(|c| std::array::from_fn(|lane| points[lane].state[c]));
-    (jets, state)
-}
+use crate::support::lanes::{in_lanes, point, Point};
 
 /// Checks `$ty`'s `metric_lanes` against its scalar `metric` in every set (and the trait's
 /// dispatched versions) at `$trials` random quadruples of points of the config `$text`; every
@@ -83,7 +34,8 @@ macro_rules! check_model {
         let bits = |m: [f64; 4]| m.map(f64::to_bits);
         let mut odd_lanes = 0;
         for trial in 0..$trials {
-            let mut points: [Point; LANES] = std::array::from_fn(|_| point(&surface, n, &mut rng));
+            let mut points: [Point<2>; LANES] =
+                std::array::from_fn(|_| point(&surface, n, &mut rng));
             if trial % 2 == 1 {
                 for lane in 1..LANES {
                     points[lane].jets = points[0].jets.clone();

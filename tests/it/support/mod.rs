@@ -2,5 +2,6 @@
 #![allow(dead_code)]
 
 pub mod cli;
+pub mod lanes;
 pub mod surface;
 pub mod tune;
