@@ -209,7 +209,7 @@ pub fn write_figures(dir: &Path, alpha: f64, rho: f64) -> anyhow::Result<Vec<Str
         &table(["alpha", "gain"], &rows)?,
     )?;
     let title = format!(
-        "relative gain G(alpha) = (1 - sin alpha) / (1 + sin alpha), mu << 1; G({}) = {:.4}",
+        "relative gain G = (1 - sin alpha)/(1 + sin alpha), mu << 1; G({}) = {:.4}",
         short(alpha),
         gain(alpha)
     );
