@@ -3,7 +3,7 @@
 
 use peristome_runtime::{
     Constant, Input, Interface, Lanes, Metric, MetricLanes, Normal, Position, SurfaceKernels,
-    Tangents,
+    Tangents, TangentsLanes,
 };
 
 use crate::generated;
@@ -163,6 +163,38 @@ macro_rules! metric_lanes_at_s_for {
     };
 }
 
+/// Defines `$name`, the generated `tangents` of `$module` compiled like [`accel_for`]'s.
+macro_rules! tangents_for {
+    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
+        $(#[target_feature(enable = $feature)])*
+        fn $name(
+            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+            s: f64,
+            theta: f64,
+        ) -> generated::$module::Tangents {
+            let jets = generated::$module::Jets::from_fields(fields);
+            generated::$module::tangents_using($lanes, &jets, s, theta)
+        }
+    };
+}
+
+/// Defines `$name`, the generated `tangents_lanes_of_arg1` of `$module` (four values of theta
+/// at one s, the jets shared) compiled like [`accel_for`]'s.
+macro_rules! tangents_lanes_at_s_for {
+    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
+        $(#[target_feature(enable = $feature)])*
+        fn $name(
+            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+            s: f64,
+            theta: Lanes,
+        ) -> generated::$module::TangentsLanes {
+            use generated::$module::f64x4::F64x4;
+            let jets = generated::$module::Jets::from_fields(fields);
+            generated::$module::tangents_lanes_of_arg1_using($lanes, &jets, s, F64x4(theta))
+        }
+    };
+}
+
 /// Defines, inside an `impl` of a model's kernels, a generated kernel (compiled by the macro
 /// `$for`, such as [`accel_for`]) in every instruction set, and three functions over it:
 /// `$dispatched` (the widest set this CPU has), `$with` (a given set, or `None` if this CPU
@@ -318,6 +350,37 @@ macro_rules! surface_kernels {
 
             dispatch!(
                 $module,
+                tangents_for,
+                /// The generated `tangents` in the widest instruction set this CPU has (the
+                /// same bits in every set).
+                dispatched_tangents,
+                tangents_with,
+                tangents_unchecked,
+                (
+                    fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                    s: f64,
+                    theta: f64,
+                ) -> generated::$module::Tangents
+            );
+
+            dispatch!(
+                $module,
+                tangents_lanes_at_s_for,
+                /// The generated `tangents_lanes_of_arg1` (four values of theta at one s, each
+                /// lane `tangents`'s bits at its point) in the widest instruction set this CPU
+                /// has: what the fold check calls.
+                dispatched_tangents_lanes_at_s,
+                tangents_lanes_at_s_with,
+                tangents_lanes_at_s_unchecked,
+                (
+                    fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                    s: f64,
+                    theta: Lanes,
+                ) -> generated::$module::TangentsLanes
+            );
+
+            dispatch!(
+                $module,
                 metric_lanes_at_s_for,
                 /// The generated `metric_lanes_of_arg1` (four values of theta at one s, each
                 /// lane `metric`'s bits at its point) in the widest instruction set this CPU
@@ -391,10 +454,18 @@ macro_rules! surface_kernels {
             }
 
             fn tangents(&self, jets: &[f64], s: f64, theta: f64) -> Tangents {
-                let t = generated::$module::tangents(&Self::jets(jets), s, theta);
+                let t = Self::dispatched_tangents(Self::fields(jets), s, theta);
                 Tangents {
                     ps: [t.ps_t, t.ps_n, t.ps_b],
                     pt: [t.pt_t, t.pt_n, t.pt_b],
+                }
+            }
+
+            fn tangents_lanes_at_s(&self, jets: &[f64], s: f64, theta: Lanes) -> TangentsLanes {
+                let t = Self::dispatched_tangents_lanes_at_s(Self::fields(jets), s, theta);
+                TangentsLanes {
+                    ps: [t.ps_t.0, t.ps_n.0, t.ps_b.0],
+                    pt: [t.pt_t.0, t.pt_n.0, t.pt_b.0],
                 }
             }
 

@@ -93,7 +93,7 @@ pub use surface::inputs::{
 pub use surface::jets::{Surface, SurfaceSetupError, UnknownInput};
 pub use surface::kernel::{
     Constant, Input, Interface, Lanes, Metric, MetricLanes, Normal, Position, SurfaceKernels,
-    Tangents, LANES, MAX_INPUTS,
+    Tangents, TangentsLanes, LANES, MAX_INPUTS,
 };
 pub use surface::quintic::{Parity, QuinticSpline};
 pub use surface::spline::{EndCondition, Spline, SplineError};

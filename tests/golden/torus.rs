@@ -172,6 +172,99 @@ pub fn tangents_using<L: sincos::SinCos>(
         pt_b: v0,
     }
 }
+/// Outputs of [`tangents_lanes`].
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[allow(non_snake_case)]
+pub struct TangentsLanes {
+    pub ps_t: f64x4::F64x4,
+    pub ps_n: f64x4::F64x4,
+    pub ps_b: f64x4::F64x4,
+    pub pt_t: f64x4::F64x4,
+    pub pt_n: f64x4::F64x4,
+    pub pt_b: f64x4::F64x4,
+}
+/// [`tangents`] at four points at once, one per lane: each lane performs the scalar kernel's operations in its order, so it equals [`tangents`] at that lane's point to the bit.
+///
+/// Cost: 6 ops: 1 add, 2 mul, 0 div, 1 neg, 0 pow, 1 cos, 1 sin.
+#[inline(always)]
+#[allow(non_snake_case)]
+pub fn tangents_lanes(
+    inp: &JetsLanes,
+    _s: f64x4::F64x4,
+    theta: f64x4::F64x4,
+) -> TangentsLanes {
+    tangents_lanes_using(sincos::Baseline::default(), inp, _s, theta)
+}
+/// [`tangents_lanes`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
+#[inline(always)]
+#[allow(
+    clippy::approx_constant,
+    clippy::too_many_lines,
+    clippy::let_and_return,
+    non_snake_case
+)]
+pub fn tangents_lanes_using<L: sincos::SinCos>(
+    lanes: L,
+    inp: &JetsLanes,
+    _s: f64x4::F64x4,
+    theta: f64x4::F64x4,
+) -> TangentsLanes {
+    let (sin0, cos0) = f64x4::sin_cos::<_, 1, 4>(lanes, [theta]);
+    let v0 = inp.r * cos0[0];
+    let v1 = inp.a - v0;
+    let v2 = inp.r * sin0[0];
+    let v3 = -v2;
+    TangentsLanes {
+        ps_t: v1,
+        ps_n: f64x4::F64x4::splat(0.0),
+        ps_b: f64x4::F64x4::splat(0.0),
+        pt_t: f64x4::F64x4::splat(0.0),
+        pt_n: v3,
+        pt_b: v0,
+    }
+}
+/// [`tangents`] at four values of `theta`, one per lane, the inputs and the other arguments shared: what does not read `theta` is computed once; each lane equals [`tangents`] at its point to the bit.
+///
+/// Cost: 6 ops: 1 add, 2 mul, 0 div, 1 neg, 0 pow, 1 cos, 1 sin.
+#[inline(always)]
+#[allow(non_snake_case)]
+pub fn tangents_lanes_of_arg1(
+    inp: &Jets,
+    _s: f64,
+    theta: f64x4::F64x4,
+) -> TangentsLanes {
+    tangents_lanes_of_arg1_using(sincos::Baseline::default(), inp, _s, theta)
+}
+/// [`tangents_lanes_of_arg1`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
+#[inline(always)]
+#[allow(
+    clippy::approx_constant,
+    clippy::too_many_lines,
+    clippy::let_and_return,
+    non_snake_case
+)]
+pub fn tangents_lanes_of_arg1_using<L: sincos::SinCos>(
+    lanes: L,
+    inp: &Jets,
+    _s: f64,
+    theta: f64x4::F64x4,
+) -> TangentsLanes {
+    let (sin0, cos0) = lanes.sin_cos([theta.0[0], theta.0[1], theta.0[2], theta.0[3]]);
+    let v0 = f64x4::F64x4([cos0[0], cos0[1], cos0[2], cos0[3]]);
+    let v1 = f64x4::F64x4([sin0[0], sin0[1], sin0[2], sin0[3]]);
+    let v2 = inp.r * v0;
+    let v3 = inp.a - v2;
+    let v4 = inp.r * v1;
+    let v5 = -v4;
+    TangentsLanes {
+        ps_t: v3,
+        ps_n: f64x4::F64x4::splat(0.0),
+        ps_b: f64x4::F64x4::splat(0.0),
+        pt_t: f64x4::F64x4::splat(0.0),
+        pt_n: v5,
+        pt_b: v2,
+    }
+}
 /// Outputs of [`axes`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[allow(non_snake_case)]

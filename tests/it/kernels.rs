@@ -282,5 +282,20 @@ proptest! {
         }
         prop_assert_eq!(bits(Peristome::dispatched_metric(&fields, s, theta)), bits(portable));
         prop_assert_eq!(bits(k::metric(&jets, s, theta)), bits(portable));
+        // The tangents (the fold check's other kernel) likewise.
+        let portable = k::tangents_using(
+            peristome::generated::peristome::sincos::Portable,
+            &jets,
+            s,
+            theta,
+        );
+        let bits = |t: k::Tangents| [t.ps_t, t.ps_n, t.ps_b, t.pt_t, t.pt_n, t.pt_b].map(f64::to_bits);
+        for set in InstructionSet::ALL {
+            if let Some(t) = Peristome::tangents_with(set, &fields, s, theta) {
+                prop_assert_eq!(bits(t), bits(portable), "tangents, {}", set.name());
+            }
+        }
+        prop_assert_eq!(bits(Peristome::dispatched_tangents(&fields, s, theta)), bits(portable));
+        prop_assert_eq!(bits(k::tangents(&jets, s, theta)), bits(portable));
     }
 }

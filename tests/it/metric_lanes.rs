@@ -1,7 +1,9 @@
 //! The metric at four points at once (`metric_lanes`) and at four values of theta at one s
-//! (`metric_lanes_at_s`, what the area's quadrature calls) against the scalar `metric` at each
-//! lane's point: the same bits in every lane, for every model and every instruction set this
-//! CPU runs; and the area by lanes against the scalar route, to the bit, on every preset.
+//! (`metric_lanes_at_s`, what the area's quadrature calls), and the tangents at four values of
+//! theta at one s (`tangents_lanes_at_s`, what the fold check calls with the metric), against
+//! the scalar kernels at each lane's point: the same bits in every lane, for every model and
+//! every instruction set this CPU runs; and the area by lanes against the scalar route, to the
+//! bit, on every preset.
 
 use peristome::kernels::{Elliptic, InstructionSet, Peristome, PeristomeExpanded, Torus};
 use peristome::loaded::Loaded;
@@ -97,6 +99,42 @@ macro_rules! check_model {
                         theta
                     );
                 }
+            }
+            // The tangents at the same four thetas (what the fold check calls with the metric).
+            let tbits = |t: [[f64; LANES]; 3], lane: usize| t.map(|c| c[lane].to_bits());
+            for &set in &sets {
+                let fields = at_jets.try_into().unwrap();
+                let t = $ty::tangents_lanes_at_s_with(set, fields, at_s, theta).unwrap();
+                for lane in 0..LANES {
+                    let want = $ty::tangents_with(set, fields, at_s, theta[lane]).unwrap();
+                    assert_eq!(
+                        tbits([t.ps_t.0, t.ps_n.0, t.ps_b.0], lane),
+                        [want.ps_t, want.ps_n, want.ps_b].map(f64::to_bits),
+                        "{} ({}), {}, P_s at one s, trial {trial}, lane {lane}: s {at_s}, theta {:?}",
+                        $label,
+                        stringify!($ty),
+                        set.name(),
+                        theta
+                    );
+                    assert_eq!(
+                        tbits([t.pt_t.0, t.pt_n.0, t.pt_b.0], lane),
+                        [want.pt_t, want.pt_n, want.pt_b].map(f64::to_bits),
+                        "{} ({}), {}, P_theta at one s, trial {trial}, lane {lane}",
+                        $label,
+                        stringify!($ty),
+                        set.name()
+                    );
+                }
+            }
+            let t = kernels.tangents_lanes_at_s(at_jets, at_s, theta);
+            for lane in 0..LANES {
+                let want = kernels.tangents(at_jets, at_s, theta[lane]);
+                assert_eq!(
+                    (tbits(t.ps, lane), tbits(t.pt, lane)),
+                    (want.ps.map(f64::to_bits), want.pt.map(f64::to_bits)),
+                    "{}, dispatched tangents at one s, trial {trial}, lane {lane}",
+                    $label
+                );
             }
             let m = kernels.metric_lanes_at_s(at_jets, at_s, theta);
             for lane in 0..LANES {

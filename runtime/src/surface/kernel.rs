@@ -25,6 +25,13 @@ pub struct Tangents {
     pub pt: [f64; 3],
 }
 
+/// [`Tangents`] at [`LANES`] points at once: each component one value per lane.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TangentsLanes {
+    pub ps: [Lanes; 3],
+    pub pt: [Lanes; 3],
+}
+
 /// The metric G_ij and the area element sqrt(det G).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Metric {
@@ -182,6 +189,25 @@ pub trait SurfaceKernels: Sync {
             out.g12[lane] = m.g12;
             out.g22[lane] = m.g22;
             out.sqrt_det[lane] = m.sqrt_det;
+        }
+        out
+    }
+
+    /// [`SurfaceKernels::tangents`] at [`LANES`] values of theta at one s (`jets` that s's):
+    /// every lane must equal `tangents`'s at `(s, theta[lane])` to the bit (the fold check's
+    /// verdict is the scalar one's). This default calls `tangents` lane by lane; generated
+    /// models override it with one kernel that computes what does not depend on theta once.
+    fn tangents_lanes_at_s(&self, jets: &[f64], s: f64, theta: Lanes) -> TangentsLanes {
+        let mut out = TangentsLanes {
+            ps: [[0.0; LANES]; 3],
+            pt: [[0.0; LANES]; 3],
+        };
+        for (lane, &theta) in theta.iter().enumerate() {
+            let t = self.tangents(jets, s, theta);
+            for axis in 0..3 {
+                out.ps[axis][lane] = t.ps[axis];
+                out.pt[axis][lane] = t.pt[axis];
+            }
         }
         out
     }

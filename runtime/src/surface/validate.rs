@@ -498,6 +498,32 @@ pub fn check_metric(
     surface: &crate::surface::jets::Surface,
     kernels: &dyn crate::surface::kernel::SurfaceKernels,
 ) -> Result<(), DegenerateSurface> {
+    use rayon::prelude::*;
+    let all = samples(&surface.config.parameters.s);
+    // The cross-sections are independent: checked in parallel, the error of the first in s
+    // that fails reported (the one the cross-sections in order would meet first).
+    (0..all.len())
+        .into_par_iter()
+        .map_init(
+            || vec![0.0; surface.len()],
+            |jets, index| check_cross_section(surface, kernels, jets, &all, index),
+        )
+        .find_first(Result::is_err)
+        .unwrap_or(Ok(()))
+}
+
+/// [`check_metric`] on the cross-section at `all[index]`; `jets` is scratch of the surface's
+/// length. The tangents and the metric come four thetas at a time (each lane the scalar
+/// kernel's bits), the checks run theta by theta in order.
+fn check_cross_section(
+    surface: &crate::surface::jets::Surface,
+    kernels: &dyn crate::surface::kernel::SurfaceKernels,
+    jets: &mut [f64],
+    all: &[f64],
+    index: usize,
+) -> Result<(), DegenerateSurface> {
+    use crate::surface::kernel::LANES;
+    const POINTS: usize = 65;
     let cross = |a: [f64; 3], b: [f64; 3]| {
         [
             a[1] * b[2] - a[2] * b[1],
@@ -506,37 +532,44 @@ pub fn check_metric(
         ]
     };
     let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-    let mut jets = vec![0.0; surface.len()];
-    let all = samples(&surface.config.parameters.s);
-    let mut along: Vec<[f64; 3]> = Vec::with_capacity(65);
-    for (index, &s) in all.iter().enumerate() {
-        surface.fill(s, &mut jets);
-        let (t1, t2) = surface.edges(s);
-        let mut section = Vec::with_capacity(65);
-        along.clear();
-        for k in 0..=64 {
-            let theta = t1 + (t2 - t1) * k as f64 / 64.0;
-            let t = kernels.tangents(&jets, s, theta);
-            let n = cross(t.ps, t.pt);
-            let m = kernels.metric(&jets, s, theta);
-            let det = m.g11 * m.g22 - m.g12 * m.g12;
+    let s = all[index];
+    surface.fill(s, jets);
+    let jets = &*jets;
+    let (t1, t2) = surface.edges(s);
+    let theta_at = |k: usize| t1 + (t2 - t1) * k as f64 / 64.0;
+    // Every fourth sample along s (and the last) keeps its P_theta for the winding below.
+    let winding = index % (SAMPLES_PER_PIECE / 4) == 0 || index + 1 == all.len();
+    let mut along: Vec<[f64; 3]> = Vec::with_capacity(if winding { POINTS } else { 0 });
+    let mut before: Option<[f64; 3]> = None;
+    for first in (0..POINTS).step_by(LANES) {
+        // The last batch repeats its last point in the lanes past the cross-section's end.
+        let theta: [f64; LANES] = std::array::from_fn(|lane| theta_at((first + lane).min(64)));
+        let tangents = kernels.tangents_lanes_at_s(jets, s, theta);
+        let metric = kernels.metric_lanes_at_s(jets, s, theta);
+        for lane in 0..LANES.min(POINTS - first) {
+            let theta = theta[lane];
+            let ps = tangents.ps.map(|c| c[lane]);
+            let pt = tangents.pt.map(|c| c[lane]);
+            let n = cross(ps, pt);
+            let (g11, g12, g22) = (metric.g11[lane], metric.g12[lane], metric.g22[lane]);
+            let det = g11 * g22 - g12 * g12;
             let fail = |what: String, fault| Err(degenerate(surface, s, theta, what, fault));
-            if !(det.is_finite() && det > 1e-12 * (m.g11 * m.g22).abs()) {
+            if !(det.is_finite() && det > 1e-12 * (g11 * g22).abs()) {
                 // G11 and G22 against their largest values on this cross-section say which
                 // way the surface collapses (computed only here, on the way to the error).
                 let largest = |f: fn(&crate::surface::kernel::Metric) -> f64| {
-                    (0..=64)
-                        .map(|j| f(&kernels.metric(&jets, s, t1 + (t2 - t1) * j as f64 / 64.0)))
+                    (0..POINTS)
+                        .map(|j| f(&kernels.metric(jets, s, theta_at(j))))
                         .filter(|x| x.is_finite())
                         .fold(0.0, f64::max)
                 };
                 let collapse = Fault::Collapse {
-                    g11: m.g11 / largest(|m| m.g11),
-                    g22: m.g22 / largest(|m| m.g22),
+                    g11: g11 / largest(|m| m.g11),
+                    g22: g22 / largest(|m| m.g22),
                 };
                 return fail(format!("det G = {det:e}"), collapse);
             }
-            if let Some(&before) = section.last() {
+            if let Some(before) = before {
                 if dot(before, n) <= 0.0 {
                     return fail(
                         "the normal turns over around the cross-section".into(),
@@ -544,39 +577,39 @@ pub fn check_metric(
                     );
                 }
             }
-            section.push(n);
-            if index % (SAMPLES_PER_PIECE / 4) == 0 || index + 1 == all.len() {
-                along.push(t.pt);
+            before = Some(n);
+            if winding {
+                along.push(pt);
             }
         }
-        // The turning of the cross-section's tangent about the axis it turns around: more
-        // than a full turn means it winds over itself (as theta2 - theta1 > 2 pi does on a
-        // circle), which the local checks above cannot see. A global property, which changes
-        // slowly along s: four cross-sections per spline piece and the last (the atan2s of
-        // every one would cost as much as the rest of the check).
-        if index % (SAMPLES_PER_PIECE / 4) != 0 && index + 1 != all.len() {
-            continue;
-        }
-        let axis = along
+    }
+    // The turning of the cross-section's tangent about the axis it turns around: more than a
+    // full turn means it winds over itself (as theta2 - theta1 > 2 pi does on a circle), which
+    // the local checks above cannot see. A global property, which changes slowly along s: four
+    // cross-sections per spline piece and the last (the atan2s of every one would cost as much
+    // as the rest of the check).
+    if !winding {
+        return Ok(());
+    }
+    let axis = along
+        .windows(2)
+        .map(|w| cross(w[0], w[1]))
+        .fold([0.0; 3], |a, c| [a[0] + c[0], a[1] + c[1], a[2] + c[2]]);
+    let norm = dot(axis, axis).sqrt();
+    if norm > 0.0 {
+        let axis = axis.map(|x| x / norm);
+        let turn: f64 = along
             .windows(2)
-            .map(|w| cross(w[0], w[1]))
-            .fold([0.0; 3], |a, c| [a[0] + c[0], a[1] + c[1], a[2] + c[2]]);
-        let norm = dot(axis, axis).sqrt();
-        if norm > 0.0 {
-            let axis = axis.map(|x| x / norm);
-            let turn: f64 = along
-                .windows(2)
-                .map(|w| dot(cross(w[0], w[1]), axis).atan2(dot(w[0], w[1])))
-                .sum();
-            if turn.abs() > 2.0 * std::f64::consts::PI + 1e-6 {
-                return Err(degenerate(
-                    surface,
-                    s,
-                    t1,
-                    format!("theta1 = {t1:.6}, theta2 = {t2:.6}"),
-                    Fault::Winding { turn: turn.abs() },
-                ));
-            }
+            .map(|w| dot(cross(w[0], w[1]), axis).atan2(dot(w[0], w[1])))
+            .sum();
+        if turn.abs() > 2.0 * std::f64::consts::PI + 1e-6 {
+            return Err(degenerate(
+                surface,
+                s,
+                t1,
+                format!("theta1 = {t1:.6}, theta2 = {t2:.6}"),
+                Fault::Winding { turn: turn.abs() },
+            ));
         }
     }
     Ok(())

@@ -225,6 +225,56 @@ fn a_surface_that_folds_is_caught_before_integration() {
 }
 
 #[test]
+fn the_fold_check_reports_the_first_cross_section_that_fails() {
+    // A tube that widens along s past its ring's radius 1: every cross-section from where r0
+    // reaches about 1 on folds. The cross-sections are checked in parallel; the error must be
+    // the first in s, as checking them in order would find it, on any number of threads.
+    let text = "name = \"torus\"\n[base_curve]\nkind = \"ellipse\"\na = 1.0\nb = 1.0\n\
+                [parameters]\ns = [0.0, 1.5, 3.0]\nh2 = [0.0, 0.0, 0.0]\n\
+                r0 = [0.5, 0.5, 1.5]\nf = [0.0, 0.0, 0.0]\nvarphi = [0.0, 0.0, 0.0]\n\
+                Theta = [0.0, 0.0, 0.0]\ntheta1 = [-1.0, -1.0, -1.0]\ntheta2 = [1.0, 1.0, 1.0]\n";
+    let config = ModelConfig::parse(text, "widening.toml").unwrap();
+    let surface = Surface::new(config, "widening.toml", &Torus).unwrap();
+    let on = |threads: usize| {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .unwrap();
+        pool.install(|| check_metric(&surface, &Torus).unwrap_err())
+    };
+    let (one, two, four) = (on(1), on(2), on(4));
+    assert_eq!(
+        (one.s, one.theta),
+        (two.s, two.theta),
+        "{one} against {two}"
+    );
+    assert_eq!(
+        (one.s, one.theta),
+        (four.s, four.theta),
+        "{one} against {four}"
+    );
+    // The samples along s are the knots and 64 points inside each piece: r0 is below 1 at
+    // every one before the reported s, and about 1 or more there.
+    let r0 = |s: f64| {
+        let mut jets = vec![0.0; surface.len()];
+        surface.fill(s, &mut jets);
+        jets[0]
+    };
+    assert!(r0(one.s) > 0.99, "r0 = {} at {one}", r0(one.s));
+    let before: Vec<f64> = (0..64)
+        .map(|k| 1.5 + 1.5 * k as f64 / 64.0)
+        .filter(|&s| s < one.s)
+        .collect();
+    assert!(
+        before.len() > 10,
+        "the fold starts inside the second piece: {one}"
+    );
+    for s in before {
+        assert!(r0(s) < 1.0, "r0 = {} at s = {s}, before {one}", r0(s));
+    }
+}
+
+#[test]
 fn random_edits_of_a_config_never_panic() {
     // Replace one number of the example by a value from a hostile list, many times over.
     let hostile = [
