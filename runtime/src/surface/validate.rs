@@ -538,7 +538,7 @@ fn check_cross_section(
     let (t1, t2) = surface.edges(s);
     let theta_at = |k: usize| t1 + (t2 - t1) * k as f64 / 64.0;
     // Every fourth sample along s (and the last) keeps its P_theta for the winding below.
-    let winding = index % (SAMPLES_PER_PIECE / 4) == 0 || index + 1 == all.len();
+    let winding = index.is_multiple_of(SAMPLES_PER_PIECE / 4) || index + 1 == all.len();
     let mut along: Vec<[f64; 3]> = Vec::with_capacity(if winding { POINTS } else { 0 });
     let mut before: Option<[f64; 3]> = None;
     for first in (0..POINTS).step_by(LANES) {
