@@ -74,18 +74,30 @@ pub struct ArcLength {
 impl ArcLength {
     /// Tabulates lambda on `[start, end]` with `cells` cells.
     pub fn new(curve: &BaseCurve, start: f64, end: f64, cells: usize) -> ArcLength {
+        use rayon::prelude::*;
         let cells = cells.max(1);
         let step = (end - start) / cells as f64;
+        // Each cell's speed and integral on its own (in parallel), then summed in order.
+        // (The last value is lambda(end): the cell past it is not integrated.)
+        let (speeds, integrals): (Vec<f64>, Vec<f64>) = (0..cells + 1)
+            .into_par_iter()
+            .with_min_len(256)
+            .map(|i| {
+                let s = start + i as f64 * step;
+                let mid = s + 0.5 * step;
+                let integral = if i < cells {
+                    0.5 * step * GAUSS_LEGENDRE_4.cell(mid, step, |s| curve.speed(s))
+                } else {
+                    0.0
+                };
+                (curve.speed(s), integral)
+            })
+            .unzip();
         let mut values = Vec::with_capacity(cells + 1);
-        let mut speeds = Vec::with_capacity(cells + 1);
         let mut total = 0.0;
-        for i in 0..=cells {
-            let s = start + i as f64 * step;
+        for integral in integrals {
             values.push(total);
-            speeds.push(curve.speed(s));
-            let mid = s + 0.5 * step;
-            let cell = GAUSS_LEGENDRE_4.cell(mid, step, |s| curve.speed(s));
-            total += 0.5 * step * cell;
+            total += integral;
         }
         ArcLength {
             start,
