@@ -60,9 +60,28 @@ impl StepEnds {
     /// smaller end value of zero: g may leave and re-enter the surface inside the step.
     fn may_dip(&self) -> bool {
         let floor = 0.5 * self.g0.min(self.g1);
+        !self.stays_above(floor) && self.dips_below(floor)
+    }
+
+    /// The Hermite model at its stationary points against `floor`.
+    fn dips_below(&self, floor: f64) -> bool {
         self.stationary_points()
             .iter()
             .any(|&tau| !tau.is_nan() && self.hermite(tau) < floor)
+    }
+
+    /// True when the model provably stays above `floor` on the whole step, so that
+    /// [`StepEnds::dips_below`] would say no (the common step, at a tenth of its cost): a cubic
+    /// lies within the hull of its Bernstein control points g0, g0 + h rate0 / 3,
+    /// g1 - h rate1 / 3, g1, and these clear `floor` by far more than the rounding of the
+    /// model's evaluation (a few ulps of the sum of the magnitudes). False when in doubt, NaN
+    /// included.
+    fn stays_above(&self, floor: f64) -> bool {
+        let h = self.t1 - self.t0;
+        let (m0, m1) = (h * self.rate0, h * self.rate1);
+        let lowest = (self.g0.min(self.g1)).min((self.g0 + m0 / 3.0).min(self.g1 - m1 / 3.0));
+        let margin = 1e-12 * (self.g0.abs() + self.g1.abs() + m0.abs() + m1.abs());
+        lowest > floor + margin
     }
 }
 
@@ -127,4 +146,65 @@ fn dip_below_zero(a: (f64, f64), b: f64, g: &mut impl FnMut(f64) -> f64) -> Opti
 /// A root of g bracketed by a = (ta, ga >= 0) and b = (tb, gb < 0) (see [`illinois`]).
 fn root_in(a: (f64, f64), b: (f64, f64), g: &mut impl FnMut(f64) -> f64) -> f64 {
     illinois(a, b, g)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::StepEnds;
+    use crate::numerics::random::Lcg;
+
+    /// The Bernstein bound only ever skips steps whose Hermite model stays above the floor,
+    /// checked two ways: the stationary points say no dip, and so does dense sampling.
+    #[test]
+    fn the_quick_bound_never_changes_whether_a_step_may_dip() {
+        let mut rng = Lcg(0xd1b);
+        let (mut quick, mut dips) = (0, 0);
+        for trial in 0..200_000 {
+            let scale = [1e-9, 1e-3, 1.0, 1e3][trial % 4];
+            let t0 = 10.0 * rng.next_f64();
+            let h = 1e-4 + rng.next_f64();
+            let g0 = scale * rng.next_f64();
+            let g1 = if trial % 7 == 0 {
+                g0
+            } else {
+                scale * rng.next_f64()
+            };
+            let rate = |rng: &mut Lcg| scale * (8.0 * rng.next_f64() - 4.0) / h;
+            let (rate0, rate1) = (rate(&mut rng), rate(&mut rng));
+            let ends = StepEnds {
+                t0,
+                t1: t0 + h,
+                g0,
+                rate0,
+                g1,
+                rate1,
+            };
+            let floor = 0.5 * g0.min(g1);
+            let full = ends.dips_below(floor);
+            assert_eq!(ends.may_dip(), full, "{ends:?}");
+            dips += usize::from(full);
+            if ends.stays_above(floor) {
+                quick += 1;
+                assert!(!full, "{ends:?}");
+                for k in 0..=1000 {
+                    let g = ends.hermite(k as f64 / 1000.0);
+                    assert!(g >= floor, "{ends:?}: {g} at tau {}", k as f64 / 1000.0);
+                }
+            }
+        }
+        // Both answers occur, and the bound decides most steps.
+        assert!(
+            dips > 10_000 && quick > 50_000,
+            "dips {dips}, quick {quick}"
+        );
+        let nan = StepEnds {
+            t0: 0.0,
+            t1: 1.0,
+            g0: 1.0,
+            rate0: f64::NAN,
+            g1: 1.0,
+            rate1: 0.0,
+        };
+        assert!(!nan.stays_above(0.5));
+    }
 }
