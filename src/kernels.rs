@@ -163,6 +163,79 @@ macro_rules! metric_lanes_at_s_for {
     };
 }
 
+/// Defines `$name`, the generated `metric_free_of_arg1` of `$module` (what the metric at one s
+/// computes whatever theta is) compiled like [`accel_for`]'s.
+macro_rules! metric_free_for {
+    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
+        $(#[target_feature(enable = $feature)])*
+        fn $name(
+            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+            s: f64,
+        ) -> [f64; generated::$module::METRIC_FREE_OF_ARG1] {
+            let jets = generated::$module::Jets::from_fields(fields);
+            generated::$module::metric_free_of_arg1_using($lanes, &jets, s)
+        }
+    };
+}
+
+/// Defines `$name`, the generated `metric_lanes_of_arg1_from` of `$module` (four values of
+/// theta at one s, from what `metric_free_of_arg1` computed there) compiled like
+/// [`accel_for`]'s.
+macro_rules! metric_lanes_from_for {
+    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
+        $(#[target_feature(enable = $feature)])*
+        fn $name(
+            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+            free: &[f64; generated::$module::METRIC_FREE_OF_ARG1],
+            s: f64,
+            theta: Lanes,
+        ) -> generated::$module::MetricLanes {
+            use generated::$module::f64x4::F64x4;
+            let jets = generated::$module::Jets::from_fields(fields);
+            generated::$module::metric_lanes_of_arg1_from_using($lanes, &jets, free, s, F64x4(theta))
+        }
+    };
+}
+
+/// Defines `$name`, the generated `tangents_free_of_arg1` of `$module` compiled like
+/// [`accel_for`]'s.
+macro_rules! tangents_free_for {
+    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
+        $(#[target_feature(enable = $feature)])*
+        fn $name(
+            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+            s: f64,
+        ) -> [f64; generated::$module::TANGENTS_FREE_OF_ARG1] {
+            let jets = generated::$module::Jets::from_fields(fields);
+            generated::$module::tangents_free_of_arg1_using($lanes, &jets, s)
+        }
+    };
+}
+
+/// Defines `$name`, the generated `tangents_lanes_of_arg1_from` of `$module` compiled like
+/// [`accel_for`]'s.
+macro_rules! tangents_lanes_from_for {
+    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
+        $(#[target_feature(enable = $feature)])*
+        fn $name(
+            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+            free: &[f64; generated::$module::TANGENTS_FREE_OF_ARG1],
+            s: f64,
+            theta: Lanes,
+        ) -> generated::$module::TangentsLanes {
+            use generated::$module::f64x4::F64x4;
+            let jets = generated::$module::Jets::from_fields(fields);
+            generated::$module::tangents_lanes_of_arg1_from_using(
+                $lanes,
+                &jets,
+                free,
+                s,
+                F64x4(theta),
+            )
+        }
+    };
+}
+
 /// Defines `$name`, the generated `tangents` of `$module` compiled like [`accel_for`]'s.
 macro_rules! tangents_for {
     ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
@@ -346,6 +419,66 @@ macro_rules! surface_kernels {
                     s: Lanes,
                     theta: Lanes,
                 ) -> generated::$module::MetricLanes
+            );
+
+            dispatch!(
+                $module,
+                metric_free_for,
+                /// The generated `metric_free_of_arg1` in the widest instruction set this CPU
+                /// has: the area's quadrature calls it once per s.
+                dispatched_metric_free,
+                metric_free_with,
+                metric_free_unchecked,
+                (
+                    fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                    s: f64,
+                ) -> [f64; generated::$module::METRIC_FREE_OF_ARG1]
+            );
+
+            dispatch!(
+                $module,
+                metric_lanes_from_for,
+                /// The generated `metric_lanes_of_arg1_from` (four values of theta at one s,
+                /// each lane `metric`'s bits) in the widest instruction set this CPU has.
+                dispatched_metric_lanes_from,
+                metric_lanes_from_with,
+                metric_lanes_from_unchecked,
+                (
+                    fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                    free: &[f64; generated::$module::METRIC_FREE_OF_ARG1],
+                    s: f64,
+                    theta: Lanes,
+                ) -> generated::$module::MetricLanes
+            );
+
+            dispatch!(
+                $module,
+                tangents_free_for,
+                /// The generated `tangents_free_of_arg1` in the widest instruction set this CPU
+                /// has: the fold check calls it once per cross-section.
+                dispatched_tangents_free,
+                tangents_free_with,
+                tangents_free_unchecked,
+                (
+                    fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                    s: f64,
+                ) -> [f64; generated::$module::TANGENTS_FREE_OF_ARG1]
+            );
+
+            dispatch!(
+                $module,
+                tangents_lanes_from_for,
+                /// The generated `tangents_lanes_of_arg1_from` (four values of theta at one s,
+                /// each lane `tangents`'s bits) in the widest instruction set this CPU has.
+                dispatched_tangents_lanes_from,
+                tangents_lanes_from_with,
+                tangents_lanes_from_unchecked,
+                (
+                    fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                    free: &[f64; generated::$module::TANGENTS_FREE_OF_ARG1],
+                    s: f64,
+                    theta: Lanes,
+                ) -> generated::$module::TangentsLanes
             );
 
             dispatch!(
@@ -539,6 +672,48 @@ macro_rules! surface_kernels {
 
             fn metric_lanes_at_s(&self, jets: &[f64], s: f64, theta: Lanes) -> MetricLanes {
                 let m = Self::dispatched_metric_lanes_at_s(Self::fields(jets), s, theta);
+                MetricLanes {
+                    g11: m.g11.0,
+                    g12: m.g12.0,
+                    g22: m.g22.0,
+                    sqrt_det: m.sqrt_det.0,
+                }
+            }
+
+            fn tangents_free_at_s(&self, jets: &[f64], s: f64, free: &mut Vec<f64>) {
+                free.clear();
+                free.extend_from_slice(&Self::dispatched_tangents_free(Self::fields(jets), s));
+            }
+
+            fn tangents_lanes_from(
+                &self,
+                jets: &[f64],
+                s: f64,
+                free: &[f64],
+                theta: Lanes,
+            ) -> TangentsLanes {
+                let free = free.try_into().expect("the values tangents_free_at_s wrote");
+                let t = Self::dispatched_tangents_lanes_from(Self::fields(jets), free, s, theta);
+                TangentsLanes {
+                    ps: [t.ps_t.0, t.ps_n.0, t.ps_b.0],
+                    pt: [t.pt_t.0, t.pt_n.0, t.pt_b.0],
+                }
+            }
+
+            fn metric_free_at_s(&self, jets: &[f64], s: f64, free: &mut Vec<f64>) {
+                free.clear();
+                free.extend_from_slice(&Self::dispatched_metric_free(Self::fields(jets), s));
+            }
+
+            fn metric_lanes_from(
+                &self,
+                jets: &[f64],
+                s: f64,
+                free: &[f64],
+                theta: Lanes,
+            ) -> MetricLanes {
+                let free = free.try_into().expect("the values metric_free_at_s wrote");
+                let m = Self::dispatched_metric_lanes_from(Self::fields(jets), free, s, theta);
                 MetricLanes {
                     g11: m.g11.0,
                     g12: m.g12.0,

@@ -265,6 +265,56 @@ pub fn tangents_lanes_of_arg1_using<L: sincos::SinCos>(
         pt_b: v2,
     }
 }
+/// How many values [`tangents_free_of_arg1_using`] hands to [`tangents_lanes_of_arg1_from_using`].
+pub const TANGENTS_FREE_OF_ARG1: usize = 0;
+/// The part of [`tangents`] that does not read `theta` (see [`tangents_lanes_of_arg1_from_using`]).
+#[inline(always)]
+#[allow(
+    clippy::approx_constant,
+    clippy::too_many_lines,
+    clippy::let_and_return,
+    non_snake_case,
+    unused_variables
+)]
+pub fn tangents_free_of_arg1_using<L: sincos::SinCos>(
+    lanes: L,
+    inp: &Jets,
+    _s: f64,
+) -> [f64; 0] {
+    []
+}
+/// [`tangents_lanes_of_arg1_using`] from the values [`tangents_free_of_arg1_using`] computed at the          same inputs and shared arguments: each lane the kernel's bits.
+#[inline(always)]
+#[allow(
+    clippy::approx_constant,
+    clippy::too_many_lines,
+    clippy::let_and_return,
+    non_snake_case,
+    unused_variables
+)]
+pub fn tangents_lanes_of_arg1_from_using<L: sincos::SinCos>(
+    lanes: L,
+    inp: &Jets,
+    free: &[f64; 0],
+    _s: f64,
+    theta: f64x4::F64x4,
+) -> TangentsLanes {
+    let (sin0, cos0) = lanes.sin_cos([theta.0[0], theta.0[1], theta.0[2], theta.0[3]]);
+    let v0 = f64x4::F64x4([cos0[0], cos0[1], cos0[2], cos0[3]]);
+    let v1 = f64x4::F64x4([sin0[0], sin0[1], sin0[2], sin0[3]]);
+    let v2 = inp.r * v0;
+    let v3 = inp.a - v2;
+    let v4 = inp.r * v1;
+    let v5 = -v4;
+    TangentsLanes {
+        ps_t: v3,
+        ps_n: f64x4::F64x4::splat(0.0),
+        ps_b: f64x4::F64x4::splat(0.0),
+        pt_t: f64x4::F64x4::splat(0.0),
+        pt_n: v5,
+        pt_b: v2,
+    }
+}
 /// Outputs of [`axes`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[allow(non_snake_case)]
@@ -443,6 +493,57 @@ pub fn metric_lanes_of_arg1_using<L: sincos::SinCos>(
     let v2 = inp.a - v1;
     let v3 = v2 * v2;
     let v4 = inp.r * inp.r;
+    let v5 = inp.r * v2;
+    let v6 = v5 * v5;
+    let v7 = v6.sqrt();
+    MetricLanes {
+        g11: v3,
+        g12: f64x4::F64x4::splat(0.0),
+        g22: f64x4::F64x4::splat(v4),
+        sqrt_det: v7,
+    }
+}
+/// How many values [`metric_free_of_arg1_using`] hands to [`metric_lanes_of_arg1_from_using`].
+pub const METRIC_FREE_OF_ARG1: usize = 1;
+/// The part of [`metric`] that does not read `theta` (see [`metric_lanes_of_arg1_from_using`]).
+#[inline(always)]
+#[allow(
+    clippy::approx_constant,
+    clippy::too_many_lines,
+    clippy::let_and_return,
+    non_snake_case,
+    unused_variables
+)]
+pub fn metric_free_of_arg1_using<L: sincos::SinCos>(
+    lanes: L,
+    inp: &Jets,
+    _s: f64,
+) -> [f64; 1] {
+    let v4 = inp.r * inp.r;
+    [v4]
+}
+/// [`metric_lanes_of_arg1_using`] from the values [`metric_free_of_arg1_using`] computed at the          same inputs and shared arguments: each lane the kernel's bits.
+#[inline(always)]
+#[allow(
+    clippy::approx_constant,
+    clippy::too_many_lines,
+    clippy::let_and_return,
+    non_snake_case,
+    unused_variables
+)]
+pub fn metric_lanes_of_arg1_from_using<L: sincos::SinCos>(
+    lanes: L,
+    inp: &Jets,
+    free: &[f64; 1],
+    _s: f64,
+    theta: f64x4::F64x4,
+) -> MetricLanes {
+    let v4 = free[0];
+    let (_, cos0) = lanes.sin_cos([theta.0[0], theta.0[1], theta.0[2], theta.0[3]]);
+    let v0 = f64x4::F64x4([cos0[0], cos0[1], cos0[2], cos0[3]]);
+    let v1 = inp.r * v0;
+    let v2 = inp.a - v1;
+    let v3 = v2 * v2;
     let v5 = inp.r * v2;
     let v6 = v5 * v5;
     let v7 = v6.sqrt();

@@ -101,7 +101,9 @@ macro_rules! check_model {
                 }
             }
             // The tangents at the same four thetas (what the fold check calls with the metric).
-            let tbits = |t: [[f64; LANES]; 3], lane: usize| t.map(|c| c[lane].to_bits());
+            fn tbits<const N: usize>(t: [[f64; LANES]; N], lane: usize) -> [u64; N] {
+                t.map(|c| c[lane].to_bits())
+            }
             for &set in &sets {
                 let fields = at_jets.try_into().unwrap();
                 let t = $ty::tangents_lanes_at_s_with(set, fields, at_s, theta).unwrap();
@@ -125,6 +127,57 @@ macro_rules! check_model {
                         set.name()
                     );
                 }
+            }
+            // Split in two (what does not read theta once per s, then four thetas from it), as
+            // the area and the fold check call them, in every set and dispatched.
+            for &set in &sets {
+                let fields = at_jets.try_into().unwrap();
+                let free = $ty::metric_free_with(set, fields, at_s).unwrap();
+                let m = $ty::metric_lanes_from_with(set, fields, &free, at_s, theta).unwrap();
+                let free = $ty::tangents_free_with(set, fields, at_s).unwrap();
+                let t = $ty::tangents_lanes_from_with(set, fields, &free, at_s, theta).unwrap();
+                for lane in 0..LANES {
+                    let want = $ty::metric_with(set, fields, at_s, theta[lane]).unwrap();
+                    assert_eq!(
+                        bits([m.g11.0[lane], m.g12.0[lane], m.g22.0[lane], m.sqrt_det.0[lane]]),
+                        bits([want.g11, want.g12, want.g22, want.sqrt_det]),
+                        "{} ({}), {}, metric from the free part, trial {trial}, lane {lane}",
+                        $label,
+                        stringify!($ty),
+                        set.name()
+                    );
+                    let want = $ty::tangents_with(set, fields, at_s, theta[lane]).unwrap();
+                    assert_eq!(
+                        tbits([t.ps_t.0, t.ps_n.0, t.ps_b.0, t.pt_t.0, t.pt_n.0, t.pt_b.0], lane),
+                        [want.ps_t, want.ps_n, want.ps_b, want.pt_t, want.pt_n, want.pt_b]
+                            .map(f64::to_bits),
+                        "{} ({}), {}, tangents from the free part, trial {trial}, lane {lane}",
+                        $label,
+                        stringify!($ty),
+                        set.name()
+                    );
+                }
+            }
+            let (mut free_m, mut free_t) = (Vec::new(), Vec::new());
+            kernels.metric_free_at_s(at_jets, at_s, &mut free_m);
+            kernels.tangents_free_at_s(at_jets, at_s, &mut free_t);
+            let m = kernels.metric_lanes_from(at_jets, at_s, &free_m, theta);
+            let t = kernels.tangents_lanes_from(at_jets, at_s, &free_t, theta);
+            for lane in 0..LANES {
+                let want = kernels.metric(at_jets, at_s, theta[lane]);
+                assert_eq!(
+                    bits([m.g11[lane], m.g12[lane], m.g22[lane], m.sqrt_det[lane]]),
+                    bits([want.g11, want.g12, want.g22, want.sqrt_det]),
+                    "{}, dispatched metric from the free part, trial {trial}, lane {lane}",
+                    $label
+                );
+                let want = kernels.tangents(at_jets, at_s, theta[lane]);
+                assert_eq!(
+                    (tbits(t.ps, lane), tbits(t.pt, lane)),
+                    (want.ps.map(f64::to_bits), want.pt.map(f64::to_bits)),
+                    "{}, dispatched tangents from the free part, trial {trial}, lane {lane}",
+                    $label
+                );
             }
             let t = kernels.tangents_lanes_at_s(at_jets, at_s, theta);
             for lane in 0..LANES {

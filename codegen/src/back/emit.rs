@@ -324,7 +324,11 @@ fn emit_kernel(
     // In lane mode, whether a value is four lanes (else an `f64`: a constant, or an operation
     // on constants only, computed as in the scalar kernel).
     let mut is_lane = vec![false; program.ops().len()];
-    let mut lets = Vec::new();
+    // Whether a value's name is a variable of its own (`vN`), which the split of a
+    // [`Mode::LanesOf`] kernel can hand from one function to the other.
+    let mut is_var = vec![false; program.ops().len()];
+    // Each `let` with whether it defines a lane value (the split puts the others first).
+    let mut lets: Vec<(bool, TokenStream)> = Vec::new();
     let mut next = 0usize;
     let mut uses_sincos = false;
     let mut fresh = || {
@@ -344,41 +348,70 @@ fn emit_kernel(
                 let sin_pat = bind(batch_lanes().any(|l| l.sine), &sin);
                 let cos_pat = bind(batch_lanes().any(|l| !l.sine), &cos);
                 if let Mode::LanesOf(_) = mode {
-                    // One call over the lanes of the lane arguments and the shared ones once
-                    // each (a shared argument's sine is every lane's): each result does not
-                    // depend on the others (see `sincos`).
-                    let mut flat = Vec::new();
+                    // Two calls: one over the shared arguments (each once: a shared argument's
+                    // sine is every lane's) and one over the lanes of the lane arguments. Each
+                    // result does not depend on the others (see `sincos`), so the split changes
+                    // no bit, and the shared call belongs to what does not read the argument.
+                    let mut flat = [Vec::new(), Vec::new()];
                     let mut offset = Vec::new();
                     for &a in args.iter() {
                         let name = names[a.0 as usize].clone().expect("arguments come first");
-                        offset.push((flat.len(), is_lane[a.0 as usize]));
-                        if is_lane[a.0 as usize] {
-                            flat.extend((0..4).map(|j| {
+                        let wide = is_lane[a.0 as usize];
+                        let part = &mut flat[usize::from(wide)];
+                        offset.push((part.len(), wide));
+                        if wide {
+                            part.extend((0..4).map(|j| {
                                 let j = Literal::usize_unsuffixed(j);
                                 quote!(#name.0[#j])
                             }));
                         } else {
-                            flat.push(name);
+                            part.push(name);
                         }
                     }
-                    lets.push(quote!(let (#sin_pat, #cos_pat) = lanes.sin_cos([#(#flat),*]);));
+                    let arrays = |wide: bool| {
+                        if wide {
+                            (sin.clone(), cos.clone())
+                        } else {
+                            (
+                                format_ident!("sin{}_shared", batch),
+                                format_ident!("cos{}_shared", batch),
+                            )
+                        }
+                    };
+                    for wide in [false, true] {
+                        let part = &flat[usize::from(wide)];
+                        if part.is_empty() {
+                            continue;
+                        }
+                        let (sin, cos) = arrays(wide);
+                        let used = |sine: bool| {
+                            batch_lanes().any(|l| l.sine == sine && offset[l.lane].1 == wide)
+                        };
+                        let (sin_pat, cos_pat) = (bind(used(true), &sin), bind(used(false), &cos));
+                        lets.push((
+                            wide,
+                            quote!(let (#sin_pat, #cos_pat) = lanes.sin_cos([#(#part),*]);),
+                        ));
+                    }
                     for (i, lane) in lanes.iter().enumerate() {
                         if let Some(l) = lane.filter(|l| l.batch == batch) {
-                            let array = if l.sine { &sin } else { &cos };
                             let (at, wide) = offset[l.lane];
-                            let value = if wide {
+                            let (sin, cos) = arrays(wide);
+                            let array = if l.sine { &sin } else { &cos };
+                            let var = fresh();
+                            if wide {
                                 let at = (at..at + 4).map(Literal::usize_unsuffixed);
-                                let var = fresh();
-                                lets.push(quote!(
-                                    let #var = f64x4::F64x4([#(#array[#at]),*]);
+                                lets.push((
+                                    true,
+                                    quote!(let #var = f64x4::F64x4([#(#array[#at]),*]);),
                                 ));
-                                quote!(#var)
                             } else {
                                 let at = Literal::usize_unsuffixed(at);
-                                quote!(#array[#at])
-                            };
-                            names[i] = Some(value);
+                                lets.push((false, quote!(let #var = #array[#at];)));
+                            }
+                            names[i] = Some(quote!(#var));
                             is_lane[i] = wide;
+                            is_var[i] = true;
                         }
                     }
                     uses_sincos = true;
@@ -396,12 +429,18 @@ fn emit_kernel(
                 if lanes_mode {
                     let k_args = Literal::usize_unsuffixed(n_args);
                     let n_lanes = Literal::usize_unsuffixed(4 * n_args);
-                    lets.push(quote!(
-                        let (#sin_pat, #cos_pat) =
-                            f64x4::sin_cos::<_, #k_args, #n_lanes>(lanes, [#(#args),*]);
+                    lets.push((
+                        true,
+                        quote!(
+                            let (#sin_pat, #cos_pat) =
+                                f64x4::sin_cos::<_, #k_args, #n_lanes>(lanes, [#(#args),*]);
+                        ),
                     ));
                 } else {
-                    lets.push(quote!(let (#sin_pat, #cos_pat) = lanes.sin_cos([#(#args),*]);));
+                    lets.push((
+                        false,
+                        quote!(let (#sin_pat, #cos_pat) = lanes.sin_cos([#(#args),*]);),
+                    ));
                 }
                 for (i, lane) in lanes.iter().enumerate() {
                     if let Some(l) = lane.filter(|l| l.batch == batch) {
@@ -468,7 +507,7 @@ fn emit_kernel(
                     3 => quote!(#a * #a * #a),
                     4 => {
                         let sq = fresh();
-                        lets.push(quote!(let #sq = #a * #a;));
+                        lets.push((lane, quote!(let #sq = #a * #a;)));
                         quote!(#sq * #sq)
                     }
                     n => {
@@ -531,9 +570,10 @@ fn emit_kernel(
             }
         };
         let var = fresh();
-        lets.push(quote!(let #var = #rhs;));
+        lets.push((lane, quote!(let #var = #rhs;)));
         names[v.0 as usize] = Some(quote!(#var));
         is_lane[v.0 as usize] = lane;
+        is_var[v.0 as usize] = true;
     }
     let (name, out_name) = match mode {
         Mode::Scalar => (k.name.clone(), k.output_type.clone()),
@@ -652,6 +692,23 @@ fn emit_kernel(
             pub struct #out_type { #(#fields)* }
         },
     };
+    let split = match mode {
+        Mode::LanesOf(arg) => split_lanes_of(
+            &program,
+            k,
+            arg,
+            input_type,
+            &out_type,
+            &lets,
+            &names,
+            (&is_lane, &is_var),
+            &outputs,
+            (&args, &arg_names),
+            &inits,
+        )?,
+        _ => TokenStream::new(),
+    };
+    let all_lets = lets.iter().map(|(_, t)| t);
     let tokens = quote! {
         #out_struct
 
@@ -670,11 +727,112 @@ fn emit_kernel(
         #[inline(always)]
         #[allow(clippy::approx_constant, clippy::too_many_lines, clippy::let_and_return, non_snake_case)]
         pub fn #using_name<L: sincos::SinCos>(#lanes: L, #inp: &#input_type, #(#args),*) -> #out_type {
-            #(#lets)*
+            #(#all_lets)*
             #out_type { #(#inits)* }
         }
+
+        #split
     };
     Ok((tokens, count))
+}
+
+/// A [`Mode::LanesOf`] kernel split in two: `<kernel>_free_of_arg<i>_using`, what does not read
+/// the argument (once per value of the shared inputs and arguments), returning the values the
+/// rest reads, and `<kernel>_lanes_of_arg<i>_from_using`, the rest at four values of the
+/// argument. Together they are the whole kernel's `let`s in its order, split by whether they
+/// define a lane value, so every lane keeps the kernel's bits.
+#[allow(clippy::too_many_arguments)]
+fn split_lanes_of(
+    program: &Program,
+    k: &Kernel,
+    arg: SymId,
+    input_type: &Ident,
+    out_type: &Ident,
+    lets: &[(bool, TokenStream)],
+    names: &[Option<TokenStream>],
+    (is_lane, is_var): (&[bool], &[bool]),
+    outputs: &[Value],
+    (args, arg_names): (&[TokenStream], &[Ident]),
+    inits: &[TokenStream],
+) -> Result<TokenStream, EmitError> {
+    // The shared values the lane part reads: operands of lane values, and shared outputs.
+    let mut free = std::collections::BTreeSet::new();
+    for (i, &op) in program.ops().iter().enumerate() {
+        if names[i].is_some() && is_lane[i] {
+            free.extend(
+                operands(op)
+                    .into_iter()
+                    .filter(|a| !is_lane[a.0 as usize] && is_var[a.0 as usize]),
+            );
+        }
+    }
+    free.extend(
+        outputs
+            .iter()
+            .copied()
+            .filter(|v| !is_lane[v.0 as usize] && is_var[v.0 as usize]),
+    );
+    let free: Vec<TokenStream> = free
+        .into_iter()
+        .map(|v| names[v.0 as usize].clone().expect("emitted"))
+        .collect();
+    let count = Literal::usize_unsuffixed(free.len());
+    let position = k
+        .args
+        .iter()
+        .position(|&a| a == arg)
+        .expect("checked above");
+    let base = format!("{}_{}_OF_ARG{position}", k.name.to_uppercase(), "FREE");
+    let count_name = ident(&base)?;
+    let free_name = format_ident!("{}_free_of_arg{}_using", k.name, position);
+    let from_name = format_ident!("{}_lanes_of_arg{}_from_using", k.name, position);
+    let shared_lets = lets.iter().filter(|(wide, _)| !wide).map(|(_, t)| t);
+    let lane_lets = lets.iter().filter(|(wide, _)| *wide).map(|(_, t)| t);
+    let shared_args: Vec<&TokenStream> = args
+        .iter()
+        .zip(&k.args)
+        .filter(|(_, &s)| s != arg)
+        .map(|(a, _)| a)
+        .collect();
+    let unpack = free.iter().enumerate().map(|(j, name)| {
+        let j = Literal::usize_unsuffixed(j);
+        quote!(let #name = free[#j];)
+    });
+    let count_doc = format!(" How many values [`{free_name}`] hands to [`{from_name}`].");
+    let free_doc = format!(
+        " The part of [`{}`] that does not read `{}` (see [`{from_name}`]).",
+        k.name, arg_names[position]
+    );
+    let from_doc = format!(
+        " [`{}_lanes_of_arg{position}_using`] from the values [`{free_name}`] computed at the          same inputs and shared arguments: each lane the kernel's bits.",
+        k.name
+    );
+    Ok(quote! {
+        #[doc = #count_doc]
+        pub const #count_name: usize = #count;
+
+        #[doc = #free_doc]
+        #[inline(always)]
+        #[allow(clippy::approx_constant, clippy::too_many_lines, clippy::let_and_return, non_snake_case, unused_variables)]
+        pub fn #free_name<L: sincos::SinCos>(lanes: L, inp: &#input_type, #(#shared_args),*) -> [f64; #count] {
+            #(#shared_lets)*
+            [#(#free),*]
+        }
+
+        #[doc = #from_doc]
+        #[inline(always)]
+        #[allow(clippy::approx_constant, clippy::too_many_lines, clippy::let_and_return, non_snake_case, unused_variables)]
+        pub fn #from_name<L: sincos::SinCos>(
+            lanes: L,
+            inp: &#input_type,
+            free: &[f64; #count],
+            #(#args),*
+        ) -> #out_type {
+            #(#unpack)*
+            #(#lane_lets)*
+            #out_type { #(#inits)* }
+        }
+    })
 }
 
 /// [`INLINE_MATH`] as modules of the generated file (public: callers pick a

@@ -72,20 +72,27 @@ fn lane_kernels_give_the_scalar_kernels_bits_in_every_lane() {
     let exprs = random_exprs(CASES);
     let (m, mut module) = module(&exprs);
     module.kernels[0].lanes = true;
+    // Also at four values of y with x and a shared, whole and split in two (what does not read
+    // y, then the rest from it).
+    module.kernels[0].lanes_of = Some(module.kernels[0].args[1]);
     let emitted = emit(&m.graph, &module).expect("emits");
     let names: Vec<String> = module.kernels[0]
         .outputs
         .iter()
         .map(|(n, _)| n.clone())
         .collect();
-    let checks: String = names
-        .iter()
-        .map(|n| {
-            format!(
-                "  if bits(got.{n}.0[l]) != bits(want.{n}) {{ println!(\"{n} lane {{l}}: {{:?}} vs {{:?}}\", got.{n}.0[l], want.{n}); bad += 1; }}\n"
-            )
-        })
-        .collect();
+    let checks_of = |got: &str, what: &str| -> String {
+        names
+            .iter()
+            .map(|n| {
+                format!(
+                    "  if bits({got}.{n}.0[l]) != bits(want.{n}) {{ println!(\"{what} {n} lane {{l}}: {{:?}} vs {{:?}}\", {got}.{n}.0[l], want.{n}); bad += 1; }}\n"
+                )
+            })
+            .collect()
+    };
+    let checks = checks_of("got", "lanes");
+    let checks_at = checks_of("at", "lanes of y") + &checks_of("from", "split");
     let quads = [
         POINTS,
         [
@@ -102,6 +109,11 @@ fn lane_kernels_give_the_scalar_kernels_bits_in_every_lane() {
           let lane = |c: usize| f64x4::F64x4(std::array::from_fn(|l| p[l][c]));\n\
           let got = all_lanes(&InputsLanes {{ a: lane(2) }}, lane(0), lane(1));\n\
           for l in 0..4 {{\n let want = all(&Inputs {{ a: p[l][2] }}, p[l][0], p[l][1]);\n{checks} }}\n\
+          let shared = Inputs {{ a: p[0][2] }};\n\
+          let at = all_lanes_of_arg1(&shared, p[0][0], lane(1));\n\
+          let free = all_free_of_arg1_using(sincos::Baseline::default(), &shared, p[0][0]);\n\
+          let from = all_lanes_of_arg1_from_using(sincos::Baseline::default(), &shared, &free, p[0][0], lane(1));\n\
+          for l in 0..4 {{\n let want = all(&shared, p[0][0], p[l][1]);\n{checks_at} }}\n\
          }}\n println!(\"mismatches: {{bad}}\");\n}}\n",
         code = emitted.code,
         quads = quads.map(|q| q.map(|p| p.map(Lit))),

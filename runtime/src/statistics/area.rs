@@ -72,11 +72,14 @@ fn area_on(surface: &Surface, kernels: &dyn SurfaceKernels, along_s: usize, arou
     let knots = &surface.config.parameters.s;
     let (s1, sn) = (knots[0], knots[knots.len() - 1]);
     let mut jets = vec![0.0; surface.len()];
+    let mut free = Vec::new();
     integrate(s1, sn, along_s, |s| {
         surface.fill(s, &mut jets);
         let (t1, t2) = surface.edges(s);
+        // What does not depend on theta once per s.
+        kernels.metric_free_at_s(&jets, s, &mut free);
         GAUSS_LEGENDRE_8.integrate_lanes(t1, t2, around, |t: Lanes| {
-            kernels.metric_lanes_at_s(&jets, s, t).sqrt_det
+            kernels.metric_lanes_from(&jets, s, &free, t).sqrt_det
         })
     })
 }

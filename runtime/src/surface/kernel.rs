@@ -193,6 +193,23 @@ pub trait SurfaceKernels: Sync {
         out
     }
 
+    /// What [`SurfaceKernels::metric`] computes at `s` whatever theta is, into `free`, for
+    /// [`SurfaceKernels::metric_lanes_from`] at the same `jets` and `s` (the area's quadrature
+    /// calls the metric at many thetas of one s). This default writes nothing: the default
+    /// `metric_lanes_from` needs nothing.
+    fn metric_free_at_s(&self, jets: &[f64], s: f64, free: &mut Vec<f64>) {
+        let _ = (jets, s);
+        free.clear();
+    }
+
+    /// [`SurfaceKernels::metric_lanes_at_s`] from the values [`SurfaceKernels::metric_free_at_s`]
+    /// wrote into `free` at the same `jets` and `s` (other values give a wrong metric): every
+    /// lane `metric`'s bits at `(s, theta[lane])`. This default calls `metric_lanes_at_s`.
+    fn metric_lanes_from(&self, jets: &[f64], s: f64, free: &[f64], theta: Lanes) -> MetricLanes {
+        let _ = free;
+        self.metric_lanes_at_s(jets, s, theta)
+    }
+
     /// [`SurfaceKernels::tangents`] at [`LANES`] values of theta at one s (`jets` that s's):
     /// every lane must equal `tangents`'s at `(s, theta[lane])` to the bit (the fold check's
     /// verdict is the scalar one's). This default calls `tangents` lane by lane; generated
@@ -210,6 +227,28 @@ pub trait SurfaceKernels: Sync {
             }
         }
         out
+    }
+
+    /// What [`SurfaceKernels::tangents`] computes at `s` whatever theta is, into `free`, for
+    /// [`SurfaceKernels::tangents_lanes_from`] (as [`SurfaceKernels::metric_free_at_s`] for the
+    /// metric). This default writes nothing.
+    fn tangents_free_at_s(&self, jets: &[f64], s: f64, free: &mut Vec<f64>) {
+        let _ = (jets, s);
+        free.clear();
+    }
+
+    /// [`SurfaceKernels::tangents_lanes_at_s`] from the values
+    /// [`SurfaceKernels::tangents_free_at_s`] wrote into `free` at the same `jets` and `s`: every
+    /// lane `tangents`'s bits. This default calls `tangents_lanes_at_s`.
+    fn tangents_lanes_from(
+        &self,
+        jets: &[f64],
+        s: f64,
+        free: &[f64],
+        theta: Lanes,
+    ) -> TangentsLanes {
+        let _ = free;
+        self.tangents_lanes_at_s(jets, s, theta)
     }
 
     /// [`SurfaceKernels::metric`] at [`LANES`] values of theta at one s (`jets` that s's, as

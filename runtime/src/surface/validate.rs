@@ -505,20 +505,32 @@ pub fn check_metric(
     (0..all.len())
         .into_par_iter()
         .map_init(
-            || vec![0.0; surface.len()],
-            |jets, index| check_cross_section(surface, kernels, jets, &all, index),
+            || Scratch {
+                jets: vec![0.0; surface.len()],
+                tangents: Vec::new(),
+                metric: Vec::new(),
+            },
+            |scratch, index| check_cross_section(surface, kernels, scratch, &all, index),
         )
         .find_first(Result::is_err)
         .unwrap_or(Ok(()))
 }
 
-/// [`check_metric`] on the cross-section at `all[index]`; `jets` is scratch of the surface's
-/// length. The tangents and the metric come four thetas at a time (each lane the scalar
-/// kernel's bits), the checks run theta by theta in order.
+/// What [`check_cross_section`] reuses from one cross-section to the next: the jets and what
+/// the tangents and the metric compute whatever theta is.
+struct Scratch {
+    jets: Vec<f64>,
+    tangents: Vec<f64>,
+    metric: Vec<f64>,
+}
+
+/// [`check_metric`] on the cross-section at `all[index]`. The tangents and the metric come
+/// four thetas at a time (each lane the scalar kernel's bits, what does not read theta once per
+/// cross-section), the checks run theta by theta in order.
 fn check_cross_section(
     surface: &crate::surface::jets::Surface,
     kernels: &dyn crate::surface::kernel::SurfaceKernels,
-    jets: &mut [f64],
+    scratch: &mut Scratch,
     all: &[f64],
     index: usize,
 ) -> Result<(), DegenerateSurface> {
@@ -533,8 +545,10 @@ fn check_cross_section(
     };
     let dot = |a: [f64; 3], b: [f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
     let s = all[index];
-    surface.fill(s, jets);
-    let jets = &*jets;
+    surface.fill(s, &mut scratch.jets);
+    let jets = &scratch.jets[..];
+    kernels.tangents_free_at_s(jets, s, &mut scratch.tangents);
+    kernels.metric_free_at_s(jets, s, &mut scratch.metric);
     let (t1, t2) = surface.edges(s);
     let theta_at = |k: usize| t1 + (t2 - t1) * k as f64 / 64.0;
     // Every fourth sample along s (and the last) keeps its P_theta for the winding below.
@@ -544,8 +558,8 @@ fn check_cross_section(
     for first in (0..POINTS).step_by(LANES) {
         // The last batch repeats its last point in the lanes past the cross-section's end.
         let theta: [f64; LANES] = std::array::from_fn(|lane| theta_at((first + lane).min(64)));
-        let tangents = kernels.tangents_lanes_at_s(jets, s, theta);
-        let metric = kernels.metric_lanes_at_s(jets, s, theta);
+        let tangents = kernels.tangents_lanes_from(jets, s, &scratch.tangents, theta);
+        let metric = kernels.metric_lanes_from(jets, s, &scratch.metric, theta);
         for lane in 0..LANES.min(POINTS - first) {
             let theta = theta[lane];
             let ps = tangents.ps.map(|c| c[lane]);
