@@ -236,17 +236,28 @@ impl Dop853 {
     // Component loops index four parallel arrays (y, y_new, the stages): clearer than zips.
     #[allow(clippy::needless_range_loop)]
     pub(crate) fn judge(&mut self, y_new: &State) -> Judgement {
-        let h = self.h;
-        self.evaluations += 11;
-        let mut err = 0.0;
-        let mut err2 = 0.0;
-        for i in 0..4 {
-            let scale = self.atol + self.rtol * self.y[i].abs().max(y_new[i].abs());
+        let mut sums = [[0.0; 2]; 4];
+        for (i, sums) in sums.iter_mut().enumerate() {
             let (mut e5, mut e3) = (0.0, 0.0);
             for j in 0..12 {
                 e5 += ER[j] * self.k[j][i];
                 e3 += (B[j] - BH[j]) * self.k[j][i];
             }
+            *sums = [e5, e3];
+        }
+        self.judge_from(y_new, &sums)
+    }
+
+    /// [`Dop853::judge`] from the stages' error sums of each component, `[e5, e3]`: the
+    /// 5th-order estimate `sum_j ER_j k_j` and the 3rd-order `sum_j (B_j - BH_j) k_j`, each
+    /// summed from 0 in stage order (the lanes compute them for four integrators at once).
+    pub(crate) fn judge_from(&mut self, y_new: &State, sums: &[[f64; 2]; 4]) -> Judgement {
+        let h = self.h;
+        self.evaluations += 11;
+        let mut err = 0.0;
+        let mut err2 = 0.0;
+        for (i, &[e5, e3]) in sums.iter().enumerate() {
+            let scale = self.atol + self.rtol * self.y[i].abs().max(y_new[i].abs());
             err += (e5 / scale).powi(2);
             err2 += (e3 / scale).powi(2);
         }

@@ -6,7 +6,7 @@
 //! [`Dop853`].
 
 use crate::ode::dop853::{Dop853, Judgement, State, Step};
-use crate::ode::dop853_tableau::{A, B};
+use crate::ode::dop853_tableau::{A, B, BH, ER};
 use crate::surface::kernel::{Lanes, LANES};
 
 /// A state of every lane, component-major: `[component][lane]`.
@@ -90,6 +90,16 @@ fn step_lanes_inlined(
     }
     stages!(1 2 3 4 5 6 7 8 9 10 11);
     let y_new = axpy_lanes(&y, &h, &B, &k[..12]);
+    // The error sums of every lane together: per lane `judge`'s sums, term by term.
+    let mut sums = [[[0.0; LANES]; 2]; 4];
+    for (i, sums) in sums.iter_mut().enumerate() {
+        for (j, kj) in k[..12].iter().enumerate() {
+            for l in 0..LANES {
+                sums[0][l] += ER[j] * kj[i][l];
+                sums[1][l] += (B[j] - BH[j]) * kj[i][l];
+            }
+        }
+    }
     // Scatter the stages and judge each lane's step.
     let mut judgements = [None; LANES];
     for (l, solver) in solvers.iter_mut().enumerate() {
@@ -99,7 +109,8 @@ fn step_lanes_inlined(
         let stages: [State; 12] = std::array::from_fn(|j| std::array::from_fn(|i| k[j][i][l]));
         solver.set_stages(&stages);
         let y_lane: State = std::array::from_fn(|i| y_new[i][l]);
-        judgements[l] = Some((solver.judge(&y_lane), y_lane));
+        let lane_sums: [[f64; 2]; 4] = std::array::from_fn(|i| [sums[i][0][l], sums[i][1][l]]);
+        judgements[l] = Some((solver.judge_from(&y_lane, &lane_sums), y_lane));
     }
     // f at the new state of the accepted lanes, together; the others get an accepted lane's.
     let mut steps = [None; LANES];
