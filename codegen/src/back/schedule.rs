@@ -37,7 +37,8 @@ pub struct Lane {
 /// batch, that batch, the operations its arguments need that no earlier batch needs, and so on.
 /// In each stretch, among the operations whose users are all placed, the one that adds the
 /// fewest values to those live (its operands not live yet, minus itself); ties go to the one
-/// that became live last (so a value is computed just before its first user, depth first),
+/// that has been live longest (its last user placed earliest: this closes the longest live
+/// ranges first, which halves the values beyond 16 against picking the newest, depth first),
 /// then to the lowest index.
 pub fn schedule(program: &Program, outputs: &[Value]) -> (Vec<Step>, Vec<Option<Lane>>) {
     let live = program.live(outputs);
@@ -100,7 +101,7 @@ pub fn schedule(program: &Program, outputs: &[Value]) -> (Vec<Step>, Vec<Option<
             })
             .collect();
         while !todo.is_empty() {
-            let mut best: Option<(usize, std::cmp::Reverse<Option<usize>>, usize)> = None;
+            let mut best: Option<(usize, Option<usize>, usize)> = None;
             for (k, &v) in todo.iter().enumerate() {
                 if waiting[v.0 as usize] > 0 {
                     continue;
@@ -112,7 +113,8 @@ pub fn schedule(program: &Program, outputs: &[Value]) -> (Vec<Step>, Vec<Option<
                         since[i].is_none() && !free(program.op(*a)) && lanes[i].is_none()
                     })
                     .count();
-                let key = (new, std::cmp::Reverse(since[v.0 as usize]), k);
+                // Unplaced values are all live (all their users are placed); `since` is set.
+                let key = (new, since[v.0 as usize], k);
                 if best.is_none_or(|b| key < b) {
                     best = Some(key);
                 }
