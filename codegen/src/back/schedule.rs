@@ -1,9 +1,9 @@
 //! The emission order of a kernel: every sine and cosine gathered into batches, one
 //! `lanes.sin_cos` call (see [`crate::math::sincos::SinCos`]) per batch, and before each batch
 //! only what its arguments need; the operations between two batches (and after the last) in
-//! an order that keeps few values live at once (a greedy list scheduler, see [`order`]), since
-//! the compiler mostly keeps the order of a long straight-line body and every value beyond the
-//! 16 vector registers spills.
+//! an order that keeps few values live at once (a bottom-up list scheduler, see [`schedule`]),
+//! since the compiler mostly keeps the order of a long straight-line body and every value
+//! beyond the 16 vector registers spills.
 //!
 //! A sine or cosine nested in another's argument (`sin(cos(x))`) goes in a later batch: batch k
 //! holds the calls whose arguments contain calls of batch k - 1 at most. Sine and cosine of one
@@ -165,15 +165,6 @@ fn batches(program: &Program, live: &[Value]) -> (Vec<Vec<Value>>, Vec<Option<La
     (batches, lanes)
 }
 
-/// Marks every value `roots` depend on, the roots included.
-fn closure(program: &Program, roots: &[Value]) -> Vec<bool> {
-    let mut seen = vec![false; program.ops().len()];
-    for v in program.live(roots) {
-        seen[v.0 as usize] = true;
-    }
-    seen
-}
-
 /// Whether a value takes no register of its own: an input (read from the inputs struct where
 /// it is used) or a constant (a literal).
 fn free(op: Op) -> bool {
@@ -185,55 +176,6 @@ fn distinct_operands(op: Op) -> Vec<Value> {
     let mut args = operands(op);
     args.dedup();
     args
-}
-
-/// The most values live at once in `steps` for `outputs`: a value that takes a register (not
-/// an input, a constant, or a lane of a batch's results, which are in memory) is live from its
-/// step to its last user's, an output to the end.
-pub fn max_live(program: &Program, steps: &[Step], outputs: &[Value]) -> usize {
-    live_counts(program, steps, outputs)
-        .into_iter()
-        .max()
-        .unwrap_or(0)
-}
-
-/// The count of values live at each step (see [`max_live`]).
-pub fn live_counts(program: &Program, steps: &[Step], outputs: &[Value]) -> Vec<usize> {
-    let n = program.ops().len();
-    let mut last = vec![None; n];
-    for (t, step) in steps.iter().enumerate() {
-        let used = match step {
-            Step::Op(v) => distinct_operands(program.op(*v)),
-            Step::SinCos { args, .. } => args.clone(),
-        };
-        for a in used {
-            last[a.0 as usize] = Some(t);
-        }
-    }
-    for &o in outputs {
-        last[o.0 as usize] = Some(steps.len());
-    }
-    // +1 where a value is born, -1 after its last use.
-    let mut delta = vec![0i64; steps.len() + 2];
-    for (t, step) in steps.iter().enumerate() {
-        if let Step::Op(v) = step {
-            if free(program.op(*v)) {
-                continue;
-            }
-            if let Some(end) = last[v.0 as usize] {
-                delta[t] += 1;
-                delta[end + 1] -= 1;
-            }
-        }
-    }
-    let mut live = 0i64;
-    delta
-        .into_iter()
-        .map(|d| {
-            live += d;
-            live as usize
-        })
-        .collect()
 }
 
 #[cfg(test)]

@@ -10,14 +10,78 @@ use crate::front::model::Model;
 use crate::mechanics::Surface;
 
 const MODELS: [(&str, &str); 4] = [
-    ("peristome", include_str!("../../../../models/peristome.model")),
+    (
+        "peristome",
+        include_str!("../../../../models/peristome.model"),
+    ),
     (
         "peristome_expanded",
         include_str!("../../../../models/peristome_expanded.model"),
     ),
-    ("elliptic", include_str!("../../../../models/elliptic.model")),
+    (
+        "elliptic",
+        include_str!("../../../../models/elliptic.model"),
+    ),
     ("torus", include_str!("../../../../models/torus.model")),
 ];
+
+/// Marks every value `roots` depend on, the roots included.
+fn closure(program: &Program, roots: &[Value]) -> Vec<bool> {
+    let mut seen = vec![false; program.ops().len()];
+    for v in program.live(roots) {
+        seen[v.0 as usize] = true;
+    }
+    seen
+}
+
+/// The most values live at once in `steps` for `outputs`: a value that takes a register (not
+/// an input, a constant, or a lane of a batch's results, which are in memory) is live from its
+/// step to its last user's, an output to the end.
+fn max_live(program: &Program, steps: &[Step], outputs: &[Value]) -> usize {
+    live_counts(program, steps, outputs)
+        .into_iter()
+        .max()
+        .unwrap_or(0)
+}
+
+/// The count of values live at each step (see [`max_live`]).
+fn live_counts(program: &Program, steps: &[Step], outputs: &[Value]) -> Vec<usize> {
+    let n = program.ops().len();
+    let mut last = vec![None; n];
+    for (t, step) in steps.iter().enumerate() {
+        let used = match step {
+            Step::Op(v) => distinct_operands(program.op(*v)),
+            Step::SinCos { args, .. } => args.clone(),
+        };
+        for a in used {
+            last[a.0 as usize] = Some(t);
+        }
+    }
+    for &o in outputs {
+        last[o.0 as usize] = Some(steps.len());
+    }
+    // +1 where a value is born, -1 after its last use.
+    let mut delta = vec![0i64; steps.len() + 2];
+    for (t, step) in steps.iter().enumerate() {
+        if let Step::Op(v) = step {
+            if free(program.op(*v)) {
+                continue;
+            }
+            if let Some(end) = last[v.0 as usize] {
+                delta[t] += 1;
+                delta[end + 1] -= 1;
+            }
+        }
+    }
+    let mut live = 0i64;
+    delta
+        .into_iter()
+        .map(|d| {
+            live += d;
+            live as usize
+        })
+        .collect()
+}
 
 /// Every kernel of every model, as the build script emits them (hoisted).
 fn kernels() -> Vec<(String, Graph, Kernel)> {
@@ -116,7 +180,10 @@ fn check_valid(name: &str, program: &Program, outputs: &[Value], steps: &[Step])
             }
             Step::SinCos { batch, args } => {
                 for a in args {
-                    assert!(done[a.0 as usize], "{name}: batch {batch} before its argument");
+                    assert!(
+                        done[a.0 as usize],
+                        "{name}: batch {batch} before its argument"
+                    );
                 }
                 for (i, l) in lanes.iter().enumerate() {
                     if l.is_some_and(|l| l.batch == *batch) {
@@ -131,65 +198,50 @@ fn check_valid(name: &str, program: &Program, outputs: &[Value], steps: &[Step])
     }
 }
 
+/// The values beyond the 16 vector registers, summed over the steps.
+fn excess(program: &Program, steps: &[Step], outputs: &[Value]) -> usize {
+    live_counts(program, steps, outputs)
+        .iter()
+        .map(|&l| l.saturating_sub(16))
+        .sum()
+}
+
 #[test]
-fn every_kernel_is_scheduled_validly_with_fewer_values_live() {
+fn every_kernel_is_scheduled_validly_and_the_accels_keep_fewer_values_live() {
     let mut report = String::new();
+    let mut accels = 0;
     for (name, g, k) in kernels() {
         let (program, outputs) = lower_kernel(&g, &k);
         let (steps, _) = schedule(&program, &outputs);
         check_valid(&name, &program, &outputs, &steps);
-        let old_steps = depth_first(&program, &outputs);
-        check_valid(&format!("{name} (depth first)"), &program, &outputs, &old_steps);
-        let (new, old) = (
+        let old = depth_first(&program, &outputs);
+        check_valid(&format!("{name} (depth first)"), &program, &outputs, &old);
+        let (most, most_old) = (
             max_live(&program, &steps, &outputs),
-            max_live(&program, &old_steps, &outputs),
+            max_live(&program, &old, &outputs),
         );
-        let excess = |steps: &[Step]| -> usize {
-            live_counts(&program, steps, &outputs)
-                .iter()
-                .map(|&l| l.saturating_sub(16))
-                .sum()
-        };
+        let (beyond, beyond_old) = (
+            excess(&program, &steps, &outputs),
+            excess(&program, &old, &outputs),
+        );
         report.push_str(&format!(
-            "{name}: {new} live at most, depth first {old}; excess {} against {}\n",
-            excess(&steps),
-            excess(&old_steps)
+            "{name}: at most {most} live (depth first {most_old}), \
+             {beyond} beyond 16 summed over the steps (depth first {beyond_old})\n"
         ));
-    }
-    eprintln!("{report}");
-    panic!();
-}
-
-#[test]
-fn dump_peak() {
-    for (name, g, k) in kernels() {
-        if name != "peristome::accel" {
-            continue;
-        }
-        let (program, outputs) = lower_kernel(&g, &k);
-        let (steps, _) = schedule(&program, &outputs);
-        let counts = live_counts(&program, &steps, &outputs);
-        let peak = (0..counts.len()).max_by_key(|&t| counts[t]).unwrap();
-        let mut def = vec![None; program.ops().len()];
-        let mut uses = vec![Vec::new(); program.ops().len()];
-        for (t, s) in steps.iter().enumerate() {
-            if let Step::Op(v) = s {
-                def[v.0 as usize] = Some(t);
-                for a in distinct_operands(program.op(*v)) {
-                    uses[a.0 as usize].push(t);
-                }
-            }
-        }
-        eprintln!("steps {} peak {} at {}", steps.len(), counts[peak], peak);
-        for (i, d) in def.iter().enumerate() {
-            if let Some(d) = *d {
-                if free(program.ops()[i]) { continue; }
-                let last = uses[i].last().copied().unwrap_or(steps.len());
-                if d <= peak && last >= peak {
-                    eprintln!("v{i} {:?} def {d} uses {:?}", program.ops()[i], uses[i]);
-                }
-            }
+        // Measured at this commit: the accels of the three peristome-like models at most 38,
+        // 46 and 42 live against 43, 65 and 49, and 53 to 60 % of the depth-first excess.
+        if k.name == "accel" && most_old > 16 {
+            accels += 1;
+            assert!(
+                most < most_old,
+                "{name}: {most} live against {most_old}\n{report}"
+            );
+            assert!(
+                beyond * 3 <= beyond_old * 2,
+                "{name}: {beyond} beyond 16 against {beyond_old}\n{report}"
+            );
         }
     }
-    panic!();
+    eprint!("{report}");
+    assert_eq!(accels, 3, "three accels beyond 16 registers\n{report}");
 }
