@@ -7,10 +7,11 @@
 //! [`Spline::jet_in`] followed by the flaring scale, so the values are the same to the bit.
 //!
 //! [`SplineTable::fill_lanes`] does the same for [`LANES`] points at once: one branch-free
-//! knot search for all lanes ([`intervals_lanes`]), then each slot for all lanes from a copy of
-//! the table laid out for lanes ([`LaneRows`]: each coefficient of a slot over all pieces
-//! contiguous, so that a lane's coefficient is one load at its piece), with the arithmetic
-//! element-wise on `[f64; LANES]` so that it runs in one vector register.
+//! knot search for all lanes ([`intervals_lanes`]), then spline by spline every slot that reads
+//! it, for all lanes, from a copy of the table laid out for lanes ([`LaneSplines`]: each
+//! coefficient of a spline over all pieces contiguous, so that a lane's coefficient is one load
+//! at its piece), with the arithmetic element-wise on `[f64; LANES]` so that it runs in one
+//! vector register.
 
 use crate::surface::kernel::{Lanes, LANES};
 use crate::surface::spline::{interval, intervals_lanes, Spline};
@@ -34,21 +35,23 @@ pub struct SplineTable {
     second: Vec<Row<2>>,
     third: Vec<Row<1>>,
     counts: [usize; 4],
-    /// The same slots laid out for [`SplineTable::fill_lanes`], one per order.
-    lanes: [LaneRows; 4],
+    /// The same slots laid out for [`SplineTable::fill_lanes`].
+    lanes: LaneSplines,
     /// One more than the largest slot (0 without slots): `fill_lanes` checks `out` once.
     slot_end: usize,
 }
 
-/// The slots of one derivative order laid out for lanes: slot after slot (those of one
-/// piece, in order), its `4 - order` coefficients (see [`coefficients_of`]), each over all
-/// pieces padded with zeros to a multiple of 4 (`stride`): coefficient `i` of slot `j` on
-/// piece `p` at `(j * (4 - order) + i) * stride + p`. With at most 4 pieces a coefficient is
-/// then one vector, which [`Avx2`] permutes into the lanes' pieces.
+/// The slots laid out for lanes, spline by spline: each spline read by some slot, its 4 cubic
+/// coefficients (c0, c1, c2, c3), each over all pieces padded with zeros to a multiple of 4
+/// (`stride`): coefficient `i` of spline `j` on piece `p` at `(4 j + i) stride + p`, and for
+/// each derivative order the slot (and scale) that reads it. With at most 4 pieces a
+/// coefficient is one vector, which [`Avx2`] permutes into the lanes' pieces: 4 permutes give
+/// every derivative of a spline (the derivatives' coefficients 2 c2, 3 c3, 6 c3 multiplied in
+/// the lanes, the same bits as [`coefficients_of`]'s).
 #[derive(Clone, Debug, PartialEq, Default)]
-struct LaneRows {
-    slots: Vec<usize>,
-    scales: Vec<f64>,
+struct LaneSplines {
+    /// Per spline, per order 0 to 3: (slot, scale), or none when no slot reads that order.
+    reads: Vec<[Option<(usize, f64)>; 4]>,
     columns: Vec<f64>,
 }
 
@@ -101,20 +104,30 @@ impl SplineTable {
         }
         let pieces = knots.len().saturating_sub(1);
         let stride = stride(pieces);
+        // The spline of each lane group (a spline read twice at one order gets a second group).
+        let mut groups: Vec<&Spline> = Vec::new();
         for &(slot, spline, order, scale) in slots {
             let k = order.min(3);
-            let lanes = &mut table.lanes[k];
-            lanes.slots.push(slot);
-            lanes.scales.push(scale);
-            for i in 0..4 - k {
-                lanes.columns.extend(
-                    spline.pieces()[..pieces]
-                        .iter()
-                        .map(|&piece| coefficients_of(order, piece)[i])
-                        .chain(std::iter::repeat(0.0))
-                        .take(stride),
-                );
-            }
+            let lanes = &mut table.lanes;
+            let group = groups
+                .iter()
+                .zip(&lanes.reads)
+                .position(|(g, reads)| std::ptr::eq(*g, spline) && reads[k].is_none());
+            let group = group.unwrap_or_else(|| {
+                groups.push(spline);
+                lanes.reads.push([None; 4]);
+                for i in 0..4 {
+                    lanes.columns.extend(
+                        spline.pieces()[..pieces]
+                            .iter()
+                            .map(|piece| piece[i])
+                            .chain(std::iter::repeat(0.0))
+                            .take(stride),
+                    );
+                }
+                groups.len() - 1
+            });
+            lanes.reads[group][k] = Some((slot, scale));
             table.slot_end = table.slot_end.max(slot + 1);
         }
         table
@@ -168,15 +181,17 @@ impl SplineTable {
         if stride == 4 {
             // (The same fill with the stride a constant, so that the permute's check of the
             // column's length folds away.)
-            self.fill_orders(4, gather, &piece, &u, out);
+            self.fill_splines(4, gather, &piece, &u, out);
         } else {
-            self.fill_orders(stride, gather, &piece, &u, out);
+            self.fill_splines(stride, gather, &piece, &u, out);
         }
     }
 
-    /// Every order's slots for all lanes, `piece` and `u` each lane's.
+    /// Every spline-read slot for all lanes, `piece` and `u` each lane's: per spline its 4
+    /// coefficients at the lanes' pieces, then each order read, with [`SplineTable::fill`]'s
+    /// operations in its order.
     #[inline(always)]
-    fn fill_orders<G: Gather>(
+    fn fill_splines<G: Gather>(
         &self,
         stride: usize,
         gather: G,
@@ -184,72 +199,69 @@ impl SplineTable {
         u: &Lanes,
         out: &mut [Lanes],
     ) {
-        let [values, first, second, third] = &self.lanes;
-        fill_order::<4, G>(
-            values,
-            stride,
-            gather,
-            piece,
-            u,
-            out,
-            |[c0, c1, c2, c3], u| c0 + u * (c1 + u * (c2 + u * c3)),
+        let columns = self.lanes.columns.as_slice();
+        assert_eq!(
+            columns.len(),
+            self.lanes.reads.len() * 4 * stride,
+            "4 columns a spline"
         );
-        fill_order::<3, G>(first, stride, gather, piece, u, out, |[c1, d2, d3], u| {
-            c1 + u * (d2 + d3 * u)
-        });
-        fill_order::<2, G>(second, stride, gather, piece, u, out, |[d2, d3], u| {
-            d2 + d3 * u
-        });
-        fill_order::<1, G>(third, stride, gather, piece, u, out, |[d3], _| d3);
+        for (j, reads) in self.lanes.reads.iter().enumerate() {
+            let column = |i: usize| {
+                let start = (4 * j + i) * stride;
+                // SAFETY: spline j's 4 columns of `stride` values are in `columns` (checked
+                // above).
+                gather.gather(unsafe { columns.get_unchecked(start..start + stride) }, piece)
+            };
+            let (c0, c1, c2, c3) = (column(0), column(1), column(2), column(3));
+            let mut put = |slot: usize, value: Lanes| {
+                // SAFETY: `fill_lanes` checked that every slot is below `out.len()`.
+                unsafe { *out.get_unchecked_mut(slot) = value };
+            };
+            if let Some((slot, scale)) = reads[0] {
+                put(
+                    slot,
+                    lanewise(|l| scale * (c0[l] + u[l] * (c1[l] + u[l] * (c2[l] + u[l] * c3[l])))),
+                );
+            }
+            if let Some((slot, scale)) = reads[1] {
+                put(
+                    slot,
+                    lanewise(|l| {
+                        let (d2, d3) = (2.0 * c2[l], 3.0 * c3[l]);
+                        scale * (c1[l] + u[l] * (d2 + d3 * u[l]))
+                    }),
+                );
+            }
+            if let Some((slot, scale)) = reads[2] {
+                put(
+                    slot,
+                    lanewise(|l| {
+                        let (d2, d3) = (2.0 * c2[l], 6.0 * c3[l]);
+                        scale * (d2 + d3 * u[l])
+                    }),
+                );
+            }
+            if let Some((slot, scale)) = reads[3] {
+                put(slot, lanewise(|l| scale * (6.0 * c3[l])));
+            }
+        }
     }
+}
+
+/// `[f(0), ..., f(LANES - 1)]`, a loop the compiler keeps in one vector register (rather than
+/// `std::array::from_fn`, whose closures were not always inlined into the AVX2 copy).
+#[inline(always)]
+fn lanewise(f: impl Fn(usize) -> f64) -> Lanes {
+    let mut lanes = [0.0; LANES];
+    for (l, lane) in lanes.iter_mut().enumerate() {
+        *lane = f(l);
+    }
+    lanes
 }
 
 /// The values per piece, padded: `pieces` rounded up to a multiple of 4.
 fn stride(pieces: usize) -> usize {
     pieces.div_ceil(4).max(1) * 4
-}
-
-/// The slots of one order (`N = 4 - order` coefficients) for all lanes: `out[slot][l] = scale
-/// * cubic(coefficients of piece[l], u[l])`, as [`SplineTable::fill`] computes each. The caller
-/// checked that every slot is in `out` and every piece below the pieces in `stride`.
-#[inline(always)]
-fn fill_order<const N: usize, G: Gather>(
-    rows: &LaneRows,
-    stride: usize,
-    gather: G,
-    piece: &[usize; LANES],
-    u: &Lanes,
-    out: &mut [Lanes],
-    cubic: impl Fn([f64; N], f64) -> f64,
-) {
-    let columns = rows.columns.as_slice();
-    assert_eq!(
-        columns.len(),
-        rows.slots.len() * N * stride,
-        "N columns a slot"
-    );
-    // (An index rather than `chunks_exact`, whose count is a division per call.)
-    for (j, (&slot, &scale)) in rows.slots.iter().zip(&rows.scales).enumerate() {
-        let mut c = [[0.0; LANES]; N];
-        for (i, c) in c.iter_mut().enumerate() {
-            let start = (j * N + i) * stride;
-            // SAFETY: slot j's N columns of `stride` values are in `columns` (checked above).
-            *c = gather.gather(
-                unsafe { columns.get_unchecked(start..start + stride) },
-                piece,
-            );
-        }
-        let mut value = [0.0; LANES];
-        for (l, (value, &u)) in value.iter_mut().zip(u).enumerate() {
-            let mut cl = [0.0; N];
-            for (cl, c) in cl.iter_mut().zip(&c) {
-                *cl = c[l];
-            }
-            *value = scale * cubic(cl, u);
-        }
-        // SAFETY: `fill_lanes` checked that every slot is below `out.len()`.
-        unsafe { *out.get_unchecked_mut(slot) = value };
-    }
 }
 
 /// How [`SplineTable::fill_lanes`] reads a column of the lane table (one value per piece,
