@@ -53,11 +53,39 @@ impl BaseCurve {
         }
     }
 
+    /// For the ellipse, each of the 8 values of [`BaseCurve::jets`] (x and its 3 derivatives,
+    /// then y's) as a factor times the sine or the cosine of s: `jets` computes value `i` as
+    /// `factor * sin s` or `factor * cos s` with the `(Trig, factor)` of entry `i`, so a filler
+    /// multiplies straight into its slot (the same bits, tested). None for other curves.
+    pub fn ellipse_terms(&self) -> Option<[(Trig, f64); 8]> {
+        match *self {
+            BaseCurve::Ellipse { a, b } => Some([
+                (Trig::Sin, a),
+                (Trig::Cos, a),
+                (Trig::Sin, -a),
+                (Trig::Cos, -a),
+                (Trig::Cos, -b),
+                (Trig::Sin, b),
+                (Trig::Cos, b),
+                (Trig::Sin, -b),
+            ]),
+            BaseCurve::Points(_) => None,
+        }
+    }
+
     /// The speed alpha = |(x', y')|.
     pub fn speed(&self, s: f64) -> f64 {
         let (x, y) = self.jets(s);
         x[1].hypot(y[1])
     }
+}
+
+/// Which of sine and cosine a value of the ellipse's jets multiplies (see
+/// [`BaseCurve::ellipse_terms`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Trig {
+    Sin,
+    Cos,
 }
 
 /// Arc length lambda(s) = integral of alpha from `start`, tabulated on a fine grid by 4-point
@@ -140,6 +168,7 @@ impl ArcLength {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::surface::quintic::Parity;
 
     type Jets = ([Lanes; 4], [Lanes; 4]);
 
@@ -184,6 +213,53 @@ mod tests {
             assert_eq!(x[0].to_bits(), (a * s.sin()).to_bits(), "at s = {s}");
         }
         assert!(worst <= 3, "{worst} ulp");
+    }
+
+    /// `ellipse_terms` against `jets` and `jets_lanes` bit for bit, at ordinary s, at the
+    /// signed zeros (where a product's sign shows), beyond the reduction's range, at the
+    /// infinities and NaN; and None for a curve through points.
+    #[test]
+    fn the_ellipse_terms_give_the_jets_bits() {
+        let curve = BaseCurve::Ellipse { a: 0.7, b: 1.3 };
+        let terms = curve.ellipse_terms().expect("an ellipse");
+        let mut s: Vec<f64> = (-300..=1300).map(|i| 0.0031 * f64::from(i)).collect();
+        s.extend([0.0, -0.0, 1e6, -3e7, f64::INFINITY, f64::NEG_INFINITY, f64::NAN]);
+        for &s in &s {
+            let (x, y) = curve.jets(s);
+            let (sn, cs) = (s.sin(), s.cos());
+            let ([fsn], [fcs]) = sincos::sin_cos([s]);
+            // The independent route, up to libm's last bits: the curve's formulas.
+            let formulas = [
+                0.7 * sn,
+                0.7 * cs,
+                -0.7 * sn,
+                -0.7 * cs,
+                -1.3 * cs,
+                1.3 * sn,
+                1.3 * cs,
+                -1.3 * sn,
+            ];
+            let lanes = curve.jets_lanes([s; LANES], sincos::Portable);
+            for (i, (&(trig, factor), jet)) in terms.iter().zip(x.iter().chain(&y)).enumerate() {
+                let trig = match trig {
+                    Trig::Sin => fsn,
+                    Trig::Cos => fcs,
+                };
+                assert_eq!((factor * trig).to_bits(), jet.to_bits(), "value {i} at s = {s}");
+                let lane = if i < 4 { lanes.0[i][0] } else { lanes.1[i - 4][0] };
+                assert_eq!(lane.to_bits(), jet.to_bits(), "lane value {i} at s = {s}");
+                if s.is_finite() {
+                    assert!(ulps(*jet, formulas[i]) <= 3, "value {i} at s = {s}");
+                } else {
+                    assert!(jet.is_nan() && formulas[i].is_nan(), "value {i} at s = {s}");
+                }
+            }
+        }
+        let points = BaseCurve::Points(Box::new((
+            QuinticSpline::new(&[0.0, 1.0, 2.0], &[0.0, 1.0, 0.0], Parity::Odd).unwrap(),
+            QuinticSpline::new(&[0.0, 1.0, 2.0], &[1.0, 0.0, 1.0], Parity::Even).unwrap(),
+        )));
+        assert_eq!(points.ellipse_terms(), None);
     }
 
     #[test]

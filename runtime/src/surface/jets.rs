@@ -2,7 +2,7 @@
 //! inputs, then one pass per s with no allocation.
 
 use crate::surface::config::{ConfigError, ModelConfig, NamedSplines};
-use crate::surface::curve::{ArcLength, BaseCurve};
+use crate::surface::curve::{ArcLength, BaseCurve, Trig};
 use crate::surface::inputs::{constant_value, BASE_CURVE, FLARING};
 use crate::surface::kernel::{Input, Interface, Lanes, SurfaceKernels, LANES};
 use crate::surface::spline_table::{self, Gather, SplineTable};
@@ -86,7 +86,7 @@ impl Surface {
         };
         let interface = kernels.interface();
         let plan = plan(&config, &splines, interface)?;
-        let varying = Varying::of(&plan, &splines, knots);
+        let varying = Varying::of(&plan, &curve, &splines, knots);
         Ok(Surface {
             config,
             curve,
@@ -125,7 +125,12 @@ impl Surface {
         smooth.config.ribs = None;
         smooth.plan = plan(&smooth.config, &smooth.splines, self.interface)
             .expect("the inputs were accepted before");
-        smooth.varying = Varying::of(&smooth.plan, &smooth.splines, &smooth.config.parameters.s);
+        smooth.varying = Varying::of(
+            &smooth.plan,
+            &smooth.curve,
+            &smooth.splines,
+            &smooth.config.parameters.s,
+        );
         smooth
     }
 
@@ -157,6 +162,17 @@ impl Surface {
     /// Fills only the inputs that depend on s; the constant slots of `out` are left as they
     /// are (see [`Surface::fill_constants`]).
     pub fn fill_varying(&self, s: f64, out: &mut [f64]) {
+        let ellipse = &self.varying.ellipse;
+        if !ellipse.is_empty() {
+            // Straight into the slots, as `BaseCurve::jets` multiplies them.
+            let ([sn], [cs]) = sincos::sin_cos([s]);
+            for &(slot, factor) in &ellipse.sin {
+                out[slot] = factor * sn;
+            }
+            for &(slot, factor) in &ellipse.cos {
+                out[slot] = factor * cs;
+            }
+        }
         if !self.varying.curve.is_empty() {
             let (x, y) = self.curve.jets(s);
             let xy = [x[0], x[1], x[2], x[3], y[0], y[1], y[2], y[3]];
@@ -277,6 +293,22 @@ impl Surface {
         sincos: L,
         gather: G,
     ) {
+        let ellipse = &self.varying.ellipse;
+        if !ellipse.is_empty() {
+            assert!(ellipse.slot_end <= out.len(), "the ellipse's slots in `out`");
+            // Straight into the slots, as `BaseCurve::jets_lanes` multiplies them.
+            let (sn, cs) = sincos.sin_cos(s);
+            for (terms, trig) in [(&ellipse.sin, &sn), (&ellipse.cos, &cs)] {
+                for &(slot, factor) in terms {
+                    let mut value = [0.0; LANES];
+                    for (value, &t) in value.iter_mut().zip(trig) {
+                        *value = factor * t;
+                    }
+                    // SAFETY: every slot is below `slot_end`, checked above.
+                    unsafe { *out.get_unchecked_mut(slot) = value };
+                }
+            }
+        }
         if !self.varying.curve.is_empty() {
             let (x, y) = self.curve.jets_lanes(s, sincos);
             let xy = [x[0], x[1], x[2], x[3], y[0], y[1], y[2], y[3]];
@@ -297,20 +329,50 @@ impl Surface {
 /// The s-dependent part of the plan, grouped by source so that filling does not branch.
 #[derive(Clone, Debug, Default)]
 struct Varying {
-    /// (slot, derivative order of x, or 4 + that of y).
+    /// The base curve's slots when it is an ellipse, written as a factor times sin or cos.
+    ellipse: EllipseSlots,
+    /// (slot, derivative order of x, or 4 + that of y), for other base curves.
     curve: Vec<(usize, usize)>,
     /// Every slot read from a parameter spline.
     splines: SplineTable,
     arc_length: Vec<usize>,
 }
 
+/// The ellipse's slots (see [`BaseCurve::ellipse_terms`]): (slot, factor) of those that
+/// multiply sin s, and of those that multiply cos s.
+#[derive(Clone, Debug, Default)]
+struct EllipseSlots {
+    sin: Vec<(usize, f64)>,
+    cos: Vec<(usize, f64)>,
+    /// One more than the largest slot (0 without slots).
+    slot_end: usize,
+}
+
+impl EllipseSlots {
+    fn is_empty(&self) -> bool {
+        self.sin.is_empty() && self.cos.is_empty()
+    }
+}
+
 impl Varying {
-    fn of(plan: &[Source], splines: &NamedSplines, knots: &[f64]) -> Varying {
+    fn of(plan: &[Source], curve: &BaseCurve, splines: &NamedSplines, knots: &[f64]) -> Varying {
         let mut varying = Varying::default();
         let mut spline_slots = Vec::new();
+        let terms = curve.ellipse_terms();
         for (slot, src) in plan.iter().enumerate() {
             match *src {
-                Source::Curve(which, k) => varying.curve.push((slot, 4 * which + k)),
+                Source::Curve(which, k) => match terms {
+                    Some(terms) => {
+                        let (trig, factor) = terms[4 * which + k];
+                        let ellipse = &mut varying.ellipse;
+                        match trig {
+                            Trig::Sin => ellipse.sin.push((slot, factor)),
+                            Trig::Cos => ellipse.cos.push((slot, factor)),
+                        }
+                        ellipse.slot_end = ellipse.slot_end.max(slot + 1);
+                    }
+                    None => varying.curve.push((slot, 4 * which + k)),
+                },
                 Source::ArcLength => varying.arc_length.push(slot),
                 Source::Spline(index, k, scale) => {
                     spline_slots.push((slot, splines.at(index), k, scale))

@@ -53,6 +53,8 @@ struct LaneSplines {
     /// Per spline, per order 0 to 3: (slot, scale), or none when no slot reads that order.
     reads: Vec<[Option<(usize, f64)>; 4]>,
     columns: Vec<f64>,
+    /// The first knot of each piece, padded like a column (u = s - knot at the lane's piece).
+    knots: Vec<f64>,
 }
 
 /// The coefficients of derivative `order` of the cubic c0 + c1 u + c2 u^2 + c3 u^3, as
@@ -104,6 +106,12 @@ impl SplineTable {
         }
         let pieces = knots.len().saturating_sub(1);
         let stride = stride(pieces);
+        table.lanes.knots = knots[..pieces]
+            .iter()
+            .copied()
+            .chain(std::iter::repeat(0.0))
+            .take(stride)
+            .collect();
         // The spline of each lane group (a spline read twice at one order gets a second group).
         let mut groups: Vec<&Spline> = Vec::new();
         for &(slot, spline, order, scale) in slots {
@@ -172,18 +180,14 @@ impl SplineTable {
         );
         let pieces = self.knots.len() - 1;
         let stride = stride(pieces);
-        let piece = intervals_lanes(&self.knots, s);
-        let mut u = [0.0; LANES];
-        for ((u, &s), &p) in u.iter_mut().zip(&s).zip(&piece) {
-            // SAFETY: `intervals_lanes` gives a piece below `pieces`, a knot's index.
-            *u = s - unsafe { *self.knots.get_unchecked(p) };
-        }
+        assert_eq!(self.lanes.knots.len(), stride, "the knots as a lane column");
+        let at = gather.pieces(&self.knots, s);
         if stride == 4 {
             // (The same fill with the stride a constant, so that the permute's check of the
             // column's length folds away.)
-            self.fill_splines(4, gather, &piece, &u, out);
+            self.fill_splines(4, gather, at, s, out);
         } else {
-            self.fill_splines(stride, gather, &piece, &u, out);
+            self.fill_splines(stride, gather, at, s, out);
         }
     }
 
@@ -195,10 +199,16 @@ impl SplineTable {
         &self,
         stride: usize,
         gather: G,
-        piece: &[usize; LANES],
-        u: &Lanes,
+        piece: G::At,
+        s: Lanes,
         out: &mut [Lanes],
     ) {
+        // SAFETY: the knot column has `stride` values (checked by `fill_lanes`).
+        let knot = gather.gather(
+            unsafe { self.lanes.knots.get_unchecked(..stride) },
+            piece,
+        );
+        let u = &lanewise(|l| s[l] - knot[l]);
         let columns = self.lanes.columns.as_slice();
         assert_eq!(
             columns.len(),
@@ -264,11 +274,16 @@ fn stride(pieces: usize) -> usize {
     pieces.div_ceil(4).max(1) * 4
 }
 
-/// How [`SplineTable::fill_lanes`] reads a column of the lane table (one value per piece,
-/// padded to a multiple of 4) at each lane's piece: the same values however it is done.
+/// How [`SplineTable::fill_lanes`] finds the lanes' pieces and reads a column of the lane
+/// table (one value per piece, padded to a multiple of 4) at them: the same values however it
+/// is done.
 pub trait Gather: Copy {
+    /// The lanes' pieces, as [`Gather::gather`] reads them.
+    type At: Copy;
+    /// Each lane's piece of `knots` ([`interval`]'s, as [`intervals_lanes`] counts them).
+    fn pieces(self, knots: &[f64], s: Lanes) -> Self::At;
     /// `[column[piece[0]], ..., column[piece[LANES - 1]]]`; every piece is below `column.len()`.
-    fn gather(self, column: &[f64], piece: &[usize; LANES]) -> Lanes;
+    fn gather(self, column: &[f64], at: Self::At) -> Lanes;
 }
 
 /// A load per lane, on any CPU.
@@ -276,10 +291,17 @@ pub trait Gather: Copy {
 pub struct Loads;
 
 impl Gather for Loads {
+    type At = [usize; LANES];
+
     #[inline(always)]
-    fn gather(self, column: &[f64], piece: &[usize; LANES]) -> Lanes {
+    fn pieces(self, knots: &[f64], s: Lanes) -> [usize; LANES] {
+        intervals_lanes(knots, s)
+    }
+
+    #[inline(always)]
+    fn gather(self, column: &[f64], piece: [usize; LANES]) -> Lanes {
         let mut lanes = [0.0; LANES];
-        for (lane, &p) in lanes.iter_mut().zip(piece) {
+        for (lane, &p) in lanes.iter_mut().zip(&piece) {
             debug_assert!(p < column.len());
             // SAFETY: the caller promises every piece below `column.len()`.
             *lane = unsafe { *column.get_unchecked(p) };
@@ -305,30 +327,57 @@ impl Avx2 {
     }
 }
 
+/// The lanes' pieces for [`Avx2`]: each piece, and the `vpermd` index that moves a column's
+/// value at it into its lane.
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy, Debug)]
+pub struct Avx2Pieces {
+    piece: [usize; LANES],
+    index: std::arch::x86_64::__m256i,
+}
+
 #[cfg(target_arch = "x86_64")]
 impl Gather for Avx2 {
+    type At = Avx2Pieces;
+
+    /// [`intervals_lanes`]'s count in one register: per interior knot one compare of all lanes
+    /// (`k <= s`, false for NaN) and one subtraction of its all-ones mask.
     #[inline(always)]
-    fn gather(self, column: &[f64], piece: &[usize; LANES]) -> Lanes {
+    fn pieces(self, knots: &[f64], s: Lanes) -> Avx2Pieces {
+        use std::arch::x86_64::*;
+        let interior = &knots[1..knots.len() - 1];
+        // SAFETY: `Avx2` exists only where the CPU runs AVX2 (see `new_unchecked`); the loads
+        // and stores are of 4 f64 or i64 in arrays of 4.
+        unsafe {
+            let s = _mm256_loadu_pd(s.as_ptr());
+            let mut count = _mm256_setzero_si256();
+            for &k in interior {
+                let at_or_below = _mm256_cmp_pd::<_CMP_LE_OQ>(_mm256_set1_pd(k), s);
+                count = _mm256_sub_epi64(count, _mm256_castpd_si256(at_or_below));
+            }
+            let mut piece = [0usize; LANES];
+            _mm256_storeu_si256(piece.as_mut_ptr().cast(), count);
+            // Each f64 as two 32-bit halves: 2 p in the low one, 2 p + 1 in the high one.
+            let low = _mm256_add_epi64(count, count);
+            let high = _mm256_slli_epi64::<32>(_mm256_add_epi64(low, _mm256_set1_epi64x(1)));
+            Avx2Pieces {
+                piece,
+                index: _mm256_or_si256(low, high),
+            }
+        }
+    }
+
+    #[inline(always)]
+    fn gather(self, column: &[f64], at: Avx2Pieces) -> Lanes {
         use std::arch::x86_64::*;
         if column.len() != 4 {
-            return Loads.gather(column, piece);
+            return Loads.gather(column, at.piece);
         }
-        let half = |l: usize| (2 * piece[l]) as i32;
         // SAFETY: `Avx2` exists only where the CPU runs AVX2 (see `new_unchecked`); the load
         // reads the column's 4 values, and `vpermd` reads only the low 3 bits of each index.
         unsafe {
-            let index = _mm256_setr_epi32(
-                half(0),
-                half(0) + 1,
-                half(1),
-                half(1) + 1,
-                half(2),
-                half(2) + 1,
-                half(3),
-                half(3) + 1,
-            );
             let values = _mm256_castpd_si256(_mm256_loadu_pd(column.as_ptr()));
-            let lanes = _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(values, index));
+            let lanes = _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(values, at.index));
             let mut out = [0.0; LANES];
             _mm256_storeu_pd(out.as_mut_ptr(), lanes);
             out
