@@ -384,3 +384,66 @@ impl Gather for Avx2 {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Awkward s for `knots`: at, just beside and between the knots, beyond the ends, the
+    /// signed zeros, the infinities and NaN.
+    fn awkward(knots: &[f64]) -> Vec<f64> {
+        let mut s = vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -0.0, 0.0, -1e300];
+        for w in knots.windows(2) {
+            s.push(0.5 * (w[0] + w[1]));
+        }
+        for &k in knots {
+            s.extend([k, k.next_down(), k.next_up(), k - 0.1, k + 0.1]);
+        }
+        s
+    }
+
+    /// Each lane's piece and the values gathered at it (a column of distinct values per
+    /// piece, and the knots' column) equal `interval`'s piece and the column's value there,
+    /// with [`Loads`] and, where the CPU runs AVX2, with [`Avx2`] (its count in one register,
+    /// its permute with at most 4 pieces, loads beyond), for 2 to 9 knots.
+    #[test]
+    fn the_gathers_find_intervals_pieces_and_read_the_columns_there() {
+        #[cfg(target_arch = "x86_64")]
+        let avx2 = std::arch::is_x86_feature_detected!("avx2");
+        #[cfg(target_arch = "x86_64")]
+        if !avx2 {
+            eprintln!("SKIPPED the AVX2 gather: this CPU has no AVX2 (the loads are tested)");
+        }
+        let mut checked = 0;
+        for n in 2..=9 {
+            let knots: Vec<f64> = (0..n).map(|i| -0.3 + 0.7 * (i as f64).powf(1.3)).collect();
+            let pieces = n - 1;
+            let column: Vec<f64> = (0..stride(pieces)).map(|p| 10.0 + p as f64).collect();
+            let s = awkward(&knots);
+            for (i, &a) in s.iter().enumerate() {
+                let lanes: Lanes = [a, s[(i + 1) % s.len()], s[(i + 7) % s.len()], 0.25];
+                let want: [usize; LANES] = lanes.map(|s| interval(&knots, s));
+                let at = Loads.pieces(&knots, lanes);
+                assert_eq!(at, want, "{n} knots at {lanes:?}");
+                let values = want.map(|p| column[p]);
+                assert_eq!(Loads.gather(&column, at), values);
+                #[cfg(target_arch = "x86_64")]
+                if avx2 {
+                    /// # Safety
+                    /// The CPU must run AVX2.
+                    #[target_feature(enable = "avx2")]
+                    unsafe fn in_avx2(knots: &[f64], s: Lanes, column: &[f64]) -> Lanes {
+                        // SAFETY: the caller promises AVX2.
+                        let gather = unsafe { Avx2::new_unchecked() };
+                        gather.gather(column, gather.pieces(knots, s))
+                    }
+                    // SAFETY: AVX2 detected above.
+                    let got = unsafe { in_avx2(&knots, lanes, &column) };
+                    assert_eq!(got, values, "{n} knots at {lanes:?}, AVX2");
+                }
+                checked += 1;
+            }
+        }
+        assert!(checked > 8 * 20, "{checked} cases");
+    }
+}
