@@ -50,11 +50,24 @@ pub struct SplineTable {
 /// the lanes, the same bits as [`coefficients_of`]'s).
 #[derive(Clone, Debug, PartialEq, Default)]
 struct LaneSplines {
-    /// Per spline, per order 0 to 3: (slot, scale), or none when no slot reads that order.
+    /// The splines read at orders 0, 1 and 2 (not 3), each with scale 1 (a product with 1
+    /// gives its factor's bits, so it is left out): the slots of orders 0, 1, 2. Their
+    /// columns come first.
+    plain: Vec<[usize; 3]>,
+    /// The other splines, per order 0 to 3: (slot, scale), or none when no slot reads that
+    /// order.
     reads: Vec<[Option<(usize, f64)>; 4]>,
     columns: Vec<f64>,
     /// The first knot of each piece, padded like a column (u = s - knot at the lane's piece).
     knots: Vec<f64>,
+}
+
+/// The slots of orders 0, 1, 2 of a spline that [`LaneSplines::plain`] can hold.
+fn plain(reads: &[Option<(usize, f64)>; 4]) -> Option<[usize; 3]> {
+    match *reads {
+        [Some((v, 1.0)), Some((d1, 1.0)), Some((d2, 1.0)), None] => Some([v, d1, d2]),
+        _ => None,
+    }
 }
 
 /// The coefficients of derivative `order` of the cubic c0 + c1 u + c2 u^2 + c3 u^3, as
@@ -113,30 +126,36 @@ impl SplineTable {
             .take(stride)
             .collect();
         // The spline of each lane group (a spline read twice at one order gets a second group).
-        let mut groups: Vec<&Spline> = Vec::new();
+        let mut groups: Vec<(&Spline, [Option<(usize, f64)>; 4])> = Vec::new();
         for &(slot, spline, order, scale) in slots {
             let k = order.min(3);
-            let lanes = &mut table.lanes;
             let group = groups
                 .iter()
-                .zip(&lanes.reads)
                 .position(|(g, reads)| std::ptr::eq(*g, spline) && reads[k].is_none());
             let group = group.unwrap_or_else(|| {
-                groups.push(spline);
-                lanes.reads.push([None; 4]);
-                for i in 0..4 {
-                    lanes.columns.extend(
-                        spline.pieces()[..pieces]
-                            .iter()
-                            .map(|piece| piece[i])
-                            .chain(std::iter::repeat(0.0))
-                            .take(stride),
-                    );
-                }
+                groups.push((spline, [None; 4]));
                 groups.len() - 1
             });
-            lanes.reads[group][k] = Some((slot, scale));
+            groups[group].1[k] = Some((slot, scale));
             table.slot_end = table.slot_end.max(slot + 1);
+        }
+        // The plain ones first (their columns too), then the others.
+        groups.sort_by_key(|(_, reads)| plain(reads).is_none());
+        let lanes = &mut table.lanes;
+        for (spline, reads) in &groups {
+            match plain(reads) {
+                Some(slots) => lanes.plain.push(slots),
+                None => lanes.reads.push(*reads),
+            }
+            for i in 0..4 {
+                lanes.columns.extend(
+                    spline.pieces()[..pieces]
+                        .iter()
+                        .map(|piece| piece[i])
+                        .chain(std::iter::repeat(0.0))
+                        .take(stride),
+                );
+            }
         }
         table
     }
@@ -210,52 +229,76 @@ impl SplineTable {
         );
         let u = &lanewise(|l| s[l] - knot[l]);
         let columns = self.lanes.columns.as_slice();
+        let (plain, reads) = (&self.lanes.plain, &self.lanes.reads);
         assert_eq!(
             columns.len(),
-            self.lanes.reads.len() * 4 * stride,
+            (plain.len() + reads.len()) * 4 * stride,
             "4 columns a spline"
         );
-        for (j, reads) in self.lanes.reads.iter().enumerate() {
-            let column = |i: usize| {
-                let start = (4 * j + i) * stride;
-                // SAFETY: spline j's 4 columns of `stride` values are in `columns` (checked
-                // above).
-                gather.gather(unsafe { columns.get_unchecked(start..start + stride) }, piece)
-            };
-            let (c0, c1, c2, c3) = (column(0), column(1), column(2), column(3));
-            let mut put = |slot: usize, value: Lanes| {
-                // SAFETY: `fill_lanes` checked that every slot is below `out.len()`.
-                unsafe { *out.get_unchecked_mut(slot) = value };
-            };
+        // The derivatives as `SplineTable::fill` computes them (its coefficients 2 c2, 3 c3,
+        // 6 c3 multiplied here), before the scale.
+        let value = |(c0, c1, c2, c3): &(Lanes, Lanes, Lanes, Lanes)| {
+            lanewise(|l| c0[l] + u[l] * (c1[l] + u[l] * (c2[l] + u[l] * c3[l])))
+        };
+        let first = |(_, c1, c2, c3): &(Lanes, Lanes, Lanes, Lanes)| {
+            lanewise(|l| {
+                let (d2, d3) = (2.0 * c2[l], 3.0 * c3[l]);
+                c1[l] + u[l] * (d2 + d3 * u[l])
+            })
+        };
+        let second = |(_, _, c2, c3): &(Lanes, Lanes, Lanes, Lanes)| {
+            lanewise(|l| {
+                let (d2, d3) = (2.0 * c2[l], 6.0 * c3[l]);
+                d2 + d3 * u[l]
+            })
+        };
+        let third = |(_, _, _, c3): &(Lanes, Lanes, Lanes, Lanes)| lanewise(|l| 6.0 * c3[l]);
+        let mut put = |slot: usize, value: Lanes| {
+            // SAFETY: `fill_lanes` checked that every slot is below `out.len()`.
+            unsafe { *out.get_unchecked_mut(slot) = value };
+        };
+        for (j, &[v, d1, d2]) in plain.iter().enumerate() {
+            let c = coefficients(columns, stride, gather, piece, j);
+            put(v, value(&c));
+            put(d1, first(&c));
+            put(d2, second(&c));
+        }
+        let scaled = |scale: f64, value: Lanes| lanewise(|l| scale * value[l]);
+        for (j, reads) in reads.iter().enumerate() {
+            let c = coefficients(columns, stride, gather, piece, plain.len() + j);
             if let Some((slot, scale)) = reads[0] {
-                put(
-                    slot,
-                    lanewise(|l| scale * (c0[l] + u[l] * (c1[l] + u[l] * (c2[l] + u[l] * c3[l])))),
-                );
+                put(slot, scaled(scale, value(&c)));
             }
             if let Some((slot, scale)) = reads[1] {
-                put(
-                    slot,
-                    lanewise(|l| {
-                        let (d2, d3) = (2.0 * c2[l], 3.0 * c3[l]);
-                        scale * (c1[l] + u[l] * (d2 + d3 * u[l]))
-                    }),
-                );
+                put(slot, scaled(scale, first(&c)));
             }
             if let Some((slot, scale)) = reads[2] {
-                put(
-                    slot,
-                    lanewise(|l| {
-                        let (d2, d3) = (2.0 * c2[l], 6.0 * c3[l]);
-                        scale * (d2 + d3 * u[l])
-                    }),
-                );
+                put(slot, scaled(scale, second(&c)));
             }
             if let Some((slot, scale)) = reads[3] {
-                put(slot, lanewise(|l| scale * (6.0 * c3[l])));
+                put(slot, scaled(scale, third(&c)));
             }
         }
     }
+}
+
+/// The 4 coefficients of spline `j` of the lane columns at the lanes' pieces. The caller
+/// checked that the columns hold spline j's 4 columns of `stride` values.
+// A function, not a closure: the closure was compiled out of line, without AVX2.
+#[inline(always)]
+fn coefficients<G: Gather>(
+    columns: &[f64],
+    stride: usize,
+    gather: G,
+    piece: G::At,
+    j: usize,
+) -> (Lanes, Lanes, Lanes, Lanes) {
+    let column = |i: usize| {
+        let start = (4 * j + i) * stride;
+        // SAFETY: spline j's 4 columns of `stride` values are in `columns` (the caller's check).
+        gather.gather(unsafe { columns.get_unchecked(start..start + stride) }, piece)
+    };
+    (column(0), column(1), column(2), column(3))
 }
 
 /// `[f(0), ..., f(LANES - 1)]`, a loop the compiler keeps in one vector register (rather than
