@@ -489,4 +489,82 @@ mod tests {
         }
         assert!(checked > 8 * 20, "{checked} cases");
     }
+
+    /// `fill_lanes` equals `fill` per lane bit for bit on a table with every kind of read:
+    /// splines read at orders 0 to 2 with scale 1 (the plain loop), with another scale, at
+    /// order 3, a spline read twice at one order, a lone order, slots in shuffled order; with
+    /// [`Loads`] and (where the CPU runs it) [`Avx2`], on 2, 5 (4 pieces, the permute) and 7
+    /// knots, at awkward s in every lane.
+    #[test]
+    fn fill_lanes_equals_fill_for_every_kind_of_read() {
+        for n in [2, 5, 7] {
+            let knots: Vec<f64> = (0..n).map(|i| 0.4 * f64::from(i) + 0.05 * f64::from(i * i)).collect();
+            let spline = |k: f64| {
+                let values: Vec<f64> = knots.iter().map(|s| (k * s).sin() + 0.3 * k).collect();
+                Spline::new(&knots, &values, crate::surface::spline::EndCondition::NotAKnot)
+                    .unwrap_or_else(|_| {
+                        Spline::new(&knots, &values, crate::surface::spline::EndCondition::Natural)
+                            .unwrap()
+                    })
+            };
+            let (a, b, c, d) = (spline(1.0), spline(1.7), spline(-0.6), spline(2.3));
+            // (slot, spline, order, scale)
+            let slots: Vec<(usize, &Spline, usize, f64)> = vec![
+                (3, &a, 0, 1.0),
+                (0, &a, 1, 1.0),
+                (7, &a, 2, 1.0),
+                (1, &b, 0, 2.5),
+                (9, &b, 1, 2.5),
+                (4, &b, 2, 2.5),
+                (2, &b, 3, 2.5),
+                (5, &c, 3, 1.0),
+                (8, &c, 0, 1.0),
+                (6, &c, 0, -0.5),
+                (10, &d, 1, 1.0),
+                (12, &a, 0, 1.0),
+            ];
+            let table = SplineTable::new(&knots, &slots);
+            assert_eq!(table.lanes.plain.len(), 1, "a, read at 0, 1, 2 with scale 1");
+            let width = 13;
+            let s = awkward(&knots);
+            for (i, &first) in s.iter().enumerate() {
+                let lanes: Lanes = [first, s[(i + 3) % s.len()], s[(i + 11) % s.len()], 0.7];
+                let mut got = vec![[f64::NAN; LANES]; width];
+                table.fill_lanes(lanes, &mut got, Loads);
+                let mut copies = vec![got.clone()];
+                #[cfg(target_arch = "x86_64")]
+                if std::arch::is_x86_feature_detected!("avx2") {
+                    /// # Safety
+                    /// The CPU must run AVX2.
+                    #[target_feature(enable = "avx2")]
+                    unsafe fn in_avx2(table: &SplineTable, s: Lanes, out: &mut [Lanes]) {
+                        // SAFETY: the caller promises AVX2.
+                        table.fill_lanes(s, out, unsafe { Avx2::new_unchecked() })
+                    }
+                    let mut avx2 = vec![[f64::NAN; LANES]; width];
+                    // SAFETY: AVX2 detected just above.
+                    unsafe { in_avx2(&table, lanes, &mut avx2) };
+                    copies.push(avx2);
+                }
+                for (l, &s) in lanes.iter().enumerate() {
+                    let mut scalar = vec![f64::NAN; width];
+                    table.fill(s, &mut scalar);
+                    // The independent route for the read slots: the splines' own jets.
+                    for &(slot, spline, order, scale) in &slots {
+                        let want = scale * spline.jet(s)[order];
+                        assert_eq!(scalar[slot].to_bits(), want.to_bits(), "slot {slot} at {s}");
+                    }
+                    for copy in &copies {
+                        for (slot, (lanes, want)) in copy.iter().zip(&scalar).enumerate() {
+                            assert_eq!(
+                                lanes[l].to_bits(),
+                                want.to_bits(),
+                                "{n} knots, slot {slot}, lane {l} at s = {s}"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
 }
