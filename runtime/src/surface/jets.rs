@@ -164,13 +164,14 @@ impl Surface {
     pub fn fill_varying(&self, s: f64, out: &mut [f64]) {
         let ellipse = &self.varying.ellipse;
         if !ellipse.is_empty() {
+            assert!(ellipse.slot_end <= out.len(), "the ellipse's slots in `out`");
             // Straight into the slots, as `BaseCurve::jets` multiplies them.
             let ([sn], [cs]) = sincos::sin_cos([s]);
-            for &(slot, factor) in &ellipse.sin {
-                out[slot] = factor * sn;
-            }
-            for &(slot, factor) in &ellipse.cos {
-                out[slot] = factor * cs;
+            for (terms, trig) in [(&ellipse.sin, sn), (&ellipse.cos, cs)] {
+                for &(slot, factor) in terms {
+                    // SAFETY: every slot is below `slot_end`, checked above.
+                    unsafe { *out.get_unchecked_mut(slot) = factor * trig };
+                }
             }
         }
         if !self.varying.curve.is_empty() {

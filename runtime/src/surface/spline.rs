@@ -156,6 +156,21 @@ pub fn intervals_lanes(knots: &[f64], s: Lanes) -> [usize; LANES] {
     piece
 }
 
+/// [`interval`] by [`intervals_lanes`]'s count for up to [`COUNTED_KNOTS`] knots (one compare
+/// and add per interior knot, no branch to mispredict), by `interval`'s binary search beyond:
+/// the same piece either way (tested).
+#[inline]
+pub fn interval_counted(knots: &[f64], s: f64) -> usize {
+    if knots.len() > COUNTED_KNOTS {
+        return interval(knots, s);
+    }
+    let interior = &knots[1..knots.len() - 1];
+    interior.iter().map(|&k| usize::from(k <= s)).sum()
+}
+
+/// Up to this many knots [`interval_counted`] counts rather than searches.
+pub const COUNTED_KNOTS: usize = 16;
+
 /// The piece of `knots` that holds `s` (the end pieces extend beyond the knots).
 pub fn interval(knots: &[f64], s: f64) -> usize {
     let n = knots.len();
@@ -234,7 +249,7 @@ mod tests {
     /// lane, for knot tables of 2 to 6 knots.
     #[test]
     fn intervals_lanes_finds_the_pieces_interval_finds() {
-        for n in 2..=6 {
+        for n in (2..=6).chain([COUNTED_KNOTS, COUNTED_KNOTS + 1, 40]) {
             let knots: Vec<f64> = (0..n).map(|i| -0.3 + 0.7 * (i as f64).powf(1.3)).collect();
             let mut s = vec![
                 f64::NAN,
@@ -258,6 +273,11 @@ mod tests {
                             found[l],
                             interval(&knots, s),
                             "{n} knots, lane {l}, s = {s:e}"
+                        );
+                        assert_eq!(
+                            interval_counted(&knots, s),
+                            interval(&knots, s),
+                            "{n} knots, s = {s:e}, counted"
                         );
                         assert!(found[l] + 1 < n, "a piece of {n} knots");
                     }

@@ -14,7 +14,7 @@
 //! vector register.
 
 use crate::surface::kernel::{Lanes, LANES};
-use crate::surface::spline::{interval, intervals_lanes, Spline};
+use crate::surface::spline::{interval_counted, intervals_lanes, Spline};
 
 /// One input slot on one piece: the coefficients of the derivative it reads (`4 - order` of
 /// them, see [`coefficients_of`]) and the scale.
@@ -163,23 +163,34 @@ impl SplineTable {
     /// Writes every spline-read slot of `out` at `s` (one knot search for all).
     #[inline]
     pub fn fill(&self, s: f64, out: &mut [f64]) {
-        let piece = interval(&self.knots, s);
+        assert!(
+            self.slot_end <= out.len(),
+            "{} inputs for slots up to {}",
+            out.len(),
+            self.slot_end
+        );
+        let piece = interval_counted(&self.knots, s);
         let u = s - self.knots[piece];
         let rows = |k: usize| piece * self.counts[k]..(piece + 1) * self.counts[k];
+        // SAFETY (each store): every slot is below `slot_end`, checked above.
         for r in &self.values[rows(0)] {
             let [c0, c1, c2, c3] = r.c;
-            out[r.slot] = r.scale * (c0 + u * (c1 + u * (c2 + u * c3)));
+            let value = r.scale * (c0 + u * (c1 + u * (c2 + u * c3)));
+            unsafe { *out.get_unchecked_mut(r.slot) = value };
         }
         for r in &self.first[rows(1)] {
             let [c1, d2, d3] = r.c;
-            out[r.slot] = r.scale * (c1 + u * (d2 + d3 * u));
+            let value = r.scale * (c1 + u * (d2 + d3 * u));
+            unsafe { *out.get_unchecked_mut(r.slot) = value };
         }
         for r in &self.second[rows(2)] {
             let [d2, d3] = r.c;
-            out[r.slot] = r.scale * (d2 + d3 * u);
+            let value = r.scale * (d2 + d3 * u);
+            unsafe { *out.get_unchecked_mut(r.slot) = value };
         }
         for r in &self.third[rows(3)] {
-            out[r.slot] = r.scale * r.c[0];
+            let value = r.scale * r.c[0];
+            unsafe { *out.get_unchecked_mut(r.slot) = value };
         }
     }
 }
@@ -323,7 +334,8 @@ fn stride(pieces: usize) -> usize {
 pub trait Gather: Copy {
     /// The lanes' pieces, as [`Gather::gather`] reads them.
     type At: Copy;
-    /// Each lane's piece of `knots` ([`interval`]'s, as [`intervals_lanes`] counts them).
+    /// Each lane's piece of `knots` ([`interval`](crate::surface::spline::interval)'s, as
+    /// [`intervals_lanes`] counts them).
     fn pieces(self, knots: &[f64], s: Lanes) -> Self::At;
     /// `[column[piece[0]], ..., column[piece[LANES - 1]]]`; every piece is below `column.len()`.
     fn gather(self, column: &[f64], at: Self::At) -> Lanes;
@@ -431,6 +443,7 @@ impl Gather for Avx2 {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::surface::spline::interval;
 
     /// Awkward s for `knots`: at, just beside and between the knots, beyond the ends, the
     /// signed zeros, the infinities and NaN.
