@@ -223,7 +223,15 @@ mod tests {
         let curve = BaseCurve::Ellipse { a: 0.7, b: 1.3 };
         let terms = curve.ellipse_terms().expect("an ellipse");
         let mut s: Vec<f64> = (-300..=1300).map(|i| 0.0031 * f64::from(i)).collect();
-        s.extend([0.0, -0.0, 1e6, -3e7, f64::INFINITY, f64::NEG_INFINITY, f64::NAN]);
+        s.extend([
+            0.0,
+            -0.0,
+            1e6,
+            -3e7,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ]);
         for &s in &s {
             let (x, y) = curve.jets(s);
             let (sn, cs) = (s.sin(), s.cos());
@@ -245,8 +253,16 @@ mod tests {
                     Trig::Sin => fsn,
                     Trig::Cos => fcs,
                 };
-                assert_eq!((factor * trig).to_bits(), jet.to_bits(), "value {i} at s = {s}");
-                let lane = if i < 4 { lanes.0[i][0] } else { lanes.1[i - 4][0] };
+                assert_eq!(
+                    (factor * trig).to_bits(),
+                    jet.to_bits(),
+                    "value {i} at s = {s}"
+                );
+                let lane = if i < 4 {
+                    lanes.0[i][0]
+                } else {
+                    lanes.1[i - 4][0]
+                };
                 assert_eq!(lane.to_bits(), jet.to_bits(), "lane value {i} at s = {s}");
                 if s.is_finite() {
                     assert!(ulps(*jet, formulas[i]) <= 3, "value {i} at s = {s}");

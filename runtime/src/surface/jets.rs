@@ -164,7 +164,10 @@ impl Surface {
     pub fn fill_varying(&self, s: f64, out: &mut [f64]) {
         let ellipse = &self.varying.ellipse;
         if !ellipse.is_empty() {
-            assert!(ellipse.slot_end <= out.len(), "the ellipse's slots in `out`");
+            assert!(
+                ellipse.slot_end <= out.len(),
+                "the ellipse's slots in `out`"
+            );
             // Straight into the slots, as `BaseCurve::jets` multiplies them.
             let ([sn], [cs]) = sincos::sin_cos([s]);
             for (terms, trig) in [(&ellipse.sin, sn), (&ellipse.cos, cs)] {
@@ -296,7 +299,10 @@ impl Surface {
     ) {
         let ellipse = &self.varying.ellipse;
         if !ellipse.is_empty() {
-            assert!(ellipse.slot_end <= out.len(), "the ellipse's slots in `out`");
+            assert!(
+                ellipse.slot_end <= out.len(),
+                "the ellipse's slots in `out`"
+            );
             // Straight into the slots, as `BaseCurve::jets_lanes` multiplies them.
             let (sn, cs) = sincos.sin_cos(s);
             for (terms, trig) in [(&ellipse.sin, &sn), (&ellipse.cos, &cs)] {

@@ -91,7 +91,7 @@ impl Spline {
 
     /// Value and derivatives 1 to 3 at `s`.
     pub fn jet(&self, s: f64) -> [f64; 4] {
-        self.jet_in(interval(&self.knots, s), s)
+        self.jet_in(interval_counted(&self.knots, s), s)
     }
 
     /// [`Spline::jet`] on a known piece (`interval(knots, s)`), for splines sharing their knots.

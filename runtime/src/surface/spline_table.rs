@@ -234,10 +234,7 @@ impl SplineTable {
         out: &mut [Lanes],
     ) {
         // SAFETY: the knot column has `stride` values (checked by `fill_lanes`).
-        let knot = gather.gather(
-            unsafe { self.lanes.knots.get_unchecked(..stride) },
-            piece,
-        );
+        let knot = gather.gather(unsafe { self.lanes.knots.get_unchecked(..stride) }, piece);
         let u = &lanewise(|l| s[l] - knot[l]);
         let columns = self.lanes.columns.as_slice();
         let (plain, reads) = (&self.lanes.plain, &self.lanes.reads);
@@ -307,7 +304,10 @@ fn coefficients<G: Gather>(
     let column = |i: usize| {
         let start = (4 * j + i) * stride;
         // SAFETY: spline j's 4 columns of `stride` values are in `columns` (the caller's check).
-        gather.gather(unsafe { columns.get_unchecked(start..start + stride) }, piece)
+        gather.gather(
+            unsafe { columns.get_unchecked(start..start + stride) },
+            piece,
+        )
     };
     (column(0), column(1), column(2), column(3))
 }
@@ -448,7 +448,14 @@ mod tests {
     /// Awkward s for `knots`: at, just beside and between the knots, beyond the ends, the
     /// signed zeros, the infinities and NaN.
     fn awkward(knots: &[f64]) -> Vec<f64> {
-        let mut s = vec![f64::NAN, f64::INFINITY, f64::NEG_INFINITY, -0.0, 0.0, -1e300];
+        let mut s = vec![
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            -0.0,
+            0.0,
+            -1e300,
+        ];
         for w in knots.windows(2) {
             s.push(0.5 * (w[0] + w[1]));
         }
@@ -511,14 +518,24 @@ mod tests {
     #[test]
     fn fill_lanes_equals_fill_for_every_kind_of_read() {
         for n in [2, 5, 7] {
-            let knots: Vec<f64> = (0..n).map(|i| 0.4 * f64::from(i) + 0.05 * f64::from(i * i)).collect();
+            let knots: Vec<f64> = (0..n)
+                .map(|i| 0.4 * f64::from(i) + 0.05 * f64::from(i * i))
+                .collect();
             let spline = |k: f64| {
                 let values: Vec<f64> = knots.iter().map(|s| (k * s).sin() + 0.3 * k).collect();
-                Spline::new(&knots, &values, crate::surface::spline::EndCondition::NotAKnot)
-                    .unwrap_or_else(|_| {
-                        Spline::new(&knots, &values, crate::surface::spline::EndCondition::Natural)
-                            .unwrap()
-                    })
+                Spline::new(
+                    &knots,
+                    &values,
+                    crate::surface::spline::EndCondition::NotAKnot,
+                )
+                .unwrap_or_else(|_| {
+                    Spline::new(
+                        &knots,
+                        &values,
+                        crate::surface::spline::EndCondition::Natural,
+                    )
+                    .unwrap()
+                })
             };
             let (a, b, c, d) = (spline(1.0), spline(1.7), spline(-0.6), spline(2.3));
             // (slot, spline, order, scale)
@@ -537,7 +554,11 @@ mod tests {
                 (12, &a, 0, 1.0),
             ];
             let table = SplineTable::new(&knots, &slots);
-            assert_eq!(table.lanes.plain.len(), 1, "a, read at 0, 1, 2 with scale 1");
+            assert_eq!(
+                table.lanes.plain.len(),
+                1,
+                "a, read at 0, 1, 2 with scale 1"
+            );
             let width = 13;
             let s = awkward(&knots);
             for (i, &first) in s.iter().enumerate() {
