@@ -56,14 +56,17 @@ struct LaneSplines {
     plain: Vec<[usize; 3]>,
     /// The other splines, per order 0 to 3: (slot, scale), or none when no slot reads that
     /// order.
-    reads: Vec<[Option<(usize, f64)>; 4]>,
+    reads: Vec<Reads>,
     columns: Vec<f64>,
     /// The first knot of each piece, padded like a column (u = s - knot at the lane's piece).
     knots: Vec<f64>,
 }
 
+/// Per derivative order 0 to 3 of one spline: the (slot, scale) that reads it, if any.
+type Reads = [Option<(usize, f64)>; 4];
+
 /// The slots of orders 0, 1, 2 of a spline that [`LaneSplines::plain`] can hold.
-fn plain(reads: &[Option<(usize, f64)>; 4]) -> Option<[usize; 3]> {
+fn plain(reads: &Reads) -> Option<[usize; 3]> {
     match *reads {
         [Some((v, 1.0)), Some((d1, 1.0)), Some((d2, 1.0)), None] => Some([v, d1, d2]),
         _ => None,
@@ -126,7 +129,7 @@ impl SplineTable {
             .take(stride)
             .collect();
         // The spline of each lane group (a spline read twice at one order gets a second group).
-        let mut groups: Vec<(&Spline, [Option<(usize, f64)>; 4])> = Vec::new();
+        let mut groups: Vec<(&Spline, Reads)> = Vec::new();
         for &(slot, spline, order, scale) in slots {
             let k = order.min(3);
             let group = groups
