@@ -7,13 +7,14 @@
 //! [`Spline::jet_in`] followed by the flaring scale, so the values are the same to the bit.
 //!
 //! [`SplineTable::fill_lanes`] does the same for [`LANES`] points at once: one branch-free
-//! knot search for all lanes ([`intervals_lanes`]), then each slot for all lanes from a copy of
-//! the table laid out for lanes ([`LaneRows`]: each coefficient of a slot over all pieces
-//! contiguous, so that a lane's coefficient is one load at its piece), with the arithmetic
-//! element-wise on `[f64; LANES]` so that it runs in one vector register.
+//! knot search for all lanes ([`intervals_lanes`]), then spline by spline every slot that reads
+//! it, for all lanes, from a copy of the table laid out for lanes ([`LaneSplines`]: each
+//! coefficient of a spline over all pieces contiguous, so that a lane's coefficient is one load
+//! at its piece), with the arithmetic element-wise on `[f64; LANES]` so that it runs in one
+//! vector register.
 
 use crate::surface::kernel::{Lanes, LANES};
-use crate::surface::spline::{interval, intervals_lanes, Spline};
+use crate::surface::spline::{interval_counted, intervals_lanes, Spline};
 
 /// One input slot on one piece: the coefficients of the derivative it reads (`4 - order` of
 /// them, see [`coefficients_of`]) and the scale.
@@ -34,22 +35,42 @@ pub struct SplineTable {
     second: Vec<Row<2>>,
     third: Vec<Row<1>>,
     counts: [usize; 4],
-    /// The same slots laid out for [`SplineTable::fill_lanes`], one per order.
-    lanes: [LaneRows; 4],
+    /// The same slots laid out for [`SplineTable::fill_lanes`].
+    lanes: LaneSplines,
     /// One more than the largest slot (0 without slots): `fill_lanes` checks `out` once.
     slot_end: usize,
 }
 
-/// The slots of one derivative order laid out for lanes: slot after slot (those of one
-/// piece, in order), its `4 - order` coefficients (see [`coefficients_of`]), each over all
-/// pieces padded with zeros to a multiple of 4 (`stride`): coefficient `i` of slot `j` on
-/// piece `p` at `(j * (4 - order) + i) * stride + p`. With at most 4 pieces a coefficient is
-/// then one vector, which [`Avx2`] permutes into the lanes' pieces.
+/// The slots laid out for lanes, spline by spline: each spline read by some slot, its 4 cubic
+/// coefficients (c0, c1, c2, c3), each over all pieces padded with zeros to a multiple of 4
+/// (`stride`): coefficient `i` of spline `j` on piece `p` at `(4 j + i) stride + p`, and for
+/// each derivative order the slot (and scale) that reads it. With at most 4 pieces a
+/// coefficient is one vector, which [`Avx2`] permutes into the lanes' pieces: 4 permutes give
+/// every derivative of a spline (the derivatives' coefficients 2 c2, 3 c3, 6 c3 multiplied in
+/// the lanes, the same bits as [`coefficients_of`]'s).
 #[derive(Clone, Debug, PartialEq, Default)]
-struct LaneRows {
-    slots: Vec<usize>,
-    scales: Vec<f64>,
+struct LaneSplines {
+    /// The splines read at orders 0, 1 and 2 (not 3), each with scale 1 (a product with 1
+    /// gives its factor's bits, so it is left out): the slots of orders 0, 1, 2. Their
+    /// columns come first.
+    plain: Vec<[usize; 3]>,
+    /// The other splines, per order 0 to 3: (slot, scale), or none when no slot reads that
+    /// order.
+    reads: Vec<Reads>,
     columns: Vec<f64>,
+    /// The first knot of each piece, padded like a column (u = s - knot at the lane's piece).
+    knots: Vec<f64>,
+}
+
+/// Per derivative order 0 to 3 of one spline: the (slot, scale) that reads it, if any.
+type Reads = [Option<(usize, f64)>; 4];
+
+/// The slots of orders 0, 1, 2 of a spline that [`LaneSplines::plain`] can hold.
+fn plain(reads: &Reads) -> Option<[usize; 3]> {
+    match *reads {
+        [Some((v, 1.0)), Some((d1, 1.0)), Some((d2, 1.0)), None] => Some([v, d1, d2]),
+        _ => None,
+    }
 }
 
 /// The coefficients of derivative `order` of the cubic c0 + c1 u + c2 u^2 + c3 u^3, as
@@ -101,21 +122,43 @@ impl SplineTable {
         }
         let pieces = knots.len().saturating_sub(1);
         let stride = stride(pieces);
+        table.lanes.knots = knots[..pieces]
+            .iter()
+            .copied()
+            .chain(std::iter::repeat(0.0))
+            .take(stride)
+            .collect();
+        // The spline of each lane group (a spline read twice at one order gets a second group).
+        let mut groups: Vec<(&Spline, Reads)> = Vec::new();
         for &(slot, spline, order, scale) in slots {
             let k = order.min(3);
-            let lanes = &mut table.lanes[k];
-            lanes.slots.push(slot);
-            lanes.scales.push(scale);
-            for i in 0..4 - k {
+            let group = groups
+                .iter()
+                .position(|(g, reads)| std::ptr::eq(*g, spline) && reads[k].is_none());
+            let group = group.unwrap_or_else(|| {
+                groups.push((spline, [None; 4]));
+                groups.len() - 1
+            });
+            groups[group].1[k] = Some((slot, scale));
+            table.slot_end = table.slot_end.max(slot + 1);
+        }
+        // The plain ones first (their columns too), then the others.
+        groups.sort_by_key(|(_, reads)| plain(reads).is_none());
+        let lanes = &mut table.lanes;
+        for (spline, reads) in &groups {
+            match plain(reads) {
+                Some(slots) => lanes.plain.push(slots),
+                None => lanes.reads.push(*reads),
+            }
+            for i in 0..4 {
                 lanes.columns.extend(
                     spline.pieces()[..pieces]
                         .iter()
-                        .map(|&piece| coefficients_of(order, piece)[i])
+                        .map(|piece| piece[i])
                         .chain(std::iter::repeat(0.0))
                         .take(stride),
                 );
             }
-            table.slot_end = table.slot_end.max(slot + 1);
         }
         table
     }
@@ -123,23 +166,34 @@ impl SplineTable {
     /// Writes every spline-read slot of `out` at `s` (one knot search for all).
     #[inline]
     pub fn fill(&self, s: f64, out: &mut [f64]) {
-        let piece = interval(&self.knots, s);
+        assert!(
+            self.slot_end <= out.len(),
+            "{} inputs for slots up to {}",
+            out.len(),
+            self.slot_end
+        );
+        let piece = interval_counted(&self.knots, s);
         let u = s - self.knots[piece];
         let rows = |k: usize| piece * self.counts[k]..(piece + 1) * self.counts[k];
+        // SAFETY (each store): every slot is below `slot_end`, checked above.
         for r in &self.values[rows(0)] {
             let [c0, c1, c2, c3] = r.c;
-            out[r.slot] = r.scale * (c0 + u * (c1 + u * (c2 + u * c3)));
+            let value = r.scale * (c0 + u * (c1 + u * (c2 + u * c3)));
+            unsafe { *out.get_unchecked_mut(r.slot) = value };
         }
         for r in &self.first[rows(1)] {
             let [c1, d2, d3] = r.c;
-            out[r.slot] = r.scale * (c1 + u * (d2 + d3 * u));
+            let value = r.scale * (c1 + u * (d2 + d3 * u));
+            unsafe { *out.get_unchecked_mut(r.slot) = value };
         }
         for r in &self.second[rows(2)] {
             let [d2, d3] = r.c;
-            out[r.slot] = r.scale * (d2 + d3 * u);
+            let value = r.scale * (d2 + d3 * u);
+            unsafe { *out.get_unchecked_mut(r.slot) = value };
         }
         for r in &self.third[rows(3)] {
-            out[r.slot] = r.scale * r.c[0];
+            let value = r.scale * r.c[0];
+            unsafe { *out.get_unchecked_mut(r.slot) = value };
         }
     }
 }
@@ -159,49 +213,117 @@ impl SplineTable {
         );
         let pieces = self.knots.len() - 1;
         let stride = stride(pieces);
-        let piece = intervals_lanes(&self.knots, s);
-        let mut u = [0.0; LANES];
-        for ((u, &s), &p) in u.iter_mut().zip(&s).zip(&piece) {
-            // SAFETY: `intervals_lanes` gives a piece below `pieces`, a knot's index.
-            *u = s - unsafe { *self.knots.get_unchecked(p) };
-        }
+        assert_eq!(self.lanes.knots.len(), stride, "the knots as a lane column");
+        let at = gather.pieces(&self.knots, s);
         if stride == 4 {
             // (The same fill with the stride a constant, so that the permute's check of the
             // column's length folds away.)
-            self.fill_orders(4, gather, &piece, &u, out);
+            self.fill_splines(4, gather, at, s, out);
         } else {
-            self.fill_orders(stride, gather, &piece, &u, out);
+            self.fill_splines(stride, gather, at, s, out);
         }
     }
 
-    /// Every order's slots for all lanes, `piece` and `u` each lane's.
+    /// Every spline-read slot for all lanes, `piece` and `u` each lane's: per spline its 4
+    /// coefficients at the lanes' pieces, then each order read, with [`SplineTable::fill`]'s
+    /// operations in its order.
     #[inline(always)]
-    fn fill_orders<G: Gather>(
+    fn fill_splines<G: Gather>(
         &self,
         stride: usize,
         gather: G,
-        piece: &[usize; LANES],
-        u: &Lanes,
+        piece: G::At,
+        s: Lanes,
         out: &mut [Lanes],
     ) {
-        let [values, first, second, third] = &self.lanes;
-        fill_order::<4, G>(
-            values,
-            stride,
-            gather,
-            piece,
-            u,
-            out,
-            |[c0, c1, c2, c3], u| c0 + u * (c1 + u * (c2 + u * c3)),
+        // SAFETY: the knot column has `stride` values (checked by `fill_lanes`).
+        let knot = gather.gather(unsafe { self.lanes.knots.get_unchecked(..stride) }, piece);
+        let u = &lanewise(|l| s[l] - knot[l]);
+        let columns = self.lanes.columns.as_slice();
+        let (plain, reads) = (&self.lanes.plain, &self.lanes.reads);
+        assert_eq!(
+            columns.len(),
+            (plain.len() + reads.len()) * 4 * stride,
+            "4 columns a spline"
         );
-        fill_order::<3, G>(first, stride, gather, piece, u, out, |[c1, d2, d3], u| {
-            c1 + u * (d2 + d3 * u)
-        });
-        fill_order::<2, G>(second, stride, gather, piece, u, out, |[d2, d3], u| {
-            d2 + d3 * u
-        });
-        fill_order::<1, G>(third, stride, gather, piece, u, out, |[d3], _| d3);
+        // The derivatives as `SplineTable::fill` computes them (its coefficients 2 c2, 3 c3,
+        // 6 c3 multiplied here), before the scale.
+        let value = |(c0, c1, c2, c3): &(Lanes, Lanes, Lanes, Lanes)| {
+            lanewise(|l| c0[l] + u[l] * (c1[l] + u[l] * (c2[l] + u[l] * c3[l])))
+        };
+        let first = |(_, c1, c2, c3): &(Lanes, Lanes, Lanes, Lanes)| {
+            lanewise(|l| {
+                let (d2, d3) = (2.0 * c2[l], 3.0 * c3[l]);
+                c1[l] + u[l] * (d2 + d3 * u[l])
+            })
+        };
+        let second = |(_, _, c2, c3): &(Lanes, Lanes, Lanes, Lanes)| {
+            lanewise(|l| {
+                let (d2, d3) = (2.0 * c2[l], 6.0 * c3[l]);
+                d2 + d3 * u[l]
+            })
+        };
+        let third = |(_, _, _, c3): &(Lanes, Lanes, Lanes, Lanes)| lanewise(|l| 6.0 * c3[l]);
+        let mut put = |slot: usize, value: Lanes| {
+            // SAFETY: `fill_lanes` checked that every slot is below `out.len()`.
+            unsafe { *out.get_unchecked_mut(slot) = value };
+        };
+        for (j, &[v, d1, d2]) in plain.iter().enumerate() {
+            let c = coefficients(columns, stride, gather, piece, j);
+            put(v, value(&c));
+            put(d1, first(&c));
+            put(d2, second(&c));
+        }
+        let scaled = |scale: f64, value: Lanes| lanewise(|l| scale * value[l]);
+        for (j, reads) in reads.iter().enumerate() {
+            let c = coefficients(columns, stride, gather, piece, plain.len() + j);
+            if let Some((slot, scale)) = reads[0] {
+                put(slot, scaled(scale, value(&c)));
+            }
+            if let Some((slot, scale)) = reads[1] {
+                put(slot, scaled(scale, first(&c)));
+            }
+            if let Some((slot, scale)) = reads[2] {
+                put(slot, scaled(scale, second(&c)));
+            }
+            if let Some((slot, scale)) = reads[3] {
+                put(slot, scaled(scale, third(&c)));
+            }
+        }
     }
+}
+
+/// The 4 coefficients of spline `j` of the lane columns at the lanes' pieces. The caller
+/// checked that the columns hold spline j's 4 columns of `stride` values.
+// A function, not a closure: the closure was compiled out of line, without AVX2.
+#[inline(always)]
+fn coefficients<G: Gather>(
+    columns: &[f64],
+    stride: usize,
+    gather: G,
+    piece: G::At,
+    j: usize,
+) -> (Lanes, Lanes, Lanes, Lanes) {
+    let column = |i: usize| {
+        let start = (4 * j + i) * stride;
+        // SAFETY: spline j's 4 columns of `stride` values are in `columns` (the caller's check).
+        gather.gather(
+            unsafe { columns.get_unchecked(start..start + stride) },
+            piece,
+        )
+    };
+    (column(0), column(1), column(2), column(3))
+}
+
+/// `[f(0), ..., f(LANES - 1)]`, a loop the compiler keeps in one vector register (rather than
+/// `std::array::from_fn`, whose closures were not always inlined into the AVX2 copy).
+#[inline(always)]
+fn lanewise(f: impl Fn(usize) -> f64) -> Lanes {
+    let mut lanes = [0.0; LANES];
+    for (l, lane) in lanes.iter_mut().enumerate() {
+        *lane = f(l);
+    }
+    lanes
 }
 
 /// The values per piece, padded: `pieces` rounded up to a multiple of 4.
@@ -209,54 +331,17 @@ fn stride(pieces: usize) -> usize {
     pieces.div_ceil(4).max(1) * 4
 }
 
-/// The slots of one order (`N = 4 - order` coefficients) for all lanes: `out[slot][l] = scale
-/// * cubic(coefficients of piece[l], u[l])`, as [`SplineTable::fill`] computes each. The caller
-/// checked that every slot is in `out` and every piece below the pieces in `stride`.
-#[inline(always)]
-fn fill_order<const N: usize, G: Gather>(
-    rows: &LaneRows,
-    stride: usize,
-    gather: G,
-    piece: &[usize; LANES],
-    u: &Lanes,
-    out: &mut [Lanes],
-    cubic: impl Fn([f64; N], f64) -> f64,
-) {
-    let columns = rows.columns.as_slice();
-    assert_eq!(
-        columns.len(),
-        rows.slots.len() * N * stride,
-        "N columns a slot"
-    );
-    // (An index rather than `chunks_exact`, whose count is a division per call.)
-    for (j, (&slot, &scale)) in rows.slots.iter().zip(&rows.scales).enumerate() {
-        let mut c = [[0.0; LANES]; N];
-        for (i, c) in c.iter_mut().enumerate() {
-            let start = (j * N + i) * stride;
-            // SAFETY: slot j's N columns of `stride` values are in `columns` (checked above).
-            *c = gather.gather(
-                unsafe { columns.get_unchecked(start..start + stride) },
-                piece,
-            );
-        }
-        let mut value = [0.0; LANES];
-        for (l, (value, &u)) in value.iter_mut().zip(u).enumerate() {
-            let mut cl = [0.0; N];
-            for (cl, c) in cl.iter_mut().zip(&c) {
-                *cl = c[l];
-            }
-            *value = scale * cubic(cl, u);
-        }
-        // SAFETY: `fill_lanes` checked that every slot is below `out.len()`.
-        unsafe { *out.get_unchecked_mut(slot) = value };
-    }
-}
-
-/// How [`SplineTable::fill_lanes`] reads a column of the lane table (one value per piece,
-/// padded to a multiple of 4) at each lane's piece: the same values however it is done.
+/// How [`SplineTable::fill_lanes`] finds the lanes' pieces and reads a column of the lane
+/// table (one value per piece, padded to a multiple of 4) at them: the same values however it
+/// is done.
 pub trait Gather: Copy {
+    /// The lanes' pieces, as [`Gather::gather`] reads them.
+    type At: Copy;
+    /// Each lane's piece of `knots` ([`interval`](crate::surface::spline::interval)'s, as
+    /// [`intervals_lanes`] counts them).
+    fn pieces(self, knots: &[f64], s: Lanes) -> Self::At;
     /// `[column[piece[0]], ..., column[piece[LANES - 1]]]`; every piece is below `column.len()`.
-    fn gather(self, column: &[f64], piece: &[usize; LANES]) -> Lanes;
+    fn gather(self, column: &[f64], at: Self::At) -> Lanes;
 }
 
 /// A load per lane, on any CPU.
@@ -264,10 +349,17 @@ pub trait Gather: Copy {
 pub struct Loads;
 
 impl Gather for Loads {
+    type At = [usize; LANES];
+
     #[inline(always)]
-    fn gather(self, column: &[f64], piece: &[usize; LANES]) -> Lanes {
+    fn pieces(self, knots: &[f64], s: Lanes) -> [usize; LANES] {
+        intervals_lanes(knots, s)
+    }
+
+    #[inline(always)]
+    fn gather(self, column: &[f64], piece: [usize; LANES]) -> Lanes {
         let mut lanes = [0.0; LANES];
-        for (lane, &p) in lanes.iter_mut().zip(piece) {
+        for (lane, &p) in lanes.iter_mut().zip(&piece) {
             debug_assert!(p < column.len());
             // SAFETY: the caller promises every piece below `column.len()`.
             *lane = unsafe { *column.get_unchecked(p) };
@@ -293,33 +385,223 @@ impl Avx2 {
     }
 }
 
+/// The lanes' pieces for [`Avx2`]: each piece, and the `vpermd` index that moves a column's
+/// value at it into its lane.
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy, Debug)]
+pub struct Avx2Pieces {
+    piece: [usize; LANES],
+    index: std::arch::x86_64::__m256i,
+}
+
 #[cfg(target_arch = "x86_64")]
 impl Gather for Avx2 {
+    type At = Avx2Pieces;
+
+    /// [`intervals_lanes`]'s count in one register: per interior knot one compare of all lanes
+    /// (`k <= s`, false for NaN) and one subtraction of its all-ones mask.
     #[inline(always)]
-    fn gather(self, column: &[f64], piece: &[usize; LANES]) -> Lanes {
+    fn pieces(self, knots: &[f64], s: Lanes) -> Avx2Pieces {
+        use std::arch::x86_64::*;
+        let interior = &knots[1..knots.len() - 1];
+        // SAFETY: `Avx2` exists only where the CPU runs AVX2 (see `new_unchecked`); the loads
+        // and stores are of 4 f64 or i64 in arrays of 4.
+        unsafe {
+            let s = _mm256_loadu_pd(s.as_ptr());
+            let mut count = _mm256_setzero_si256();
+            for &k in interior {
+                let at_or_below = _mm256_cmp_pd::<_CMP_LE_OQ>(_mm256_set1_pd(k), s);
+                count = _mm256_sub_epi64(count, _mm256_castpd_si256(at_or_below));
+            }
+            let mut piece = [0usize; LANES];
+            _mm256_storeu_si256(piece.as_mut_ptr().cast(), count);
+            // Each f64 as two 32-bit halves: 2 p in the low one, 2 p + 1 in the high one.
+            let low = _mm256_add_epi64(count, count);
+            let high = _mm256_slli_epi64::<32>(_mm256_add_epi64(low, _mm256_set1_epi64x(1)));
+            Avx2Pieces {
+                piece,
+                index: _mm256_or_si256(low, high),
+            }
+        }
+    }
+
+    #[inline(always)]
+    fn gather(self, column: &[f64], at: Avx2Pieces) -> Lanes {
         use std::arch::x86_64::*;
         if column.len() != 4 {
-            return Loads.gather(column, piece);
+            return Loads.gather(column, at.piece);
         }
-        let half = |l: usize| (2 * piece[l]) as i32;
         // SAFETY: `Avx2` exists only where the CPU runs AVX2 (see `new_unchecked`); the load
         // reads the column's 4 values, and `vpermd` reads only the low 3 bits of each index.
         unsafe {
-            let index = _mm256_setr_epi32(
-                half(0),
-                half(0) + 1,
-                half(1),
-                half(1) + 1,
-                half(2),
-                half(2) + 1,
-                half(3),
-                half(3) + 1,
-            );
             let values = _mm256_castpd_si256(_mm256_loadu_pd(column.as_ptr()));
-            let lanes = _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(values, index));
+            let lanes = _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(values, at.index));
             let mut out = [0.0; LANES];
             _mm256_storeu_pd(out.as_mut_ptr(), lanes);
             out
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::surface::spline::interval;
+
+    /// Awkward s for `knots`: at, just beside and between the knots, beyond the ends, the
+    /// signed zeros, the infinities and NaN.
+    fn awkward(knots: &[f64]) -> Vec<f64> {
+        let mut s = vec![
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            -0.0,
+            0.0,
+            -1e300,
+        ];
+        for w in knots.windows(2) {
+            s.push(0.5 * (w[0] + w[1]));
+        }
+        for &k in knots {
+            s.extend([k, k.next_down(), k.next_up(), k - 0.1, k + 0.1]);
+        }
+        s
+    }
+
+    /// Each lane's piece and the values gathered at it (a column of distinct values per
+    /// piece, and the knots' column) equal `interval`'s piece and the column's value there,
+    /// with [`Loads`] and, where the CPU runs AVX2, with [`Avx2`] (its count in one register,
+    /// its permute with at most 4 pieces, loads beyond), for 2 to 9 knots.
+    #[test]
+    fn the_gathers_find_intervals_pieces_and_read_the_columns_there() {
+        #[cfg(target_arch = "x86_64")]
+        let avx2 = std::arch::is_x86_feature_detected!("avx2");
+        #[cfg(target_arch = "x86_64")]
+        if !avx2 {
+            eprintln!("SKIPPED the AVX2 gather: this CPU has no AVX2 (the loads are tested)");
+        }
+        let mut checked = 0;
+        for n in 2..=9 {
+            let knots: Vec<f64> = (0..n).map(|i| -0.3 + 0.7 * (i as f64).powf(1.3)).collect();
+            let pieces = n - 1;
+            let column: Vec<f64> = (0..stride(pieces)).map(|p| 10.0 + p as f64).collect();
+            let s = awkward(&knots);
+            for (i, &a) in s.iter().enumerate() {
+                let lanes: Lanes = [a, s[(i + 1) % s.len()], s[(i + 7) % s.len()], 0.25];
+                let want: [usize; LANES] = lanes.map(|s| interval(&knots, s));
+                let at = Loads.pieces(&knots, lanes);
+                assert_eq!(at, want, "{n} knots at {lanes:?}");
+                let values = want.map(|p| column[p]);
+                assert_eq!(Loads.gather(&column, at), values);
+                #[cfg(target_arch = "x86_64")]
+                if avx2 {
+                    /// # Safety
+                    /// The CPU must run AVX2.
+                    #[target_feature(enable = "avx2")]
+                    unsafe fn in_avx2(knots: &[f64], s: Lanes, column: &[f64]) -> Lanes {
+                        // SAFETY: the caller promises AVX2.
+                        let gather = unsafe { Avx2::new_unchecked() };
+                        gather.gather(column, gather.pieces(knots, s))
+                    }
+                    // SAFETY: AVX2 detected above.
+                    let got = unsafe { in_avx2(&knots, lanes, &column) };
+                    assert_eq!(got, values, "{n} knots at {lanes:?}, AVX2");
+                }
+                checked += 1;
+            }
+        }
+        assert!(checked > 8 * 20, "{checked} cases");
+    }
+
+    /// `fill_lanes` equals `fill` per lane bit for bit on a table with every kind of read:
+    /// splines read at orders 0 to 2 with scale 1 (the plain loop), with another scale, at
+    /// order 3, a spline read twice at one order, a lone order, slots in shuffled order; with
+    /// [`Loads`] and (where the CPU runs it) [`Avx2`], on 2, 5 (4 pieces, the permute) and 7
+    /// knots, at awkward s in every lane.
+    #[test]
+    fn fill_lanes_equals_fill_for_every_kind_of_read() {
+        for n in [2, 5, 7] {
+            let knots: Vec<f64> = (0..n)
+                .map(|i| 0.4 * f64::from(i) + 0.05 * f64::from(i * i))
+                .collect();
+            let spline = |k: f64| {
+                let values: Vec<f64> = knots.iter().map(|s| (k * s).sin() + 0.3 * k).collect();
+                Spline::new(
+                    &knots,
+                    &values,
+                    crate::surface::spline::EndCondition::NotAKnot,
+                )
+                .unwrap_or_else(|_| {
+                    Spline::new(
+                        &knots,
+                        &values,
+                        crate::surface::spline::EndCondition::Natural,
+                    )
+                    .unwrap()
+                })
+            };
+            let (a, b, c, d) = (spline(1.0), spline(1.7), spline(-0.6), spline(2.3));
+            // (slot, spline, order, scale)
+            let slots: Vec<(usize, &Spline, usize, f64)> = vec![
+                (3, &a, 0, 1.0),
+                (0, &a, 1, 1.0),
+                (7, &a, 2, 1.0),
+                (1, &b, 0, 2.5),
+                (9, &b, 1, 2.5),
+                (4, &b, 2, 2.5),
+                (2, &b, 3, 2.5),
+                (5, &c, 3, 1.0),
+                (8, &c, 0, 1.0),
+                (6, &c, 0, -0.5),
+                (10, &d, 1, 1.0),
+                (12, &a, 0, 1.0),
+            ];
+            let table = SplineTable::new(&knots, &slots);
+            assert_eq!(
+                table.lanes.plain.len(),
+                1,
+                "a, read at 0, 1, 2 with scale 1"
+            );
+            let width = 13;
+            let s = awkward(&knots);
+            for (i, &first) in s.iter().enumerate() {
+                let lanes: Lanes = [first, s[(i + 3) % s.len()], s[(i + 11) % s.len()], 0.7];
+                let mut got = vec![[f64::NAN; LANES]; width];
+                table.fill_lanes(lanes, &mut got, Loads);
+                let mut copies = vec![got.clone()];
+                #[cfg(target_arch = "x86_64")]
+                if std::arch::is_x86_feature_detected!("avx2") {
+                    /// # Safety
+                    /// The CPU must run AVX2.
+                    #[target_feature(enable = "avx2")]
+                    unsafe fn in_avx2(table: &SplineTable, s: Lanes, out: &mut [Lanes]) {
+                        // SAFETY: the caller promises AVX2.
+                        table.fill_lanes(s, out, unsafe { Avx2::new_unchecked() })
+                    }
+                    let mut avx2 = vec![[f64::NAN; LANES]; width];
+                    // SAFETY: AVX2 detected just above.
+                    unsafe { in_avx2(&table, lanes, &mut avx2) };
+                    copies.push(avx2);
+                }
+                for (l, &s) in lanes.iter().enumerate() {
+                    let mut scalar = vec![f64::NAN; width];
+                    table.fill(s, &mut scalar);
+                    // The independent route for the read slots: the splines' own jets.
+                    for &(slot, spline, order, scale) in &slots {
+                        let want = scale * spline.jet(s)[order];
+                        assert_eq!(scalar[slot].to_bits(), want.to_bits(), "slot {slot} at {s}");
+                    }
+                    for copy in &copies {
+                        for (slot, (lanes, want)) in copy.iter().zip(&scalar).enumerate() {
+                            assert_eq!(
+                                lanes[l].to_bits(),
+                                want.to_bits(),
+                                "{n} knots, slot {slot}, lane {l} at s = {s}"
+                            );
+                        }
+                    }
+                }
+            }
         }
     }
 }
