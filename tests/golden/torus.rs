@@ -102,25 +102,25 @@ pub fn position_using<L: sincos::SinCos>(
     let (sin0, cos0) = lanes.sin_cos([theta, s]);
     let v0 = inp.r * cos0[0];
     let v1 = v0 - inp.a;
-    let v2 = inp.r * sin0[0];
-    let v3 = -sin0[1];
-    let v4 = v1 * v3;
-    let v5 = cos0[1] * inp._cos_phi;
-    let v6 = v1 * v5;
+    let v2 = cos0[1] * inp._sin_phi;
+    let v3 = v1 * v2;
+    let v4 = inp.r * sin0[0];
+    let v5 = v4 * inp._cos_phi;
+    let v6 = v3 + v5;
     let v7 = -inp._sin_phi;
-    let v8 = v2 * v7;
-    let v9 = v6 + v8;
-    let v10 = cos0[1] * inp._sin_phi;
-    let v11 = v1 * v10;
-    let v12 = v2 * inp._cos_phi;
-    let v13 = v11 + v12;
+    let v8 = v4 * v7;
+    let v9 = cos0[1] * inp._cos_phi;
+    let v10 = v1 * v9;
+    let v11 = v10 + v8;
+    let v12 = -sin0[1];
+    let v13 = v1 * v12;
     Position {
         p_t: 0.0,
         p_n: v1,
-        p_b: v2,
-        x: v4,
-        y: v9,
-        z: v13,
+        p_b: v4,
+        x: v13,
+        y: v11,
+        z: v6,
     }
 }
 /// Outputs of [`tangents`].
@@ -159,17 +159,17 @@ pub fn tangents_using<L: sincos::SinCos>(
     theta: f64,
 ) -> Tangents {
     let (sin0, cos0) = lanes.sin_cos([theta]);
-    let v0 = inp.r * cos0[0];
-    let v1 = inp.a - v0;
-    let v2 = inp.r * sin0[0];
-    let v3 = -v2;
+    let v0 = inp.r * sin0[0];
+    let v1 = -v0;
+    let v2 = inp.r * cos0[0];
+    let v3 = inp.a - v2;
     Tangents {
-        ps_t: v1,
+        ps_t: v3,
         ps_n: 0.0,
         ps_b: 0.0,
         pt_t: 0.0,
-        pt_n: v3,
-        pt_b: v0,
+        pt_n: v1,
+        pt_b: v2,
     }
 }
 /// Outputs of [`tangents_lanes`].
@@ -210,17 +210,17 @@ pub fn tangents_lanes_using<L: sincos::SinCos>(
     theta: f64x4::F64x4,
 ) -> TangentsLanes {
     let (sin0, cos0) = f64x4::sin_cos::<_, 1, 4>(lanes, [theta]);
-    let v0 = inp.r * cos0[0];
-    let v1 = inp.a - v0;
-    let v2 = inp.r * sin0[0];
-    let v3 = -v2;
+    let v0 = inp.r * sin0[0];
+    let v1 = -v0;
+    let v2 = inp.r * cos0[0];
+    let v3 = inp.a - v2;
     TangentsLanes {
-        ps_t: v1,
+        ps_t: v3,
         ps_n: f64x4::F64x4::splat(0.0),
         ps_b: f64x4::F64x4::splat(0.0),
         pt_t: f64x4::F64x4::splat(0.0),
-        pt_n: v3,
-        pt_b: v0,
+        pt_n: v1,
+        pt_b: v2,
     }
 }
 /// [`tangents`] at four values of `theta`, one per lane, the inputs and the other arguments shared: what does not read `theta` is computed once; each lane equals [`tangents`] at its point to the bit.
@@ -252,17 +252,17 @@ pub fn tangents_lanes_of_arg1_using<L: sincos::SinCos>(
     let (sin0, cos0) = lanes.sin_cos([theta.0[0], theta.0[1], theta.0[2], theta.0[3]]);
     let v0 = f64x4::F64x4([cos0[0], cos0[1], cos0[2], cos0[3]]);
     let v1 = f64x4::F64x4([sin0[0], sin0[1], sin0[2], sin0[3]]);
-    let v2 = inp.r * v0;
-    let v3 = inp.a - v2;
-    let v4 = inp.r * v1;
-    let v5 = -v4;
+    let v2 = inp.r * v1;
+    let v3 = -v2;
+    let v4 = inp.r * v0;
+    let v5 = inp.a - v4;
     TangentsLanes {
-        ps_t: v3,
+        ps_t: v5,
         ps_n: f64x4::F64x4::splat(0.0),
         ps_b: f64x4::F64x4::splat(0.0),
         pt_t: f64x4::F64x4::splat(0.0),
-        pt_n: v5,
-        pt_b: v2,
+        pt_n: v3,
+        pt_b: v4,
     }
 }
 /// How many values [`tangents_free_of_arg1_using`] hands to [`tangents_lanes_of_arg1_from_using`].
@@ -302,17 +302,17 @@ pub fn tangents_lanes_of_arg1_from_using<L: sincos::SinCos>(
     let (sin0, cos0) = lanes.sin_cos([theta.0[0], theta.0[1], theta.0[2], theta.0[3]]);
     let v0 = f64x4::F64x4([cos0[0], cos0[1], cos0[2], cos0[3]]);
     let v1 = f64x4::F64x4([sin0[0], sin0[1], sin0[2], sin0[3]]);
-    let v2 = inp.r * v0;
-    let v3 = inp.a - v2;
-    let v4 = inp.r * v1;
-    let v5 = -v4;
+    let v2 = inp.r * v1;
+    let v3 = -v2;
+    let v4 = inp.r * v0;
+    let v5 = inp.a - v4;
     TangentsLanes {
-        ps_t: v3,
+        ps_t: v5,
         ps_n: f64x4::F64x4::splat(0.0),
         ps_b: f64x4::F64x4::splat(0.0),
         pt_t: f64x4::F64x4::splat(0.0),
-        pt_n: v5,
-        pt_b: v2,
+        pt_n: v3,
+        pt_b: v4,
     }
 }
 /// Outputs of [`axes`].
@@ -349,21 +349,21 @@ pub fn axes(inp: &Jets, s: f64, _theta: f64) -> Axes {
 )]
 pub fn axes_using<L: sincos::SinCos>(lanes: L, inp: &Jets, s: f64, _theta: f64) -> Axes {
     let (sin0, cos0) = lanes.sin_cos([s]);
-    let v0 = -sin0[0];
-    let v1 = sin0[0] * inp._cos_phi;
-    let v2 = cos0[0] * inp._cos_phi;
-    let v3 = -inp._sin_phi;
-    let v4 = sin0[0] * inp._sin_phi;
-    let v5 = cos0[0] * inp._sin_phi;
+    let v0 = cos0[0] * inp._sin_phi;
+    let v1 = sin0[0] * inp._sin_phi;
+    let v2 = -inp._sin_phi;
+    let v3 = cos0[0] * inp._cos_phi;
+    let v4 = sin0[0] * inp._cos_phi;
+    let v5 = -sin0[0];
     Axes {
         ex_t: cos0[0],
-        ex_n: v0,
+        ex_n: v5,
         ex_b: 0.0,
-        ey_t: v1,
-        ey_n: v2,
-        ey_b: v3,
-        ez_t: v4,
-        ez_n: v5,
+        ey_t: v4,
+        ey_n: v3,
+        ey_b: v2,
+        ez_t: v1,
+        ez_n: v0,
         ez_b: inp._cos_phi,
     }
 }
@@ -403,16 +403,16 @@ pub fn metric_using<L: sincos::SinCos>(
     let (_, cos0) = lanes.sin_cos([theta]);
     let v0 = inp.r * cos0[0];
     let v1 = inp.a - v0;
-    let v2 = v1 * v1;
-    let v3 = inp.r * inp.r;
-    let v4 = inp.r * v1;
-    let v5 = v4 * v4;
-    let v6 = v5.sqrt();
+    let v2 = inp.r * v1;
+    let v3 = v2 * v2;
+    let v4 = v3.sqrt();
+    let v5 = v1 * v1;
+    let v6 = inp.r * inp.r;
     Metric {
-        g11: v2,
+        g11: v5,
         g12: 0.0,
-        g22: v3,
-        sqrt_det: v6,
+        g22: v6,
+        sqrt_det: v4,
     }
 }
 /// Outputs of [`metric_lanes`].
@@ -453,16 +453,16 @@ pub fn metric_lanes_using<L: sincos::SinCos>(
     let (_, cos0) = f64x4::sin_cos::<_, 1, 4>(lanes, [theta]);
     let v0 = inp.r * cos0[0];
     let v1 = inp.a - v0;
-    let v2 = v1 * v1;
-    let v3 = inp.r * inp.r;
-    let v4 = inp.r * v1;
-    let v5 = v4 * v4;
-    let v6 = v5.sqrt();
+    let v2 = inp.r * v1;
+    let v3 = v2 * v2;
+    let v4 = v3.sqrt();
+    let v5 = v1 * v1;
+    let v6 = inp.r * inp.r;
     MetricLanes {
-        g11: v2,
+        g11: v5,
         g12: f64x4::F64x4::splat(0.0),
-        g22: v3,
-        sqrt_det: v6,
+        g22: v6,
+        sqrt_det: v4,
     }
 }
 /// [`metric`] at four values of `theta`, one per lane, the inputs and the other arguments shared: what does not read `theta` is computed once; each lane equals [`metric`] at its point to the bit.
@@ -491,16 +491,16 @@ pub fn metric_lanes_of_arg1_using<L: sincos::SinCos>(
     let v0 = f64x4::F64x4([cos0[0], cos0[1], cos0[2], cos0[3]]);
     let v1 = inp.r * v0;
     let v2 = inp.a - v1;
-    let v3 = v2 * v2;
-    let v4 = inp.r * inp.r;
-    let v5 = inp.r * v2;
-    let v6 = v5 * v5;
-    let v7 = v6.sqrt();
+    let v3 = inp.r * v2;
+    let v4 = v3 * v3;
+    let v5 = v4.sqrt();
+    let v6 = v2 * v2;
+    let v7 = inp.r * inp.r;
     MetricLanes {
-        g11: v3,
+        g11: v6,
         g12: f64x4::F64x4::splat(0.0),
-        g22: f64x4::F64x4::splat(v4),
-        sqrt_det: v7,
+        g22: f64x4::F64x4::splat(v7),
+        sqrt_det: v5,
     }
 }
 /// How many values [`metric_free_of_arg1_using`] hands to [`metric_lanes_of_arg1_from_using`].
@@ -519,8 +519,8 @@ pub fn metric_free_of_arg1_using<L: sincos::SinCos>(
     inp: &Jets,
     _s: f64,
 ) -> [f64; 1] {
-    let v4 = inp.r * inp.r;
-    [v4]
+    let v7 = inp.r * inp.r;
+    [v7]
 }
 /// [`metric_lanes_of_arg1_using`] from the values [`metric_free_of_arg1_using`] computed at the          same inputs and shared arguments: each lane the kernel's bits.
 #[inline(always)]
@@ -538,20 +538,20 @@ pub fn metric_lanes_of_arg1_from_using<L: sincos::SinCos>(
     _s: f64,
     theta: f64x4::F64x4,
 ) -> MetricLanes {
-    let v4 = free[0];
+    let v7 = free[0];
     let (_, cos0) = lanes.sin_cos([theta.0[0], theta.0[1], theta.0[2], theta.0[3]]);
     let v0 = f64x4::F64x4([cos0[0], cos0[1], cos0[2], cos0[3]]);
     let v1 = inp.r * v0;
     let v2 = inp.a - v1;
-    let v3 = v2 * v2;
-    let v5 = inp.r * v2;
-    let v6 = v5 * v5;
-    let v7 = v6.sqrt();
+    let v3 = inp.r * v2;
+    let v4 = v3 * v3;
+    let v5 = v4.sqrt();
+    let v6 = v2 * v2;
     MetricLanes {
-        g11: v3,
+        g11: v6,
         g12: f64x4::F64x4::splat(0.0),
-        g22: f64x4::F64x4::splat(v4),
-        sqrt_det: v7,
+        g22: f64x4::F64x4::splat(v7),
+        sqrt_det: v5,
     }
 }
 /// Outputs of [`normal`].
@@ -593,34 +593,34 @@ pub fn normal_using<L: sincos::SinCos>(
     let v1 = inp.a - v0;
     let v2 = v0 * v1;
     let v3 = inp.r * v1;
-    let v4 = v3 * v3;
-    let v5 = v4.sqrt();
-    let v6 = 1.0 / v5;
-    let v7 = v6 * v2;
-    let v8 = -v7;
-    let v9 = v3 * v6;
-    let v10 = sin0[0] * v9;
-    let v11 = -v10;
-    let v12 = cos0[1] * inp._sin_phi;
-    let v13 = v2 * v12;
-    let v14 = v3 * sin0[0];
-    let v15 = inp._cos_phi * v14;
-    let v16 = v13 + v15;
-    let v17 = v6 * v16;
-    let v18 = -v17;
-    let v19 = -v16;
-    let v20 = v19.abs();
-    let v21 = 1.0 / v20;
-    let v22 = v16 * v16;
-    let v23 = v4 - v22;
-    let v24 = v23.sqrt();
-    let v25 = v24 * v21;
+    let v4 = v3 * sin0[0];
+    let v5 = inp._cos_phi * v4;
+    let v6 = cos0[1] * inp._sin_phi;
+    let v7 = v2 * v6;
+    let v8 = v7 + v5;
+    let v9 = v8 * v8;
+    let v10 = v3 * v3;
+    let v11 = v10 - v9;
+    let v12 = v10.sqrt();
+    let v13 = 1.0 / v12;
+    let v14 = v3 * v13;
+    let v15 = v13 * v2;
+    let v16 = v13 * v8;
+    let v17 = -v8;
+    let v18 = v17.abs();
+    let v19 = 1.0 / v18;
+    let v20 = v11.sqrt();
+    let v21 = v20 * v19;
+    let v22 = sin0[0] * v14;
+    let v23 = -v16;
+    let v24 = -v22;
+    let v25 = -v15;
     Normal {
         n_t: 0.0,
-        n_n: v8,
-        n_b: v11,
-        ez_n: v18,
-        friction: v25,
+        n_n: v25,
+        n_b: v24,
+        ez_n: v23,
+        friction: v21,
     }
 }
 /// Outputs of [`accel`].
@@ -657,31 +657,31 @@ pub fn accel_using<L: sincos::SinCos>(
     thetadot: f64,
 ) -> Accel {
     let (sin0, cos0) = lanes.sin_cos([theta, s]);
-    let v0 = inp.r * sin0[0];
-    let v1 = inp.r * cos0[0];
-    let v2 = inp.a - v1;
-    let v3 = v2 * v0;
-    let v4 = sdot * v3;
-    let v5 = thetadot * v4;
-    let v6 = v5 * 2.0;
-    let v7 = v2 * inp.g;
-    let v8 = sin0[1] * inp._sin_phi;
-    let v9 = v8 * v7;
-    let v10 = v9 + v6;
-    let v11 = v2 * v2;
-    let v12 = v10 / v11;
-    let v13 = -v12;
-    let v14 = inp._sin_phi * cos0[1];
-    let v15 = v0 * v14;
-    let v16 = v1 * inp._cos_phi;
-    let v17 = v15 - v16;
-    let v18 = inp.g * v17;
-    let v19 = sdot * sdot;
-    let v20 = v3 * v19;
-    let v21 = v20 + v18;
-    let v22 = inp.r * inp.r;
-    let v23 = v21 / v22;
-    Accel { sdd: v13, thetadd: v23 }
+    let v0 = inp.r * cos0[0];
+    let v1 = inp.a - v0;
+    let v2 = v1 * inp.g;
+    let v3 = sin0[1] * inp._sin_phi;
+    let v4 = v3 * v2;
+    let v5 = v0 * inp._cos_phi;
+    let v6 = inp._sin_phi * cos0[1];
+    let v7 = inp.r * sin0[0];
+    let v8 = v7 * v6;
+    let v9 = v8 - v5;
+    let v10 = v1 * v7;
+    let v11 = sdot * sdot;
+    let v12 = v10 * v11;
+    let v13 = sdot * v10;
+    let v14 = thetadot * v13;
+    let v15 = v14 * 2.0;
+    let v16 = v4 + v15;
+    let v17 = inp.g * v9;
+    let v18 = v12 + v17;
+    let v19 = v1 * v1;
+    let v20 = v16 / v19;
+    let v21 = inp.r * inp.r;
+    let v22 = v18 / v21;
+    let v23 = -v20;
+    Accel { sdd: v23, thetadd: v22 }
 }
 /// Outputs of [`accel_lanes`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -721,33 +721,33 @@ pub fn accel_lanes_using<L: sincos::SinCos>(
     thetadot: f64x4::F64x4,
 ) -> AccelLanes {
     let (sin0, cos0) = f64x4::sin_cos::<_, 2, 8>(lanes, [theta, s]);
-    let v0 = inp.r * sin0[0];
-    let v1 = inp.r * cos0[0];
-    let v2 = inp.a - v1;
-    let v3 = v2 * v0;
-    let v4 = sdot * v3;
-    let v5 = thetadot * v4;
-    let v6 = v5 * 2.0;
-    let v7 = v2 * inp.g;
-    let v8 = sin0[1] * inp._sin_phi;
-    let v9 = v8 * v7;
-    let v10 = v9 + v6;
-    let v11 = v2 * v2;
-    let v12 = v10 / v11;
-    let v13 = -v12;
-    let v14 = inp._sin_phi * cos0[1];
-    let v15 = v0 * v14;
-    let v16 = v1 * inp._cos_phi;
-    let v17 = v15 - v16;
-    let v18 = inp.g * v17;
-    let v19 = sdot * sdot;
-    let v20 = v3 * v19;
-    let v21 = v20 + v18;
-    let v22 = inp.r * inp.r;
-    let v23 = v21 / v22;
+    let v0 = inp.r * cos0[0];
+    let v1 = inp.a - v0;
+    let v2 = v1 * inp.g;
+    let v3 = sin0[1] * inp._sin_phi;
+    let v4 = v3 * v2;
+    let v5 = v0 * inp._cos_phi;
+    let v6 = inp._sin_phi * cos0[1];
+    let v7 = inp.r * sin0[0];
+    let v8 = v7 * v6;
+    let v9 = v8 - v5;
+    let v10 = v1 * v7;
+    let v11 = sdot * sdot;
+    let v12 = v10 * v11;
+    let v13 = sdot * v10;
+    let v14 = thetadot * v13;
+    let v15 = v14 * 2.0;
+    let v16 = v4 + v15;
+    let v17 = inp.g * v9;
+    let v18 = v12 + v17;
+    let v19 = v1 * v1;
+    let v20 = v16 / v19;
+    let v21 = inp.r * inp.r;
+    let v22 = v18 / v21;
+    let v23 = -v20;
     AccelLanes {
-        sdd: v13,
-        thetadd: v23,
+        sdd: v23,
+        thetadd: v22,
     }
 }
 /// Outputs of [`energy`].
@@ -782,23 +782,23 @@ pub fn energy_using<L: sincos::SinCos>(
     sdot: f64,
     thetadot: f64,
 ) -> Energy {
-    let (sin0, cos0) = lanes.sin_cos([s, theta]);
-    let v0 = cos0[0] * inp._sin_phi;
-    let v1 = inp.r * cos0[1];
-    let v2 = inp.a - v1;
-    let v3 = v2 * v0;
-    let v4 = inp.r * sin0[1];
-    let v5 = inp._cos_phi * v4;
-    let v6 = v3 - v5;
-    let v7 = inp.g * v6;
+    let (sin0, cos0) = lanes.sin_cos([theta, s]);
+    let v0 = inp.r * sin0[0];
+    let v1 = inp._cos_phi * v0;
+    let v2 = inp.r * cos0[0];
+    let v3 = inp.a - v2;
+    let v4 = cos0[1] * inp._sin_phi;
+    let v5 = v3 * v4;
+    let v6 = v5 - v1;
+    let v7 = v3 * sdot;
     let v8 = inp.r * thetadot;
     let v9 = v8 * v8;
-    let v10 = v9 * 0.5;
-    let v11 = v2 * sdot;
-    let v12 = v11 * v11;
-    let v13 = v12 * 0.5;
-    let v14 = v13 + v10;
-    let v15 = v14 - v7;
+    let v10 = v7 * v7;
+    let v11 = v9 * 0.5;
+    let v12 = v10 * 0.5;
+    let v13 = v12 + v11;
+    let v14 = inp.g * v6;
+    let v15 = v13 - v14;
     Energy { e: v15 }
 }
 pub mod sincos {

@@ -279,6 +279,19 @@ fn lanes_inputs(
     })
 }
 
+/// A kernel's outputs lowered to one straight-line program.
+pub(crate) fn lower_kernel(g: &Graph, k: &Kernel) -> (Program, Vec<Value>) {
+    let mut program = Program::new();
+    let roots: Vec<Id> = k.outputs.iter().map(|(_, id)| *id).collect();
+    program.prepare(g, &roots);
+    let outputs: Vec<Value> = k
+        .outputs
+        .iter()
+        .map(|(_, id)| program.lower(g, *id))
+        .collect();
+    (program, outputs)
+}
+
 fn emit_kernel(
     g: &Graph,
     k: &Kernel,
@@ -310,16 +323,8 @@ fn emit_kernel(
         Mode::Lanes => true,
         Mode::LanesOf(arg) => s == arg,
     };
-    let mut program = Program::new();
-    let roots: Vec<Id> = k.outputs.iter().map(|(_, id)| *id).collect();
-    program.prepare(g, &roots);
-    let outputs: Vec<Value> = k
-        .outputs
-        .iter()
-        .map(|(_, id)| program.lower(g, *id))
-        .collect();
+    let (program, outputs) = lower_kernel(g, k);
     let count = program.count(&outputs);
-    let live = crate::back::schedule::pressure_order(&program, &outputs);
     let mut names: Vec<Option<TokenStream>> = vec![None; program.ops().len()];
     // In lane mode, whether a value is four lanes (else an `f64`: a constant, or an operation
     // on constants only, computed as in the scalar kernel).
@@ -336,7 +341,7 @@ fn emit_kernel(
         next += 1;
         i
     };
-    let (steps, lanes) = schedule(&program, &live);
+    let (steps, lanes) = schedule(&program, &outputs);
     for step in steps {
         let v = match step {
             Step::Op(v) => v,
