@@ -86,6 +86,23 @@ macro_rules! accel_for {
     };
 }
 
+/// Defines `$name`, the generated `energy` of `$module` compiled like [`accel_for`]'s.
+macro_rules! energy_for {
+    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
+        $(#[target_feature(enable = $feature)])*
+        fn $name(
+            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+            s: f64,
+            theta: f64,
+            sdot: f64,
+            thetadot: f64,
+        ) -> generated::$module::Energy {
+            let jets = generated::$module::Jets::from_fields(fields);
+            generated::$module::energy_using($lanes, &jets, s, theta, sdot, thetadot)
+        }
+    };
+}
+
 /// Defines `$name`, the generated `accel_lanes` of `$module` (four points at once) compiled
 /// like [`accel_for`]'s: in an AVX2 version the lanes' element-wise operations are 256-bit
 /// instructions.
@@ -423,6 +440,23 @@ macro_rules! surface_kernels {
 
             dispatch!(
                 $module,
+                energy_for,
+                /// The generated `energy` in the widest instruction set this CPU has (the same
+                /// bits in every set): each trajectory's energy at its start and end.
+                dispatched_energy,
+                energy_with,
+                energy_unchecked,
+                (
+                    fields: &[f64; generated::$module::INPUT_FIELDS.len()],
+                    s: f64,
+                    theta: f64,
+                    sdot: f64,
+                    thetadot: f64,
+                ) -> generated::$module::Energy
+            );
+
+            dispatch!(
+                $module,
                 metric_free_for,
                 /// The generated `metric_free_of_arg1` in the widest instruction set this CPU
                 /// has: the area's quadrature calls it once per s.
@@ -723,7 +757,7 @@ macro_rules! surface_kernels {
             }
 
             fn energy(&self, jets: &[f64], s: f64, theta: f64, sdot: f64, thetadot: f64) -> f64 {
-                generated::$module::energy(&Self::jets(jets), s, theta, sdot, thetadot).e
+                Self::dispatched_energy(Self::fields(jets), s, theta, sdot, thetadot).e
             }
         }
     };

@@ -282,6 +282,22 @@ proptest! {
         }
         prop_assert_eq!(bits(Peristome::dispatched_metric(&fields, s, theta)), bits(portable));
         prop_assert_eq!(bits(k::metric(&jets, s, theta)), bits(portable));
+        // The energy (each trajectory's at its start and end) likewise.
+        let portable = k::energy_using(
+            peristome::generated::peristome::sincos::Portable,
+            &jets,
+            s,
+            theta,
+            sdot,
+            thetadot,
+        );
+        for set in InstructionSet::ALL {
+            if let Some(e) = Peristome::energy_with(set, &fields, s, theta, sdot, thetadot) {
+                prop_assert_eq!(e.e.to_bits(), portable.e.to_bits(), "energy, {}", set.name());
+            }
+        }
+        let dispatched = Peristome::dispatched_energy(&fields, s, theta, sdot, thetadot);
+        prop_assert_eq!(dispatched.e.to_bits(), portable.e.to_bits());
         // The tangents (the fold check's other kernel) likewise.
         let portable = k::tangents_using(
             peristome::generated::peristome::sincos::Portable,

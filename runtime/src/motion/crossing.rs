@@ -58,6 +58,7 @@ impl StepEnds {
 
     /// True when the Hermite model has an interior minimum that comes within half of the
     /// smaller end value of zero: g may leave and re-enter the surface inside the step.
+    #[inline]
     fn may_dip(&self) -> bool {
         let floor = 0.5 * self.g0.min(self.g1);
         !self.stays_above(floor) && self.dips_below(floor)
@@ -76,6 +77,7 @@ impl StepEnds {
     /// g1 - h rate1 / 3, g1, and these clear `floor` by far more than the rounding of the
     /// model's evaluation (a few ulps of the sum of the magnitudes). False when in doubt, NaN
     /// included.
+    #[inline]
     fn stays_above(&self, floor: f64) -> bool {
         let h = self.t1 - self.t0;
         let (m0, m1) = (h * self.rate0, h * self.rate1);
