@@ -6,6 +6,7 @@
 
 use crate::motion::boundary::State;
 use crate::motion::trajectory::{Integration, PointMass, Seed, Settings, Trajectory};
+use crate::ode::dop853::Dop853;
 use crate::ode::dop853_lanes::{step_lanes, StateLanes};
 use crate::surface::jets::Surface;
 use crate::surface::kernel::{Lanes, SurfaceKernels, LANES, MAX_INPUTS};
@@ -39,6 +40,76 @@ impl<'a> PointMassLanes<'a> {
     }
 }
 
+/// The right-hand sides the starts of the next seeds ask for (f at the seed, and at
+/// [`Dop853::starting_probe`]), evaluated [`LANES`] seeds at a time: a start one seed at a time
+/// would take two scalar evaluations each. Looked up by the state's bits, so that anything
+/// else (a start reflected on the plane) is evaluated as it comes.
+struct StartsAhead {
+    entries: Vec<(State, State)>,
+    /// The first seed not evaluated ahead yet.
+    next: usize,
+}
+
+impl StartsAhead {
+    fn new() -> StartsAhead {
+        StartsAhead {
+            entries: Vec::with_capacity(2 * LANES),
+            next: 0,
+        }
+    }
+
+    /// Makes sure seed `index` is evaluated ahead, with the [`LANES`] - 1 after it.
+    fn reach(
+        &mut self,
+        index: usize,
+        seeds: &[Seed],
+        settings: &Settings,
+        batched: &mut impl FnMut(&StateLanes) -> StateLanes,
+    ) {
+        if index < self.next {
+            return;
+        }
+        let first = index;
+        let count = LANES.min(seeds.len() - first);
+        self.next = first + count;
+        self.entries.clear();
+        // Lanes past the last seed repeat it; their results are dropped.
+        let y0: [State; LANES] = std::array::from_fn(|l| {
+            let seed = seeds[first + l.min(count - 1)];
+            [seed.s, seed.theta, 0.0, 0.0]
+        });
+        let f0 = by_lanes(&y0, batched);
+        let probes: [State; LANES] = std::array::from_fn(|l| {
+            let span = settings.t_max;
+            Dop853::starting_probe(&y0[l], &f0[l], span, settings.rtol, settings.atol).0
+        });
+        let f1 = by_lanes(&probes, batched);
+        for l in 0..count {
+            self.entries.push((y0[l], f0[l]));
+            self.entries.push((probes[l], f1[l]));
+        }
+    }
+
+    /// f at `y` if it was evaluated ahead.
+    fn get(&self, y: &State) -> Option<State> {
+        let bits = |v: &State| v.map(f64::to_bits);
+        self.entries
+            .iter()
+            .find(|(at, _)| bits(at) == bits(y))
+            .map(|&(_, f)| f)
+    }
+}
+
+/// `f` at four states, through the lanes.
+fn by_lanes(
+    y: &[State; LANES],
+    batched: &mut impl FnMut(&StateLanes) -> StateLanes,
+) -> [State; LANES] {
+    let lanes: StateLanes = std::array::from_fn(|i| std::array::from_fn(|l| y[l][i]));
+    let f = batched(&lanes);
+    std::array::from_fn(|l| std::array::from_fn(|i| f[i][l]))
+}
+
 /// Runs `seeds` (released at rest), [`LANES`] at a time, and calls `finished(index, trajectory)`
 /// for each as it ends, `index` into `seeds`. Before each seed starts, `start(index)` may
 /// return an ending instead (the batch was interrupted). `surface` must pass
@@ -56,6 +127,7 @@ pub(crate) fn run_in_lanes(
     let mut batched = PointMassLanes::new(surface, kernels);
     let mut batched = |y: &StateLanes| batched.eval(y);
     let mut lanes: [Option<(usize, Integration)>; LANES] = Default::default();
+    let mut ahead = StartsAhead::new();
     let mut next = 0;
     loop {
         // Refill the empty lanes with the next seeds that do not end before their first step.
@@ -69,7 +141,9 @@ pub(crate) fn run_in_lanes(
                 }
                 let seed = seeds[index];
                 let y0 = [seed.s, seed.theta, 0.0, 0.0];
-                match Integration::start(surface, kernels, y0, settings, &mut scalar) {
+                ahead.reach(index, seeds, settings, &mut batched);
+                let mut rhs = |y: &State| ahead.get(y).unwrap_or_else(|| scalar(y));
+                match Integration::start(surface, kernels, y0, settings, &mut rhs) {
                     Ok(integration) => *lane = Some((index, integration)),
                     Err(done) => finished(index, *done),
                 }

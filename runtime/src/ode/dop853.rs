@@ -125,15 +125,18 @@ impl Dop853 {
         Step::Rejected
     }
 
-    fn initial_step(&mut self, rhs: &mut impl FnMut(&State) -> State) -> f64 {
-        let scale: State = std::array::from_fn(|i| self.atol + self.rtol * self.y[i].abs());
+    /// The state at which [`Dop853::new`]'s starting step evaluates f a second time, from the
+    /// start `y0` and `f0 = f(y0)` (so that a caller can evaluate it ahead, as the lanes do),
+    /// and the step `h` it is at.
+    pub fn starting_probe(y0: &State, f0: &State, span: f64, rtol: f64, atol: f64) -> (State, f64) {
+        let scale: State = std::array::from_fn(|i| atol + rtol * y0[i].abs());
         let norm = |v: &State| {
             (0..4)
                 .map(|i| (v[i] / scale[i]).powi(2))
                 .sum::<f64>()
                 .sqrt()
         };
-        let (dnf, dny) = (norm(&self.f).powi(2), norm(&self.y).powi(2));
+        let (dnf, dny) = (norm(f0).powi(2), norm(y0).powi(2));
         // Hairer's first guess, never below his 1e-6 for a zero state: a state near zero on the
         // scale of atol (a seed at s = 0, theta = 1.4e-16) gave 1.6e-19, below the underflow
         // bound at t = 0, while theta = 0 exactly took the 1e-6 branch and ran.
@@ -142,8 +145,20 @@ impl Dop853 {
         } else {
             ((dny / dnf).sqrt() * 0.01).max(1e-6)
         };
-        h = h.min(self.h_max);
-        let probe: State = std::array::from_fn(|i| self.y[i] + h * self.f[i]);
+        h = h.min(span);
+        (std::array::from_fn(|i| y0[i] + h * f0[i]), h)
+    }
+
+    fn initial_step(&mut self, rhs: &mut impl FnMut(&State) -> State) -> f64 {
+        let scale: State = std::array::from_fn(|i| self.atol + self.rtol * self.y[i].abs());
+        let norm = |v: &State| {
+            (0..4)
+                .map(|i| (v[i] / scale[i]).powi(2))
+                .sum::<f64>()
+                .sqrt()
+        };
+        let dnf = norm(&self.f).powi(2);
+        let (probe, h) = Dop853::starting_probe(&self.y, &self.f, self.h_max, self.rtol, self.atol);
         let f1 = rhs(&probe);
         self.evaluations += 1;
         let change: State = std::array::from_fn(|i| f1[i] - self.f[i]);
