@@ -67,240 +67,25 @@ impl InstructionSet {
     }
 }
 
-/// Defines `$name`, the generated `accel` of `$module` compiled with the given target features
-/// and computing its sines and cosines with `$lanes`. The jets are read inside, so that they go
-/// from the runtime's slice to registers unstored.
-macro_rules! accel_for {
-    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
-        $(#[target_feature(enable = $feature)])*
-        fn $name(
-            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-            s: f64,
-            theta: f64,
-            sdot: f64,
-            thetadot: f64,
-        ) -> generated::$module::Accel {
-            let jets = generated::$module::Jets::from_fields(fields);
-            generated::$module::accel_using($lanes, &jets, s, theta, sdot, thetadot)
-        }
-    };
-}
-
-/// Defines `$name`, the generated `energy` of `$module` compiled like [`accel_for`]'s.
-macro_rules! energy_for {
-    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
-        $(#[target_feature(enable = $feature)])*
-        fn $name(
-            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-            s: f64,
-            theta: f64,
-            sdot: f64,
-            thetadot: f64,
-        ) -> generated::$module::Energy {
-            let jets = generated::$module::Jets::from_fields(fields);
-            generated::$module::energy_using($lanes, &jets, s, theta, sdot, thetadot)
-        }
-    };
-}
-
-/// Defines `$name`, the generated `accel_lanes` of `$module` (four points at once) compiled
-/// like [`accel_for`]'s: in an AVX2 version the lanes' element-wise operations are 256-bit
-/// instructions.
-macro_rules! accel_lanes_for {
-    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
-        $(#[target_feature(enable = $feature)])*
-        fn $name(
-            fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
-            s: Lanes,
-            theta: Lanes,
-            sdot: Lanes,
-            thetadot: Lanes,
-        ) -> generated::$module::AccelLanes {
-            use generated::$module::f64x4::F64x4;
-            let jets = generated::$module::JetsLanes::from_fields(fields);
-            generated::$module::accel_lanes_using(
-                $lanes,
-                &jets,
-                F64x4(s),
-                F64x4(theta),
-                F64x4(sdot),
-                F64x4(thetadot),
-            )
-        }
-    };
-}
-
-/// Defines `$name`, the generated `metric` of `$module` compiled like [`accel_for`]'s: the
-/// area and the fold check evaluate it tens of thousands of times per surface.
-macro_rules! metric_for {
-    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
-        $(#[target_feature(enable = $feature)])*
-        fn $name(
-            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-            s: f64,
-            theta: f64,
-        ) -> generated::$module::Metric {
-            let jets = generated::$module::Jets::from_fields(fields);
-            generated::$module::metric_using($lanes, &jets, s, theta)
-        }
-    };
-}
-
-/// Defines `$name`, the generated `metric_lanes` of `$module` (four points at once) compiled
-/// like [`accel_lanes_for`]'s: the area's quadrature evaluates four theta nodes at once.
-macro_rules! metric_lanes_for {
-    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
-        $(#[target_feature(enable = $feature)])*
-        fn $name(
-            fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
-            s: Lanes,
-            theta: Lanes,
-        ) -> generated::$module::MetricLanes {
-            use generated::$module::f64x4::F64x4;
-            let jets = generated::$module::JetsLanes::from_fields(fields);
-            generated::$module::metric_lanes_using($lanes, &jets, F64x4(s), F64x4(theta))
-        }
-    };
-}
-
-/// Defines `$name`, the generated `metric_lanes_of_arg1` of `$module` (four values of theta at
-/// one s, the jets shared) compiled like [`accel_for`]'s.
-macro_rules! metric_lanes_at_s_for {
-    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
-        $(#[target_feature(enable = $feature)])*
-        fn $name(
-            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-            s: f64,
-            theta: Lanes,
-        ) -> generated::$module::MetricLanes {
-            use generated::$module::f64x4::F64x4;
-            let jets = generated::$module::Jets::from_fields(fields);
-            generated::$module::metric_lanes_of_arg1_using($lanes, &jets, s, F64x4(theta))
-        }
-    };
-}
-
-/// Defines `$name`, the generated `metric_free_of_arg1` of `$module` (what the metric at one s
-/// computes whatever theta is) compiled like [`accel_for`]'s.
-macro_rules! metric_free_for {
-    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
-        $(#[target_feature(enable = $feature)])*
-        fn $name(
-            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-            s: f64,
-        ) -> [f64; generated::$module::METRIC_FREE_OF_ARG1] {
-            let jets = generated::$module::Jets::from_fields(fields);
-            generated::$module::metric_free_of_arg1_using($lanes, &jets, s)
-        }
-    };
-}
-
-/// Defines `$name`, the generated `metric_lanes_of_arg1_from` of `$module` (four values of
-/// theta at one s, from what `metric_free_of_arg1` computed there) compiled like
-/// [`accel_for`]'s.
-macro_rules! metric_lanes_from_for {
-    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
-        $(#[target_feature(enable = $feature)])*
-        fn $name(
-            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-            free: &[f64; generated::$module::METRIC_FREE_OF_ARG1],
-            s: f64,
-            theta: Lanes,
-        ) -> generated::$module::MetricLanes {
-            use generated::$module::f64x4::F64x4;
-            let jets = generated::$module::Jets::from_fields(fields);
-            generated::$module::metric_lanes_of_arg1_from_using($lanes, &jets, free, s, F64x4(theta))
-        }
-    };
-}
-
-/// Defines `$name`, the generated `tangents_free_of_arg1` of `$module` compiled like
-/// [`accel_for`]'s.
-macro_rules! tangents_free_for {
-    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
-        $(#[target_feature(enable = $feature)])*
-        fn $name(
-            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-            s: f64,
-        ) -> [f64; generated::$module::TANGENTS_FREE_OF_ARG1] {
-            let jets = generated::$module::Jets::from_fields(fields);
-            generated::$module::tangents_free_of_arg1_using($lanes, &jets, s)
-        }
-    };
-}
-
-/// Defines `$name`, the generated `tangents_lanes_of_arg1_from` of `$module` compiled like
-/// [`accel_for`]'s.
-macro_rules! tangents_lanes_from_for {
-    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
-        $(#[target_feature(enable = $feature)])*
-        fn $name(
-            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-            free: &[f64; generated::$module::TANGENTS_FREE_OF_ARG1],
-            s: f64,
-            theta: Lanes,
-        ) -> generated::$module::TangentsLanes {
-            use generated::$module::f64x4::F64x4;
-            let jets = generated::$module::Jets::from_fields(fields);
-            generated::$module::tangents_lanes_of_arg1_from_using(
-                $lanes,
-                &jets,
-                free,
-                s,
-                F64x4(theta),
-            )
-        }
-    };
-}
-
-/// Defines `$name`, the generated `tangents` of `$module` compiled like [`accel_for`]'s.
-macro_rules! tangents_for {
-    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
-        $(#[target_feature(enable = $feature)])*
-        fn $name(
-            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-            s: f64,
-            theta: f64,
-        ) -> generated::$module::Tangents {
-            let jets = generated::$module::Jets::from_fields(fields);
-            generated::$module::tangents_using($lanes, &jets, s, theta)
-        }
-    };
-}
-
-/// Defines `$name`, the generated `tangents_lanes_of_arg1` of `$module` (four values of theta
-/// at one s, the jets shared) compiled like [`accel_for`]'s.
-macro_rules! tangents_lanes_at_s_for {
-    ($module:ident, $name:ident, $lanes:expr $(, $feature:literal)*) => {
-        $(#[target_feature(enable = $feature)])*
-        fn $name(
-            fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-            s: f64,
-            theta: Lanes,
-        ) -> generated::$module::TangentsLanes {
-            use generated::$module::f64x4::F64x4;
-            let jets = generated::$module::Jets::from_fields(fields);
-            generated::$module::tangents_lanes_of_arg1_using($lanes, &jets, s, F64x4(theta))
-        }
-    };
-}
-
-/// Defines, inside an `impl` of a model's kernels, a generated kernel (compiled by the macro
-/// `$for`, such as [`accel_for`]) in every instruction set, and three functions over it:
-/// `$dispatched` (the widest set this CPU has), `$with` (a given set, or `None` if this CPU
-/// lacks it) and `$unchecked`. Rust never contracts `a * b + c` into a fused multiply-add
-/// (AVX-512 enables the instruction, but only an explicit `mul_add` would use it, and the
-/// generated code has none), and every `sincos` implementation performs the portable lanes'
-/// operations in their order, so every version gives the same results to the bit.
+/// Defines, inside an `impl` of a model's kernels, a generated kernel compiled in every
+/// instruction set, and three functions over it: `$dispatched` (the widest set this CPU has),
+/// `$with` (a given set, or `None` if this CPU lacks it) and `$unchecked`. `$body` calls the
+/// generated kernel with the arguments and the `sincos::SinCos` named `$lanes`; it is compiled
+/// once per set, inside that set's target features (the jets are read there too, so that they
+/// go from the runtime's slice to registers unstored). Rust never contracts `a * b + c` into a
+/// fused multiply-add (AVX-512 enables the instruction, but only an explicit `mul_add` would use
+/// it, and the generated code has none), and every `sincos` implementation performs the
+/// portable lanes' operations in their order, so every version gives the same results to the
+/// bit.
 macro_rules! dispatch {
     (
         $module:ident,
-        $for:ident,
         $(#[$doc:meta])*
         $dispatched:ident,
         $with:ident,
         $unchecked:ident,
-        ($($arg:ident: $arg_type:ty),* $(,)?) -> $output:ty
+        ($($arg:ident: $arg_type:ty),* $(,)?) -> $output:ty,
+        |$lanes:ident| $body:block
     ) => {
         $(#[$doc])*
         #[inline]
@@ -326,19 +111,26 @@ macro_rules! dispatch {
         #[inline]
         unsafe fn $unchecked(set: InstructionSet, $($arg: $arg_type),*) -> $output {
             use generated::$module::sincos;
-            $for!($module, baseline, sincos::Baseline::default());
+            fn baseline($($arg: $arg_type),*) -> $output {
+                let $lanes = sincos::Baseline::default();
+                $body
+            }
             #[cfg(target_arch = "x86_64")]
             {
-                // SAFETY (both): compiled for AVX2 or wider, run only where the CPU has it
-                // (the callers' promise).
-                $for!(
-                    $module,
-                    avx512,
-                    unsafe { sincos::Avx2::new_unchecked() },
-                    "avx512f",
-                    "avx512vl"
-                );
-                $for!($module, avx2, unsafe { sincos::Avx2::new_unchecked() }, "avx2");
+                #[target_feature(enable = "avx512f", enable = "avx512vl")]
+                fn avx512($($arg: $arg_type),*) -> $output {
+                    // SAFETY: compiled for AVX-512, run only where the CPU has it (the
+                    // callers' promise).
+                    let $lanes = unsafe { sincos::Avx2::new_unchecked() };
+                    $body
+                }
+                #[target_feature(enable = "avx2")]
+                fn avx2($($arg: $arg_type),*) -> $output {
+                    // SAFETY: compiled for AVX2, run only where the CPU has it (the callers'
+                    // promise).
+                    let $lanes = unsafe { sincos::Avx2::new_unchecked() };
+                    $body
+                }
                 match set {
                     // SAFETY: the caller promises the CPU runs AVX-512 F, VL, AVX2, FMA.
                     InstructionSet::Avx512 => unsafe { avx512($($arg),*) },
@@ -375,7 +167,6 @@ macro_rules! surface_kernels {
 
             dispatch!(
                 $module,
-                accel_for,
                 /// The generated `accel` from the runtime's jets, in the widest instruction
                 /// set this CPU has: what the integrator calls.
                 dispatched_accel,
@@ -387,12 +178,15 @@ macro_rules! surface_kernels {
                     theta: f64,
                     sdot: f64,
                     thetadot: f64,
-                ) -> generated::$module::Accel
+                ) -> generated::$module::Accel,
+                |lanes| {
+                    let jets = generated::$module::Jets::from_fields(fields);
+                    generated::$module::accel_using(lanes, &jets, s, theta, sdot, thetadot)
+                }
             );
 
             dispatch!(
                 $module,
-                accel_lanes_for,
                 /// The generated `accel_lanes` (four points at once, each lane `accel`'s bits
                 /// at its point) in the widest instruction set this CPU has: what the batched
                 /// integrator calls.
@@ -405,12 +199,23 @@ macro_rules! surface_kernels {
                     theta: Lanes,
                     sdot: Lanes,
                     thetadot: Lanes,
-                ) -> generated::$module::AccelLanes
+                ) -> generated::$module::AccelLanes,
+                |lanes| {
+                    use generated::$module::f64x4::F64x4;
+                    let jets = generated::$module::JetsLanes::from_fields(fields);
+                    generated::$module::accel_lanes_using(
+                        lanes,
+                        &jets,
+                        F64x4(s),
+                        F64x4(theta),
+                        F64x4(sdot),
+                        F64x4(thetadot),
+                    )
+                }
             );
 
             dispatch!(
                 $module,
-                metric_for,
                 /// The generated `metric` in the widest instruction set this CPU has (the
                 /// same bits in every set): what the fold check and seeding call.
                 dispatched_metric,
@@ -420,12 +225,15 @@ macro_rules! surface_kernels {
                     fields: &[f64; generated::$module::INPUT_FIELDS.len()],
                     s: f64,
                     theta: f64,
-                ) -> generated::$module::Metric
+                ) -> generated::$module::Metric,
+                |lanes| {
+                    let jets = generated::$module::Jets::from_fields(fields);
+                    generated::$module::metric_using(lanes, &jets, s, theta)
+                }
             );
 
             dispatch!(
                 $module,
-                metric_lanes_for,
                 /// The generated `metric_lanes` (four points at once, each lane `metric`'s
                 /// bits at its point) in the widest instruction set this CPU has.
                 dispatched_metric_lanes,
@@ -435,12 +243,16 @@ macro_rules! surface_kernels {
                     fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
                     s: Lanes,
                     theta: Lanes,
-                ) -> generated::$module::MetricLanes
+                ) -> generated::$module::MetricLanes,
+                |lanes| {
+                    use generated::$module::f64x4::F64x4;
+                    let jets = generated::$module::JetsLanes::from_fields(fields);
+                    generated::$module::metric_lanes_using(lanes, &jets, F64x4(s), F64x4(theta))
+                }
             );
 
             dispatch!(
                 $module,
-                energy_for,
                 /// The generated `energy` in the widest instruction set this CPU has (the same
                 /// bits in every set): each trajectory's energy at its start and end.
                 dispatched_energy,
@@ -452,12 +264,15 @@ macro_rules! surface_kernels {
                     theta: f64,
                     sdot: f64,
                     thetadot: f64,
-                ) -> generated::$module::Energy
+                ) -> generated::$module::Energy,
+                |lanes| {
+                    let jets = generated::$module::Jets::from_fields(fields);
+                    generated::$module::energy_using(lanes, &jets, s, theta, sdot, thetadot)
+                }
             );
 
             dispatch!(
                 $module,
-                metric_free_for,
                 /// The generated `metric_free_of_arg1` in the widest instruction set this CPU
                 /// has: the area's quadrature calls it once per s.
                 dispatched_metric_free,
@@ -466,12 +281,15 @@ macro_rules! surface_kernels {
                 (
                     fields: &[f64; generated::$module::INPUT_FIELDS.len()],
                     s: f64,
-                ) -> [f64; generated::$module::METRIC_FREE_OF_ARG1]
+                ) -> [f64; generated::$module::METRIC_FREE_OF_ARG1],
+                |lanes| {
+                    let jets = generated::$module::Jets::from_fields(fields);
+                    generated::$module::metric_free_of_arg1_using(lanes, &jets, s)
+                }
             );
 
             dispatch!(
                 $module,
-                metric_lanes_from_for,
                 /// The generated `metric_lanes_of_arg1_from` (four values of theta at one s,
                 /// each lane `metric`'s bits) in the widest instruction set this CPU has.
                 dispatched_metric_lanes_from,
@@ -482,12 +300,16 @@ macro_rules! surface_kernels {
                     free: &[f64; generated::$module::METRIC_FREE_OF_ARG1],
                     s: f64,
                     theta: Lanes,
-                ) -> generated::$module::MetricLanes
+                ) -> generated::$module::MetricLanes,
+                |lanes| {
+                    use generated::$module::f64x4::F64x4;
+                    let jets = generated::$module::Jets::from_fields(fields);
+                    generated::$module::metric_lanes_of_arg1_from_using(lanes, &jets, free, s, F64x4(theta))
+                }
             );
 
             dispatch!(
                 $module,
-                tangents_free_for,
                 /// The generated `tangents_free_of_arg1` in the widest instruction set this CPU
                 /// has: the fold check calls it once per cross-section.
                 dispatched_tangents_free,
@@ -496,12 +318,15 @@ macro_rules! surface_kernels {
                 (
                     fields: &[f64; generated::$module::INPUT_FIELDS.len()],
                     s: f64,
-                ) -> [f64; generated::$module::TANGENTS_FREE_OF_ARG1]
+                ) -> [f64; generated::$module::TANGENTS_FREE_OF_ARG1],
+                |lanes| {
+                    let jets = generated::$module::Jets::from_fields(fields);
+                    generated::$module::tangents_free_of_arg1_using(lanes, &jets, s)
+                }
             );
 
             dispatch!(
                 $module,
-                tangents_lanes_from_for,
                 /// The generated `tangents_lanes_of_arg1_from` (four values of theta at one s,
                 /// each lane `tangents`'s bits) in the widest instruction set this CPU has.
                 dispatched_tangents_lanes_from,
@@ -512,12 +337,22 @@ macro_rules! surface_kernels {
                     free: &[f64; generated::$module::TANGENTS_FREE_OF_ARG1],
                     s: f64,
                     theta: Lanes,
-                ) -> generated::$module::TangentsLanes
+                ) -> generated::$module::TangentsLanes,
+                |lanes| {
+                    use generated::$module::f64x4::F64x4;
+                    let jets = generated::$module::Jets::from_fields(fields);
+                    generated::$module::tangents_lanes_of_arg1_from_using(
+                        lanes,
+                        &jets,
+                        free,
+                        s,
+                        F64x4(theta),
+                    )
+                }
             );
 
             dispatch!(
                 $module,
-                tangents_for,
                 /// The generated `tangents` in the widest instruction set this CPU has (the
                 /// same bits in every set).
                 dispatched_tangents,
@@ -527,12 +362,15 @@ macro_rules! surface_kernels {
                     fields: &[f64; generated::$module::INPUT_FIELDS.len()],
                     s: f64,
                     theta: f64,
-                ) -> generated::$module::Tangents
+                ) -> generated::$module::Tangents,
+                |lanes| {
+                    let jets = generated::$module::Jets::from_fields(fields);
+                    generated::$module::tangents_using(lanes, &jets, s, theta)
+                }
             );
 
             dispatch!(
                 $module,
-                tangents_lanes_at_s_for,
                 /// The generated `tangents_lanes_of_arg1` (four values of theta at one s, each
                 /// lane `tangents`'s bits at its point) in the widest instruction set this CPU
                 /// has: what the fold check calls.
@@ -543,12 +381,16 @@ macro_rules! surface_kernels {
                     fields: &[f64; generated::$module::INPUT_FIELDS.len()],
                     s: f64,
                     theta: Lanes,
-                ) -> generated::$module::TangentsLanes
+                ) -> generated::$module::TangentsLanes,
+                |lanes| {
+                    use generated::$module::f64x4::F64x4;
+                    let jets = generated::$module::Jets::from_fields(fields);
+                    generated::$module::tangents_lanes_of_arg1_using(lanes, &jets, s, F64x4(theta))
+                }
             );
 
             dispatch!(
                 $module,
-                metric_lanes_at_s_for,
                 /// The generated `metric_lanes_of_arg1` (four values of theta at one s, each
                 /// lane `metric`'s bits at its point) in the widest instruction set this CPU
                 /// has: what the area's quadrature calls.
@@ -559,7 +401,12 @@ macro_rules! surface_kernels {
                     fields: &[f64; generated::$module::INPUT_FIELDS.len()],
                     s: f64,
                     theta: Lanes,
-                ) -> generated::$module::MetricLanes
+                ) -> generated::$module::MetricLanes,
+                |lanes| {
+                    use generated::$module::f64x4::F64x4;
+                    let jets = generated::$module::Jets::from_fields(fields);
+                    generated::$module::metric_lanes_of_arg1_using(lanes, &jets, s, F64x4(theta))
+                }
             );
         }
 
