@@ -8,7 +8,7 @@ use peristome_runtime::{
 
 use crate::generated;
 
-/// The instruction sets the generated `accel` is compiled for, widest first.
+/// The instruction sets every dispatched generated kernel is compiled for, widest first.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum InstructionSet {
     /// AVX-512 F and VL: 32 vector registers, so the kernel spills less.
@@ -42,7 +42,8 @@ impl InstructionSet {
     pub fn runs_here(self) -> bool {
         match self {
             #[cfg(target_arch = "x86_64")]
-            // rustc's `avx512f` implies AVX2 and FMA: detect all that the version enables.
+            // rustc's `avx512f` implies AVX2 and FMA (and F16C, which nothing here uses):
+            // detect what the version's code may use.
             InstructionSet::Avx512 => {
                 std::arch::is_x86_feature_detected!("avx512f")
                     && std::arch::is_x86_feature_detected!("avx512vl")

@@ -283,7 +283,7 @@ pub fn tangents_free_of_arg1_using<L: sincos::SinCos>(
 ) -> [f64; 0] {
     []
 }
-/// [`tangents_lanes_of_arg1_using`] from the values [`tangents_free_of_arg1_using`] computed at the          same inputs and shared arguments: each lane the kernel's bits.
+/// [`tangents_lanes_of_arg1_using`] from the values [`tangents_free_of_arg1_using`] computed at the same inputs and shared arguments: each lane the kernel's bits.
 #[inline(always)]
 #[allow(
     clippy::approx_constant,
@@ -522,7 +522,7 @@ pub fn metric_free_of_arg1_using<L: sincos::SinCos>(
     let v7 = inp.r * inp.r;
     [v7]
 }
-/// [`metric_lanes_of_arg1_using`] from the values [`metric_free_of_arg1_using`] computed at the          same inputs and shared arguments: each lane the kernel's bits.
+/// [`metric_lanes_of_arg1_using`] from the values [`metric_free_of_arg1_using`] computed at the same inputs and shared arguments: each lane the kernel's bits.
 #[inline(always)]
 #[allow(
     clippy::approx_constant,

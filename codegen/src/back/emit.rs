@@ -809,7 +809,8 @@ fn split_lanes_of(
         k.name, arg_names[position]
     );
     let from_doc = format!(
-        " [`{}_lanes_of_arg{position}_using`] from the values [`{free_name}`] computed at the          same inputs and shared arguments: each lane the kernel's bits.",
+        " [`{}_lanes_of_arg{position}_using`] from the values [`{free_name}`] computed at the \
+         same inputs and shared arguments: each lane the kernel's bits.",
         k.name
     );
     Ok(quote! {

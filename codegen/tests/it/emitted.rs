@@ -65,8 +65,8 @@ fn module(exprs: &[E]) -> (Model, Module) {
 /// counts as one here: where two NaNs meet (the input's and one made by libm's `tanh`, `ln` or
 /// `atan`), IEEE 754 leaves open which one a sum or product passes on, and the compiler may
 /// swap the operands of either (seen: two outputs of 120 at the NaN lane differ in their NaN's
-/// bits). The models' accels keep even the NaNs' bits in every lane in the root crate's
-/// `tests/it/accel_lanes.rs`.
+/// bits). The root crate's `tests/it/accel_lanes.rs` counts NaNs as one value likewise;
+/// its `tests/it/metric_lanes.rs` and `tests/it/lanes.rs` compare every bit, NaNs too.
 #[test]
 fn lane_kernels_give_the_scalar_kernels_bits_in_every_lane() {
     let exprs = random_exprs(CASES);

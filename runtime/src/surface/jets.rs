@@ -27,7 +27,9 @@ pub struct UnknownInput {
     pub what: String,
 }
 
-/// The model config made ready for evaluation at any s.
+/// The model config made ready for evaluation at any s. Its public fields are for reading:
+/// the jets' own tables (the splines' coefficients laid out for lanes, the ellipse's factors,
+/// the plan of slots) are built from them in [`Surface::new`], so a change means a new surface.
 #[derive(Clone, Debug)]
 pub struct Surface {
     pub config: ModelConfig,

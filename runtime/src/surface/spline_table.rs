@@ -236,8 +236,9 @@ impl SplineTable {
         s: Lanes,
         out: &mut [Lanes],
     ) {
-        // SAFETY: the knot column has `stride` values (checked by `fill_lanes`).
-        let knot = gather.gather(unsafe { self.lanes.knots.get_unchecked(..stride) }, piece);
+        // SAFETY: the knot column has `stride` values (checked by `fill_lanes`), and the pieces
+        // of the table's knots are below `stride`.
+        let knot = unsafe { gather.gather(self.lanes.knots.get_unchecked(..stride), piece) };
         let u = &lanewise(|l| s[l] - knot[l]);
         let columns = self.lanes.columns.as_slice();
         let (plain, reads) = (&self.lanes.plain, &self.lanes.reads);
@@ -306,11 +307,9 @@ fn coefficients<G: Gather>(
 ) -> (Lanes, Lanes, Lanes, Lanes) {
     let column = |i: usize| {
         let start = (4 * j + i) * stride;
-        // SAFETY: spline j's 4 columns of `stride` values are in `columns` (the caller's check).
-        gather.gather(
-            unsafe { columns.get_unchecked(start..start + stride) },
-            piece,
-        )
+        // SAFETY: spline j's 4 columns of `stride` values are in `columns` (the caller's
+        // check), and the pieces of the table's knots are below `stride`.
+        unsafe { gather.gather(columns.get_unchecked(start..start + stride), piece) }
     };
     (column(0), column(1), column(2), column(3))
 }
@@ -340,8 +339,12 @@ pub trait Gather: Copy {
     /// Each lane's piece of `knots` ([`interval`](crate::surface::spline::interval)'s, as
     /// [`intervals_lanes`] counts them).
     fn pieces(self, knots: &[f64], s: Lanes) -> Self::At;
-    /// `[column[piece[0]], ..., column[piece[LANES - 1]]]`; every piece is below `column.len()`.
-    fn gather(self, column: &[f64], at: Self::At) -> Lanes;
+    /// `[column[piece[0]], ..., column[piece[LANES - 1]]]`.
+    ///
+    /// # Safety
+    /// Every piece of `at` must be below `column.len()` (the pieces of a knot table of
+    /// `column.len() + 1` knots are).
+    unsafe fn gather(self, column: &[f64], at: Self::At) -> Lanes;
 }
 
 /// A load per lane, on any CPU.
@@ -357,7 +360,7 @@ impl Gather for Loads {
     }
 
     #[inline(always)]
-    fn gather(self, column: &[f64], piece: [usize; LANES]) -> Lanes {
+    unsafe fn gather(self, column: &[f64], piece: [usize; LANES]) -> Lanes {
         let mut lanes = [0.0; LANES];
         for (lane, &p) in lanes.iter_mut().zip(&piece) {
             debug_assert!(p < column.len());
@@ -426,10 +429,11 @@ impl Gather for Avx2 {
     }
 
     #[inline(always)]
-    fn gather(self, column: &[f64], at: Avx2Pieces) -> Lanes {
+    unsafe fn gather(self, column: &[f64], at: Avx2Pieces) -> Lanes {
         use std::arch::x86_64::*;
         if column.len() != 4 {
-            return Loads.gather(column, at.piece);
+            // SAFETY: the caller's promise, passed on.
+            return unsafe { Loads.gather(column, at.piece) };
         }
         // SAFETY: `Avx2` exists only where the CPU runs AVX2 (see `new_unchecked`); the load
         // reads the column's 4 values, and `vpermd` reads only the low 3 bits of each index.
@@ -492,7 +496,8 @@ mod tests {
                 let at = Loads.pieces(&knots, lanes);
                 assert_eq!(at, want, "{n} knots at {lanes:?}");
                 let values = want.map(|p| column[p]);
-                assert_eq!(Loads.gather(&column, at), values);
+                // SAFETY: the pieces of `knots` are below `column.len()`.
+                assert_eq!(unsafe { Loads.gather(&column, at) }, values);
                 #[cfg(target_arch = "x86_64")]
                 if avx2 {
                     /// # Safety
@@ -501,7 +506,8 @@ mod tests {
                     unsafe fn in_avx2(knots: &[f64], s: Lanes, column: &[f64]) -> Lanes {
                         // SAFETY: the caller promises AVX2.
                         let gather = unsafe { Avx2::new_unchecked() };
-                        gather.gather(column, gather.pieces(knots, s))
+                        // SAFETY: the pieces of `knots` are below `column.len()`.
+                        unsafe { gather.gather(column, gather.pieces(knots, s)) }
                     }
                     // SAFETY: AVX2 detected above.
                     let got = unsafe { in_avx2(&knots, lanes, &column) };

@@ -550,14 +550,16 @@ fn check_cross_section(
     kernels.tangents_free_at_s(jets, s, &mut scratch.tangents);
     kernels.metric_free_at_s(jets, s, &mut scratch.metric);
     let (t1, t2) = surface.edges(s);
-    let theta_at = |k: usize| t1 + (t2 - t1) * k as f64 / 64.0;
-    // Every fourth sample along s (and the last) keeps its P_theta for the winding below.
+    let last = (POINTS - 1) as f64;
+    let theta_at = |k: usize| t1 + (t2 - t1) * k as f64 / last;
+    // Four cross-sections per spline piece (and the last) keep their P_theta for the winding.
     let winding = index.is_multiple_of(SAMPLES_PER_PIECE / 4) || index + 1 == all.len();
     let mut along: Vec<[f64; 3]> = Vec::with_capacity(if winding { POINTS } else { 0 });
     let mut before: Option<[f64; 3]> = None;
     for first in (0..POINTS).step_by(LANES) {
         // The last batch repeats its last point in the lanes past the cross-section's end.
-        let theta: [f64; LANES] = std::array::from_fn(|lane| theta_at((first + lane).min(64)));
+        let theta: [f64; LANES] =
+            std::array::from_fn(|lane| theta_at((first + lane).min(POINTS - 1)));
         let tangents = kernels.tangents_lanes_from(jets, s, &scratch.tangents, theta);
         let metric = kernels.metric_lanes_from(jets, s, &scratch.metric, theta);
         for lane in 0..LANES.min(POINTS - first) {
