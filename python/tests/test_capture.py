@@ -174,7 +174,8 @@ def test_ctrl_c_interrupts_a_long_capture():
     # Python's own handler, which raises KeyboardInterrupt: a process started in the background
     # by a non-interactive shell inherits SIGINT ignored, and Python then installs none.
     previous = signal.signal(signal.SIGINT, signal.default_int_handler)
-    # About 400,000 seeds: many seconds even in a release build.
+    # About 400,000 seeds: over 3 s in a release build on two cores, so the signal lands
+    # while they run.
     timer = threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT))
     start = time.monotonic()
     timer.start()
@@ -204,7 +205,9 @@ def test_long_calls_release_the_gil():
     ticker.start()
     try:
         start = time.monotonic()
-        surface.capture(delta=0.01)
+        # About 100,000 seeds: long enough to see the other thread run (delta 0.01 took 0.2 s
+        # on two cores once the trajectories ran in lanes).
+        surface.capture(delta=0.005)
         end = time.monotonic()
     finally:
         done.set()
