@@ -124,9 +124,9 @@ fn signal_stops_a_capture_cleanly(signal: &str) {
         std::process::id()
     ));
     let _ = std::fs::remove_dir_all(&dir);
-    // About 160,000 seeds: many seconds of trajectories in the test build (the binary is not
-    // optimised), so the signal lands while they run (a release build on two cores now
-    // finishes them in about 1.4 s).
+    // About 160,000 seeds: about 6 s of trajectories in the test build (opt-level 1) on two
+    // cores, so the signal lands while they run (a release build now finishes them in about
+    // 1.4 s).
     let child = Command::new(binary())
         .args(["capture", "--delta", "0.004", "--out"])
         .arg(&dir)
