@@ -235,25 +235,6 @@ macro_rules! surface_kernels {
 
             dispatch!(
                 $module,
-                /// The generated `metric_lanes` (four points at once, each lane `metric`'s
-                /// bits at its point) in the widest instruction set this CPU has.
-                dispatched_metric_lanes,
-                metric_lanes_with,
-                metric_lanes_unchecked,
-                (
-                    fields: &[Lanes; generated::$module::INPUT_FIELDS.len()],
-                    s: Lanes,
-                    theta: Lanes,
-                ) -> generated::$module::MetricLanes,
-                |lanes| {
-                    use generated::$module::f64x4::F64x4;
-                    let jets = generated::$module::JetsLanes::from_fields(fields);
-                    generated::$module::metric_lanes_using(lanes, &jets, F64x4(s), F64x4(theta))
-                }
-            );
-
-            dispatch!(
-                $module,
                 /// The generated `energy` in the widest instruction set this CPU has (the same
                 /// bits in every set): each trajectory's energy at its start and end.
                 dispatched_energy,
@@ -370,45 +351,6 @@ macro_rules! surface_kernels {
                 }
             );
 
-            dispatch!(
-                $module,
-                /// The generated `tangents_lanes_of_arg1` (four values of theta at one s, each
-                /// lane `tangents`'s bits at its point) in the widest instruction set this CPU
-                /// has: what the fold check calls.
-                dispatched_tangents_lanes_at_s,
-                tangents_lanes_at_s_with,
-                tangents_lanes_at_s_unchecked,
-                (
-                    fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-                    s: f64,
-                    theta: Lanes,
-                ) -> generated::$module::TangentsLanes,
-                |lanes| {
-                    use generated::$module::f64x4::F64x4;
-                    let jets = generated::$module::Jets::from_fields(fields);
-                    generated::$module::tangents_lanes_of_arg1_using(lanes, &jets, s, F64x4(theta))
-                }
-            );
-
-            dispatch!(
-                $module,
-                /// The generated `metric_lanes_of_arg1` (four values of theta at one s, each
-                /// lane `metric`'s bits at its point) in the widest instruction set this CPU
-                /// has: what the area's quadrature calls.
-                dispatched_metric_lanes_at_s,
-                metric_lanes_at_s_with,
-                metric_lanes_at_s_unchecked,
-                (
-                    fields: &[f64; generated::$module::INPUT_FIELDS.len()],
-                    s: f64,
-                    theta: Lanes,
-                ) -> generated::$module::MetricLanes,
-                |lanes| {
-                    use generated::$module::f64x4::F64x4;
-                    let jets = generated::$module::Jets::from_fields(fields);
-                    generated::$module::metric_lanes_of_arg1_using(lanes, &jets, s, F64x4(theta))
-                }
-            );
         }
 
         impl SurfaceKernels for $ty {
@@ -476,14 +418,6 @@ macro_rules! surface_kernels {
                 }
             }
 
-            fn tangents_lanes_at_s(&self, jets: &[f64], s: f64, theta: Lanes) -> TangentsLanes {
-                let t = Self::dispatched_tangents_lanes_at_s(Self::fields(jets), s, theta);
-                TangentsLanes {
-                    ps: [t.ps_t.0, t.ps_n.0, t.ps_b.0],
-                    pt: [t.pt_t.0, t.pt_n.0, t.pt_b.0],
-                }
-            }
-
             fn axes(&self, jets: &[f64], s: f64, theta: f64) -> [[f64; 3]; 3] {
                 let a = generated::$module::axes(&Self::jets(jets), s, theta);
                 [
@@ -537,29 +471,6 @@ macro_rules! surface_kernels {
                     .expect("the runtime fills one value per input in every lane");
                 let a = Self::dispatched_accel_lanes(fields, s, theta, sdot, thetadot);
                 [a.sdd.0, a.thetadd.0]
-            }
-
-            fn metric_lanes(&self, jets: &[Lanes], s: Lanes, theta: Lanes) -> MetricLanes {
-                let fields = jets
-                    .try_into()
-                    .expect("the runtime fills one value per input in every lane");
-                let m = Self::dispatched_metric_lanes(fields, s, theta);
-                MetricLanes {
-                    g11: m.g11.0,
-                    g12: m.g12.0,
-                    g22: m.g22.0,
-                    sqrt_det: m.sqrt_det.0,
-                }
-            }
-
-            fn metric_lanes_at_s(&self, jets: &[f64], s: f64, theta: Lanes) -> MetricLanes {
-                let m = Self::dispatched_metric_lanes_at_s(Self::fields(jets), s, theta);
-                MetricLanes {
-                    g11: m.g11.0,
-                    g12: m.g12.0,
-                    g22: m.g22.0,
-                    sqrt_det: m.sqrt_det.0,
-                }
             }
 
             fn tangents_free_at_s(&self, jets: &[f64], s: f64, free: &mut Vec<f64>) {

@@ -267,11 +267,10 @@ impl Surface {
                 doc: doc.into(),
                 args: args.to_vec(),
                 outputs,
-                // The batched integrator calls accel at four points at once, the area's
-                // quadrature the metric at four nodes at once, the fold check the tangents
-                // and the metric at four points of a cross-section at once.
-                lanes: matches!(name, "accel" | "metric" | "tangents"),
-                // The area's quadrature and the fold check: four thetas at one s.
+                // The batched integrator calls accel at four points at once.
+                lanes: name == "accel",
+                // The area's quadrature (the metric) and the fold check (the tangents and the
+                // metric): four thetas at one s.
                 lanes_of: matches!(name, "metric" | "tangents").then_some(self.v),
             };
         let mut position = comps("p", &self.position);

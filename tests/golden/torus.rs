@@ -172,7 +172,7 @@ pub fn tangents_using<L: sincos::SinCos>(
         pt_b: v2,
     }
 }
-/// Outputs of [`tangents_lanes`].
+/// Outputs of [`tangents`] at four points, one value per lane.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[allow(non_snake_case)]
 pub struct TangentsLanes {
@@ -182,88 +182,6 @@ pub struct TangentsLanes {
     pub pt_t: f64x4::F64x4,
     pub pt_n: f64x4::F64x4,
     pub pt_b: f64x4::F64x4,
-}
-/// [`tangents`] at four points at once, one per lane: each lane performs the scalar kernel's operations in its order, so it equals [`tangents`] at that lane's point to the bit.
-///
-/// Cost: 6 ops: 1 add, 2 mul, 0 div, 1 neg, 0 pow, 1 cos, 1 sin.
-#[inline(always)]
-#[allow(non_snake_case)]
-pub fn tangents_lanes(
-    inp: &JetsLanes,
-    _s: f64x4::F64x4,
-    theta: f64x4::F64x4,
-) -> TangentsLanes {
-    tangents_lanes_using(sincos::Baseline::default(), inp, _s, theta)
-}
-/// [`tangents_lanes`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
-#[inline(always)]
-#[allow(
-    clippy::approx_constant,
-    clippy::too_many_lines,
-    clippy::let_and_return,
-    non_snake_case
-)]
-pub fn tangents_lanes_using<L: sincos::SinCos>(
-    lanes: L,
-    inp: &JetsLanes,
-    _s: f64x4::F64x4,
-    theta: f64x4::F64x4,
-) -> TangentsLanes {
-    let (sin0, cos0) = f64x4::sin_cos::<_, 1, 4>(lanes, [theta]);
-    let v0 = inp.r * sin0[0];
-    let v1 = -v0;
-    let v2 = inp.r * cos0[0];
-    let v3 = inp.a - v2;
-    TangentsLanes {
-        ps_t: v3,
-        ps_n: f64x4::F64x4::splat(0.0),
-        ps_b: f64x4::F64x4::splat(0.0),
-        pt_t: f64x4::F64x4::splat(0.0),
-        pt_n: v1,
-        pt_b: v2,
-    }
-}
-/// [`tangents`] at four values of `theta`, one per lane, the inputs and the other arguments shared: what does not read `theta` is computed once; each lane equals [`tangents`] at its point to the bit.
-///
-/// Cost: 6 ops: 1 add, 2 mul, 0 div, 1 neg, 0 pow, 1 cos, 1 sin.
-#[inline(always)]
-#[allow(non_snake_case)]
-pub fn tangents_lanes_of_arg1(
-    inp: &Jets,
-    _s: f64,
-    theta: f64x4::F64x4,
-) -> TangentsLanes {
-    tangents_lanes_of_arg1_using(sincos::Baseline::default(), inp, _s, theta)
-}
-/// [`tangents_lanes_of_arg1`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
-#[inline(always)]
-#[allow(
-    clippy::approx_constant,
-    clippy::too_many_lines,
-    clippy::let_and_return,
-    non_snake_case
-)]
-pub fn tangents_lanes_of_arg1_using<L: sincos::SinCos>(
-    lanes: L,
-    inp: &Jets,
-    _s: f64,
-    theta: f64x4::F64x4,
-) -> TangentsLanes {
-    let (sin0, cos0) = lanes.sin_cos([theta.0[0], theta.0[1], theta.0[2], theta.0[3]]);
-    let v0 = f64x4::F64x4([cos0[0], cos0[1], cos0[2], cos0[3]]);
-    let v1 = f64x4::F64x4([sin0[0], sin0[1], sin0[2], sin0[3]]);
-    let v2 = inp.r * v1;
-    let v3 = -v2;
-    let v4 = inp.r * v0;
-    let v5 = inp.a - v4;
-    TangentsLanes {
-        ps_t: v5,
-        ps_n: f64x4::F64x4::splat(0.0),
-        ps_b: f64x4::F64x4::splat(0.0),
-        pt_t: f64x4::F64x4::splat(0.0),
-        pt_n: v3,
-        pt_b: v4,
-    }
 }
 /// How many values [`tangents_free_of_arg1_using`] hands to [`tangents_lanes_of_arg1_from_using`].
 pub const TANGENTS_FREE_OF_ARG1: usize = 0;
@@ -283,7 +201,7 @@ pub fn tangents_free_of_arg1_using<L: sincos::SinCos>(
 ) -> [f64; 0] {
     []
 }
-/// [`tangents_lanes_of_arg1_using`] from the values [`tangents_free_of_arg1_using`] computed at the same inputs and shared arguments: each lane the kernel's bits.
+/// [`tangents`] at four values of `theta`, one per lane, from the values [`tangents_free_of_arg1_using`] computed at the same inputs and shared arguments: each lane the kernel's bits.
 #[inline(always)]
 #[allow(
     clippy::approx_constant,
@@ -415,7 +333,7 @@ pub fn metric_using<L: sincos::SinCos>(
         sqrt_det: v4,
     }
 }
-/// Outputs of [`metric_lanes`].
+/// Outputs of [`metric`] at four points, one value per lane.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[allow(non_snake_case)]
 pub struct MetricLanes {
@@ -423,85 +341,6 @@ pub struct MetricLanes {
     pub g12: f64x4::F64x4,
     pub g22: f64x4::F64x4,
     pub sqrt_det: f64x4::F64x4,
-}
-/// [`metric`] at four points at once, one per lane: each lane performs the scalar kernel's operations in its order, so it equals [`metric`] at that lane's point to the bit.
-///
-/// Cost: 8 ops: 1 add, 2 mul, 0 div, 0 neg, 4 pow, 1 cos.
-#[inline(always)]
-#[allow(non_snake_case)]
-pub fn metric_lanes(
-    inp: &JetsLanes,
-    _s: f64x4::F64x4,
-    theta: f64x4::F64x4,
-) -> MetricLanes {
-    metric_lanes_using(sincos::Baseline::default(), inp, _s, theta)
-}
-/// [`metric_lanes`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
-#[inline(always)]
-#[allow(
-    clippy::approx_constant,
-    clippy::too_many_lines,
-    clippy::let_and_return,
-    non_snake_case
-)]
-pub fn metric_lanes_using<L: sincos::SinCos>(
-    lanes: L,
-    inp: &JetsLanes,
-    _s: f64x4::F64x4,
-    theta: f64x4::F64x4,
-) -> MetricLanes {
-    let (_, cos0) = f64x4::sin_cos::<_, 1, 4>(lanes, [theta]);
-    let v0 = inp.r * cos0[0];
-    let v1 = inp.a - v0;
-    let v2 = inp.r * v1;
-    let v3 = v2 * v2;
-    let v4 = v3.sqrt();
-    let v5 = v1 * v1;
-    let v6 = inp.r * inp.r;
-    MetricLanes {
-        g11: v5,
-        g12: f64x4::F64x4::splat(0.0),
-        g22: v6,
-        sqrt_det: v4,
-    }
-}
-/// [`metric`] at four values of `theta`, one per lane, the inputs and the other arguments shared: what does not read `theta` is computed once; each lane equals [`metric`] at its point to the bit.
-///
-/// Cost: 8 ops: 1 add, 2 mul, 0 div, 0 neg, 4 pow, 1 cos.
-#[inline(always)]
-#[allow(non_snake_case)]
-pub fn metric_lanes_of_arg1(inp: &Jets, _s: f64, theta: f64x4::F64x4) -> MetricLanes {
-    metric_lanes_of_arg1_using(sincos::Baseline::default(), inp, _s, theta)
-}
-/// [`metric_lanes_of_arg1`] with the sines and cosines computed by `lanes` (see [`sincos::SinCos`]).
-#[inline(always)]
-#[allow(
-    clippy::approx_constant,
-    clippy::too_many_lines,
-    clippy::let_and_return,
-    non_snake_case
-)]
-pub fn metric_lanes_of_arg1_using<L: sincos::SinCos>(
-    lanes: L,
-    inp: &Jets,
-    _s: f64,
-    theta: f64x4::F64x4,
-) -> MetricLanes {
-    let (_, cos0) = lanes.sin_cos([theta.0[0], theta.0[1], theta.0[2], theta.0[3]]);
-    let v0 = f64x4::F64x4([cos0[0], cos0[1], cos0[2], cos0[3]]);
-    let v1 = inp.r * v0;
-    let v2 = inp.a - v1;
-    let v3 = inp.r * v2;
-    let v4 = v3 * v3;
-    let v5 = v4.sqrt();
-    let v6 = v2 * v2;
-    let v7 = inp.r * inp.r;
-    MetricLanes {
-        g11: v6,
-        g12: f64x4::F64x4::splat(0.0),
-        g22: f64x4::F64x4::splat(v7),
-        sqrt_det: v5,
-    }
 }
 /// How many values [`metric_free_of_arg1_using`] hands to [`metric_lanes_of_arg1_from_using`].
 pub const METRIC_FREE_OF_ARG1: usize = 1;
@@ -522,7 +361,7 @@ pub fn metric_free_of_arg1_using<L: sincos::SinCos>(
     let v7 = inp.r * inp.r;
     [v7]
 }
-/// [`metric_lanes_of_arg1_using`] from the values [`metric_free_of_arg1_using`] computed at the same inputs and shared arguments: each lane the kernel's bits.
+/// [`metric`] at four values of `theta`, one per lane, from the values [`metric_free_of_arg1_using`] computed at the same inputs and shared arguments: each lane the kernel's bits.
 #[inline(always)]
 #[allow(
     clippy::approx_constant,

@@ -7,7 +7,7 @@ use peristome::kernels::{Elliptic, InstructionSet, Peristome, PeristomeExpanded,
 use peristome::loaded::Loaded;
 use peristome_runtime::{Lcg, SurfaceKernels, LANES};
 
-use crate::support::lanes::{in_lanes, point, Point};
+use crate::support::lanes::{as_model, in_lanes, point, Point};
 
 /// The bits of a value, every NaN as one: Rust leaves the sign and payload of a NaN that
 /// arithmetic makes unspecified, and where two NaNs of different signs meet (at points with an
@@ -114,11 +114,6 @@ macro_rules! check_model {
             $label
         );
     }};
-}
-
-/// A peristome preset written for another model of the same surface.
-fn as_model(text: &str, model: &str) -> String {
-    text.replacen("\n[", &format!("\nmodel = \"{model}\"\n\n["), 1)
 }
 
 #[test]

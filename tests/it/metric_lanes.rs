@@ -1,22 +1,26 @@
-//! The metric at four points at once (`metric_lanes`) and at four values of theta at one s
-//! (`metric_lanes_at_s`, what the area's quadrature calls), and the tangents at four values of
-//! theta at one s (`tangents_lanes_at_s`, what the fold check calls with the metric), against
-//! the scalar kernels at each lane's point: the same bits in every lane, for every model and
-//! every instruction set this CPU runs; and the area by lanes against the scalar route, to the
-//! bit, on every preset.
+//! The metric and the tangents at four values of theta at one s, split as the area's
+//! quadrature and the fold check call them (`metric_free_at_s` then `metric_lanes_from`, the
+//! same for the tangents), against the scalar kernels at each lane's point: the same bits in
+//! every lane, for every model and every instruction set this CPU runs; and the area by lanes
+//! against the scalar route, to the bit, on every preset.
 
 use peristome::kernels::{Elliptic, InstructionSet, Peristome, PeristomeExpanded, Torus};
 use peristome::loaded::Loaded;
 use peristome_runtime::{
-    area, area_converged, area_converged_scalar, area_scalar, Lcg, SurfaceKernels, AREA_MAX_PANELS,
-    LANES,
+    area, area_converged, area_converged_scalar, area_scalar, Lanes, Lcg, SurfaceKernels,
+    AREA_MAX_PANELS, LANES,
 };
 
-use crate::support::lanes::{in_lanes, point, Point};
+use crate::support::lanes::{as_model, point, Point};
 
-/// Checks `$ty`'s `metric_lanes` against its scalar `metric` in every set (and the trait's
-/// dispatched versions) at `$trials` random quadruples of points of the config `$text`; every
-/// other trial the four points share one s and its jets, as in the area's quadrature.
+/// The bits of each lane `lane` of `N` four-lane values.
+fn lane_bits<const N: usize>(values: [Lanes; N], lane: usize) -> [u64; N] {
+    values.map(|c| c[lane].to_bits())
+}
+
+/// Checks `$ty`'s split metric and tangents against its scalar `metric` and `tangents` in every
+/// set (and the trait's dispatched versions) at `$trials` random points of the config `$text`:
+/// lane 0's s and jets, and the four points' thetas.
 macro_rules! check_model {
     ($ty:ident, $label:expr, $text:expr, $trials:expr) => {{
         let loaded = Loaded::from_text($text, $label).expect("the config loads");
@@ -33,105 +37,16 @@ macro_rules! check_model {
             .filter(|set| set.runs_here())
             .collect();
         assert!(sets.contains(&InstructionSet::Baseline));
-        let bits = |m: [f64; 4]| m.map(f64::to_bits);
-        let mut odd_lanes = 0;
+        let mut odd = 0;
         for trial in 0..$trials {
-            let mut points: [Point<2>; LANES] =
-                std::array::from_fn(|_| point(&surface, n, &mut rng));
-            if trial % 2 == 1 {
-                for lane in 1..LANES {
-                    points[lane].jets = points[0].jets.clone();
-                    points[lane].state[0] = points[0].state[0];
-                }
-            }
-            odd_lanes += points
-                .iter()
-                .filter(|p| !p.jets.iter().chain(&p.state).all(|v| v.abs() < 1.0e5))
-                .count();
-            let (jets, [s, theta]) = in_lanes(&points);
-            let fields = jets.as_slice().try_into().unwrap();
-            for &set in &sets {
-                let m = $ty::metric_lanes_with(set, fields, s, theta).unwrap();
-                for (lane, p) in points.iter().enumerate() {
-                    let want = $ty::metric_with(
-                        set,
-                        p.jets.as_slice().try_into().unwrap(),
-                        p.state[0],
-                        p.state[1],
-                    )
-                    .unwrap();
-                    assert_eq!(
-                        bits([
-                            m.g11.0[lane],
-                            m.g12.0[lane],
-                            m.g22.0[lane],
-                            m.sqrt_det.0[lane]
-                        ]),
-                        bits([want.g11, want.g12, want.g22, want.sqrt_det]),
-                        "{} ({}), {}, trial {trial}, lane {lane}: jets {:?}, state {:?}",
-                        $label,
-                        stringify!($ty),
-                        set.name(),
-                        p.jets,
-                        p.state
-                    );
-                }
-            }
-            // Four values of theta at lane 0's s and jets (what the area's quadrature calls).
+            let points: [Point<2>; LANES] = std::array::from_fn(|_| point(&surface, n, &mut rng));
             let (at_jets, at_s) = (points[0].jets.as_slice(), points[0].state[0]);
+            let theta: Lanes = std::array::from_fn(|lane| points[lane].state[1]);
+            let ordinary = |v: &f64| v.abs() < 1.0e5;
+            odd += usize::from(!at_jets.iter().chain([&at_s]).all(ordinary))
+                + theta.iter().filter(|t| !ordinary(t)).count();
+            let fields = at_jets.try_into().unwrap();
             for &set in &sets {
-                let fields = at_jets.try_into().unwrap();
-                let m = $ty::metric_lanes_at_s_with(set, fields, at_s, theta).unwrap();
-                for lane in 0..LANES {
-                    let want = $ty::metric_with(set, fields, at_s, theta[lane]).unwrap();
-                    assert_eq!(
-                        bits([
-                            m.g11.0[lane],
-                            m.g12.0[lane],
-                            m.g22.0[lane],
-                            m.sqrt_det.0[lane]
-                        ]),
-                        bits([want.g11, want.g12, want.g22, want.sqrt_det]),
-                        "{} ({}), {}, at one s, trial {trial}, lane {lane}: s {at_s}, theta {:?}",
-                        $label,
-                        stringify!($ty),
-                        set.name(),
-                        theta
-                    );
-                }
-            }
-            // The tangents at the same four thetas (what the fold check calls with the metric).
-            fn tbits<const N: usize>(t: [[f64; LANES]; N], lane: usize) -> [u64; N] {
-                t.map(|c| c[lane].to_bits())
-            }
-            for &set in &sets {
-                let fields = at_jets.try_into().unwrap();
-                let t = $ty::tangents_lanes_at_s_with(set, fields, at_s, theta).unwrap();
-                for lane in 0..LANES {
-                    let want = $ty::tangents_with(set, fields, at_s, theta[lane]).unwrap();
-                    assert_eq!(
-                        tbits([t.ps_t.0, t.ps_n.0, t.ps_b.0], lane),
-                        [want.ps_t, want.ps_n, want.ps_b].map(f64::to_bits),
-                        "{} ({}), {}, P_s at one s, trial {trial}, lane {lane}: s {at_s}, theta {:?}",
-                        $label,
-                        stringify!($ty),
-                        set.name(),
-                        theta
-                    );
-                    assert_eq!(
-                        tbits([t.pt_t.0, t.pt_n.0, t.pt_b.0], lane),
-                        [want.pt_t, want.pt_n, want.pt_b].map(f64::to_bits),
-                        "{} ({}), {}, P_theta at one s, trial {trial}, lane {lane}",
-                        $label,
-                        stringify!($ty),
-                        set.name()
-                    );
-                }
-            }
-            // Split in two (what does not read theta once per s, then four thetas from it), as
-            // the area and the fold check call them, in every set and dispatched.
-            for &set in &sets {
-                let fields = at_jets.try_into().unwrap();
                 let free = $ty::metric_free_with(set, fields, at_s).unwrap();
                 let m = $ty::metric_lanes_from_with(set, fields, &free, at_s, theta).unwrap();
                 let free = $ty::tangents_free_with(set, fields, at_s).unwrap();
@@ -139,25 +54,33 @@ macro_rules! check_model {
                 for lane in 0..LANES {
                     let want = $ty::metric_with(set, fields, at_s, theta[lane]).unwrap();
                     assert_eq!(
-                        bits([m.g11.0[lane], m.g12.0[lane], m.g22.0[lane], m.sqrt_det.0[lane]]),
-                        bits([want.g11, want.g12, want.g22, want.sqrt_det]),
-                        "{} ({}), {}, metric from the free part, trial {trial}, lane {lane}",
+                        lane_bits([m.g11.0, m.g12.0, m.g22.0, m.sqrt_det.0], lane),
+                        [want.g11, want.g12, want.g22, want.sqrt_det].map(f64::to_bits),
+                        "{} ({}), {}, metric, trial {trial}, lane {lane}: s {at_s}, theta {:?}, \
+                         jets {:?}",
                         $label,
                         stringify!($ty),
-                        set.name()
+                        set.name(),
+                        theta,
+                        at_jets
                     );
                     let want = $ty::tangents_with(set, fields, at_s, theta[lane]).unwrap();
                     assert_eq!(
-                        tbits([t.ps_t.0, t.ps_n.0, t.ps_b.0, t.pt_t.0, t.pt_n.0, t.pt_b.0], lane),
+                        lane_bits(
+                            [t.ps_t.0, t.ps_n.0, t.ps_b.0, t.pt_t.0, t.pt_n.0, t.pt_b.0],
+                            lane
+                        ),
                         [want.ps_t, want.ps_n, want.ps_b, want.pt_t, want.pt_n, want.pt_b]
                             .map(f64::to_bits),
-                        "{} ({}), {}, tangents from the free part, trial {trial}, lane {lane}",
+                        "{} ({}), {}, tangents, trial {trial}, lane {lane}: s {at_s}, theta {:?}",
                         $label,
                         stringify!($ty),
-                        set.name()
+                        set.name(),
+                        theta
                     );
                 }
             }
+            // What the trait dispatches.
             let (mut free_m, mut free_t) = (Vec::new(), Vec::new());
             kernels.metric_free_at_s(at_jets, at_s, &mut free_m);
             kernels.tangents_free_at_s(at_jets, at_s, &mut free_t);
@@ -166,62 +89,26 @@ macro_rules! check_model {
             for lane in 0..LANES {
                 let want = kernels.metric(at_jets, at_s, theta[lane]);
                 assert_eq!(
-                    bits([m.g11[lane], m.g12[lane], m.g22[lane], m.sqrt_det[lane]]),
-                    bits([want.g11, want.g12, want.g22, want.sqrt_det]),
-                    "{}, dispatched metric from the free part, trial {trial}, lane {lane}",
+                    lane_bits([m.g11, m.g12, m.g22, m.sqrt_det], lane),
+                    [want.g11, want.g12, want.g22, want.sqrt_det].map(f64::to_bits),
+                    "{}, dispatched metric, trial {trial}, lane {lane}",
                     $label
                 );
                 let want = kernels.tangents(at_jets, at_s, theta[lane]);
                 assert_eq!(
-                    (tbits(t.ps, lane), tbits(t.pt, lane)),
+                    (lane_bits(t.ps, lane), lane_bits(t.pt, lane)),
                     (want.ps.map(f64::to_bits), want.pt.map(f64::to_bits)),
-                    "{}, dispatched tangents from the free part, trial {trial}, lane {lane}",
-                    $label
-                );
-            }
-            let t = kernels.tangents_lanes_at_s(at_jets, at_s, theta);
-            for lane in 0..LANES {
-                let want = kernels.tangents(at_jets, at_s, theta[lane]);
-                assert_eq!(
-                    (tbits(t.ps, lane), tbits(t.pt, lane)),
-                    (want.ps.map(f64::to_bits), want.pt.map(f64::to_bits)),
-                    "{}, dispatched tangents at one s, trial {trial}, lane {lane}",
-                    $label
-                );
-            }
-            let m = kernels.metric_lanes_at_s(at_jets, at_s, theta);
-            for lane in 0..LANES {
-                let want = kernels.metric(at_jets, at_s, theta[lane]);
-                assert_eq!(
-                    bits([m.g11[lane], m.g12[lane], m.g22[lane], m.sqrt_det[lane]]),
-                    bits([want.g11, want.g12, want.g22, want.sqrt_det]),
-                    "{}, dispatched at one s, trial {trial}, lane {lane}",
-                    $label
-                );
-            }
-            // What the trait dispatches for points anywhere.
-            let m = kernels.metric_lanes(&jets, s, theta);
-            for (lane, p) in points.iter().enumerate() {
-                let want = kernels.metric(&p.jets, p.state[0], p.state[1]);
-                assert_eq!(
-                    bits([m.g11[lane], m.g12[lane], m.g22[lane], m.sqrt_det[lane]]),
-                    bits([want.g11, want.g12, want.g22, want.sqrt_det]),
-                    "{}, dispatched, trial {trial}, lane {lane}",
+                    "{}, dispatched tangents, trial {trial}, lane {lane}",
                     $label
                 );
             }
         }
         assert!(
-            odd_lanes > 0,
-            "{}: some lanes must be far off the surface",
+            odd > 0,
+            "{}: some points must be far off the surface",
             $label
         );
     }};
-}
-
-/// A peristome preset written for another model of the same surface.
-fn as_model(text: &str, model: &str) -> String {
-    text.replacen("\n[", &format!("\nmodel = \"{model}\"\n\n["), 1)
 }
 
 #[test]

@@ -37,9 +37,10 @@ pub struct Kernel {
     /// [`crate::math::f64x4::F64x4`], each lane the scalar kernel's operations (see
     /// [`Mode::Lanes`]).
     pub lanes: bool,
-    /// Also emit `<name>_lanes_of_arg<i>` (with `lanes`): the kernel at four values of this
-    /// argument (`args[i]`), the inputs and the other arguments one `f64` each, shared by the lanes
-    /// (see [`Mode::LanesOf`]).
+    /// Also emit the kernel at four values of this argument (`args[i]`), the inputs and the
+    /// other arguments one `f64` each, shared by the lanes (see [`Mode::LanesOf`]), in two
+    /// parts: `<name>_free_of_arg<i>_using` and `<name>_lanes_of_arg<i>_from_using` (see
+    /// [`split_lanes_of`]).
     pub lanes_of: Option<SymId>,
 }
 
@@ -55,7 +56,7 @@ enum Mode {
     /// As [`Mode::Lanes`], but only the argument is four lanes: the inputs and the other
     /// arguments are `f64`s shared by the lanes, so an operation that does not read the
     /// argument is computed once, as in the scalar kernel (its value is every lane's). The
-    /// outputs are [`Mode::Lanes`]'s struct.
+    /// outputs are [`Mode::Lanes`]'s struct; emitted split in two by [`split_lanes_of`].
     LanesOf(SymId),
 }
 
@@ -150,12 +151,12 @@ pub fn emit_with(g: &Graph, module: &Module, math: &MathSource) -> Result<Emitte
         let (tokens, count) = emit_kernel(g, k, &input_type, needs, Mode::Scalar)?;
         reports.push((k.name.clone(), count));
         kernels.push(tokens);
+        // Not reported: the same program as the scalar kernel's, op for op.
         if k.lanes {
-            // Not reported: the same program as the scalar kernel's, op for op.
             kernels.push(emit_kernel(g, k, &lanes_type, needs, Mode::Lanes)?.0);
-            if let Some(arg) = k.lanes_of {
-                kernels.push(emit_kernel(g, k, &input_type, needs, Mode::LanesOf(arg))?.0);
-            }
+        }
+        if let Some(arg) = k.lanes_of {
+            kernels.push(emit_kernel(g, k, &input_type, needs, Mode::LanesOf(arg))?.0);
         }
     }
     let lanes_struct = if module.kernels.iter().any(|k| k.lanes) {
@@ -586,24 +587,13 @@ fn emit_kernel(
             format!("{}_lanes", k.name),
             format!("{}Lanes", k.output_type),
         ),
-        Mode::LanesOf(arg) => (
-            // By the argument's place: a model names its variables as it likes.
-            format!(
-                "{}_lanes_of_arg{}",
-                k.name,
-                k.args
-                    .iter()
-                    .position(|&a| a == arg)
-                    .expect("checked above")
-            ),
-            format!("{}Lanes", k.output_type),
-        ),
+        // Emitted by [`split_lanes_of`], under the names it gives.
+        Mode::LanesOf(_) => (String::new(), format!("{}Lanes", k.output_type)),
     };
     let value_type = match mode {
         Mode::Scalar => quote!(f64),
         Mode::Lanes | Mode::LanesOf(_) => quote!(f64x4::F64x4),
     };
-    let fn_name = ident(&name)?;
     let out_type = ident(&out_name)?;
     let mut fields = Vec::new();
     let mut inits = Vec::new();
@@ -642,6 +632,38 @@ fn emit_kernel(
             }
         })
         .collect();
+    if let Mode::LanesOf(arg) = mode {
+        // The struct is [`Mode::Lanes`]'s when the kernel has that mode too.
+        let out_struct = if k.lanes {
+            TokenStream::new()
+        } else {
+            let struct_doc = format!(
+                " Outputs of [`{}`] at four points, one value per lane.",
+                k.name
+            );
+            quote! {
+                #[doc = #struct_doc]
+                #[derive(Clone, Copy, Debug, Default, PartialEq)]
+                #[allow(non_snake_case)]
+                pub struct #out_type { #(#fields)* }
+            }
+        };
+        let split = split_lanes_of(
+            &program,
+            k,
+            arg,
+            input_type,
+            &out_type,
+            &lets,
+            &names,
+            (&is_lane, &is_var),
+            &outputs,
+            (&args, &arg_names),
+            &inits,
+        )?;
+        return Ok((quote!(#out_struct #split), count));
+    }
+    let fn_name = ident(&name)?;
     let inp = if needs.is_empty() {
         format_ident!("_inp")
     } else {
@@ -660,15 +682,7 @@ fn emit_kernel(
              the bit.",
             k.name, k.name
         ),
-        Mode::LanesOf(arg) => format!(
-            " [`{}`] at four values of `{}`, one per lane, the inputs and the other arguments \
-             shared: what does not read `{}` is computed once; each lane equals [`{}`] at its \
-             point to the bit.",
-            k.name,
-            g.symbol(arg).ident,
-            g.symbol(arg).ident,
-            k.name
-        ),
+        Mode::LanesOf(_) => unreachable!("emitted above"),
     };
     let counts = format!(" Cost: {count}.");
     let using_name = format_ident!("{}_using", name);
@@ -687,31 +701,11 @@ fn emit_kernel(
         },
         Mode::Lanes | Mode::LanesOf(_) => TokenStream::new(),
     };
-    // [`Mode::LanesOf`] returns [`Mode::Lanes`]'s struct.
-    let out_struct = match mode {
-        Mode::LanesOf(_) => TokenStream::new(),
-        _ => quote! {
-            #[doc = #struct_doc]
-            #[derive(Clone, Copy, Debug, Default, PartialEq)]
-            #[allow(non_snake_case)]
-            pub struct #out_type { #(#fields)* }
-        },
-    };
-    let split = match mode {
-        Mode::LanesOf(arg) => split_lanes_of(
-            &program,
-            k,
-            arg,
-            input_type,
-            &out_type,
-            &lets,
-            &names,
-            (&is_lane, &is_var),
-            &outputs,
-            (&args, &arg_names),
-            &inits,
-        )?,
-        _ => TokenStream::new(),
+    let out_struct = quote! {
+        #[doc = #struct_doc]
+        #[derive(Clone, Copy, Debug, Default, PartialEq)]
+        #[allow(non_snake_case)]
+        pub struct #out_type { #(#fields)* }
     };
     let all_lets = lets.iter().map(|(_, t)| t);
     let tokens = quote! {
@@ -735,8 +729,6 @@ fn emit_kernel(
             #(#all_lets)*
             #out_type { #(#inits)* }
         }
-
-        #split
     };
     Ok((tokens, count))
 }
@@ -809,9 +801,9 @@ fn split_lanes_of(
         k.name, arg_names[position]
     );
     let from_doc = format!(
-        " [`{}_lanes_of_arg{position}_using`] from the values [`{free_name}`] computed at the \
-         same inputs and shared arguments: each lane the kernel's bits.",
-        k.name
+        " [`{}`] at four values of `{}`, one per lane, from the values [`{free_name}`] \
+         computed at the same inputs and shared arguments: each lane the kernel's bits.",
+        k.name, arg_names[position]
     );
     Ok(quote! {
         #[doc = #count_doc]

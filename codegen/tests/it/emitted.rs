@@ -72,8 +72,8 @@ fn lane_kernels_give_the_scalar_kernels_bits_in_every_lane() {
     let exprs = random_exprs(CASES);
     let (m, mut module) = module(&exprs);
     module.kernels[0].lanes = true;
-    // Also at four values of y with x and a shared, whole and split in two (what does not read
-    // y, then the rest from it).
+    // Also at four values of y with x and a shared, split in two (what does not read y, then
+    // the rest from it).
     module.kernels[0].lanes_of = Some(module.kernels[0].args[1]);
     let emitted = emit(&m.graph, &module).expect("emits");
     let names: Vec<String> = module.kernels[0]
@@ -92,7 +92,7 @@ fn lane_kernels_give_the_scalar_kernels_bits_in_every_lane() {
             .collect()
     };
     let checks = checks_of("got", "lanes");
-    let checks_at = checks_of("at", "lanes of y") + &checks_of("from", "split");
+    let checks_at = checks_of("from", "split");
     let quads = [
         POINTS,
         [
@@ -110,7 +110,6 @@ fn lane_kernels_give_the_scalar_kernels_bits_in_every_lane() {
           let got = all_lanes(&InputsLanes {{ a: lane(2) }}, lane(0), lane(1));\n\
           for l in 0..4 {{\n let want = all(&Inputs {{ a: p[l][2] }}, p[l][0], p[l][1]);\n{checks} }}\n\
           let shared = Inputs {{ a: p[0][2] }};\n\
-          let at = all_lanes_of_arg1(&shared, p[0][0], lane(1));\n\
           let free = all_free_of_arg1_using(sincos::Baseline::default(), &shared, p[0][0]);\n\
           let from = all_lanes_of_arg1_from_using(sincos::Baseline::default(), &shared, &free, p[0][0], lane(1));\n\
           for l in 0..4 {{\n let want = all(&shared, p[0][0], p[l][1]);\n{checks_at} }}\n\

@@ -65,7 +65,7 @@ fn integral_on(
 }
 
 /// The area integral `integral_on` gives with the weight 1: the inner theta nodes four at a
-/// time by [`SurfaceKernels::metric_lanes_at_s`] at the same s, summed in [`integral_on`]'s
+/// time by [`SurfaceKernels::metric_lanes_from`] at the same s, summed in [`integral_on`]'s
 /// order, so that it is that integral's to the bit (each lane is `metric`'s bits, and `1 * x`
 /// is `x`).
 fn area_on(surface: &Surface, kernels: &dyn SurfaceKernels, along_s: usize, around: usize) -> f64 {

@@ -166,96 +166,23 @@ pub trait SurfaceKernels: Sync {
         out
     }
 
-    /// [`SurfaceKernels::metric`] at [`LANES`] points at once (`jets[slot][lane]` as for
-    /// [`SurfaceKernels::accel_lanes`]): every lane must equal `metric`'s at that lane's point
-    /// to the bit (the area's quadrature sums them as the scalar route would). This default
-    /// calls `metric` lane by lane; generated models override it with one vectorised kernel.
-    fn metric_lanes(&self, jets: &[Lanes], s: Lanes, theta: Lanes) -> MetricLanes {
-        assert!(jets.len() <= MAX_INPUTS, "at most MAX_INPUTS inputs");
-        let mut scalar = [0.0; MAX_INPUTS];
-        let scalar = &mut scalar[..jets.len()];
-        let mut out = MetricLanes {
-            g11: [0.0; LANES],
-            g12: [0.0; LANES],
-            g22: [0.0; LANES],
-            sqrt_det: [0.0; LANES],
-        };
-        for lane in 0..LANES {
-            for (value, lanes) in scalar.iter_mut().zip(jets) {
-                *value = lanes[lane];
-            }
-            let m = self.metric(scalar, s[lane], theta[lane]);
-            out.g11[lane] = m.g11;
-            out.g12[lane] = m.g12;
-            out.g22[lane] = m.g22;
-            out.sqrt_det[lane] = m.sqrt_det;
-        }
-        out
-    }
-
     /// What [`SurfaceKernels::metric`] computes at `s` whatever theta is, into `free`, for
     /// [`SurfaceKernels::metric_lanes_from`] at the same `jets` and `s` (the area's quadrature
-    /// calls the metric at many thetas of one s). This default writes nothing: the default
-    /// `metric_lanes_from` needs nothing.
+    /// and the fold check call the metric at many thetas of one s). This default writes
+    /// nothing: the default `metric_lanes_from` needs nothing.
     fn metric_free_at_s(&self, jets: &[f64], s: f64, free: &mut Vec<f64>) {
         let _ = (jets, s);
         free.clear();
     }
 
-    /// [`SurfaceKernels::metric_lanes_at_s`] from the values [`SurfaceKernels::metric_free_at_s`]
-    /// wrote into `free` at the same `jets` and `s` (other values give a wrong metric): every
-    /// lane `metric`'s bits at `(s, theta[lane])`. This default calls `metric_lanes_at_s`.
+    /// [`SurfaceKernels::metric`] at [`LANES`] values of theta at one s (`jets` that s's), from
+    /// the values [`SurfaceKernels::metric_free_at_s`] wrote into `free` at the same `jets` and
+    /// `s` (other values give a wrong metric): every lane must equal `metric`'s at
+    /// `(s, theta[lane])` to the bit (the area's quadrature sums them as the scalar route
+    /// would). This default calls `metric` lane by lane; generated models override it with one
+    /// kernel over the four thetas.
     fn metric_lanes_from(&self, jets: &[f64], s: f64, free: &[f64], theta: Lanes) -> MetricLanes {
         let _ = free;
-        self.metric_lanes_at_s(jets, s, theta)
-    }
-
-    /// [`SurfaceKernels::tangents`] at [`LANES`] values of theta at one s (`jets` that s's):
-    /// every lane must equal `tangents`'s at `(s, theta[lane])` to the bit (the fold check's
-    /// verdict is the scalar one's). This default calls `tangents` lane by lane; generated
-    /// models override it with one kernel that computes what does not depend on theta once.
-    fn tangents_lanes_at_s(&self, jets: &[f64], s: f64, theta: Lanes) -> TangentsLanes {
-        let mut out = TangentsLanes {
-            ps: [[0.0; LANES]; 3],
-            pt: [[0.0; LANES]; 3],
-        };
-        for (lane, &theta) in theta.iter().enumerate() {
-            let t = self.tangents(jets, s, theta);
-            for axis in 0..3 {
-                out.ps[axis][lane] = t.ps[axis];
-                out.pt[axis][lane] = t.pt[axis];
-            }
-        }
-        out
-    }
-
-    /// What [`SurfaceKernels::tangents`] computes at `s` whatever theta is, into `free`, for
-    /// [`SurfaceKernels::tangents_lanes_from`] (as [`SurfaceKernels::metric_free_at_s`] for the
-    /// metric). This default writes nothing.
-    fn tangents_free_at_s(&self, jets: &[f64], s: f64, free: &mut Vec<f64>) {
-        let _ = (jets, s);
-        free.clear();
-    }
-
-    /// [`SurfaceKernels::tangents_lanes_at_s`] from the values
-    /// [`SurfaceKernels::tangents_free_at_s`] wrote into `free` at the same `jets` and `s`: every
-    /// lane `tangents`'s bits. This default calls `tangents_lanes_at_s`.
-    fn tangents_lanes_from(
-        &self,
-        jets: &[f64],
-        s: f64,
-        free: &[f64],
-        theta: Lanes,
-    ) -> TangentsLanes {
-        let _ = free;
-        self.tangents_lanes_at_s(jets, s, theta)
-    }
-
-    /// [`SurfaceKernels::metric`] at [`LANES`] values of theta at one s (`jets` that s's, as
-    /// for `metric`): every lane must equal `metric`'s at `(s, theta[lane])` to the bit. This
-    /// default calls `metric` lane by lane; generated models override it with one kernel that
-    /// computes what does not depend on theta once.
-    fn metric_lanes_at_s(&self, jets: &[f64], s: f64, theta: Lanes) -> MetricLanes {
         let mut out = MetricLanes {
             g11: [0.0; LANES],
             g12: [0.0; LANES],
@@ -268,6 +195,40 @@ pub trait SurfaceKernels: Sync {
             out.g12[lane] = m.g12;
             out.g22[lane] = m.g22;
             out.sqrt_det[lane] = m.sqrt_det;
+        }
+        out
+    }
+
+    /// What [`SurfaceKernels::tangents`] computes at `s` whatever theta is, into `free`, for
+    /// [`SurfaceKernels::tangents_lanes_from`] (as [`SurfaceKernels::metric_free_at_s`] for the
+    /// metric). This default writes nothing.
+    fn tangents_free_at_s(&self, jets: &[f64], s: f64, free: &mut Vec<f64>) {
+        let _ = (jets, s);
+        free.clear();
+    }
+
+    /// [`SurfaceKernels::tangents`] at [`LANES`] values of theta at one s, from the values
+    /// [`SurfaceKernels::tangents_free_at_s`] wrote into `free` at the same `jets` and `s`:
+    /// every lane must equal `tangents`'s at `(s, theta[lane])` to the bit (the fold check's
+    /// verdict is the scalar one's). This default calls `tangents` lane by lane.
+    fn tangents_lanes_from(
+        &self,
+        jets: &[f64],
+        s: f64,
+        free: &[f64],
+        theta: Lanes,
+    ) -> TangentsLanes {
+        let _ = free;
+        let mut out = TangentsLanes {
+            ps: [[0.0; LANES]; 3],
+            pt: [[0.0; LANES]; 3],
+        };
+        for (lane, &theta) in theta.iter().enumerate() {
+            let t = self.tangents(jets, s, theta);
+            for axis in 0..3 {
+                out.ps[axis][lane] = t.ps[axis];
+                out.pt[axis][lane] = t.pt[axis];
+            }
         }
         out
     }

@@ -64,3 +64,8 @@ pub fn in_lanes<const C: usize>(points: &[Point<C>; LANES]) -> (Vec<Lanes>, [Lan
     let state = std::array::from_fn(|c| std::array::from_fn(|lane| points[lane].state[c]));
     (jets, state)
 }
+
+/// A peristome preset written for another model of the same surface.
+pub fn as_model(text: &str, model: &str) -> String {
+    text.replacen("\n[", &format!("\nmodel = \"{model}\"\n\n["), 1)
+}
