@@ -56,6 +56,8 @@ case $bin in /*) ;; *) bin=$PWD/$bin ;; esac
 "$bin" --quiet capture "$config" "$@" --shard "$shards/$shards" --check >/dev/null \
     || die "the run would fail (see above); nothing submitted"
 command -v sbatch >/dev/null || die "sbatch is not on PATH (a single-node cluster: bash scripts/slurm-up.sh)"
+sinfo -h >/dev/null 2>&1 \
+    || die "no Slurm controller answers (sinfo failed; a single-node cluster: bash scripts/slurm-up.sh)"
 
 mkdir -p "$out/slurm" || die "cannot create $out"
 out=$(cd "$out" && pwd)
