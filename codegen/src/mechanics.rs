@@ -3,8 +3,8 @@
 //!
 //! The model must bind two variables (the first two declared: u, then v), a vector `P`, fixed
 //! vectors `e_x`, `e_y`, `e_z` (the Cartesian axes, gravity along `-e_z`) and a scalar `g`.
-//! The Christoffel terms come from derivatives of the simplified metric
-//! (`P_u . P_uu = G11_u / 2` and so on), so that simplifications found in G carry over.
+//! The accelerations come from the tangential part of Newton's law, with the second derivatives
+//! of `P` (the Christoffel terms of the first kind as `P_i . P_jk`).
 
 use crate::back::emit::{Kernel, Module};
 use crate::expr::frame::Vector;
@@ -147,47 +147,36 @@ impl Surface {
         let abs = g.call1(crate::expr::node::Func::Abs, ez_cross);
         let friction = g.div(tangential, abs);
 
-        // e_z is constant, so dP_z/dq_i = P_i . e_z: reuses the tangents.
         let pz = cartesian[2];
-        let pz_u = g.dot(p_u, axes[2]);
-        let pz_u = s(g, pz_u);
-        let pz_v = g.dot(p_v, axes[2]);
-        let pz_v = s(g, pz_v);
-        // Christoffel terms of the first kind from derivatives of the metric.
-        let half = g.num(0.5);
-        let mut d = |g: &mut crate::expr::graph::Graph, x: Id, w: SymId| {
-            let dx = g.diff(x, w);
-            s(g, dx)
-        };
-        let g11_u = d(g, g11, u);
-        let g11_v = d(g, g11, v);
-        let g12_u = d(g, g12, u);
-        let g12_v = d(g, g12, v);
-        let g22_u = d(g, g22, u);
-        let g22_v = d(g, g22, v);
+        // The tangential part of Newton's law: with q = (u, v) and r = P(q), r'' = P_i q_i'' + a
+        // where a = P_uu u'^2 + 2 P_uv u'v' + P_vv v'^2, and the normal force has no tangential
+        // component, so P_i . (P_j q_j'' + a + g e_z) = 0: G q'' = r with r_i = -P_i . (a + g e_z).
+        // (These dot products are the Christoffel terms of the first kind plus gravity's
+        // gradient; taken from the second derivatives they need fewer operations than from
+        // derivatives of the metric: 321 against 380 on the peristome.)
         let (ud, vd) = (g.sym(u_dot), g.sym(v_dot));
         let ud2 = g.pown(ud, 2.0);
         let vd2 = g.pown(vd, 2.0);
         let udvd = g.mul(&[ud, vd]);
-        // Gamma_1 = P_u.P_uu u'^2 + 2 P_u.P_uv u'v' + P_u.P_vv v'^2
-        let c1 = g.mul(&[half, g11_u, ud2]);
-        let c2 = g.mul(&[g11_v, udvd]);
-        let h22u = g.mul(&[half, g22_u]);
-        let p_u_vv = g.sub(g12_v, h22u);
-        let c3 = g.mul(&[p_u_vv, vd2]);
-        let gamma1 = g.add(&[c1, c2, c3]);
-        // Gamma_2 = P_v.P_uu u'^2 + 2 P_v.P_uv u'v' + P_v.P_vv v'^2
-        let h11v = g.mul(&[half, g11_v]);
-        let p_v_uu = g.sub(g12_u, h11v);
-        let c4 = g.mul(&[p_v_uu, ud2]);
-        let c5 = g.mul(&[g22_u, udvd]);
-        let c6 = g.mul(&[half, g22_v, vd2]);
-        let gamma2 = g.add(&[c4, c5, c6]);
-        let gpz_u = g.mul(&[grav, pz_u]);
-        let gpz_v = g.mul(&[grav, pz_v]);
-        let r1 = g.add(&[gamma1, gpz_u]);
+        let two = g.num(2.0);
+        let mut second = |g: &mut crate::expr::graph::Graph, t: Vector, w: SymId| {
+            let d = g.vdiff(t, w, &frame);
+            Vector::new(d.c.map(|c| s(g, c)))
+        };
+        let p_uu = second(g, p_u, u);
+        let p_uv = second(g, p_u, v);
+        let p_vv = second(g, p_v, v);
+        let two_udvd = g.mul(&[two, udvd]);
+        let a_uu = g.vscale(ud2, p_uu);
+        let a_uv = g.vscale(two_udvd, p_uv);
+        let a_vv = g.vscale(vd2, p_vv);
+        let gravity = g.vscale(grav, axes[2]);
+        let a = g.vadd(a_uu, a_uv);
+        let a = g.vadd(a, a_vv);
+        let w = g.vadd(a, gravity);
+        let r1 = g.dot(p_u, w);
         let r1 = g.neg(r1);
-        let r2 = g.add(&[gamma2, gpz_v]);
+        let r2 = g.dot(p_v, w);
         let r2 = g.neg(r2);
         // The 2x2 solve in closed form.
         let inv_det = g.pown(det, -1.0);
@@ -200,10 +189,10 @@ impl Surface {
         let accel = [g.mul(&[n1, inv_det]), g.mul(&[n2, inv_det])];
         // E = (1/2) q'^T G q' + g P_z
         let k1 = g.mul(&[g11, ud2]);
-        let two = g.num(2.0);
         let k2 = g.mul(&[two, g12, udvd]);
         let k3 = g.mul(&[g22, vd2]);
         let kinetic = g.add(&[k1, k2, k3]);
+        let half = g.num(0.5);
         let kinetic = g.mul(&[half, kinetic]);
         let potential = g.mul(&[grav, pz]);
         let energy = g.add(&[kinetic, potential]);

@@ -473,7 +473,7 @@ pub struct Accel {
 pub const ACCEL_INPUTS: &[&str] = &["a", "r", "g", "_cos_phi", "_sin_phi"];
 /// Accelerations (s'', theta'') of a point mass on the frictionless surface.
 ///
-/// Cost: 28 ops: 4 add, 14 mul, 2 div, 1 neg, 3 pow, 2 cos, 2 sin.
+/// Cost: 32 ops: 6 add, 16 mul, 2 div, 1 neg, 3 pow, 2 cos, 2 sin.
 #[inline(always)]
 #[allow(non_snake_case)]
 pub fn accel(inp: &Jets, s: f64, theta: f64, sdot: f64, thetadot: f64) -> Accel {
@@ -496,31 +496,35 @@ pub fn accel_using<L: sincos::SinCos>(
     thetadot: f64,
 ) -> Accel {
     let (sin0, cos0) = lanes.sin_cos([theta, s]);
-    let v0 = inp.r * cos0[0];
-    let v1 = inp.a - v0;
-    let v2 = v1 * inp.g;
-    let v3 = sin0[1] * inp._sin_phi;
-    let v4 = v3 * v2;
-    let v5 = v0 * inp._cos_phi;
-    let v6 = inp._sin_phi * cos0[1];
-    let v7 = inp.r * sin0[0];
-    let v8 = v7 * v6;
-    let v9 = v8 - v5;
-    let v10 = v1 * v7;
-    let v11 = sdot * sdot;
-    let v12 = v10 * v11;
-    let v13 = sdot * v10;
-    let v14 = thetadot * v13;
-    let v15 = v14 * 2.0;
-    let v16 = v4 + v15;
-    let v17 = inp.g * v9;
-    let v18 = v12 + v17;
-    let v19 = v1 * v1;
-    let v20 = v16 / v19;
-    let v21 = inp.r * inp.r;
-    let v22 = v18 / v21;
-    let v23 = -v20;
-    Accel { sdd: v23, thetadd: v22 }
+    let v0 = inp._sin_phi * cos0[1];
+    let v1 = inp.g * v0;
+    let v2 = sdot * sdot;
+    let v3 = inp.r * cos0[0];
+    let v4 = inp.a - v3;
+    let v5 = v4 * v2;
+    let v6 = v5 + v1;
+    let v7 = inp.g * inp._cos_phi;
+    let v8 = thetadot * thetadot;
+    let v9 = inp.r * sin0[0];
+    let v10 = v9 * v8;
+    let v11 = v10 - v7;
+    let v12 = v3 * v8;
+    let v13 = v6 - v12;
+    let v14 = v3 * v11;
+    let v15 = v9 * v13;
+    let v16 = sdot * v9;
+    let v17 = thetadot * v16;
+    let v18 = v17 * 2.0;
+    let v19 = sin0[1] * inp._sin_phi;
+    let v20 = inp.g * v19;
+    let v21 = v20 + v18;
+    let v22 = v15 + v14;
+    let v23 = 1.0 / v4;
+    let v24 = v23 * v21;
+    let v25 = inp.r * inp.r;
+    let v26 = v22 / v25;
+    let v27 = -v24;
+    Accel { sdd: v27, thetadd: v26 }
 }
 /// Outputs of [`accel_lanes`].
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -531,7 +535,7 @@ pub struct AccelLanes {
 }
 /// [`accel`] at four points at once, one per lane: each lane performs the scalar kernel's operations in its order, so it equals [`accel`] at that lane's point to the bit.
 ///
-/// Cost: 28 ops: 4 add, 14 mul, 2 div, 1 neg, 3 pow, 2 cos, 2 sin.
+/// Cost: 32 ops: 6 add, 16 mul, 2 div, 1 neg, 3 pow, 2 cos, 2 sin.
 #[inline(always)]
 #[allow(non_snake_case)]
 pub fn accel_lanes(
@@ -560,33 +564,37 @@ pub fn accel_lanes_using<L: sincos::SinCos>(
     thetadot: f64x4::F64x4,
 ) -> AccelLanes {
     let (sin0, cos0) = f64x4::sin_cos::<_, 2, 8>(lanes, [theta, s]);
-    let v0 = inp.r * cos0[0];
-    let v1 = inp.a - v0;
-    let v2 = v1 * inp.g;
-    let v3 = sin0[1] * inp._sin_phi;
-    let v4 = v3 * v2;
-    let v5 = v0 * inp._cos_phi;
-    let v6 = inp._sin_phi * cos0[1];
-    let v7 = inp.r * sin0[0];
-    let v8 = v7 * v6;
-    let v9 = v8 - v5;
-    let v10 = v1 * v7;
-    let v11 = sdot * sdot;
-    let v12 = v10 * v11;
-    let v13 = sdot * v10;
-    let v14 = thetadot * v13;
-    let v15 = v14 * 2.0;
-    let v16 = v4 + v15;
-    let v17 = inp.g * v9;
-    let v18 = v12 + v17;
-    let v19 = v1 * v1;
-    let v20 = v16 / v19;
-    let v21 = inp.r * inp.r;
-    let v22 = v18 / v21;
-    let v23 = -v20;
+    let v0 = inp._sin_phi * cos0[1];
+    let v1 = inp.g * v0;
+    let v2 = sdot * sdot;
+    let v3 = inp.r * cos0[0];
+    let v4 = inp.a - v3;
+    let v5 = v4 * v2;
+    let v6 = v5 + v1;
+    let v7 = inp.g * inp._cos_phi;
+    let v8 = thetadot * thetadot;
+    let v9 = inp.r * sin0[0];
+    let v10 = v9 * v8;
+    let v11 = v10 - v7;
+    let v12 = v3 * v8;
+    let v13 = v6 - v12;
+    let v14 = v3 * v11;
+    let v15 = v9 * v13;
+    let v16 = sdot * v9;
+    let v17 = thetadot * v16;
+    let v18 = v17 * 2.0;
+    let v19 = sin0[1] * inp._sin_phi;
+    let v20 = inp.g * v19;
+    let v21 = v20 + v18;
+    let v22 = v15 + v14;
+    let v23 = 1.0 / v4;
+    let v24 = v23 * v21;
+    let v25 = inp.r * inp.r;
+    let v26 = v22 / v25;
+    let v27 = -v24;
     AccelLanes {
-        sdd: v23,
-        thetadd: v22,
+        sdd: v27,
+        thetadd: v26,
     }
 }
 /// Outputs of [`energy`].

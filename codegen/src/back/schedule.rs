@@ -12,6 +12,12 @@
 use crate::back::lower::{operands, Op, Program, Value};
 use crate::expr::node::Func;
 
+mod depth_first;
+mod live;
+
+pub use depth_first::depth_first;
+pub use live::excess;
+
 /// One step of a kernel body.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Step {
@@ -30,7 +36,23 @@ pub struct Lane {
 }
 
 /// The steps computing `outputs` and the lane of every sine and cosine, indexed like the
-/// program's ops.
+/// program's ops: the order of [`list_order`] or of [`depth_first`], whichever keeps fewer
+/// values beyond the 16 vector registers summed over the steps (ties to the list order). The
+/// list order wins on most kernels (on the peristome's accel 1,223 against 1,336), but not on
+/// every one (the elliptic model's accel: 3,500 against 2,900); the two orders compute the same
+/// operations, so the choice changes no bit of any result.
+pub fn schedule(program: &Program, outputs: &[Value]) -> (Vec<Step>, Vec<Option<Lane>>) {
+    let list = list_order(program, outputs);
+    let depth = depth_first(program, outputs);
+    if excess(program, &depth.0, outputs) < excess(program, &list.0, outputs) {
+        depth
+    } else {
+        list
+    }
+}
+
+/// The bottom-up list order: the steps computing `outputs` and the lane of every sine and
+/// cosine, indexed like the program's ops.
 ///
 /// Inputs and constants first (they only name things). Then, from the end backwards (the
 /// order is found in reverse, as in bottom-up list scheduling): the operations after the last
@@ -40,7 +62,7 @@ pub struct Lane {
 /// that has been live longest (its last user placed earliest: this closes the longest live
 /// ranges first, which halves the values beyond 16 against picking the newest, depth first),
 /// then to the lowest index.
-pub fn schedule(program: &Program, outputs: &[Value]) -> (Vec<Step>, Vec<Option<Lane>>) {
+pub fn list_order(program: &Program, outputs: &[Value]) -> (Vec<Step>, Vec<Option<Lane>>) {
     let live = program.live(outputs);
     let (batches, lanes) = batches(program, &live);
     let n = program.ops().len();

@@ -1,7 +1,8 @@
 //! The scheduler on the real models' kernels: a valid order (each value once, after its
-//! operands, each batch after its arguments) that keeps fewer values live than the depth-first
-//! order it replaced.
+//! operands, each batch after its arguments), the one of the list and depth-first orders that
+//! keeps fewer values live.
 
+use super::live::live_counts;
 use super::*;
 use crate::back::emit::{lower_kernel, Kernel};
 use crate::back::hoist::hoist_constant_calls;
@@ -25,62 +26,12 @@ const MODELS: [(&str, &str); 4] = [
     ("torus", include_str!("../../../../models/torus.model")),
 ];
 
-/// Marks every value `roots` depend on, the roots included.
-fn closure(program: &Program, roots: &[Value]) -> Vec<bool> {
-    let mut seen = vec![false; program.ops().len()];
-    for v in program.live(roots) {
-        seen[v.0 as usize] = true;
-    }
-    seen
-}
-
-/// The most values live at once in `steps` for `outputs`: a value that takes a register (not
-/// an input, a constant, or a lane of a batch's results, which are in memory) is live from its
-/// step to its last user's, an output to the end.
+/// The most values live at once in `steps` for `outputs`.
 fn max_live(program: &Program, steps: &[Step], outputs: &[Value]) -> usize {
     live_counts(program, steps, outputs)
         .into_iter()
         .max()
         .unwrap_or(0)
-}
-
-/// The count of values live at each step (see [`max_live`]).
-fn live_counts(program: &Program, steps: &[Step], outputs: &[Value]) -> Vec<usize> {
-    let n = program.ops().len();
-    let mut last = vec![None; n];
-    for (t, step) in steps.iter().enumerate() {
-        let used = match step {
-            Step::Op(v) => distinct_operands(program.op(*v)),
-            Step::SinCos { args, .. } => args.clone(),
-        };
-        for a in used {
-            last[a.0 as usize] = Some(t);
-        }
-    }
-    for &o in outputs {
-        last[o.0 as usize] = Some(steps.len());
-    }
-    // +1 where a value is born, -1 after its last use.
-    let mut delta = vec![0i64; steps.len() + 2];
-    for (t, step) in steps.iter().enumerate() {
-        if let Step::Op(v) = step {
-            if free(program.op(*v)) {
-                continue;
-            }
-            if let Some(end) = last[v.0 as usize] {
-                delta[t] += 1;
-                delta[end + 1] -= 1;
-            }
-        }
-    }
-    let mut live = 0i64;
-    delta
-        .into_iter()
-        .map(|d| {
-            live += d;
-            live as usize
-        })
-        .collect()
 }
 
 /// Every kernel of every model, as the build script emits them (hoisted).
@@ -96,70 +47,6 @@ fn kernels() -> Vec<(String, Graph, Kernel)> {
         }
     }
     all
-}
-
-/// The order this scheduler replaced (commit 56cab13): depth first from each output, the
-/// operand with the larger Ershov number first, each batch's arguments then the batch, then
-/// the rest in that order.
-fn depth_first(program: &Program, outputs: &[Value]) -> Vec<Step> {
-    let n = program.ops().len();
-    let mut need = vec![0u32; n];
-    for (i, &op) in program.ops().iter().enumerate() {
-        need[i] = match operands(op).as_slice() {
-            [] => 1,
-            [a] => need[a.0 as usize],
-            [a, b] => {
-                let (x, y) = (need[a.0 as usize], need[b.0 as usize]);
-                if x == y {
-                    x + 1
-                } else {
-                    x.max(y)
-                }
-            }
-            _ => unreachable!("operations have at most two operands"),
-        };
-    }
-    let mut placed = vec![false; n];
-    let mut live = Vec::new();
-    let mut stack: Vec<(Value, bool)> = outputs.iter().rev().map(|&r| (r, false)).collect();
-    while let Some((v, expanded)) = stack.pop() {
-        if placed[v.0 as usize] {
-            continue;
-        }
-        if expanded {
-            placed[v.0 as usize] = true;
-            live.push(v);
-            continue;
-        }
-        stack.push((v, true));
-        let mut args = operands(program.op(v));
-        args.sort_by_key(|a| need[a.0 as usize]);
-        for a in args {
-            if !placed[a.0 as usize] {
-                stack.push((a, false));
-            }
-        }
-    }
-    let (batches, lanes) = batches(program, &live);
-    let mut emitted = vec![false; n];
-    let mut steps = Vec::new();
-    for (batch, args) in batches.into_iter().enumerate() {
-        let needed = closure(program, &args);
-        for &v in &live {
-            let i = v.0 as usize;
-            if needed[i] && !emitted[i] && lanes[i].is_none() {
-                emitted[i] = true;
-                steps.push(Step::Op(v));
-            }
-        }
-        steps.push(Step::SinCos { batch, args });
-    }
-    for &v in &live {
-        if !emitted[v.0 as usize] && lanes[v.0 as usize].is_none() {
-            steps.push(Step::Op(v));
-        }
-    }
-    steps
 }
 
 /// Checks that `steps` computes every value `outputs` need exactly once, each after its
@@ -198,50 +85,49 @@ fn check_valid(name: &str, program: &Program, outputs: &[Value], steps: &[Step])
     }
 }
 
-/// The values beyond the 16 vector registers, summed over the steps.
-fn excess(program: &Program, steps: &[Step], outputs: &[Value]) -> usize {
-    live_counts(program, steps, outputs)
-        .iter()
-        .map(|&l| l.saturating_sub(16))
-        .sum()
-}
-
 #[test]
-fn every_kernel_is_scheduled_validly_and_the_accels_keep_fewer_values_live() {
+fn every_kernel_is_scheduled_validly_in_the_order_that_keeps_fewer_values_live() {
     let mut report = String::new();
-    let mut accels = 0;
+    let mut list_wins = Vec::new();
     for (name, g, k) in kernels() {
         let (program, outputs) = lower_kernel(&g, &k);
-        let (steps, _) = schedule(&program, &outputs);
+        let (steps, lanes) = schedule(&program, &outputs);
         check_valid(&name, &program, &outputs, &steps);
-        let old = depth_first(&program, &outputs);
-        check_valid(&format!("{name} (depth first)"), &program, &outputs, &old);
-        let (most, most_old) = (
-            max_live(&program, &steps, &outputs),
-            max_live(&program, &old, &outputs),
-        );
-        let (beyond, beyond_old) = (
-            excess(&program, &steps, &outputs),
-            excess(&program, &old, &outputs),
-        );
+        let (list, list_lanes) = list_order(&program, &outputs);
+        check_valid(&format!("{name} (list)"), &program, &outputs, &list);
+        let (depth, depth_lanes) = depth_first(&program, &outputs);
+        check_valid(&format!("{name} (depth first)"), &program, &outputs, &depth);
+        let [chosen, by_list, by_depth] =
+            [&steps, &list, &depth].map(|s| excess(&program, s, &outputs));
         report.push_str(&format!(
-            "{name}: at most {most} live (depth first {most_old}), \
-             {beyond} beyond 16 summed over the steps (depth first {beyond_old})\n"
+            "{name}: at most {} live (list {}, depth first {}), beyond 16 summed over the \
+             steps {chosen} (list {by_list}, depth first {by_depth})\n",
+            max_live(&program, &steps, &outputs),
+            max_live(&program, &list, &outputs),
+            max_live(&program, &depth, &outputs),
         ));
-        // Measured at this commit: the accels of the three peristome-like models at most 38,
-        // 46 and 42 live against 43, 65 and 49, and 53 to 60 % of the depth-first excess.
-        if k.name == "accel" && most_old > 16 {
-            accels += 1;
-            assert!(
-                most < most_old,
-                "{name}: {most} live against {most_old}\n{report}"
-            );
-            assert!(
-                beyond * 3 <= beyond_old * 2,
-                "{name}: {beyond} beyond 16 against {beyond_old}\n{report}"
-            );
+        assert!(
+            chosen <= by_list && chosen <= by_depth,
+            "{name}: the chosen order is not the one with fewer values beyond 16\n{report}"
+        );
+        // The lanes returned are the chosen order's.
+        let want = if steps == list {
+            &list_lanes
+        } else {
+            &depth_lanes
+        };
+        assert_eq!(&lanes, want, "{name}: lanes of another order");
+        if k.name == "accel" && by_list < by_depth {
+            list_wins.push(name.clone());
         }
     }
     eprint!("{report}");
-    assert_eq!(accels, 3, "three accels beyond 16 registers\n{report}");
+    // Measured at this commit: beyond 16, the list order 1,223 against depth first's 1,336 on
+    // the peristome's accel and 2,851 against 4,540 on its expanded spelling's; 3,500 against
+    // 2,900 on the elliptic model's (there depth first is emitted).
+    assert_eq!(
+        list_wins,
+        ["peristome::accel", "peristome_expanded::accel"],
+        "the list order keeps fewer values live on both spellings of the peristome's accel\n{report}"
+    );
 }
