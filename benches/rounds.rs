@@ -2,11 +2,11 @@
 //! shared machine whose other tenants slow a run by up to 2x, the minimum is the cost of the code
 //! and the median what a user sees. One acceleration evaluation given its jets (the baseline
 //! version and the one dispatched to this CPU, as the integrator calls them), the jets of one
-//! point, the base curve's sine and cosine inside them (libm), the jets of 4 points at once as
-//! the lane-batched integrator fills them (per lane), one right-hand side (the jets
-//! then the dispatched accel, as the integrator's right-hand side runs them), and the example
-//! preset's median trajectory at rtol 1e-10. And the accel at four points at once (the
-//! batched integrator's `accel_lanes`, dispatched), per point.
+//! point, the base curve's sine and cosine inside them (the kernels' `sincos`, as the ellipse
+//! calls it), the jets of 4 points at once as the lane-batched integrator fills them (per lane),
+//! one right-hand side (the jets then the dispatched accel, as the integrator's right-hand side
+//! runs them), and the example preset's median trajectory at rtol 1e-10. And the accel at four
+//! points at once (the batched integrator's `accel_lanes`, dispatched), per point.
 
 mod common;
 
@@ -153,7 +153,7 @@ fn main() {
             surface.fill_varying_lanes(black_box(lane_s), black_box(&mut lanes))
         }));
         sin_cos.push(round(2000, || {
-            black_box(black_box(1.1f64).sin_cos());
+            black_box(k::sincos::sin_cos([black_box(1.1f64)]));
         }));
         rhs_times.push(round(2000, || {
             surface.fill_varying(black_box(1.1), &mut jets);
@@ -186,7 +186,7 @@ fn main() {
         report(what, LANES as f64, "ns", times);
     }
     report("jets of one point (fill_varying)", 1.0, "ns", &mut fill);
-    report("  of which sin_cos of s (libm)", 1.0, "ns", &mut sin_cos);
+    report("  of which sin_cos of s", 1.0, "ns", &mut sin_cos);
     report(
         "jets of 4 points (fill_varying_lanes), per lane",
         LANES as f64,
