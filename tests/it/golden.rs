@@ -30,15 +30,37 @@ fn generation_is_byte_identical_across_runs() {
 }
 
 #[test]
-fn peristome_target_set_stays_within_400_operations() {
+fn the_rotation_written_out_generates_the_peristome_program() {
+    // cos(theta + Theta) and sin(theta + Theta) spelled with the angle-addition formulas: the
+    // model's formulas are contracted back, so every kernel is the same code to the byte.
+    let src = include_str!("../../models/peristome.model");
+    let contracted = "let c = cos(theta + Theta);\nlet sn = sin(theta + Theta);";
+    let written_out = "let c = cos(Theta) * cos(theta) - sin(Theta) * sin(theta);\n\
+                       let sn = sin(Theta) * cos(theta) + cos(Theta) * sin(theta);";
+    assert!(
+        src.contains(contracted),
+        "the model spells the rotation as expected"
+    );
+    let expanded = src.replace(contracted, written_out);
+    let a = peristome_codegen::surface_module(src, "peristome.model").unwrap();
+    let b = peristome_codegen::surface_module(&expanded, "peristome.model").unwrap();
+    assert!(
+        a.emitted.code == b.emitted.code,
+        "the spellings generate different code"
+    );
+}
+
+#[test]
+fn peristome_target_set_stays_within_330_operations() {
     // G11, G12, G22, P_s x P_theta and the two Euler-Lagrange right-hand sides, after CSE,
-    // counted as sympy.count_ops counts. The issue's target; a regression here is a real one.
+    // counted as sympy.count_ops counts: 386 with the Christoffel terms from the metric's
+    // derivatives, 327 from the second derivatives of P; a regression here is a real one.
     let src = include_str!("../../models/peristome.model");
     let generated = peristome_codegen::surface_module(src, "models/peristome.model").unwrap();
     let target = generated
         .target
         .expect("surface models report the target set");
-    assert!(target.total() <= 400, "target set grew to {target}");
+    assert!(target.total() <= 330, "target set grew to {target}");
 }
 
 #[test]

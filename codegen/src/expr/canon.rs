@@ -1,5 +1,6 @@
 //! Canonical constructors: sums and products flattened, constants folded, like terms and like
-//! powers collected, `exp(a) exp(b) = exp(a + b)` and `c M sin^2 u + c M cos^2 u = c M`.
+//! powers collected, `exp(a) exp(b) = exp(a + b)` and `c M sin^2 u + c M cos^2 u = c M`; in a
+//! model's own formulas also `cos u cos w - sin u sin w = cos(u + w)` and its kin.
 
 use std::collections::BTreeMap;
 
@@ -39,6 +40,7 @@ impl Graph {
             return self.unfolded(false, flatten(self, terms, false));
         }
         while self.pythagoras(&mut coefficients, &mut constant) {}
+        while self.angle_sums && self.angle_sum(&mut coefficients, &mut constant) {}
         if !constant.is_finite() || coefficients.values().any(|c| !c.is_finite()) {
             // The identity's sums can overflow too.
             return self.unfolded(false, flatten(self, terms, false));
@@ -166,6 +168,100 @@ impl Graph {
                     Some(r) => *terms.entry(r).or_insert(0.0) += b * c,
                 }
                 return true;
+            }
+        }
+        false
+    }
+
+    /// One step of the angle-addition identities over collected terms: `a M cos u cos w` with
+    /// `-a M sin u sin w` is `a M cos(u + w)` (with `+a`, `a M cos(u - w)`), and `a M sin u cos w`
+    /// with `a M cos u sin w` is `a M sin(u + w)` (with `-a`, `a M sin(u - w)`), for sines and
+    /// cosines that are plain factors (not powers) of distinct arguments. So a rotation written
+    /// out, `cos(Theta) cos(theta) - sin(Theta) sin(theta)`, is the same node as
+    /// `cos(theta + Theta)`. Returns whether it fired.
+    fn angle_sum(&mut self, terms: &mut BTreeMap<Id, f64>, constant: &mut f64) -> bool {
+        let candidates: Vec<(Id, f64)> = terms
+            .iter()
+            .filter(|(_, &c)| c != 0.0)
+            .map(|(&b, &c)| (b, c))
+            .collect();
+        for (base, a) in candidates {
+            let factors = self.factors(base);
+            let trig = |g: &Graph, f: Id| match *g.node(f) {
+                Node::Call(func @ (Func::Sin | Func::Cos), ref args) => Some((func, args[0])),
+                _ => None,
+            };
+            for i in 0..factors.len() {
+                for j in 0..factors.len() {
+                    if i == j {
+                        continue;
+                    }
+                    let (Some((fi, u)), Some((fj, w))) =
+                        (trig(self, factors[i]), trig(self, factors[j]))
+                    else {
+                        continue;
+                    };
+                    // cos u cos w (each pair once) or sin u cos w.
+                    let cosines = fi == Func::Cos && fj == Func::Cos && i < j;
+                    let mixed = fi == Func::Sin && fj == Func::Cos;
+                    if u == w || !(cosines || mixed) {
+                        continue;
+                    }
+                    // The partner's factors, found without adding a node (node ids order
+                    // canonical forms, so probing must not shift them).
+                    let call = |g: &Graph, func: Func, x: Id| {
+                        g.existing(&Node::Call(func, vec![x].into_boxed_slice()))
+                    };
+                    let (pu, pw) = if cosines {
+                        (call(self, Func::Sin, u), call(self, Func::Sin, w))
+                    } else {
+                        (call(self, Func::Cos, u), call(self, Func::Sin, w))
+                    };
+                    let (Some(pu), Some(pw)) = (pu, pw) else {
+                        continue;
+                    };
+                    if factors.contains(&pu) || factors.contains(&pw) {
+                        continue; // the partner would hold a power: not this pattern
+                    }
+                    let mut swapped = factors.clone();
+                    swapped[i] = pu;
+                    swapped[j] = pw;
+                    swapped.sort();
+                    let Some(partner) = self.existing(&Node::Mul(swapped.into_boxed_slice()))
+                    else {
+                        continue;
+                    };
+                    let Some(&b) = terms.get(&partner) else {
+                        continue;
+                    };
+                    if partner == base || (b != a && b != -a) {
+                        continue;
+                    }
+                    let rest: Vec<Id> = factors
+                        .iter()
+                        .enumerate()
+                        .filter(|&(k, _)| k != i && k != j)
+                        .map(|(_, &f)| f)
+                        .collect();
+                    let m = self.mul(&rest);
+                    // cos: -a pairs to u + w, +a to u - w; sin: +a to u + w, -a to u - w.
+                    let plus = if cosines { b == -a } else { b == a };
+                    let arg = if plus {
+                        self.add(&[u, w])
+                    } else {
+                        self.sub(u, w)
+                    };
+                    let f = self.call1(if cosines { Func::Cos } else { Func::Sin }, arg);
+                    let term = self.mul(&[m, f]);
+                    terms.remove(&partner);
+                    terms.remove(&base);
+                    // (u + w can fold to a number, and its cosine with it.)
+                    match self.split_coefficient(term) {
+                        (c, None) => *constant += a * c,
+                        (c, Some(rest)) => *terms.entry(rest).or_insert(0.0) += a * c,
+                    }
+                    return true;
+                }
             }
         }
         false

@@ -16,6 +16,10 @@ pub struct Graph {
     symbol_by_name: HashMap<String, SymId>,
     jets: HashMap<(String, u32), SymId>,
     pub(crate) derivatives: HashMap<(Id, SymId), Id>,
+    /// Whether sums contract the angle-addition identities (see `Graph::add`): on while a
+    /// model's own formulas are read, off while they are differentiated and simplified (there a
+    /// contraction can make a program longer: the peristome's accel 321 -> 324 ops).
+    pub(crate) angle_sums: bool,
 }
 
 impl Graph {
@@ -40,6 +44,12 @@ impl Graph {
     }
 
     /// Interns a node that is already in canonical form.
+    /// The id of `node` if the graph has it (nothing is added: probing must not shift the ids
+    /// that canonical forms are ordered by).
+    pub(crate) fn existing(&self, node: &Node) -> Option<Id> {
+        self.memo.get(node).copied()
+    }
+
     pub(crate) fn intern(&mut self, node: Node) -> Id {
         if let Some(&id) = self.memo.get(&node) {
             return id;

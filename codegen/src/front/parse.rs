@@ -246,9 +246,13 @@ fn parse_statements(src: &str) -> Result<Model> {
         },
         depth: 0,
     };
+    // The model's formulas are read with the angle sums contracted, so that a rotation written
+    // out and written as `cos(theta + Theta)` are one node; derivation works without them.
+    builder.model.graph.angle_sums = true;
     for stmt in &stmts {
         builder.statement(stmt)?;
     }
+    builder.model.graph.angle_sums = false;
     Ok(builder.model)
 }
 

@@ -38,6 +38,14 @@ same! {
     pythagoras_unequal_coefficients: "3 * sin(x).powi(2) + 2 * cos(x).powi(2)" => "2 + sin(x).powi(2)",
     pythagoras_with_factor: "a * b * sin(x + y).powi(2) + a * b * cos(x + y).powi(2)" => "a * b",
     pythagoras_higher_power: "sin(x).powi(4) + sin(x).powi(2) * cos(x).powi(2)" => "sin(x).powi(2)",
+    // A model's formulas contract the angle-addition identities (derivatives do not).
+    angle_sum_of_a_cosine: "cos(x) * cos(y) - sin(x) * sin(y)" => "cos(x + y)",
+    angle_difference_of_a_cosine: "cos(x) * cos(y) + sin(y) * sin(x)" => "cos(x - y)",
+    angle_sum_of_a_sine: "sin(x) * cos(y) + cos(x) * sin(y)" => "sin(x + y)",
+    angle_difference_of_a_sine: "sin(x) * cos(y) - cos(x) * sin(y)" => "sin(x - y)",
+    angle_sum_with_a_factor: "b + 3 * a * cos(x) * cos(y) - 3 * a * sin(x) * sin(y)" => "b + 3 * a * cos(x + y)",
+    angle_sum_of_sums: "cos(x + u) * cos(y) - sin(x + u) * sin(y)" => "cos(x + y + u)",
+    angle_sum_of_functions: "a * cos(u) * cos(w) - a * sin(w) * sin(u)" => "a * cos(u + w)",
     exp_ln: "exp(ln(x))" => "x",
     ln_exp: "ln(exp(x))" => "x",
     constant_function: "cos(0)" => "1",
@@ -112,6 +120,25 @@ text! {
     t_keeps_compact_square: "(a + b).powi(2)" => "(a + b)^2",
     t_cancels_after_expansion: "(x + 1) * (x - 1) - x * x" => "-1",
     t_expanded_when_cheaper: "a * (x + y) - a * y" => "x*a",
+}
+
+#[test]
+fn angle_sums_contract_only_with_matching_coefficients_and_plain_factors() {
+    // Unequal coefficients, a power where a plain sine stands, one angle twice: left alone
+    // (each is then a different node from the contracted form).
+    for (kept, contracted) in [
+        ("cos(x) * cos(y) - 2 * sin(x) * sin(y)", "cos(x + y)"),
+        ("cos(x) * cos(y) - sin(x).powi(2) * sin(y)", "cos(x + y)"),
+        ("cos(x) * cos(x) - sin(x) * sin(x)", "cos(2 * x)"),
+    ] {
+        let (m, ids) = common::parse_all(&[kept, contracted]);
+        assert_ne!(ids[0], ids[1], "{kept} became {}", m.graph.show(ids[0]));
+        assert!(
+            matches!(m.graph.node(ids[0]), peristome_codegen::Node::Add(_)),
+            "{kept} is still a sum: {}",
+            m.graph.show(ids[0])
+        );
+    }
 }
 
 /// Operations (sympy style) of lowering `exprs` together into one program.
