@@ -17,8 +17,9 @@ pub struct Graph {
     jets: HashMap<(String, u32), SymId>,
     pub(crate) derivatives: HashMap<(Id, SymId), Id>,
     /// Whether sums contract the angle-addition identities (see `Graph::add`): on while a
-    /// model's own formulas are read, off while they are differentiated and simplified (there a
-    /// contraction can make a program longer: the peristome's accel 321 -> 324 ops).
+    /// model's own formulas are read, off while they are differentiated and simplified, where a
+    /// contraction could add the sine of a new angle beside those of its parts, which the
+    /// simplifier does not cost (on the four shipped models it would not fire there).
     pub(crate) angle_sums: bool,
 }
 
