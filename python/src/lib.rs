@@ -122,14 +122,25 @@ fn interruptible<T: Send>(
     }
 }
 
-fn valleys(name: &str) -> PyResult<Valleys> {
-    match name {
-        "true" => Ok(Valleys::True),
-        "reference" => Ok(Valleys::Reference),
-        _ => Err(Error::new_err(format!(
-            "valleys must be \"true\" or \"reference\", got \"{name}\""
-        ))),
+/// The valley rule `name`, refused as the command line refuses `--valleys reference` where the
+/// config has no `[ribs]` (no valley rule applies there: it would be ignored without a word).
+fn valleys(name: &str, loaded: &Loaded) -> PyResult<Valleys> {
+    let rule = match name {
+        "true" => Valleys::True,
+        "reference" => Valleys::Reference,
+        _ => {
+            return Err(Error::new_err(format!(
+                "valleys must be \"true\" or \"reference\", got \"{name}\""
+            )))
+        }
+    };
+    if rule == Valleys::Reference && loaded.config.ribs.is_none() {
+        return Err(Error::new_err(format!(
+            "valleys=\"reference\" chooses where a ribbed surface is seeded, but {} has no [ribs]",
+            loaded.file
+        )));
     }
+    Ok(rule)
 }
 
 fn grid_of(grid: (usize, usize)) -> PyResult<(usize, usize)> {
@@ -360,7 +371,7 @@ impl Surface {
         delta: f64,
         valleys: &str,
     ) -> PyResult<Bound<'py, PyAny>> {
-        let rule = self::valleys(valleys)?;
+        let rule = self::valleys(valleys, &self.loaded)?;
         let surface = self.checked()?;
         let kernels = self.loaded.kernels();
         let seeds = interruptible(py, |_| {
@@ -389,7 +400,7 @@ impl Surface {
         let seeding = match seeds {
             None => Seeding::Spread {
                 delta,
-                valleys: self::valleys(valleys)?,
+                valleys: self::valleys(valleys, &self.loaded)?,
             },
             Some(seeds) => {
                 let array = py

@@ -94,6 +94,18 @@ def test_seeds_off_the_surface_raise():
         surface.capture(seeds=[1.0, 2.0, 3.0])
 
 
+def test_reference_valleys_without_ribs_raise():
+    # As the command line refuses `--valleys reference` without [ribs]: nothing to seed in.
+    surface = peristome.load("example")
+    message = r'valleys="reference" chooses where a ribbed surface is seeded, but presets/example.toml has no \[ribs\]'
+    with pytest.raises(peristome.Error, match=message):
+        surface.capture(valleys="reference")
+    with pytest.raises(peristome.Error, match=message):
+        surface.seeds(valleys="reference")
+    ribbed = peristome.load("ribbed")
+    assert len(ribbed.seeds(delta=0.1, valleys="reference")) > 0
+
+
 def test_trajectory_equals_trajectory_json_and_csv(cli, tmp_path):
     surface = peristome.load("example")
     mine = surface.trajectory(0.4, 1.0, dt=0.05)
