@@ -17,6 +17,7 @@ mod expr {
     pub mod canon;
     pub mod diff;
     pub mod display;
+    pub mod fingerprint;
     pub mod frame;
     pub mod graph;
     pub mod interp;

@@ -186,14 +186,14 @@ def test_ctrl_c_interrupts_a_long_capture():
     # Python's own handler, which raises KeyboardInterrupt: a process started in the background
     # by a non-interactive shell inherits SIGINT ignored, and Python then installs none.
     previous = signal.signal(signal.SIGINT, signal.default_int_handler)
-    # About 400,000 seeds: over 3 s in a release build on two cores, so the signal lands
-    # while they run.
+    # About 1.1 million seeds: about 9 s in a release build on two cores, over 1 s on sixteen,
+    # so the signal lands while they run (and stopped, the size costs nothing).
     timer = threading.Timer(1.0, os.kill, (os.getpid(), signal.SIGINT))
     start = time.monotonic()
     timer.start()
     try:
         with pytest.raises(KeyboardInterrupt):
-            surface.capture(delta=0.0025)
+            surface.capture(delta=0.0015)
     finally:
         timer.cancel()
         signal.signal(signal.SIGINT, previous)

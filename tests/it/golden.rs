@@ -50,6 +50,50 @@ fn the_rotation_written_out_generates_the_peristome_program() {
     );
 }
 
+/// The top-level functions of generated code by name: `pub fn NAME` to the closing brace.
+fn functions(code: &str) -> Vec<(String, String)> {
+    code.split("\npub fn ")
+        .skip(1)
+        .map(|f| {
+            let name = f[..f.find(['(', '<']).unwrap()].to_string();
+            let body = f[..f.find("\n}\n").map_or(f.len(), |e| e + 2)].to_string();
+            (name, body)
+        })
+        .collect()
+}
+
+#[test]
+fn the_base_curve_from_the_fixed_axes_generates_the_peristome_accel() {
+    // models/peristome_expanded.model builds R from e_x, e_y, e_z without declaring R' =
+    // alpha T, and writes the rotation out: the generator finds the derivative (its
+    // components equal alpha and 0 by their fingerprints) and contracts the rotation, so every
+    // kernel that reads only derivatives of R is the peristome's code to the byte. Position
+    // and energy read R itself, which keeps the model's own spelling.
+    let peristome = include_str!("../../models/peristome.model");
+    let expanded = include_str!("../../models/peristome_expanded.model");
+    let a = peristome_codegen::surface_module(peristome, "peristome.model").unwrap();
+    let b = peristome_codegen::surface_module(expanded, "peristome_expanded.model").unwrap();
+    let (a, b) = (functions(&a.emitted.code), functions(&b.emitted.code));
+    assert_eq!(
+        a.iter().map(|f| &f.0).collect::<Vec<_>>(),
+        b.iter().map(|f| &f.0).collect::<Vec<_>>()
+    );
+    let mut same = Vec::new();
+    for ((name, x), (_, y)) in a.iter().zip(&b) {
+        if name.starts_with("position") || name.starts_with("energy") {
+            if name == "position_using" {
+                assert_ne!(x, y, "{name}: R's own spelling is kept");
+            }
+        } else {
+            assert!(x == y, "{name} differs between the spellings");
+            same.push(name.as_str());
+        }
+    }
+    for kernel in ["accel", "accel_lanes_using", "metric", "normal", "tangents"] {
+        assert!(same.contains(&kernel), "{kernel} compared: {same:?}");
+    }
+}
+
 #[test]
 fn peristome_target_set_stays_within_330_operations() {
     // G11, G12, G22, P_s x P_theta and the two Euler-Lagrange right-hand sides, after CSE,

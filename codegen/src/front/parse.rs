@@ -30,6 +30,7 @@ use crate::expr::symbol::SymbolKind;
 use crate::front::model::{Binding, BindingKind, Model, Value};
 
 mod declarations;
+mod derivatives;
 mod expressions;
 
 /// Deepest bracket nesting accepted before parsing (protects the parser's stack).
@@ -294,7 +295,11 @@ impl Builder {
                 self.declaration(&name, decl, call)?,
                 BindingKind::Declaration,
             ),
-            None => (self.expr(&init.expr)?, BindingKind::Definition),
+            None => {
+                let value = self.expr(&init.expr)?;
+                let value = self.with_found_derivative(&name, value, span)?;
+                (value, BindingKind::Definition)
+            }
         };
         self.model.bindings.push(Binding {
             name,
