@@ -27,6 +27,10 @@ impl Builder {
         if constant || !self.moves_only_with(&v.c, of) {
             return Ok(value);
         }
+        // The probe adds nodes; where it finds nothing, the graph is put back as it was, so
+        // that a model without such a derivative generates what it did without the probe
+        // (node ids order canonical forms).
+        let before = self.model.graph.clone();
         let g = &mut self.model.graph;
         let d = g.vdiff(v, of, &frame);
         let zero = g.num(0.0);
@@ -49,9 +53,19 @@ impl Builder {
             }
         }
         if found == d.c {
+            self.model.graph = before;
             return Ok(value);
         }
-        self.with_derivative(name, of, value, Value::Vector(Vector::new(found)), span)
+        let found = Value::Vector(Vector::new(found));
+        match self.with_derivative(name, of, value, found, span) {
+            Ok(value) => Ok(value),
+            // A constant component whose found rate the simplifier cannot show to be 0: the
+            // vector stays as written.
+            Err(_) => {
+                self.model.graph = before;
+                Ok(value)
+            }
+        }
     }
 
     /// Whether none of `parts` changes with a variable other than `of`, read off their
