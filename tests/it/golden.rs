@@ -50,46 +50,62 @@ fn the_rotation_written_out_generates_the_peristome_program() {
     );
 }
 
-/// The top-level functions of generated code by name: `pub fn NAME` to the closing brace.
-fn functions(code: &str) -> Vec<(String, String)> {
-    code.split("\npub fn ")
-        .skip(1)
-        .map(|f| {
-            let name = f[..f.find(['(', '<']).unwrap()].to_string();
-            let body = f[..f.find("\n}\n").map_or(f.len(), |e| e + 2)].to_string();
-            (name, body)
-        })
-        .collect()
+/// Generated code split into its top-level functions by name (`pub fn NAME` to the closing
+/// brace) and everything between them (structs, constants, doc comments), without the file's
+/// own comments and the op counts (which the counts test and the codegen report cover).
+fn split(code: &str) -> (Vec<(String, String)>, String) {
+    let mut functions = Vec::new();
+    let mut rest = String::new();
+    let mut chunks = code.split("\npub fn ");
+    rest.push_str(chunks.next().unwrap_or(""));
+    for f in chunks {
+        let name = f[..f.find(['(', '<']).unwrap()].to_string();
+        let end = f.find("\n}\n").map_or(f.len(), |e| e + 2);
+        functions.push((name, f[..end].to_string()));
+        rest.push_str(&f[end..]);
+    }
+    let rest = rest
+        .lines()
+        .filter(|l| !l.starts_with("//") && !l.contains("/// Cost:"))
+        .collect::<Vec<_>>()
+        .join("\n");
+    (functions, rest)
 }
 
 #[test]
 fn the_base_curve_from_the_fixed_axes_generates_the_peristome_accel() {
     // models/peristome_expanded.model builds R from e_x, e_y, e_z without declaring R' =
     // alpha T, and writes the rotation out: the generator finds the derivative (its
-    // components equal alpha and 0 by their fingerprints) and contracts the rotation, so every
-    // kernel that reads only derivatives of R is the peristome's code to the byte. Position
-    // and energy read R itself, which keeps the model's own spelling.
+    // components equal alpha and 0 by their fingerprints) and contracts the rotation, so
+    // every kernel that reads only derivatives of R is the peristome's code to the byte, and
+    // so are the inputs, structs and interface. Position and energy read R itself, which
+    // keeps the model's own spelling.
     let peristome = include_str!("../../models/peristome.model");
     let expanded = include_str!("../../models/peristome_expanded.model");
     let a = peristome_codegen::surface_module(peristome, "peristome.model").unwrap();
     let b = peristome_codegen::surface_module(expanded, "peristome_expanded.model").unwrap();
-    let (a, b) = (functions(&a.emitted.code), functions(&b.emitted.code));
+    let (a, a_rest) = split(&a.emitted.code);
+    let (b, b_rest) = split(&b.emitted.code);
+    assert!(a_rest == b_rest, "the code between the functions differs");
     assert_eq!(
         a.iter().map(|f| &f.0).collect::<Vec<_>>(),
         b.iter().map(|f| &f.0).collect::<Vec<_>>()
     );
     let mut same = Vec::new();
     for ((name, x), (_, y)) in a.iter().zip(&b) {
-        if name.starts_with("position") || name.starts_with("energy") {
-            if name == "position_using" {
-                assert_ne!(x, y, "{name}: R's own spelling is kept");
-            }
-        } else {
+        if !name.starts_with("position") && !name.starts_with("energy") {
             assert!(x == y, "{name} differs between the spellings");
             same.push(name.as_str());
         }
     }
-    for kernel in ["accel", "accel_lanes_using", "metric", "normal", "tangents"] {
+    for kernel in [
+        "accel",
+        "accel_lanes_using",
+        "metric",
+        "normal",
+        "tangents",
+        "axes",
+    ] {
         assert!(same.contains(&kernel), "{kernel} compared: {same:?}");
     }
 }

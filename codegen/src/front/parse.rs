@@ -246,6 +246,7 @@ fn parse_statements(src: &str) -> Result<Model> {
             bindings: Vec::new(),
         },
         depth: 0,
+        probes: derivatives::Probes::default(),
     };
     // The model's formulas are read with the angle sums contracted, so that a rotation written
     // out and written as `cos(theta + Theta)` are one node; derivation works without them.
@@ -260,6 +261,8 @@ fn parse_statements(src: &str) -> Result<Model> {
 struct Builder {
     model: Model,
     depth: usize,
+    /// The graph's fingerprints and the probes left (see `parse/derivatives.rs`).
+    probes: derivatives::Probes,
 }
 
 impl Builder {
