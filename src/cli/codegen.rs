@@ -38,9 +38,11 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         peristome_codegen::bindings_module(&src, &file)?
     } else {
         match peristome_codegen::surface_module(&src, &file) {
+            // What is missing first; the way out for a model that is not meant to be a surface
+            // after it.
             Err(e @ GenerateError::Surface { .. }) => {
-                return Err(anyhow::Error::new(e).context(
-                    "not a surface model (add --bindings to emit its definitions instead)",
+                return Err(anyhow::anyhow!(
+                    "{e} (a model that is not a surface: add --bindings to emit its definitions)"
                 ))
             }
             other => other?,

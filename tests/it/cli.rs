@@ -61,6 +61,19 @@ fn codegen_reports_bad_models_with_position_and_exit_code() {
     assert!(String::from_utf8(missing.stderr)
         .unwrap()
         .contains("cannot read model file no/such.model"));
+    // A model without P: the missing name first, the way out for non-surfaces after it.
+    let no_p = dir.join("no_p.model");
+    let frame = "let [T, N, B] = frame(s, [[0.0, 0.0, 0.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]);";
+    let text = format!("let s = variable();\nlet theta = variable();\n{frame}\n");
+    std::fs::write(&no_p, text).unwrap();
+    let out = peristome().arg("codegen").arg(&no_p).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    let (missing, hint) = (err.find("`P`"), err.find("--bindings"));
+    assert!(
+        missing.is_some() && hint.is_some() && missing < hint,
+        "the missing `P` before the --bindings hint: {err}"
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
 

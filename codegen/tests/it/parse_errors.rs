@@ -25,7 +25,8 @@ const X: &str = "let x = variable();\n";
 #[test]
 fn error_table() {
     let cases: &[(&str, usize, usize, &str)] = &[
-        ("let a = b;", 1, 9, "unknown name `b`"),
+        ("let a = b;", 1, 9, "unknown name `b`: define it first, e.g. `let b = parameter();`"),
+        ("let a = e_z;", 1, 9, "unknown name `e_z`: define it first, e.g. `let e_z = fixed(a, b, c);`"),
         ("let x = variable();\nlet y = foo(x);", 2, 9, "unknown function `foo`"),
         ("let x = variable();\nlet y = sin(x, x);", 2, 9, "`sin` takes 1 argument, found 2"),
         ("let x = variable();\nlet y = x.powi(2, 3);", 2, 9, "`powi` takes 2 arguments, found 3"),

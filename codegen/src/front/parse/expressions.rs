@@ -122,9 +122,15 @@ impl Builder {
         if let Some(c) = constant(&last) {
             return Ok(Value::Scalar(self.g().num(c)));
         }
+        // The axes are vectors: a scalar parameter would be the wrong advice.
+        let example = if matches!(last.as_str(), "e_x" | "e_y" | "e_z") {
+            format!("`let {last} = fixed(a, b, c);` (its components in the frame)")
+        } else {
+            format!("`let {last} = parameter();`")
+        };
         Err(at(
             p.span(),
-            format!("unknown name `{last}`: define it first, e.g. `let {last} = parameter();`"),
+            format!("unknown name `{last}`: define it first, e.g. {example}"),
         ))
     }
 
