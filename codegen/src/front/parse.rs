@@ -225,7 +225,77 @@ impl Model {
 /// Stack for the parser thread.
 const PARSER_STACK: usize = 64 << 20;
 
+/// Checks that brackets pair up, so that an unclosed or stray one is reported where it is
+/// (the token parser only says it cannot parse the file, past its end). Comments are skipped;
+/// the model language has no string literals.
+fn check_delimiters(src: &str) -> Result<()> {
+    let mut open: Vec<(char, usize, usize)> = Vec::new();
+    let mut block_comments = 0usize;
+    for (i, line) in src.lines().enumerate() {
+        let chars: Vec<char> = line.chars().collect();
+        let mut j = 0;
+        while j < chars.len() {
+            let (c, next) = (chars[j], chars.get(j + 1).copied());
+            let here = (i + 1, j + 1);
+            j += 1;
+            // Block comments nest, as in Rust.
+            if (c, next) == ('/', Some('*')) {
+                block_comments += 1;
+                j += 1;
+                continue;
+            }
+            if block_comments > 0 {
+                if (c, next) == ('*', Some('/')) {
+                    block_comments -= 1;
+                    j += 1;
+                }
+                continue;
+            }
+            match (c, next) {
+                ('/', Some('/')) => break,
+                ('(' | '[' | '{', _) => open.push((c, here.0, here.1)),
+                (')' | ']' | '}', _) => {
+                    let want = match c {
+                        ')' => '(',
+                        ']' => '[',
+                        _ => '{',
+                    };
+                    match open.pop() {
+                        Some((o, ..)) if o == want => {}
+                        Some((o, line, column)) => {
+                            return Err(Located {
+                                line: here.0,
+                                column: here.1,
+                                message: format!(
+                                    "`{c}` does not close the `{o}` opened at line {line}, column {column}"
+                                ),
+                            })
+                        }
+                        None => {
+                            return Err(Located {
+                                line: here.0,
+                                column: here.1,
+                                message: format!("`{c}` closes nothing: no `{want}` is open here"),
+                            })
+                        }
+                    }
+                }
+                _ => {}
+            }
+        }
+    }
+    match open.pop() {
+        Some((o, line, column)) => Err(Located {
+            line,
+            column,
+            message: format!("this `{o}` is never closed"),
+        }),
+        None => Ok(()),
+    }
+}
+
 fn parse_statements(src: &str) -> Result<Model> {
+    check_delimiters(src)?;
     // Wrapped in a block on lines of their own: spans are one line down (see `at`), and an
     // error at the closing brace means the file ended too early.
     let wrapped = format!("{{\n{src}\n}}");
