@@ -129,13 +129,23 @@ impl Builder {
                         None => {
                             let rate = self.g().simplify(rate);
                             if self.model.graph.as_num(rate) != Some(0.0) {
-                                return Err(at(
-                                    span,
+                                let component = &frame.names[j];
+                                let still =
+                                    d.c.iter().all(|c| self.model.graph.as_num(*c) == Some(0.0));
+                                let message = if still {
+                                    // `fixed`, or a declared derivative of 0.
                                     format!(
-                                        "the {} component is constant, but the declared derivative changes it",
-                                        frame.names[j]
-                                    ),
-                                ));
+                                        "`{name}` is declared not to change, but with these components it turns \
+                                         with the frame (its {component} component is constant here, and would \
+                                         have to change): a fixed direction has components that change with \
+                                         the frame, e.g. `fixed(xs / alpha, -ys / alpha, 0.0)` for the x axis"
+                                    )
+                                } else {
+                                    format!(
+                                        "the {component} component is constant, but the declared derivative changes it"
+                                    )
+                                };
+                                return Err(at(span, message));
                             }
                         }
                     }
