@@ -69,6 +69,30 @@ fn at(span: Span, message: impl Into<String>) -> Located {
     }
 }
 
+/// An error just after the last character before (`line`, `column`) of `src` that is neither
+/// white space nor in a line comment.
+fn after_content_before(src: &str, line: usize, column: usize, message: String) -> Located {
+    let mut found = None;
+    for (i, text) in src.lines().enumerate().take(line) {
+        let text = text.split("//").next().unwrap_or("");
+        let chars: Vec<char> = text.chars().collect();
+        let end = if i + 1 == line {
+            chars.len().min(column.saturating_sub(1))
+        } else {
+            chars.len()
+        };
+        if let Some(last) = chars[..end].iter().rposition(|c| !c.is_whitespace()) {
+            found = Some((i + 1, last + 2));
+        }
+    }
+    let (line, column) = found.unwrap_or((line, column));
+    Located {
+        line,
+        column,
+        message,
+    }
+}
+
 /// An error just after the last character of `src` that is not white space.
 fn end_of(src: &str, message: String) -> Located {
     let content = src.trim_end();
@@ -304,6 +328,10 @@ fn parse_statements(src: &str) -> Result<Model> {
         let start = e.span().start();
         if start.line >= src.lines().count() + 2 || start.line == 0 {
             end_of(src, message)
+        } else if e.to_string() == "expected `;`" {
+            // Where the `;` belongs: after the statement, not at the next one.
+            let at = at(e.span(), message);
+            after_content_before(src, at.line, at.column, at.message)
         } else {
             at(e.span(), message)
         }
