@@ -183,6 +183,14 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
             run.seconds * 1e3,
             if threads == 1 { "" } else { "s" }
         );
+        if let Some(dir) = &dir {
+            // As the other commands say what they wrote.
+            println!(
+                "  wrote      capture.csv, capture.json, capture-s-theta.png/.svg and \
+                 capture-top.png/.svg in {}",
+                dir.display()
+            );
+        }
     }
     match not_converged {
         Some(message) => Err(anyhow::anyhow!(message)),

@@ -240,6 +240,39 @@ fn capture_reads_seeds_from_a_csv_and_names_a_bad_line() {
     assert_success(&out);
     let summary: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
     assert_eq!(summary["seeds"], 2);
+    // As a table with --out, it says what it wrote and where; every file it names is there.
+    let written = dir.join("written");
+    let out = peristome()
+        .arg("capture")
+        .arg("--seeds")
+        .arg(&good)
+        .arg("--out")
+        .arg(&written)
+        .output()
+        .unwrap();
+    assert_success(&out);
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    let line = stdout
+        .lines()
+        .find(|l| l.trim_start().starts_with("wrote"))
+        .unwrap_or_else(|| panic!("no `wrote` line: {stdout}"));
+    assert!(
+        line.ends_with(&format!("in {}", written.display())),
+        "{line}"
+    );
+    for file in [
+        "capture.csv",
+        "capture.json",
+        "capture-s-theta.png",
+        "capture-s-theta.svg",
+        "capture-top.png",
+        "capture-top.svg",
+    ] {
+        let named = file.replace("-s-theta.svg", "-s-theta.png/.svg");
+        let named = named.replace("-top.svg", "-top.png/.svg");
+        assert!(line.contains(&named), "{line} names {file}");
+        assert!(written.join(file).is_file(), "{file} written");
+    }
     let bad = dir.join("bad.csv");
     std::fs::write(&bad, "s,theta\n0.5,0.0\n1.0;1.0\n").unwrap();
     let out = peristome()
