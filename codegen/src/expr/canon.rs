@@ -129,11 +129,7 @@ impl Graph {
     /// One step of the Pythagorean identity over collected terms: finds `a M sin^2 u` and
     /// `b M cos^2 u` and rewrites them as `b M + (a - b) M sin^2 u`. Returns whether it fired.
     fn pythagoras(&mut self, terms: &mut BTreeMap<Id, f64>, constant: &mut f64) -> bool {
-        let candidates: Vec<(Id, f64)> = terms
-            .iter()
-            .filter(|(_, &c)| c != 0.0)
-            .map(|(&b, &c)| (b, c))
-            .collect();
+        let candidates = nonzero(terms);
         for (base, a) in candidates {
             for f in self.factors(base) {
                 let Node::Pow([trig, e]) = *self.node(f) else {
@@ -180,11 +176,7 @@ impl Graph {
     /// out, `cos(Theta) cos(theta) - sin(Theta) sin(theta)`, is the same node as
     /// `cos(theta + Theta)`. Returns whether it fired.
     fn angle_sum(&mut self, terms: &mut BTreeMap<Id, f64>, constant: &mut f64) -> bool {
-        let candidates: Vec<(Id, f64)> = terms
-            .iter()
-            .filter(|(_, &c)| c != 0.0)
-            .map(|(&b, &c)| (b, c))
-            .collect();
+        let candidates = nonzero(terms);
         for (base, a) in candidates {
             let factors = self.factors(base);
             let trig = |g: &Graph, f: Id| match *g.node(f) {
@@ -398,4 +390,14 @@ impl Graph {
         }
         self.intern(Node::Call(func, args.to_vec().into_boxed_slice()))
     }
+}
+
+/// The terms with a coefficient other than 0, in id order (a copy: the identities rewrite
+/// `terms` while they walk these).
+fn nonzero(terms: &BTreeMap<Id, f64>) -> Vec<(Id, f64)> {
+    terms
+        .iter()
+        .filter(|(_, &c)| c != 0.0)
+        .map(|(&b, &c)| (b, c))
+        .collect()
 }
