@@ -166,11 +166,18 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     if let Some(warning) = few_seeds_warning(&run.summary) {
         eprintln!("warning: {warning}");
     }
+    let mut written = Vec::new();
     if let Some(dir) = &dir {
         // One set: the CSV, the summary and the maps replace the earlier ones together.
         let set = peristome::output::OneSet::begin();
-        write_files(dir, &run.summary, &run.rows)?;
-        draw_maps(dir, &run.surface, loaded.kernels(), &run.rows, &run.summary)?;
+        written.extend(write_files(dir, &run.summary, &run.rows)?);
+        written.extend(draw_maps(
+            dir,
+            &run.surface,
+            loaded.kernels(),
+            &run.rows,
+            &run.summary,
+        )?);
         set.commit(super::input::interrupted)?;
     }
     if args.format.json {
@@ -183,13 +190,9 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
             run.seconds * 1e3,
             if threads == 1 { "" } else { "s" }
         );
-        if let Some(dir) = &dir {
-            // As the other commands say what they wrote.
-            println!(
-                "  wrote      capture.csv, capture.json, capture-s-theta.png/.svg and \
-                 capture-top.png/.svg in {}",
-                dir.display()
-            );
+        // As the other commands say what they wrote.
+        for path in &written {
+            println!("  wrote      {}", path.display());
         }
     }
     match not_converged {

@@ -2,7 +2,7 @@
 //! the area A and the capture area A_in. A run can be one shard of a larger one
 //! ([`crate::study::merge`] joins them).
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use anyhow::Context;
@@ -404,8 +404,12 @@ pub fn few_seeds_warning(summary: &Summary) -> Option<String> {
 pub const CSV_HEADER: &str =
     "index,s,theta,outcome,reason,time,s_end,theta_end,x_end,y_end,z_end,reflections";
 
-/// Writes capture.csv (rows in seed order) and capture.json into `dir`.
-pub fn write_files(dir: &Path, summary: &Summary, rows: &[SeedRow]) -> anyhow::Result<()> {
+/// Writes capture.csv (rows in seed order) and capture.json into `dir`; returns their paths.
+pub fn write_files(
+    dir: &Path,
+    summary: &Summary,
+    rows: &[SeedRow],
+) -> anyhow::Result<[PathBuf; 2]> {
     let mut table = csv::Writer::from_writer(Vec::with_capacity(100 * (rows.len() + 1)));
     if rows.is_empty() {
         table.write_record(CSV_HEADER.split(','))?;
@@ -414,9 +418,11 @@ pub fn write_files(dir: &Path, summary: &Summary, rows: &[SeedRow]) -> anyhow::R
         table.serialize(row)?;
     }
     let csv = table.into_inner().context("the capture table")?;
-    write_atomically(&dir.join("capture.csv"), &csv)?;
+    let paths = [dir.join("capture.csv"), dir.join("capture.json")];
+    write_atomically(&paths[0], &csv)?;
     let json = serde_json::to_string_pretty(summary)? + "\n";
-    write_atomically(&dir.join("capture.json"), json.as_bytes())
+    write_atomically(&paths[1], json.as_bytes())?;
+    Ok(paths)
 }
 
 /// Reads the capture.csv and capture.json that [`write_files`] wrote into `dir`.
@@ -464,7 +470,7 @@ pub fn draw_maps(
     kernels: &dyn SurfaceKernels,
     rows: &[SeedRow],
     summary: &Summary,
-) -> anyhow::Result<()> {
+) -> anyhow::Result<Vec<PathBuf>> {
     let category = |row: &SeedRow| {
         Outcome::ALL
             .iter()
@@ -532,7 +538,7 @@ pub fn draw_maps(
         "where seeds of {} go ({:.1} % in, {} seeds)",
         summary.name, summary.percent_in, summary.seeds
     );
-    map(
+    let [a, b] = map(
         &dir.join("capture-s-theta"),
         &Map {
             labels: Labels {
@@ -547,7 +553,7 @@ pub fn draw_maps(
             overlays: vec![domain_overlay(surface)],
         },
     )?;
-    map(
+    let [c, d] = map(
         &dir.join("capture-top"),
         &Map {
             labels: Labels {
@@ -562,5 +568,5 @@ pub fn draw_maps(
             overlays: top_outline(surface, kernels),
         },
     )?;
-    Ok(())
+    Ok(vec![a, b, c, d])
 }

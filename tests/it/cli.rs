@@ -252,26 +252,25 @@ fn capture_reads_seeds_from_a_csv_and_names_a_bad_line() {
         .unwrap();
     assert_success(&out);
     let stdout = String::from_utf8(out.stdout).unwrap();
-    let line = stdout
+    let named: Vec<&str> = stdout
         .lines()
-        .find(|l| l.trim_start().starts_with("wrote"))
-        .unwrap_or_else(|| panic!("no `wrote` line: {stdout}"));
-    assert!(
-        line.ends_with(&format!("in {}", written.display())),
-        "{line}"
-    );
-    for file in [
+        .filter_map(|l| l.trim_start().strip_prefix("wrote"))
+        .map(str::trim)
+        .collect();
+    let want: Vec<String> = [
         "capture.csv",
         "capture.json",
         "capture-s-theta.png",
         "capture-s-theta.svg",
         "capture-top.png",
         "capture-top.svg",
-    ] {
-        let named = file.replace("-s-theta.svg", "-s-theta.png/.svg");
-        let named = named.replace("-top.svg", "-top.png/.svg");
-        assert!(line.contains(&named), "{line} names {file}");
-        assert!(written.join(file).is_file(), "{file} written");
+    ]
+    .iter()
+    .map(|f| written.join(f).display().to_string())
+    .collect();
+    assert_eq!(named, want, "{stdout}");
+    for file in &want {
+        assert!(std::path::Path::new(file).is_file(), "{file} written");
     }
     let bad = dir.join("bad.csv");
     std::fs::write(&bad, "s,theta\n0.5,0.0\n1.0;1.0\n").unwrap();
