@@ -177,35 +177,80 @@ fn reserved(name: &str) -> Option<String> {
     None
 }
 
-/// Deepest nesting of `()[]{}` in `src`, with the position where it is first exceeded.
+/// The brackets `()[]{}` of `src`, comments skipped (the model language has no string
+/// literals): nested at most [`MAX_BRACKET_DEPTH`] deep (the error where that is first
+/// exceeded), and paired, so that an unclosed or stray one is reported where it stands (the
+/// token parser only says it cannot parse the file, past its end).
 fn check_brackets(src: &str) -> std::result::Result<(), Located> {
-    let mut depth = 0usize;
-    let (mut line, mut column) = (1usize, 1usize);
-    for ch in src.chars() {
-        match ch {
-            '(' | '[' | '{' => {
-                depth += 1;
-                if depth > MAX_BRACKET_DEPTH {
-                    return Err(Located {
-                        line,
-                        column,
-                        message: format!(
-                            "brackets nest deeper than {MAX_BRACKET_DEPTH} levels; use `let` bindings"
-                        ),
-                    });
-                }
+    let mut open: Vec<(char, usize, usize)> = Vec::new();
+    let mut block_comments = 0usize;
+    for (i, line) in src.lines().enumerate() {
+        let chars: Vec<char> = line.chars().collect();
+        let mut j = 0;
+        while j < chars.len() {
+            let (c, next) = (chars[j], chars.get(j + 1).copied());
+            let (line, column) = (i + 1, j + 1);
+            let error = |message: String| Located {
+                line,
+                column,
+                message,
+            };
+            j += 1;
+            // Block comments nest, as in Rust.
+            if (c, next) == ('/', Some('*')) {
+                block_comments += 1;
+                j += 1;
+                continue;
             }
-            ')' | ']' | '}' => depth = depth.saturating_sub(1),
-            _ => {}
-        }
-        if ch == '\n' {
-            line += 1;
-            column = 1;
-        } else {
-            column += 1;
+            if block_comments > 0 {
+                if (c, next) == ('*', Some('/')) {
+                    block_comments -= 1;
+                    j += 1;
+                }
+                continue;
+            }
+            match (c, next) {
+                ('/', Some('/')) => break,
+                ('(' | '[' | '{', _) => {
+                    open.push((c, line, column));
+                    if open.len() > MAX_BRACKET_DEPTH {
+                        return Err(error(format!(
+                            "brackets nest deeper than {MAX_BRACKET_DEPTH} levels; use `let` bindings"
+                        )));
+                    }
+                }
+                (')' | ']' | '}', _) => {
+                    let want = match c {
+                        ')' => '(',
+                        ']' => '[',
+                        _ => '{',
+                    };
+                    match open.pop() {
+                        Some((o, ..)) if o == want => {}
+                        Some((o, l, k)) => {
+                            return Err(error(format!(
+                                "`{c}` does not close the `{o}` opened at line {l}, column {k}"
+                            )))
+                        }
+                        None => {
+                            return Err(error(format!(
+                                "`{c}` closes nothing: no `{want}` is open here"
+                            )))
+                        }
+                    }
+                }
+                _ => {}
+            }
         }
     }
-    Ok(())
+    match open.pop() {
+        Some((o, line, column)) => Err(Located {
+            line,
+            column,
+            message: format!("this `{o}` is never closed"),
+        }),
+        None => Ok(()),
+    }
 }
 
 impl Model {
@@ -249,77 +294,7 @@ impl Model {
 /// Stack for the parser thread.
 const PARSER_STACK: usize = 64 << 20;
 
-/// Checks that brackets pair up, so that an unclosed or stray one is reported where it is
-/// (the token parser only says it cannot parse the file, past its end). Comments are skipped;
-/// the model language has no string literals.
-fn check_delimiters(src: &str) -> Result<()> {
-    let mut open: Vec<(char, usize, usize)> = Vec::new();
-    let mut block_comments = 0usize;
-    for (i, line) in src.lines().enumerate() {
-        let chars: Vec<char> = line.chars().collect();
-        let mut j = 0;
-        while j < chars.len() {
-            let (c, next) = (chars[j], chars.get(j + 1).copied());
-            let here = (i + 1, j + 1);
-            j += 1;
-            // Block comments nest, as in Rust.
-            if (c, next) == ('/', Some('*')) {
-                block_comments += 1;
-                j += 1;
-                continue;
-            }
-            if block_comments > 0 {
-                if (c, next) == ('*', Some('/')) {
-                    block_comments -= 1;
-                    j += 1;
-                }
-                continue;
-            }
-            match (c, next) {
-                ('/', Some('/')) => break,
-                ('(' | '[' | '{', _) => open.push((c, here.0, here.1)),
-                (')' | ']' | '}', _) => {
-                    let want = match c {
-                        ')' => '(',
-                        ']' => '[',
-                        _ => '{',
-                    };
-                    match open.pop() {
-                        Some((o, ..)) if o == want => {}
-                        Some((o, line, column)) => {
-                            return Err(Located {
-                                line: here.0,
-                                column: here.1,
-                                message: format!(
-                                    "`{c}` does not close the `{o}` opened at line {line}, column {column}"
-                                ),
-                            })
-                        }
-                        None => {
-                            return Err(Located {
-                                line: here.0,
-                                column: here.1,
-                                message: format!("`{c}` closes nothing: no `{want}` is open here"),
-                            })
-                        }
-                    }
-                }
-                _ => {}
-            }
-        }
-    }
-    match open.pop() {
-        Some((o, line, column)) => Err(Located {
-            line,
-            column,
-            message: format!("this `{o}` is never closed"),
-        }),
-        None => Ok(()),
-    }
-}
-
 fn parse_statements(src: &str) -> Result<Model> {
-    check_delimiters(src)?;
     // Wrapped in a block on lines of their own: spans are one line down (see `at`), and an
     // error at the closing brace means the file ended too early.
     let wrapped = format!("{{\n{src}\n}}");

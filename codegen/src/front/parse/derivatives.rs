@@ -102,8 +102,10 @@ impl Builder {
             .all(|s| match g.symbol(s).kind {
                 SymbolKind::Variable => s == of,
                 SymbolKind::Parameter | SymbolKind::IntegerParameter => true,
-                SymbolKind::Jet { of: o, .. } | SymbolKind::Integral { of: o, .. } => o == of,
-                SymbolKind::Defined { of: o, .. } => o == of,
+                // (Defined symbols are seen through, so never listed.)
+                SymbolKind::Jet { of: o, .. }
+                | SymbolKind::Integral { of: o, .. }
+                | SymbolKind::Defined { of: o, .. } => o == of,
             })
     }
 }
