@@ -70,7 +70,7 @@ fn at(span: Span, message: impl Into<String>) -> Located {
 }
 
 /// An error just after the last character before (`line`, `column`) of `src` that is neither
-/// white space nor in a line comment.
+/// white space nor in a line comment (at the start when there is none).
 fn after_content_before(src: &str, line: usize, column: usize, message: String) -> Located {
     let mut found = None;
     for (i, text) in src.lines().enumerate().take(line) {
@@ -85,7 +85,7 @@ fn after_content_before(src: &str, line: usize, column: usize, message: String) 
             found = Some((i + 1, last + 2));
         }
     }
-    let (line, column) = found.unwrap_or((line, column));
+    let (line, column) = found.unwrap_or((1, 1));
     Located {
         line,
         column,
@@ -93,16 +93,10 @@ fn after_content_before(src: &str, line: usize, column: usize, message: String) 
     }
 }
 
-/// An error just after the last character of `src` that is not white space.
+/// An error just after the last character of `src` that is neither white space nor in a line
+/// comment.
 fn end_of(src: &str, message: String) -> Located {
-    let content = src.trim_end();
-    let line = content.lines().count().max(1);
-    let column = content.lines().last().map_or(0, |l| l.chars().count()) + 1;
-    Located {
-        line,
-        column,
-        message,
-    }
+    after_content_before(src, src.lines().count() + 1, 1, message)
 }
 
 const DECLARATIONS: [&str; 8] = [

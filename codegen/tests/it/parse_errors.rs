@@ -39,6 +39,7 @@ fn error_table() {
         ("let x = variable();\nlet y = [x];", 2, 9, "unsupported expression"),
         ("let x = variable();\nx + 1.0;", 2, 1, "expected a `let"),
         ("let x = variable()", 1, 19, "not valid model syntax"),
+        ("let x = variable() // the rim\n// more\n", 1, 19, "not valid model syntax"),
         ("let x = variable() // the rim\n\nlet y = x;", 1, 19, "not valid model syntax: expected `;`"),
         ("let x = variable();\nlet y = (x + ;", 2, 9, "this `(` is never closed"),
         ("let s = variable();\nlet k = function(s);\nlet [T, N, B] = frame(s, [[0.0, k, 0.0], [-k, 0.0, 0.0], [0.0, 0.0, 0.0]]);\nlet e_y = fixed(1.0, 0.0, 0.0);", 4, 11, "`e_y` is declared not to change, but with these components it turns with the frame (its N component"),
