@@ -1,8 +1,8 @@
 //! The lane-batched integrator against the scalar one in the same build, as minimum and median
 //! over interleaved rounds (on a shared machine the minimum is the code's cost, the median what
 //! a user sees):
-//! - one right-hand side (the jets, then the accel) at four points of the example, on the scalar
-//!   path (one point per call, as `run_trajectory` calls it) and in lanes (the four points in one
+//! - one right-hand side (the jets, then the accel) at eight points of the example, on the scalar
+//!   path (one point per call, as `run_trajectory` calls it) and in lanes (the eight points in one
 //!   call, per point);
 //! - the whole example surface (1,020 seeds at delta 0.05, rtol 1e-10) on one thread, its
 //!   trajectories only: seed after seed on the scalar path, and in lanes as `capture` runs them.
@@ -46,13 +46,18 @@ fn main() {
     };
     let (surface, settings) = example();
     let kernels = &Peristome;
-    // Four points of the example's trajectories: different pieces of the splines, moving.
-    let points: [[f64; 4]; LANES] = [
+    // Points of the example's trajectories: different pieces of the splines, moving (four, and
+    // the same four shifted along s).
+    let four: [[f64; 4]; 4] = [
         [0.3, -0.9, 0.05, 0.8],
         [1.1, 0.4, 0.2, -0.3],
         [2.0, -0.2, -0.4, 1.1],
         [2.9, 0.7, 0.1, -0.6],
     ];
+    let points: [[f64; 4]; LANES] = std::array::from_fn(|l| {
+        let [s, t, sd, td] = four[l % 4];
+        [s + 0.07 * (l / 4) as f64, t, sd, td]
+    });
     let lane = |i: usize| -> Lanes { std::array::from_fn(|l| points[l][i]) };
     let (s, theta, sdot, thetadot) = (lane(0), lane(1), lane(2), lane(3));
     let mut jets = vec![0.0; surface.len()];
@@ -103,7 +108,7 @@ fn main() {
     println!("{rounds} interleaved rounds:");
     report("one RHS, scalar path", per_point, "ns", &mut scalar_rhs);
     report(
-        "one RHS in lanes (4 points per call), per point",
+        &format!("one RHS in lanes ({LANES} points per call), per point"),
         per_point,
         "ns",
         &mut lanes_rhs,

@@ -3,9 +3,9 @@
 //! and the median what a user sees. One acceleration evaluation given its jets (the baseline
 //! version and the one dispatched to this CPU, as the integrator calls them), the jets of one
 //! point, the base curve's sine and cosine inside them (the kernels' `sincos`, as the ellipse
-//! calls it), the jets of 4 points at once as the lane-batched integrator fills them (per lane),
+//! calls it), the jets of `LANES` (8) points at once as the lane-batched integrator fills them (per lane),
 //! one right-hand side (the jets then the dispatched accel, as the integrator's right-hand side
-//! runs them), and the example preset's median trajectory at rtol 1e-10. And the accel at four
+//! runs them), and the example preset's median trajectory at rtol 1e-10. And the accel at `LANES`
 //! points at once (the batched integrator's `accel_lanes`, dispatched), per point.
 
 mod common;
@@ -92,24 +92,28 @@ fn main() {
         ("accel, smooth point, dispatched", None, &fields),
     ];
     let mut accel_times: [Vec<f64>; 4] = Default::default();
-    // The lanes rows: each point's jets in all four lanes, theta different in each lane.
+    // The lanes rows: each point's jets in every lane, theta different in each lane.
     let in_lanes = |f: &[f64; k::INPUT_FIELDS.len()]| -> [Lanes; k::INPUT_FIELDS.len()] {
         f.map(|v| [v; LANES])
     };
     let lane_rows = [
         (
-            "accel in 4 lanes, ribbed, per lane",
+            format!("accel in {LANES} lanes, ribbed, per lane"),
             in_lanes(&ribbed_fields),
         ),
-        ("accel in 4 lanes, smooth, per lane", in_lanes(&fields)),
+        (
+            format!("accel in {LANES} lanes, smooth, per lane"),
+            in_lanes(&fields),
+        ),
     ];
+    let lane_theta: Lanes = std::array::from_fn(|l| 0.4 + 0.1 * l as f64);
     let mut lane_times: [Vec<f64>; 2] = Default::default();
     let (mut fill, mut trajectory) = (Vec::new(), Vec::new());
     let (mut sin_cos, mut rhs_times) = (Vec::new(), Vec::new());
     let mut fill_lanes = Vec::new();
     let mut lanes = vec![[0.0; LANES]; surface.len()];
     surface.fill_constants_lanes(&mut lanes);
-    // Four points on different pieces of the knots, as independent trajectories are.
+    // Points on different pieces of the knots, as independent trajectories are.
     let lane_s: Lanes = std::array::from_fn(|l| 1.1 + 0.37 * l as f64 - 0.5);
     for _ in 0..rounds {
         for ((_, set, point), times) in rows.iter().zip(&mut accel_times) {
@@ -140,7 +144,7 @@ fn main() {
                 black_box(Peristome::dispatched_accel_lanes(
                     black_box(point),
                     [1.1; LANES],
-                    black_box([0.4, 0.5, 0.6, 0.7]),
+                    black_box(lane_theta),
                     [0.2; LANES],
                     [-0.3; LANES],
                 ));
@@ -188,7 +192,7 @@ fn main() {
     report("jets of one point (fill_varying)", 1.0, "ns", &mut fill);
     report("  of which sin_cos of s", 1.0, "ns", &mut sin_cos);
     report(
-        "jets of 4 points (fill_varying_lanes), per lane",
+        &format!("jets of {LANES} points (fill_varying_lanes), per lane"),
         LANES as f64,
         "ns",
         &mut fill_lanes,

@@ -71,8 +71,10 @@ impl InstructionSet {
 /// Defines, inside an `impl` of a model's kernels, a generated kernel compiled in every
 /// instruction set, and three functions over it: `$dispatched` (the widest set this CPU has),
 /// `$with` (a given set, or `None` if this CPU lacks it) and `$unchecked`. `$body` calls the
-/// generated kernel with the arguments and the `sincos::SinCos` named `$lanes`; it is compiled
-/// once per set, inside that set's target features (the jets are read there too, so that they
+/// generated kernel with the arguments and the `sincos::SinCos` named `$lanes` (in the AVX-512
+/// copy `sincos::$wide`: `Avx512` for the lane kernels, whose batches fill 512-bit registers,
+/// `Avx2` for the scalar ones, whose batches of a few values fit one 256-bit register and ran
+/// slower in 512 bits); it is compiled once per set, inside that set's target features (the jets are read there too, so that they
 /// go from the runtime's slice to registers unstored). Rust never contracts `a * b + c` into a
 /// fused multiply-add (AVX-512 enables the instruction, but only an explicit `mul_add` would use
 /// it, and the generated code has none), and every `sincos` implementation performs the
@@ -86,6 +88,7 @@ macro_rules! dispatch {
         $with:ident,
         $unchecked:ident,
         ($($arg:ident: $arg_type:ty),* $(,)?) -> $output:ty,
+        avx512_sincos: $wide:ident,
         |$lanes:ident| $body:block
     ) => {
         $(#[$doc])*
@@ -122,7 +125,7 @@ macro_rules! dispatch {
                 fn avx512($($arg: $arg_type),*) -> $output {
                     // SAFETY: compiled for AVX-512, run only where the CPU has it (the
                     // callers' promise).
-                    let $lanes = unsafe { sincos::Avx2::new_unchecked() };
+                    let $lanes = unsafe { sincos::$wide::new_unchecked() };
                     $body
                 }
                 #[target_feature(enable = "avx2")]
@@ -180,6 +183,7 @@ macro_rules! surface_kernels {
                     sdot: f64,
                     thetadot: f64,
                 ) -> generated::$module::Accel,
+                avx512_sincos: Avx2,
                 |lanes| {
                     let jets = generated::$module::Jets::from_fields(fields);
                     generated::$module::accel_using(lanes, &jets, s, theta, sdot, thetadot)
@@ -188,7 +192,7 @@ macro_rules! surface_kernels {
 
             dispatch!(
                 $module,
-                /// The generated `accel_lanes` (four points at once, each lane `accel`'s bits
+                /// The generated `accel_lanes` (eight points at once, each lane `accel`'s bits
                 /// at its point) in the widest instruction set this CPU has: what the batched
                 /// integrator calls.
                 dispatched_accel_lanes,
@@ -201,16 +205,17 @@ macro_rules! surface_kernels {
                     sdot: Lanes,
                     thetadot: Lanes,
                 ) -> generated::$module::AccelLanes,
+                avx512_sincos: Avx512,
                 |lanes| {
-                    use generated::$module::f64x4::F64x4;
+                    use generated::$module::f64x8::F64x8;
                     let jets = generated::$module::JetsLanes::from_fields(fields);
                     generated::$module::accel_lanes_using(
                         lanes,
                         &jets,
-                        F64x4(s),
-                        F64x4(theta),
-                        F64x4(sdot),
-                        F64x4(thetadot),
+                        F64x8(s),
+                        F64x8(theta),
+                        F64x8(sdot),
+                        F64x8(thetadot),
                     )
                 }
             );
@@ -227,6 +232,7 @@ macro_rules! surface_kernels {
                     s: f64,
                     theta: f64,
                 ) -> generated::$module::Metric,
+                avx512_sincos: Avx2,
                 |lanes| {
                     let jets = generated::$module::Jets::from_fields(fields);
                     generated::$module::metric_using(lanes, &jets, s, theta)
@@ -247,6 +253,7 @@ macro_rules! surface_kernels {
                     sdot: f64,
                     thetadot: f64,
                 ) -> generated::$module::Energy,
+                avx512_sincos: Avx2,
                 |lanes| {
                     let jets = generated::$module::Jets::from_fields(fields);
                     generated::$module::energy_using(lanes, &jets, s, theta, sdot, thetadot)
@@ -264,6 +271,7 @@ macro_rules! surface_kernels {
                     fields: &[f64; generated::$module::INPUT_FIELDS.len()],
                     s: f64,
                 ) -> [f64; generated::$module::METRIC_FREE_OF_ARG1],
+                avx512_sincos: Avx2,
                 |lanes| {
                     let jets = generated::$module::Jets::from_fields(fields);
                     generated::$module::metric_free_of_arg1_using(lanes, &jets, s)
@@ -272,7 +280,7 @@ macro_rules! surface_kernels {
 
             dispatch!(
                 $module,
-                /// The generated `metric_lanes_of_arg1_from` (four values of theta at one s,
+                /// The generated `metric_lanes_of_arg1_from` (eight values of theta at one s,
                 /// each lane `metric`'s bits) in the widest instruction set this CPU has.
                 dispatched_metric_lanes_from,
                 metric_lanes_from_with,
@@ -283,10 +291,11 @@ macro_rules! surface_kernels {
                     s: f64,
                     theta: Lanes,
                 ) -> generated::$module::MetricLanes,
+                avx512_sincos: Avx512,
                 |lanes| {
-                    use generated::$module::f64x4::F64x4;
+                    use generated::$module::f64x8::F64x8;
                     let jets = generated::$module::Jets::from_fields(fields);
-                    generated::$module::metric_lanes_of_arg1_from_using(lanes, &jets, free, s, F64x4(theta))
+                    generated::$module::metric_lanes_of_arg1_from_using(lanes, &jets, free, s, F64x8(theta))
                 }
             );
 
@@ -301,6 +310,7 @@ macro_rules! surface_kernels {
                     fields: &[f64; generated::$module::INPUT_FIELDS.len()],
                     s: f64,
                 ) -> [f64; generated::$module::TANGENTS_FREE_OF_ARG1],
+                avx512_sincos: Avx2,
                 |lanes| {
                     let jets = generated::$module::Jets::from_fields(fields);
                     generated::$module::tangents_free_of_arg1_using(lanes, &jets, s)
@@ -309,7 +319,7 @@ macro_rules! surface_kernels {
 
             dispatch!(
                 $module,
-                /// The generated `tangents_lanes_of_arg1_from` (four values of theta at one s,
+                /// The generated `tangents_lanes_of_arg1_from` (eight values of theta at one s,
                 /// each lane `tangents`'s bits) in the widest instruction set this CPU has.
                 dispatched_tangents_lanes_from,
                 tangents_lanes_from_with,
@@ -320,15 +330,16 @@ macro_rules! surface_kernels {
                     s: f64,
                     theta: Lanes,
                 ) -> generated::$module::TangentsLanes,
+                avx512_sincos: Avx512,
                 |lanes| {
-                    use generated::$module::f64x4::F64x4;
+                    use generated::$module::f64x8::F64x8;
                     let jets = generated::$module::Jets::from_fields(fields);
                     generated::$module::tangents_lanes_of_arg1_from_using(
                         lanes,
                         &jets,
                         free,
                         s,
-                        F64x4(theta),
+                        F64x8(theta),
                     )
                 }
             );
@@ -345,6 +356,7 @@ macro_rules! surface_kernels {
                     s: f64,
                     theta: f64,
                 ) -> generated::$module::Tangents,
+                avx512_sincos: Avx2,
                 |lanes| {
                     let jets = generated::$module::Jets::from_fields(fields);
                     generated::$module::tangents_using(lanes, &jets, s, theta)

@@ -49,7 +49,7 @@ pub use peristome_math as math;
 
 mod generate;
 
-pub use math::{exp, f64x4, powi, sincos};
+pub use math::{exp, f64x8, powi, sincos};
 
 pub use back::emit::{emit, emit_with, EmitError, Emitted, Kernel, MathSource, Module};
 pub use back::hoist::{hoist_constant_calls, hoisted_name};

@@ -256,10 +256,10 @@ impl Surface {
                 doc: doc.into(),
                 args: args.to_vec(),
                 outputs,
-                // The batched integrator calls accel at four points at once.
+                // The batched integrator calls accel at eight points at once.
                 lanes: name == "accel",
                 // The area's quadrature (the metric) and the fold check (the tangents and the
-                // metric): four thetas at one s.
+                // metric): eight thetas at one s.
                 lanes_of: matches!(name, "metric" | "tangents").then_some(self.v),
             };
         let mut position = comps("p", &self.position);

@@ -5,6 +5,6 @@
 //! copies of them) share one copy without the runtime depending on the generator.
 
 pub mod exp;
-pub mod f64x4;
+pub mod f64x8;
 pub mod powi;
 pub mod sincos;

@@ -191,8 +191,39 @@ impl SinCos for Avx2 {
     }
 }
 
+/// Eight lanes to a 512-bit register; a value of this type is proof that the CPU runs AVX-512 F
+/// (and so AVX2).
+#[cfg(target_arch = "x86_64")]
+#[derive(Clone, Copy, Debug)]
+pub struct Avx512(());
+
+#[cfg(target_arch = "x86_64")]
+impl Avx512 {
+    /// `Some` if this CPU runs AVX-512 F.
+    pub fn new() -> Option<Avx512> {
+        std::arch::is_x86_feature_detected!("avx512f").then_some(Avx512(()))
+    }
+
+    /// # Safety
+    /// The CPU must run AVX-512 F (for instance: the caller is compiled for it and only called
+    /// where it runs).
+    #[inline(always)]
+    pub unsafe fn new_unchecked() -> Avx512 {
+        Avx512(())
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+impl SinCos for Avx512 {
+    #[inline(always)]
+    fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]) {
+        // SAFETY: `self` exists only where the CPU runs AVX-512 F.
+        unsafe { vector::in_registers::<std::arch::x86_64::__m512d, N>(x) }
+    }
+}
+
 /// [`reduced`] for a register of lanes at once, operation for operation, over the register
-/// types of [`Sse2`] and [`Avx2`].
+/// types of [`Sse2`], [`Avx2`] and [`Avx512`].
 #[cfg(target_arch = "x86_64")]
 mod vector {
     use super::{COS, LIMIT, PIO2, ROUND, SIN};
@@ -412,6 +443,80 @@ mod vector {
             _mm256_castsi256_pd(_mm256_add_epi64(
                 _mm256_castpd_si256(q),
                 _mm256_set1_epi64x(1),
+            ))
+        }
+    }
+
+    impl Register for __m512d {
+        const LANES: usize = 8;
+        #[inline(always)]
+        unsafe fn from_lanes(x: &[f64]) -> Self {
+            let at = |i: usize| x.get(i).copied().unwrap_or(0.0);
+            _mm512_set_pd(at(7), at(6), at(5), at(4), at(3), at(2), at(1), at(0))
+        }
+        #[inline(always)]
+        unsafe fn to_lanes(self, out: &mut [f64]) {
+            let mut all = [0.0; 8];
+            _mm512_storeu_pd(all.as_mut_ptr(), self);
+            out.copy_from_slice(&all[..out.len()]);
+        }
+        #[inline(always)]
+        unsafe fn splat(c: f64) -> Self {
+            _mm512_set1_pd(c)
+        }
+        #[inline(always)]
+        unsafe fn add(self, b: Self) -> Self {
+            _mm512_add_pd(self, b)
+        }
+        #[inline(always)]
+        unsafe fn sub(self, b: Self) -> Self {
+            _mm512_sub_pd(self, b)
+        }
+        #[inline(always)]
+        unsafe fn mul(self, b: Self) -> Self {
+            _mm512_mul_pd(self, b)
+        }
+        // The bitwise operations on integers: their f64 forms need AVX-512 DQ.
+        #[inline(always)]
+        unsafe fn and(self, b: Self) -> Self {
+            _mm512_castsi512_pd(_mm512_and_si512(
+                _mm512_castpd_si512(self),
+                _mm512_castpd_si512(b),
+            ))
+        }
+        #[inline(always)]
+        unsafe fn and_not(self, b: Self) -> Self {
+            _mm512_castsi512_pd(_mm512_andnot_si512(
+                _mm512_castpd_si512(self),
+                _mm512_castpd_si512(b),
+            ))
+        }
+        #[inline(always)]
+        unsafe fn xor(self, b: Self) -> Self {
+            _mm512_castsi512_pd(_mm512_xor_si512(
+                _mm512_castpd_si512(self),
+                _mm512_castpd_si512(b),
+            ))
+        }
+        #[inline(always)]
+        unsafe fn all_below(self, limit: f64) -> bool {
+            _mm512_cmp_pd_mask::<_CMP_LT_OQ>(self, _mm512_set1_pd(limit)) == 0xff
+        }
+        #[inline(always)]
+        unsafe fn select_odd(q: Self, a: Self, b: Self) -> Self {
+            let odd = _mm512_test_epi64_mask(_mm512_castpd_si512(q), _mm512_set1_epi64(1));
+            _mm512_mask_blend_pd(odd, a, b)
+        }
+        #[inline(always)]
+        unsafe fn bit1_to_sign(q: Self) -> Self {
+            let bit = _mm512_and_si512(_mm512_castpd_si512(q), _mm512_set1_epi64(2));
+            _mm512_castsi512_pd(_mm512_slli_epi64::<62>(bit))
+        }
+        #[inline(always)]
+        unsafe fn plus_one(q: Self) -> Self {
+            _mm512_castsi512_pd(_mm512_add_epi64(
+                _mm512_castpd_si512(q),
+                _mm512_set1_epi64(1),
             ))
         }
     }

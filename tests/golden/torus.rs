@@ -36,31 +36,31 @@ impl Jets {
         [self.a, self.r, self.g, self._cos_phi, self._sin_phi]
     }
 }
-/// [`Jets`] at four points: each field holds one value per lane.
+/// [`Jets`] at eight points: each field holds one value per lane.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[allow(non_snake_case)]
 pub struct JetsLanes {
     /// `a` of each lane
-    pub a: f64x4::F64x4,
+    pub a: f64x8::F64x8,
     /// `r` of each lane
-    pub r: f64x4::F64x4,
+    pub r: f64x8::F64x8,
     /// `g` of each lane
-    pub g: f64x4::F64x4,
+    pub g: f64x8::F64x8,
     /// `cos(phi)` of each lane
-    pub _cos_phi: f64x4::F64x4,
+    pub _cos_phi: f64x8::F64x8,
     /// `sin(phi)` of each lane
-    pub _sin_phi: f64x4::F64x4,
+    pub _sin_phi: f64x8::F64x8,
 }
 impl JetsLanes {
     /// The inputs from values in [`INPUT_FIELDS`] order, one array of lanes each.
     #[inline(always)]
-    pub fn from_fields(v: &[[f64; 4]; 5]) -> JetsLanes {
+    pub fn from_fields(v: &[[f64; 8]; 5]) -> JetsLanes {
         JetsLanes {
-            a: f64x4::F64x4(v[0]),
-            r: f64x4::F64x4(v[1]),
-            g: f64x4::F64x4(v[2]),
-            _cos_phi: f64x4::F64x4(v[3]),
-            _sin_phi: f64x4::F64x4(v[4]),
+            a: f64x8::F64x8(v[0]),
+            r: f64x8::F64x8(v[1]),
+            g: f64x8::F64x8(v[2]),
+            _cos_phi: f64x8::F64x8(v[3]),
+            _sin_phi: f64x8::F64x8(v[4]),
         }
     }
 }
@@ -172,16 +172,16 @@ pub fn tangents_using<L: sincos::SinCos>(
         pt_b: v2,
     }
 }
-/// Outputs of [`tangents`] at four points, one value per lane.
+/// Outputs of [`tangents`] at eight points, one value per lane.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[allow(non_snake_case)]
 pub struct TangentsLanes {
-    pub ps_t: f64x4::F64x4,
-    pub ps_n: f64x4::F64x4,
-    pub ps_b: f64x4::F64x4,
-    pub pt_t: f64x4::F64x4,
-    pub pt_n: f64x4::F64x4,
-    pub pt_b: f64x4::F64x4,
+    pub ps_t: f64x8::F64x8,
+    pub ps_n: f64x8::F64x8,
+    pub ps_b: f64x8::F64x8,
+    pub pt_t: f64x8::F64x8,
+    pub pt_n: f64x8::F64x8,
+    pub pt_b: f64x8::F64x8,
 }
 /// How many values [`tangents_free_of_arg1_using`] hands to [`tangents_lanes_of_arg1_from_using`].
 pub const TANGENTS_FREE_OF_ARG1: usize = 0;
@@ -201,7 +201,7 @@ pub fn tangents_free_of_arg1_using<L: sincos::SinCos>(
 ) -> [f64; 0] {
     []
 }
-/// [`tangents`] at four values of `theta`, one per lane, from the values [`tangents_free_of_arg1_using`] computed at the same inputs and shared arguments: each lane the kernel's bits.
+/// [`tangents`] at eight values of `theta`, one per lane, from the values [`tangents_free_of_arg1_using`] computed at the same inputs and shared arguments: each lane the kernel's bits.
 #[inline(always)]
 #[allow(
     clippy::approx_constant,
@@ -215,20 +215,48 @@ pub fn tangents_lanes_of_arg1_from_using<L: sincos::SinCos>(
     inp: &Jets,
     free: &[f64; 0],
     _s: f64,
-    theta: f64x4::F64x4,
+    theta: f64x8::F64x8,
 ) -> TangentsLanes {
-    let (sin0, cos0) = lanes.sin_cos([theta.0[0], theta.0[1], theta.0[2], theta.0[3]]);
-    let v0 = f64x4::F64x4([cos0[0], cos0[1], cos0[2], cos0[3]]);
-    let v1 = f64x4::F64x4([sin0[0], sin0[1], sin0[2], sin0[3]]);
+    let (sin0, cos0) = lanes
+        .sin_cos([
+            theta.0[0],
+            theta.0[1],
+            theta.0[2],
+            theta.0[3],
+            theta.0[4],
+            theta.0[5],
+            theta.0[6],
+            theta.0[7],
+        ]);
+    let v0 = f64x8::F64x8([
+        cos0[0],
+        cos0[1],
+        cos0[2],
+        cos0[3],
+        cos0[4],
+        cos0[5],
+        cos0[6],
+        cos0[7],
+    ]);
+    let v1 = f64x8::F64x8([
+        sin0[0],
+        sin0[1],
+        sin0[2],
+        sin0[3],
+        sin0[4],
+        sin0[5],
+        sin0[6],
+        sin0[7],
+    ]);
     let v2 = inp.r * v1;
     let v3 = -v2;
     let v4 = inp.r * v0;
     let v5 = inp.a - v4;
     TangentsLanes {
         ps_t: v5,
-        ps_n: f64x4::F64x4::splat(0.0),
-        ps_b: f64x4::F64x4::splat(0.0),
-        pt_t: f64x4::F64x4::splat(0.0),
+        ps_n: f64x8::F64x8::splat(0.0),
+        ps_b: f64x8::F64x8::splat(0.0),
+        pt_t: f64x8::F64x8::splat(0.0),
         pt_n: v3,
         pt_b: v4,
     }
@@ -333,14 +361,14 @@ pub fn metric_using<L: sincos::SinCos>(
         sqrt_det: v4,
     }
 }
-/// Outputs of [`metric`] at four points, one value per lane.
+/// Outputs of [`metric`] at eight points, one value per lane.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[allow(non_snake_case)]
 pub struct MetricLanes {
-    pub g11: f64x4::F64x4,
-    pub g12: f64x4::F64x4,
-    pub g22: f64x4::F64x4,
-    pub sqrt_det: f64x4::F64x4,
+    pub g11: f64x8::F64x8,
+    pub g12: f64x8::F64x8,
+    pub g22: f64x8::F64x8,
+    pub sqrt_det: f64x8::F64x8,
 }
 /// How many values [`metric_free_of_arg1_using`] hands to [`metric_lanes_of_arg1_from_using`].
 pub const METRIC_FREE_OF_ARG1: usize = 1;
@@ -361,7 +389,7 @@ pub fn metric_free_of_arg1_using<L: sincos::SinCos>(
     let v7 = inp.r * inp.r;
     [v7]
 }
-/// [`metric`] at four values of `theta`, one per lane, from the values [`metric_free_of_arg1_using`] computed at the same inputs and shared arguments: each lane the kernel's bits.
+/// [`metric`] at eight values of `theta`, one per lane, from the values [`metric_free_of_arg1_using`] computed at the same inputs and shared arguments: each lane the kernel's bits.
 #[inline(always)]
 #[allow(
     clippy::approx_constant,
@@ -375,11 +403,30 @@ pub fn metric_lanes_of_arg1_from_using<L: sincos::SinCos>(
     inp: &Jets,
     free: &[f64; 1],
     _s: f64,
-    theta: f64x4::F64x4,
+    theta: f64x8::F64x8,
 ) -> MetricLanes {
     let v7 = free[0];
-    let (_, cos0) = lanes.sin_cos([theta.0[0], theta.0[1], theta.0[2], theta.0[3]]);
-    let v0 = f64x4::F64x4([cos0[0], cos0[1], cos0[2], cos0[3]]);
+    let (_, cos0) = lanes
+        .sin_cos([
+            theta.0[0],
+            theta.0[1],
+            theta.0[2],
+            theta.0[3],
+            theta.0[4],
+            theta.0[5],
+            theta.0[6],
+            theta.0[7],
+        ]);
+    let v0 = f64x8::F64x8([
+        cos0[0],
+        cos0[1],
+        cos0[2],
+        cos0[3],
+        cos0[4],
+        cos0[5],
+        cos0[6],
+        cos0[7],
+    ]);
     let v1 = inp.r * v0;
     let v2 = inp.a - v1;
     let v3 = inp.r * v2;
@@ -388,8 +435,8 @@ pub fn metric_lanes_of_arg1_from_using<L: sincos::SinCos>(
     let v6 = v2 * v2;
     MetricLanes {
         g11: v6,
-        g12: f64x4::F64x4::splat(0.0),
-        g22: f64x4::F64x4::splat(v7),
+        g12: f64x8::F64x8::splat(0.0),
+        g22: f64x8::F64x8::splat(v7),
         sqrt_det: v5,
     }
 }
@@ -530,20 +577,20 @@ pub fn accel_using<L: sincos::SinCos>(
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 #[allow(non_snake_case)]
 pub struct AccelLanes {
-    pub sdd: f64x4::F64x4,
-    pub thetadd: f64x4::F64x4,
+    pub sdd: f64x8::F64x8,
+    pub thetadd: f64x8::F64x8,
 }
-/// [`accel`] at four points at once, one per lane: each lane performs the scalar kernel's operations in its order, so it equals [`accel`] at that lane's point to the bit.
+/// [`accel`] at eight points at once, one per lane: each lane performs the scalar kernel's operations in its order, so it equals [`accel`] at that lane's point to the bit.
 ///
 /// Cost: 32 ops: 6 add, 16 mul, 2 div, 1 neg, 3 pow, 2 cos, 2 sin.
 #[inline(always)]
 #[allow(non_snake_case)]
 pub fn accel_lanes(
     inp: &JetsLanes,
-    s: f64x4::F64x4,
-    theta: f64x4::F64x4,
-    sdot: f64x4::F64x4,
-    thetadot: f64x4::F64x4,
+    s: f64x8::F64x8,
+    theta: f64x8::F64x8,
+    sdot: f64x8::F64x8,
+    thetadot: f64x8::F64x8,
 ) -> AccelLanes {
     accel_lanes_using(sincos::Baseline::default(), inp, s, theta, sdot, thetadot)
 }
@@ -558,12 +605,12 @@ pub fn accel_lanes(
 pub fn accel_lanes_using<L: sincos::SinCos>(
     lanes: L,
     inp: &JetsLanes,
-    s: f64x4::F64x4,
-    theta: f64x4::F64x4,
-    sdot: f64x4::F64x4,
-    thetadot: f64x4::F64x4,
+    s: f64x8::F64x8,
+    theta: f64x8::F64x8,
+    sdot: f64x8::F64x8,
+    thetadot: f64x8::F64x8,
 ) -> AccelLanes {
-    let (sin0, cos0) = f64x4::sin_cos::<_, 2, 8>(lanes, [theta, s]);
+    let (sin0, cos0) = f64x8::sin_cos::<_, 2, 16>(lanes, [theta, s]);
     let v0 = inp._sin_phi * cos0[1];
     let v1 = inp.g * v0;
     let v2 = sdot * sdot;
@@ -820,8 +867,34 @@ pub mod sincos {
             unsafe { vector::in_registers::<std::arch::x86_64::__m256d, N>(x) }
         }
     }
+    /// Eight lanes to a 512-bit register; a value of this type is proof that the CPU runs AVX-512 F
+    /// (and so AVX2).
+    #[cfg(target_arch = "x86_64")]
+    #[derive(Clone, Copy, Debug)]
+    pub struct Avx512(());
+    #[cfg(target_arch = "x86_64")]
+    impl Avx512 {
+        /// `Some` if this CPU runs AVX-512 F.
+        pub fn new() -> Option<Avx512> {
+            std::arch::is_x86_feature_detected!("avx512f").then_some(Avx512(()))
+        }
+        /// # Safety
+        /// The CPU must run AVX-512 F (for instance: the caller is compiled for it and only called
+        /// where it runs).
+        #[inline(always)]
+        pub unsafe fn new_unchecked() -> Avx512 {
+            Avx512(())
+        }
+    }
+    #[cfg(target_arch = "x86_64")]
+    impl SinCos for Avx512 {
+        #[inline(always)]
+        fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]) {
+            unsafe { vector::in_registers::<std::arch::x86_64::__m512d, N>(x) }
+        }
+    }
     /// [`reduced`] for a register of lanes at once, operation for operation, over the register
-    /// types of [`Sse2`] and [`Avx2`].
+    /// types of [`Sse2`], [`Avx2`] and [`Avx512`].
     #[cfg(target_arch = "x86_64")]
     mod vector {
         use super::{COS, LIMIT, PIO2, ROUND, SIN};
@@ -1039,6 +1112,80 @@ pub mod sincos {
             unsafe fn plus_one(q: Self) -> Self {
                 _mm256_castsi256_pd(
                     _mm256_add_epi64(_mm256_castpd_si256(q), _mm256_set1_epi64x(1)),
+                )
+            }
+        }
+        impl Register for __m512d {
+            const LANES: usize = 8;
+            #[inline(always)]
+            unsafe fn from_lanes(x: &[f64]) -> Self {
+                let at = |i: usize| x.get(i).copied().unwrap_or(0.0);
+                _mm512_set_pd(at(7), at(6), at(5), at(4), at(3), at(2), at(1), at(0))
+            }
+            #[inline(always)]
+            unsafe fn to_lanes(self, out: &mut [f64]) {
+                let mut all = [0.0; 8];
+                _mm512_storeu_pd(all.as_mut_ptr(), self);
+                out.copy_from_slice(&all[..out.len()]);
+            }
+            #[inline(always)]
+            unsafe fn splat(c: f64) -> Self {
+                _mm512_set1_pd(c)
+            }
+            #[inline(always)]
+            unsafe fn add(self, b: Self) -> Self {
+                _mm512_add_pd(self, b)
+            }
+            #[inline(always)]
+            unsafe fn sub(self, b: Self) -> Self {
+                _mm512_sub_pd(self, b)
+            }
+            #[inline(always)]
+            unsafe fn mul(self, b: Self) -> Self {
+                _mm512_mul_pd(self, b)
+            }
+            #[inline(always)]
+            unsafe fn and(self, b: Self) -> Self {
+                _mm512_castsi512_pd(
+                    _mm512_and_si512(_mm512_castpd_si512(self), _mm512_castpd_si512(b)),
+                )
+            }
+            #[inline(always)]
+            unsafe fn and_not(self, b: Self) -> Self {
+                _mm512_castsi512_pd(
+                    _mm512_andnot_si512(
+                        _mm512_castpd_si512(self),
+                        _mm512_castpd_si512(b),
+                    ),
+                )
+            }
+            #[inline(always)]
+            unsafe fn xor(self, b: Self) -> Self {
+                _mm512_castsi512_pd(
+                    _mm512_xor_si512(_mm512_castpd_si512(self), _mm512_castpd_si512(b)),
+                )
+            }
+            #[inline(always)]
+            unsafe fn all_below(self, limit: f64) -> bool {
+                _mm512_cmp_pd_mask::<_CMP_LT_OQ>(self, _mm512_set1_pd(limit)) == 0xff
+            }
+            #[inline(always)]
+            unsafe fn select_odd(q: Self, a: Self, b: Self) -> Self {
+                let odd = _mm512_test_epi64_mask(
+                    _mm512_castpd_si512(q),
+                    _mm512_set1_epi64(1),
+                );
+                _mm512_mask_blend_pd(odd, a, b)
+            }
+            #[inline(always)]
+            unsafe fn bit1_to_sign(q: Self) -> Self {
+                let bit = _mm512_and_si512(_mm512_castpd_si512(q), _mm512_set1_epi64(2));
+                _mm512_castsi512_pd(_mm512_slli_epi64::<62>(bit))
+            }
+            #[inline(always)]
+            unsafe fn plus_one(q: Self) -> Self {
+                _mm512_castsi512_pd(
+                    _mm512_add_epi64(_mm512_castpd_si512(q), _mm512_set1_epi64(1)),
                 )
             }
         }
@@ -1435,42 +1582,58 @@ pub mod powi {
         if n < 0 { 1.0 / r } else { r }
     }
 }
-pub mod f64x4 {
-    //! Four f64 lanes, for the emitted kernels that advance four points at once (`*_lanes_using`):
-    //! every operation is the scalar one lane by lane (element-wise `+ - * /`, `sqrt`, negation;
-    //! never a fused multiply-add), so each lane's result is the scalar kernel's to the bit, and
-    //! LLVM turns the element-wise array operations into one 256-bit instruction where the caller
-    //! is compiled for AVX2. Hand-written: the portable SIMD crates either need nightly
+pub mod f64x8 {
+    //! Eight f64 lanes, for the emitted kernels that advance eight points at once
+    //! (`*_lanes_using`): every operation is the scalar one lane by lane (element-wise `+ - * /`,
+    //! `sqrt`, negation; never a fused multiply-add), so each lane's result is the scalar kernel's
+    //! to the bit, and LLVM turns the element-wise array operations into one 512-bit instruction
+    //! where the caller is compiled for AVX-512 (two 256-bit ones for AVX2, four for SSE2).
+    //! Eight, not four: the lane kernels are bound by their dependency chains, and eight
+    //! independent lanes in one chain cut its cost a lane by 40 % (BENCHMARKS.md, "2026-12-24: issue 18,
+    //! fifth round"). Hand-written: the portable SIMD crates either need nightly
     //! (`std::simd`) or do not promise the element-wise IEEE operations with no contraction.
     //!
     //! Like `sincos.rs`, this file is compiled twice: as a module of the crate `peristome-math` (tested
     //! there) and verbatim as a module of every generated file, beside `sincos`, `exp` and `powi`.
     use std::ops::{Add, Div, Mul, Neg, Sub};
+    /// The number of lanes: one AVX-512 register of f64.
+    pub const LANES: usize = 8;
+    /// `[e(0), ..., e(7)]` with `$lane` bound to each lane's index, written out: a loop over the
+    /// lanes stays a loop at the tests' `opt-level = 1` (with loops, the README's help examples
+    /// took 80 s there instead of 20 s); at `opt-level = 3` both are one vector instruction.
+    macro_rules! each_lane {
+        ($lane:ident => $e:expr) => {
+            [{ let $lane = 0; $e }, { let $lane = 1; $e }, { let $lane = 2; $e }, { let
+            $lane = 3; $e }, { let $lane = 4; $e }, { let $lane = 5; $e }, { let $lane =
+            6; $e }, { let $lane = 7; $e },]
+        };
+    }
+    const _: () = assert!(LANES == 8, "`each_lane` writes out eight lanes");
     /// One f64 per lane.
     #[derive(Clone, Copy, Debug, Default, PartialEq)]
     #[repr(transparent)]
-    pub struct F64x4(pub [f64; 4]);
-    impl F64x4 {
+    pub struct F64x8(pub [f64; LANES]);
+    impl F64x8 {
         /// `x` in every lane.
         #[inline(always)]
-        pub fn splat(x: f64) -> F64x4 {
-            F64x4([x; 4])
+        pub fn splat(x: f64) -> F64x8 {
+            F64x8([x; LANES])
         }
         /// `f` lane by lane.
         #[inline(always)]
-        pub fn map(self, f: impl Fn(f64) -> f64) -> F64x4 {
+        pub fn map(self, f: impl Fn(f64) -> f64) -> F64x8 {
             let a = self.0;
-            F64x4([f(a[0]), f(a[1]), f(a[2]), f(a[3])])
+            F64x8(each_lane!(l => f(a[l])))
         }
         /// `f(self, other)` lane by lane.
         #[inline(always)]
-        pub fn map2(self, other: F64x4, f: impl Fn(f64, f64) -> f64) -> F64x4 {
+        pub fn map2(self, other: F64x8, f: impl Fn(f64, f64) -> f64) -> F64x8 {
             let (a, b) = (self.0, other.0);
-            F64x4([f(a[0], b[0]), f(a[1], b[1]), f(a[2], b[2]), f(a[3], b[3])])
+            F64x8(each_lane!(l => f(a[l], b[l])))
         }
         /// The square root of every lane (correctly rounded, like `f64::sqrt`).
         #[inline(always)]
-        pub fn sqrt(self) -> F64x4 {
+        pub fn sqrt(self) -> F64x8 {
             self.map(f64::sqrt)
         }
         /// `powi::powi` of every lane, its exponent the lane of `n` cast to `i32`: the same
@@ -1479,89 +1642,93 @@ pub mod f64x4 {
         /// further, which its result never reads.
         #[inline(always)]
         #[allow(clippy::needless_range_loop)]
-        pub fn powi(self, n: F64x4) -> F64x4 {
+        pub fn powi(self, n: F64x8) -> F64x8 {
             let n = n.0;
-            let n = [n[0] as i32, n[1] as i32, n[2] as i32, n[3] as i32];
-            let mut e = [0u32; 4];
-            for i in 0..4 {
+            let mut m = [0i32; LANES];
+            for i in 0..LANES {
+                m[i] = n[i] as i32;
+            }
+            let n = m;
+            let mut e = [0u32; LANES];
+            for i in 0..LANES {
                 e[i] = n[i].unsigned_abs();
             }
             let mut base = self.0;
-            let mut r = [1.0; 4];
+            let mut r = [1.0; LANES];
             loop {
-                for i in 0..4 {
+                for i in 0..LANES {
                     r[i] = if e[i] & 1 == 1 { r[i] * base[i] } else { r[i] };
                     e[i] >>= 1;
                 }
-                if e == [0; 4] {
+                if e == [0; LANES] {
                     break;
                 }
                 for b in &mut base {
                     *b *= *b;
                 }
             }
-            for i in 0..4 {
+            for i in 0..LANES {
                 if n[i] < 0 {
                     r[i] = 1.0 / r[i];
                 }
             }
-            F64x4(r)
+            F64x8(r)
         }
     }
-    impl From<f64> for F64x4 {
+    impl From<f64> for F64x8 {
         #[inline(always)]
-        fn from(x: f64) -> F64x4 {
-            F64x4::splat(x)
+        fn from(x: f64) -> F64x8 {
+            F64x8::splat(x)
         }
     }
-    /// `(sin x, cos x)` of every lane of `K` values by `lanes`, as one call over their `N = 4 K`
+    /// `(sin x, cos x)` of every lane of `K` values by `lanes`, as one call over their `N = LANES K`
     /// lanes (so that a 4-wide implementation fills whole registers); each lane's result does not
     /// depend on the others (see [`super::sincos`]).
     #[inline(always)]
     #[allow(clippy::needless_range_loop)]
     pub fn sin_cos<L: super::sincos::SinCos, const K: usize, const N: usize>(
         lanes: L,
-        x: [F64x4; K],
-    ) -> ([F64x4; K], [F64x4; K]) {
-        const { assert!(N == 4 * K, "N is the number of lanes of K values") };
+        x: [F64x8; K],
+    ) -> ([F64x8; K], [F64x8; K]) {
+        const { assert!(N == LANES * K, "N is the number of lanes of K values") };
         let mut flat = [0.0; N];
         for (k, v) in x.iter().enumerate() {
-            flat[4 * k..4 * k + 4].copy_from_slice(&v.0);
+            flat[LANES * k..LANES * (k + 1)].copy_from_slice(&v.0);
         }
         let (sin, cos) = super::sincos::SinCos::sin_cos(lanes, flat);
-        let mut s = [F64x4::default(); K];
-        let mut c = [F64x4::default(); K];
+        let mut s = [F64x8::default(); K];
+        let mut c = [F64x8::default(); K];
         for k in 0..K {
-            s[k].0.copy_from_slice(&sin[4 * k..4 * k + 4]);
-            c[k].0.copy_from_slice(&cos[4 * k..4 * k + 4]);
+            s[k].0.copy_from_slice(&sin[LANES * k..LANES * (k + 1)]);
+            c[k].0.copy_from_slice(&cos[LANES * k..LANES * (k + 1)]);
         }
         (s, c)
     }
     /// `exp::exp` of every lane: the same operations as the scalar function lane by lane (see
     /// [`super::exp::exp_lanes`]).
     #[inline(always)]
-    pub fn exp(x: F64x4) -> F64x4 {
-        F64x4(super::exp::exp_lanes(x.0))
+    pub fn exp(x: F64x8) -> F64x8 {
+        F64x8(super::exp::exp_lanes(x.0))
     }
     macro_rules! binary {
         ($trait:ident, $method:ident, $op:tt) => {
-            impl $trait for F64x4 { type Output = F64x4; #[inline(always)] fn $method
-            (self, b : F64x4) -> F64x4 { let a = self.0; let b = b.0; F64x4([a[0] $op
-            b[0], a[1] $op b[1], a[2] $op b[2], a[3] $op b[3]]) } } impl $trait < f64 >
-            for F64x4 { type Output = F64x4; #[inline(always)] fn $method (self, b : f64)
-            -> F64x4 { self $op F64x4::splat(b) } } impl $trait < F64x4 > for f64 { type
-            Output = F64x4; #[inline(always)] fn $method (self, b : F64x4) -> F64x4 {
-            F64x4::splat(self) $op b } }
+            impl $trait for F64x8 { type Output = F64x8; #[inline(always)] fn $method
+            (self, b : F64x8) -> F64x8 { let (a, b) = (self.0, b.0); F64x8(each_lane!(l
+            => a[l] $op b[l])) } } impl $trait < f64 > for F64x8 { type Output = F64x8;
+            #[inline(always)] fn $method (self, b : f64) -> F64x8 { self $op
+            F64x8::splat(b) } } impl $trait < F64x8 > for f64 { type Output = F64x8;
+            #[inline(always)] fn $method (self, b : F64x8) -> F64x8 { F64x8::splat(self)
+            $op b } }
         };
     }
     binary!(Add, add, +);
     binary!(Sub, sub, -);
     binary!(Mul, mul, *);
     binary!(Div, div, /);
-    impl Neg for F64x4 {
-        type Output = F64x4;
+    impl Neg for F64x8 {
+        type Output = F64x8;
         #[inline(always)]
-        fn neg(self) -> F64x4 {
+        fn neg(self) -> F64x8 {
             self.map(|x| -x)
         }
     }

@@ -7,20 +7,7 @@ use peristome::kernels::{Elliptic, InstructionSet, Peristome, PeristomeExpanded,
 use peristome::loaded::Loaded;
 use peristome_runtime::{Lcg, SurfaceKernels, LANES};
 
-use crate::support::lanes::{as_model, in_lanes, point, Point};
-
-/// The bits of a value, every NaN as one: Rust leaves the sign and payload of a NaN that
-/// arithmetic makes unspecified, and where two NaNs of different signs meet (at points with an
-/// infinite jet) which one a sum or product passes on is the compiler's choice of operand
-/// order, in the scalar kernel and in the lanes alike. The integrator reads a NaN only as
-/// "not finite", so that the lanes' outcomes are the scalar ones whatever its bits.
-fn bits(x: f64) -> u64 {
-    if x.is_nan() {
-        f64::NAN.to_bits()
-    } else {
-        x.to_bits()
-    }
-}
+use crate::support::lanes::{as_model, bits, in_lanes, point, Point};
 
 /// Checks `$ty`'s `accel_lanes` against its scalar `accel` in every set at `$trials` random
 /// quadruples of points of the config `$text`.

@@ -125,7 +125,7 @@ fn peristome_target_set_stays_within_330_operations() {
 
 #[test]
 fn the_built_modules_share_one_copy_of_the_elementary_functions() {
-    // What build.rs compiles: the same kernels, with sincos, exp, powi and f64x4 taken from
+    // What build.rs compiles: the same kernels, with sincos, exp, powi and f64x8 taken from
     // peristome_codegen::math instead of copied in.
     use peristome_codegen::{surface_module_with, MathSource};
     let src = include_str!("../../models/peristome.model");
@@ -139,7 +139,7 @@ fn the_built_modules_share_one_copy_of_the_elementary_functions() {
     let (alone, shared) = (&alone.emitted.code, &shared.emitted.code);
     assert!(alone.contains("pub mod sincos {") && alone.contains("pub mod exp {"));
     assert!(!shared.contains("pub mod sincos {") && !shared.contains("pub mod exp {"));
-    assert!(shared.contains("pub use ::peristome_codegen::math::{exp, f64x4, powi, sincos};"));
+    assert!(shared.contains("pub use ::peristome_codegen::math::{exp, f64x8, powi, sincos};"));
     // Everything before the functions' modules is the same text.
     let kernels = |code: &str| {
         code[..code

@@ -132,12 +132,13 @@ fn jets_in_lanes_equal_the_scalar_jets_at_knots_ends_beyond_and_nan() {
         for &odd in &awkward {
             // The awkward s in every lane position, the others on other pieces.
             for position in 0..LANES {
-                let mut s: Lanes = std::array::from_fn(|l| s1 + (sn - s1) * (0.1 + 0.2 * l as f64));
+                let mut s: Lanes = std::array::from_fn(|l| s1 + (sn - s1) * (0.1 + 0.1 * l as f64));
                 s[position] = odd;
                 assert_lanes_equal_scalar(name, surface, s);
             }
             assert_lanes_equal_scalar(name, surface, [odd; LANES]);
-            assert_lanes_equal_scalar(name, surface, [odd, middle, odd, middle]);
+            let alternating = std::array::from_fn(|l| if l % 2 == 0 { odd } else { middle });
+            assert_lanes_equal_scalar(name, surface, alternating);
         }
     }
 }
@@ -146,7 +147,7 @@ proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
     #[test]
     fn jets_in_lanes_equal_the_scalar_jets_at_random_s(
-        u in prop::array::uniform4(-0.05f64..1.05),
+        u in prop::array::uniform8(-0.05f64..1.05),
         rotation in 0..LANES,
     ) {
         thread_local! { static SURFACES: Vec<(String, Surface)> = surfaces(); }

@@ -1,8 +1,8 @@
-//! The metric and the tangents at four values of theta at one s, split as the area's
+//! The metric and the tangents at eight values of theta at one s, split as the area's
 //! quadrature and the fold check call them (`metric_free_at_s` then `metric_lanes_from`, the
 //! same for the tangents), against the scalar kernels at each lane's point: the same bits in
-//! every lane, for every model and every instruction set this CPU runs; and the area by lanes
-//! against the scalar route, to the bit, on every preset.
+//! every lane (every NaN as one, see [`bits`]), for every model and every instruction set this
+//! CPU runs; and the area by lanes against the scalar route, to the bit, on every preset.
 
 use peristome::kernels::{Elliptic, InstructionSet, Peristome, PeristomeExpanded, Torus};
 use peristome::loaded::Loaded;
@@ -11,16 +11,16 @@ use peristome_runtime::{
     AREA_MAX_PANELS, LANES,
 };
 
-use crate::support::lanes::{as_model, point, Point};
+use crate::support::lanes::{as_model, bits, point, Point};
 
-/// The bits of each lane `lane` of `N` four-lane values.
+/// The bits of each lane `lane` of `N` lane values, every NaN as one.
 fn lane_bits<const N: usize>(values: [Lanes; N], lane: usize) -> [u64; N] {
-    values.map(|c| c[lane].to_bits())
+    values.map(|c| bits(c[lane]))
 }
 
 /// Checks `$ty`'s split metric and tangents against its scalar `metric` and `tangents` in every
 /// set (and the trait's dispatched versions) at `$trials` random points of the config `$text`:
-/// lane 0's s and jets, and the four points' thetas.
+/// lane 0's s and jets, and the points' thetas.
 macro_rules! check_model {
     ($ty:ident, $label:expr, $text:expr, $trials:expr) => {{
         let loaded = Loaded::from_text($text, $label).expect("the config loads");
@@ -55,7 +55,7 @@ macro_rules! check_model {
                     let want = $ty::metric_with(set, fields, at_s, theta[lane]).unwrap();
                     assert_eq!(
                         lane_bits([m.g11.0, m.g12.0, m.g22.0, m.sqrt_det.0], lane),
-                        [want.g11, want.g12, want.g22, want.sqrt_det].map(f64::to_bits),
+                        [want.g11, want.g12, want.g22, want.sqrt_det].map(bits),
                         "{} ({}), {}, metric, trial {trial}, lane {lane}: s {at_s}, theta {:?}, \
                          jets {:?}",
                         $label,
@@ -71,7 +71,7 @@ macro_rules! check_model {
                             lane
                         ),
                         [want.ps_t, want.ps_n, want.ps_b, want.pt_t, want.pt_n, want.pt_b]
-                            .map(f64::to_bits),
+                            .map(bits),
                         "{} ({}), {}, tangents, trial {trial}, lane {lane}: s {at_s}, theta {:?}",
                         $label,
                         stringify!($ty),
@@ -90,14 +90,14 @@ macro_rules! check_model {
                 let want = kernels.metric(at_jets, at_s, theta[lane]);
                 assert_eq!(
                     lane_bits([m.g11, m.g12, m.g22, m.sqrt_det], lane),
-                    [want.g11, want.g12, want.g22, want.sqrt_det].map(f64::to_bits),
+                    [want.g11, want.g12, want.g22, want.sqrt_det].map(bits),
                     "{}, dispatched metric, trial {trial}, lane {lane}",
                     $label
                 );
                 let want = kernels.tangents(at_jets, at_s, theta[lane]);
                 assert_eq!(
                     (lane_bits(t.ps, lane), lane_bits(t.pt, lane)),
-                    (want.ps.map(f64::to_bits), want.pt.map(f64::to_bits)),
+                    (want.ps.map(bits), want.pt.map(bits)),
                     "{}, dispatched tangents, trial {trial}, lane {lane}",
                     $label
                 );

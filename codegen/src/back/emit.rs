@@ -11,12 +11,12 @@ use crate::expr::node::{Func, Id, SymId};
 
 /// The elementary functions generated code calls instead of libm's, by module name: copied
 /// into every generated file ([`crate::math::sincos`], [`crate::math::exp`], [`crate::math::powi`],
-/// [`crate::math::f64x4`]).
+/// [`crate::math::f64x8`]).
 const INLINE_MATH: [(&str, &str); 4] = [
     ("sincos", include_str!("../../../math/src/sincos.rs")),
     ("exp", include_str!("../../../math/src/exp.rs")),
     ("powi", include_str!("../../../math/src/powi.rs")),
-    ("f64x4", include_str!("../../../math/src/f64x4.rs")),
+    ("f64x8", include_str!("../../../math/src/f64x8.rs")),
 ];
 
 /// One generated function.
@@ -33,27 +33,27 @@ pub struct Kernel {
     pub args: Vec<SymId>,
     /// Output field names and their expressions.
     pub outputs: Vec<(String, Id)>,
-    /// Also emit `<name>_lanes_using`: the kernel at four points at once over
-    /// [`crate::math::f64x4::F64x4`], each lane the scalar kernel's operations (see
+    /// Also emit `<name>_lanes_using`: the kernel at eight points at once over
+    /// [`crate::math::f64x8::F64x8`], each lane the scalar kernel's operations (see
     /// [`Mode::Lanes`]).
     pub lanes: bool,
-    /// Also emit the kernel at four values of this argument (`args[i]`), the inputs and the
+    /// Also emit the kernel at eight values of this argument (`args[i]`), the inputs and the
     /// other arguments one `f64` each, shared by the lanes (see [`Mode::LanesOf`]), in two
     /// parts: `<name>_free_of_arg<i>_using` and `<name>_lanes_of_arg<i>_from_using` (see
     /// [`split_lanes_of`]).
     pub lanes_of: Option<SymId>,
 }
 
-/// Whether a kernel is emitted over `f64` or over four lanes.
+/// Whether a kernel is emitted over `f64` or over eight lanes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Mode {
     Scalar,
-    /// Over `f64x4::F64x4`: the same program, every operation element-wise (constants stay
+    /// Over `f64x8::F64x8`: the same program, every operation element-wise (constants stay
     /// `f64` until an operation meets a lane value), the sines and cosines of a batch as one
     /// `sin_cos` over all their lanes, `exp` and `powi` the scalar functions' operations lane
     /// by lane.
     Lanes,
-    /// As [`Mode::Lanes`], but only the argument is four lanes: the inputs and the other
+    /// As [`Mode::Lanes`], but only the argument is eight lanes: the inputs and the other
     /// arguments are `f64`s shared by the lanes, so an operation that does not read the
     /// argument is computed once, as in the scalar kernel (its value is every lane's). The
     /// outputs are [`Mode::Lanes`]'s struct; emitted split in two by [`split_lanes_of`].
@@ -129,7 +129,7 @@ pub enum MathSource {
     /// Copies of the modules in the file: it needs nothing but `std` (for reading, for a dump,
     /// for compiling it on its own).
     Inline,
-    /// `pub use PATH::{exp, f64x4, powi, sincos};`: one compiled copy, such as
+    /// `pub use PATH::{exp, f64x8, powi, sincos};`: one compiled copy, such as
     /// `::peristome_codegen::math`, shared by every generated module of a crate.
     Path(String),
 }
@@ -169,7 +169,7 @@ pub fn emit_with(g: &Graph, module: &Module, math: &MathSource) -> Result<Emitte
         MathSource::Path(path) => {
             let path: syn::Path =
                 syn::parse_str(path).map_err(|_| EmitError::BadIdent(path.clone()))?;
-            quote!(pub use #path::{exp, f64x4, powi, sincos};)
+            quote!(pub use #path::{exp, f64x8, powi, sincos};)
         }
     };
     let fields = used_inputs
@@ -240,7 +240,7 @@ pub fn emit_with(g: &Graph, module: &Module, math: &MathSource) -> Result<Emitte
     Ok(Emitted { code, reports })
 }
 
-/// The inputs struct of the lane kernels: each field of `input_type` as four lanes.
+/// The inputs struct of the lane kernels: each field of `input_type` as eight lanes.
 fn lanes_inputs(
     g: &Graph,
     input_type: &Ident,
@@ -248,22 +248,23 @@ fn lanes_inputs(
     used_inputs: &[SymId],
 ) -> Result<TokenStream, EmitError> {
     let count = Literal::usize_unsuffixed(used_inputs.len());
+    let width = Literal::usize_unsuffixed(crate::math::f64x8::LANES);
     let mut fields = Vec::new();
     let mut from_fields = Vec::new();
     for (i, &s) in used_inputs.iter().enumerate() {
         let sym = g.symbol(s);
         let name = ident(&sym.ident)?;
         let doc = format!(" `{}` of each lane", sym.name);
-        fields.push(quote!(#[doc = #doc] pub #name: f64x4::F64x4,));
+        fields.push(quote!(#[doc = #doc] pub #name: f64x8::F64x8,));
         let i = Literal::usize_unsuffixed(i);
-        from_fields.push(quote!(#name: f64x4::F64x4(v[#i]),));
+        from_fields.push(quote!(#name: f64x8::F64x8(v[#i]),));
     }
     let v_name = if used_inputs.is_empty() {
         format_ident!("_v")
     } else {
         format_ident!("v")
     };
-    let doc = format!(" [`{input_type}`] at four points: each field holds one value per lane.");
+    let doc = format!(" [`{input_type}`] at eight points: each field holds one value per lane.");
     Ok(quote! {
         #[doc = #doc]
         #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -273,7 +274,7 @@ fn lanes_inputs(
         impl #lanes_type {
             /// The inputs from values in [`INPUT_FIELDS`] order, one array of lanes each.
             #[inline(always)]
-            pub fn from_fields(#v_name: &[[f64; 4]; #count]) -> #lanes_type {
+            pub fn from_fields(#v_name: &[[f64; #width]; #count]) -> #lanes_type {
                 #lanes_type { #(#from_fields)* }
             }
         }
@@ -318,7 +319,7 @@ fn emit_kernel(
             )));
         }
     }
-    // In lane mode, whether a kernel input or argument is four lanes.
+    // In lane mode, whether a kernel input or argument is eight lanes.
     let lane_input = |s: SymId| match mode {
         Mode::Scalar => false,
         Mode::Lanes => true,
@@ -327,7 +328,7 @@ fn emit_kernel(
     let (program, outputs) = lower_kernel(g, k);
     let count = program.count(&outputs);
     let mut names: Vec<Option<TokenStream>> = vec![None; program.ops().len()];
-    // In lane mode, whether a value is four lanes (else an `f64`: a constant, or an operation
+    // In lane mode, whether a value is eight lanes (else an `f64`: a constant, or an operation
     // on constants only, computed as in the scalar kernel).
     let mut is_lane = vec![false; program.ops().len()];
     // Whether a value's name is a variable of its own (`vN`), which the split of a
@@ -366,7 +367,7 @@ fn emit_kernel(
                         let part = &mut flat[usize::from(wide)];
                         offset.push((part.len(), wide));
                         if wide {
-                            part.extend((0..4).map(|j| {
+                            part.extend((0..crate::math::f64x8::LANES).map(|j| {
                                 let j = Literal::usize_unsuffixed(j);
                                 quote!(#name.0[#j])
                             }));
@@ -406,10 +407,11 @@ fn emit_kernel(
                             let array = if l.sine { &sin } else { &cos };
                             let var = fresh();
                             if wide {
-                                let at = (at..at + 4).map(Literal::usize_unsuffixed);
+                                let at = (at..at + crate::math::f64x8::LANES)
+                                    .map(Literal::usize_unsuffixed);
                                 lets.push((
                                     true,
-                                    quote!(let #var = f64x4::F64x4([#(#array[#at]),*]);),
+                                    quote!(let #var = f64x8::F64x8([#(#array[#at]),*]);),
                                 ));
                             } else {
                                 let at = Literal::usize_unsuffixed(at);
@@ -427,19 +429,19 @@ fn emit_kernel(
                 let args = args.iter().map(|&a| {
                     let name = names[a.0 as usize].clone().expect("arguments come first");
                     if lanes_mode && !is_lane[a.0 as usize] {
-                        quote!(f64x4::F64x4::splat(#name))
+                        quote!(f64x8::F64x8::splat(#name))
                     } else {
                         name
                     }
                 });
                 if lanes_mode {
                     let k_args = Literal::usize_unsuffixed(n_args);
-                    let n_lanes = Literal::usize_unsuffixed(4 * n_args);
+                    let n_lanes = Literal::usize_unsuffixed(crate::math::f64x8::LANES * n_args);
                     lets.push((
                         true,
                         quote!(
                             let (#sin_pat, #cos_pat) =
-                                f64x4::sin_cos::<_, #k_args, #n_lanes>(lanes, [#(#args),*]);
+                                f64x8::sin_cos::<_, #k_args, #n_lanes>(lanes, [#(#args),*]);
                         ),
                     ));
                 } else {
@@ -471,8 +473,8 @@ fn emit_kernel(
             }
             _ => name(v, names),
         };
-        // In lane mode: whether any operand is four lanes (then so is the result), and an
-        // operand as four lanes.
+        // In lane mode: whether any operand is eight lanes (then so is the result), and an
+        // operand as eight lanes.
         let op = program.op(v);
         let lane = lanes_mode && operands(op).iter().any(|a| is_lane[a.0 as usize]);
         let wide = |v: Value, names: &[Option<TokenStream>]| {
@@ -480,7 +482,7 @@ fn emit_kernel(
             if is_lane[v.0 as usize] {
                 n
             } else {
-                quote!(f64x4::F64x4::splat(#n))
+                quote!(f64x8::F64x8::splat(#n))
             }
         };
         let rhs = match op {
@@ -548,7 +550,7 @@ fn emit_kernel(
             }
             Op::Call(Func::Exp, a) if lane => {
                 let a = name(a, &names);
-                quote!(f64x4::exp(#a))
+                quote!(f64x8::exp(#a))
             }
             Op::Call(Func::Exp, a) => {
                 let a = name(a, &names);
@@ -592,7 +594,7 @@ fn emit_kernel(
     };
     let value_type = match mode {
         Mode::Scalar => quote!(f64),
-        Mode::Lanes | Mode::LanesOf(_) => quote!(f64x4::F64x4),
+        Mode::Lanes | Mode::LanesOf(_) => quote!(f64x8::F64x8),
     };
     let out_type = ident(&out_name)?;
     let mut fields = Vec::new();
@@ -601,7 +603,7 @@ fn emit_kernel(
         let f = ident(field)?;
         let value = names[v.0 as usize].clone().expect("outputs are live");
         let value = if lanes_mode && !is_lane[v.0 as usize] {
-            quote!(f64x4::F64x4::splat(#value))
+            quote!(f64x8::F64x8::splat(#value))
         } else {
             value
         };
@@ -626,7 +628,7 @@ fn emit_kernel(
         .zip(&k.args)
         .map(|(id, &s)| {
             if lane_input(s) {
-                quote!(#id: f64x4::F64x4)
+                quote!(#id: f64x8::F64x8)
             } else {
                 quote!(#id: f64)
             }
@@ -638,7 +640,7 @@ fn emit_kernel(
             TokenStream::new()
         } else {
             let struct_doc = format!(
-                " Outputs of [`{}`] at four points, one value per lane.",
+                " Outputs of [`{}`] at eight points, one value per lane.",
                 k.name
             );
             quote! {
@@ -677,7 +679,7 @@ fn emit_kernel(
     let doc = match mode {
         Mode::Scalar => format!(" {}", k.doc),
         Mode::Lanes => format!(
-            " [`{}`] at four points at once, one per lane: each lane performs the scalar \
+            " [`{}`] at eight points at once, one per lane: each lane performs the scalar \
              kernel's operations in its order, so it equals [`{}`] at that lane's point to \
              the bit.",
             k.name, k.name
@@ -735,7 +737,7 @@ fn emit_kernel(
 
 /// A [`Mode::LanesOf`] kernel split in two: `<kernel>_free_of_arg<i>_using`, what does not read
 /// the argument (once per value of the shared inputs and arguments), returning the values the
-/// rest reads, and `<kernel>_lanes_of_arg<i>_from_using`, the rest at four values of the
+/// rest reads, and `<kernel>_lanes_of_arg<i>_from_using`, the rest at eight values of the
 /// argument. Together they are the whole kernel's `let`s in its order, split by whether they
 /// define a lane value, so every lane keeps the kernel's bits.
 #[allow(clippy::too_many_arguments)]
@@ -801,7 +803,7 @@ fn split_lanes_of(
         k.name, arg_names[position]
     );
     let from_doc = format!(
-        " [`{}`] at four values of `{}`, one per lane, from the values [`{free_name}`] \
+        " [`{}`] at eight values of `{}`, one per lane, from the values [`{free_name}`] \
          computed at the same inputs and shared arguments: each lane the kernel's bits.",
         k.name, arg_names[position]
     );

@@ -6,6 +6,7 @@ use crate::random_expr;
 
 use std::process::Command;
 
+use peristome_codegen::f64x8::LANES;
 use peristome_codegen::{emit, Env, Kernel, Model, Module};
 use proptest::strategy::{Strategy, ValueTree};
 use proptest::test_runner::{Config, TestRng, TestRunner};
@@ -59,20 +60,20 @@ fn module(exprs: &[E]) -> (Model, Module) {
 }
 
 /// The lane kernel (`all_lanes`) of the random expressions and their derivatives, compiled
-/// for the baseline and (where this CPU has it) for AVX2, against the scalar kernel at each
+/// for the baseline and (where this CPU has them) for AVX2 and AVX-512, against the scalar kernel at each
 /// lane's point: the same bits in every lane, at points where every
 /// form is finite and at lanes of NaN, infinite and huge values beside ordinary ones. Any NaN
 /// counts as one here: where two NaNs meet (the input's and one made by libm's `tanh`, `ln` or
 /// `atan`), IEEE 754 leaves open which one a sum or product passes on, and the compiler may
 /// swap the operands of either (seen: two outputs of 120 at the NaN lane differ in their NaN's
-/// bits). The root crate's `tests/it/accel_lanes.rs` counts NaNs as one value likewise;
-/// its `tests/it/metric_lanes.rs` and `tests/it/lanes.rs` compare every bit, NaNs too.
+/// bits). The root crate's `tests/it/accel_lanes.rs` and `tests/it/metric_lanes.rs` count NaNs
+/// as one value likewise; its `tests/it/lanes.rs` compares every bit of every trajectory.
 #[test]
 fn lane_kernels_give_the_scalar_kernels_bits_in_every_lane() {
     let exprs = random_exprs(CASES);
     let (m, mut module) = module(&exprs);
     module.kernels[0].lanes = true;
-    // Also at four values of y with x and a shared, split in two (what does not read y, then
+    // Also at eight values of y with x and a shared, split in two (what does not read y, then
     // the rest from it).
     module.kernels[0].lanes_of = Some(module.kernels[0].args[1]);
     let emitted = emit(&m.graph, &module).expect("emits");
@@ -93,34 +94,40 @@ fn lane_kernels_give_the_scalar_kernels_bits_in_every_lane() {
     };
     let checks = checks_of("got", "lanes");
     let checks_at = checks_of("from", "split");
-    let quads = [
-        POINTS,
-        [
-            [f64::NAN, 0.7, 1.1],
-            [1.25, f64::INFINITY, 0.6],
-            [0.8, 1.2, 0.35],
-            [1.0e6, -0.0, -750.0],
-        ],
+    // Eight points a call: the ordinary ones, then the odd ones beside them.
+    let odd = [
+        [f64::NAN, 0.7, 1.1],
+        [1.25, f64::INFINITY, 0.6],
+        [0.8, 1.2, 0.35],
+        [1.0e6, -0.0, -750.0],
+    ];
+    let groups: [[[f64; 3]; LANES]; 2] = [
+        std::array::from_fn(|l| POINTS[l % 4].map(|v| v + 0.05 * (l / 4) as f64)),
+        std::array::from_fn(|l| if l < 4 { odd[l] } else { POINTS[l - 4] }),
     ];
     let main = format!(
         "{code}\nfn bits(x: f64) -> u64 {{ if x.is_nan() {{ f64::NAN.to_bits() }} else {{ x.to_bits() }} }}\n\
-         fn main() {{\n let quads: [[[f64; 3]; 4]; 2] = {quads:?};\n let mut bad = 0;\n\
-         for p in quads {{\n\
-          let lane = |c: usize| f64x4::F64x4(std::array::from_fn(|l| p[l][c]));\n\
+         fn main() {{\n let groups: [[[f64; 3]; {LANES}]; 2] = {groups:?};\n let mut bad = 0;\n\
+         for p in groups {{\n\
+          let lane = |c: usize| f64x8::F64x8(std::array::from_fn(|l| p[l][c]));\n\
           let got = all_lanes(&InputsLanes {{ a: lane(2) }}, lane(0), lane(1));\n\
-          for l in 0..4 {{\n let want = all(&Inputs {{ a: p[l][2] }}, p[l][0], p[l][1]);\n{checks} }}\n\
+          for l in 0..{LANES} {{\n let want = all(&Inputs {{ a: p[l][2] }}, p[l][0], p[l][1]);\n{checks} }}\n\
           let shared = Inputs {{ a: p[0][2] }};\n\
           let free = all_free_of_arg1_using(sincos::Baseline::default(), &shared, p[0][0]);\n\
           let from = all_lanes_of_arg1_from_using(sincos::Baseline::default(), &shared, &free, p[0][0], lane(1));\n\
-          for l in 0..4 {{\n let want = all(&shared, p[0][0], p[l][1]);\n{checks_at} }}\n\
+          for l in 0..{LANES} {{\n let want = all(&shared, p[0][0], p[l][1]);\n{checks_at} }}\n\
          }}\n println!(\"mismatches: {{bad}}\");\n}}\n",
         code = emitted.code,
-        quads = quads.map(|q| q.map(|p| p.map(Lit))),
+        groups = groups.map(|q| q.map(|p| p.map(Lit))),
     );
     let mut flags: Vec<&[&str]> = vec![&[]];
     #[cfg(target_arch = "x86_64")]
     if std::arch::is_x86_feature_detected!("avx2") {
         flags.push(&["-C", "target-feature=+avx2"]);
+    }
+    #[cfg(target_arch = "x86_64")]
+    if std::arch::is_x86_feature_detected!("avx512f") {
+        flags.push(&["-C", "target-feature=+avx512f"]);
     }
     for flags in flags {
         let (dir, bin) = compile_with("lanes", &main, flags);

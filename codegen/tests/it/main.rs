@@ -5,7 +5,7 @@ mod against_libm;
 mod common;
 mod emitted;
 mod exp;
-mod f64x4;
+mod f64x8;
 mod frame_algebra;
 mod hoist;
 mod parse_errors;

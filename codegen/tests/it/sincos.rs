@@ -143,6 +143,10 @@ fn implementations() -> Vec<&'static str> {
             names.push("avx2");
             names.push("avx2, inlined into an AVX2 function");
         }
+        if peristome_codegen::sincos::Avx512::new().is_some() {
+            names.push("avx512");
+            names.push("avx512, inlined into an AVX-512 function");
+        }
     }
     names
 }
@@ -161,6 +165,13 @@ fn by<const N: usize>(name: &str, x: [f64; N]) -> ([f64; N], [f64; N]) {
         "avx2" => peristome_codegen::sincos::Avx2::new()
             .expect("listed only where it runs")
             .sin_cos(x),
+        #[cfg(target_arch = "x86_64")]
+        // SAFETY: listed only where the CPU runs AVX-512 F.
+        "avx512, inlined into an AVX-512 function" => unsafe { inside_avx512(x) },
+        #[cfg(target_arch = "x86_64")]
+        "avx512" => peristome_codegen::sincos::Avx512::new()
+            .expect("listed only where it runs")
+            .sin_cos(x),
         other => panic!("no implementation {other}"),
     }
 }
@@ -173,6 +184,16 @@ fn inside_avx2<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     use peristome_codegen::sincos::{Avx2, SinCos};
     // SAFETY: this function runs only where the CPU has AVX2.
     unsafe { Avx2::new_unchecked() }.sin_cos(x)
+}
+
+/// [`peristome_codegen::sincos::Avx512`] as the kernels run it: inlined into a function
+/// compiled for AVX-512, where the intrinsics are inlined too.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+fn inside_avx512<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
+    use peristome_codegen::sincos::{Avx512, SinCos};
+    // SAFETY: this function runs only where the CPU has AVX-512 F.
+    unsafe { Avx512::new_unchecked() }.sin_cos(x)
 }
 
 /// Asserts that every implementation gives the portable bits for `x`.
@@ -199,10 +220,11 @@ fn every_implementation_gives_the_portable_bits() {
             let mut draw = || (2.0 * u.next() - 1.0) * half_width;
             same_bits_everywhere([draw(), draw(), draw()]);
             same_bits_everywhere([draw(), draw(), draw(), draw(), draw()]);
+            same_bits_everywhere(std::array::from_fn::<_, 11, _>(|_| draw()));
         }
     }
     // Signed zeros, tiny arguments, multiples of pi/2, and lanes that go to libm beside ones
-    // that do not, in every position of a batch of four and across a batch boundary.
+    // that do not, in every position of a batch of four or eight and across a batch boundary.
     let special = [
         0.0,
         -0.0,
@@ -221,8 +243,10 @@ fn every_implementation_gives_the_portable_bits() {
             same_bits_everywhere([a, 0.7, b, -2.5]);
             same_bits_everywhere([a, b]);
             same_bits_everywhere([1.5, -0.25, 3.0, 0.125, a, b, 9.0]);
+            same_bits_everywhere([1.5, -0.25, 3.0, 0.125, 2.0, 0.5, -9.0, a, b, 4.0]);
         }
     }
     same_bits_everywhere::<0>([]);
     same_bits_everywhere([0.3; 9]);
+    same_bits_everywhere([0.3; 17]);
 }

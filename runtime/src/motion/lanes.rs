@@ -100,7 +100,7 @@ impl StartsAhead {
     }
 }
 
-/// `f` at four states, through the lanes.
+/// `f` at [`LANES`] states, through the lanes.
 fn by_lanes(
     y: &[State; LANES],
     batched: &mut impl FnMut(&StateLanes) -> StateLanes,
@@ -154,7 +154,7 @@ pub(crate) fn run_in_lanes(
             return;
         }
         if occupied == 1 && next == seeds.len() {
-            // The last trajectory: on its own, a lane-batched step would cost four.
+            // The last trajectory: on its own, a lane-batched step would cost [`LANES`].
             let lane = lanes.iter_mut().find_map(Option::take);
             let (index, mut integration) = lane.expect("one occupied lane");
             loop {

@@ -1,6 +1,6 @@
 //! The twelve stages of a DOP853 step for [`LANES`] integrators at once, each lane with its own
 //! state and step size: the right-hand side is evaluated for all lanes together (one vectorised
-//! kernel call instead of four), and every lane performs the IEEE operations of
+//! kernel call instead of one a lane), and every lane performs the IEEE operations of
 //! [`Dop853::step`] in the same order, so its step is the scalar one's to the bit. Everything
 //! between steps (limits, events, reflections, the dense output) stays with each lane's own
 //! [`Dop853`].

@@ -64,7 +64,7 @@ fn integral_on(
     })
 }
 
-/// The area integral `integral_on` gives with the weight 1: the inner theta nodes four at a
+/// The area integral `integral_on` gives with the weight 1: the inner theta nodes eight at a
 /// time by [`SurfaceKernels::metric_lanes_from`] at the same s, summed in [`integral_on`]'s
 /// order, so that it is that integral's to the bit (each lane is `metric`'s bits, and `1 * x`
 /// is `x`).

@@ -23,7 +23,7 @@ impl BaseCurve {
             BaseCurve::Ellipse { a, b } => {
                 // The generated kernels' fdlibm-style sine and cosine (within 2 ulp of libm's,
                 // whose `sin_cos` costs about 21 ns a point), as `jets_lanes` computes them for
-                // 4 points in one register: every implementation gives the same bits.
+                // several points in one register: every implementation gives the same bits.
                 let ([sn], [cs]) = sincos::sin_cos([s]);
                 (
                     [a * sn, a * cs, -a * sn, -a * cs],
@@ -156,7 +156,7 @@ impl ArcLength {
         assert_eq!(self.speeds.len(), self.values.len(), "a speed per value");
         let mut lambda = [0.0; LANES];
         // (A loop over the lanes rather than `std::array::from_fn`, whose closure here was not
-        // inlined into the AVX2 copy: four calls, each with its bounds checks.)
+        // inlined into the AVX2 copy: one call a lane, each with its bounds checks.)
         for (lambda, &s) in lambda.iter_mut().zip(&s) {
             let u = (s - self.start) * self.inverse_step;
             let i = (u as usize).min(cells - 1);

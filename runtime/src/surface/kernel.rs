@@ -6,7 +6,7 @@ pub const MAX_INPUTS: usize = 96;
 
 /// How many trajectories the batched integrator advances together: the f64 lanes of one AVX2
 /// register.
-pub const LANES: usize = 4;
+pub const LANES: usize = peristome_math::f64x8::LANES;
 
 /// One value per lane.
 pub type Lanes = [f64; LANES];
@@ -180,7 +180,7 @@ pub trait SurfaceKernels: Sync {
     /// `s` (other values give a wrong metric): every lane must equal `metric`'s at
     /// `(s, theta[lane])` to the bit (the area's quadrature sums them as the scalar route
     /// would). This default calls `metric` lane by lane; generated models override it with one
-    /// kernel over the four thetas.
+    /// kernel over the eight thetas.
     fn metric_lanes_from(&self, jets: &[f64], s: f64, free: &[f64], theta: Lanes) -> MetricLanes {
         let _ = free;
         let mut out = MetricLanes {

@@ -265,7 +265,7 @@ mod tests {
             let mut checked = 0;
             for &a in &s {
                 for (position, &b) in s.iter().cycle().skip(checked % 7).take(LANES).enumerate() {
-                    let mut lanes: Lanes = [b, a, 0.25, f64::NAN];
+                    let mut lanes: Lanes = [b, a, 0.25, f64::NAN, -0.0, 1.7, b, 1e300];
                     lanes[position] = a;
                     let found = intervals_lanes(&knots, lanes);
                     for (l, &s) in lanes.iter().enumerate() {
@@ -288,10 +288,9 @@ mod tests {
         }
         // By hand: pieces [0, 1) and [1, 2] of the knots 0, 1, 2, extended beyond the ends.
         let knots = [0.0, 1.0, 2.0];
-        assert_eq!(intervals_lanes(&knots, [-1.0, 0.0, 0.5, 1.0]), [0, 0, 0, 1]);
         assert_eq!(
-            intervals_lanes(&knots, [1.5, 2.0, 3.0, f64::NAN]),
-            [1, 1, 1, 0]
+            intervals_lanes(&knots, [-1.0, 0.0, 0.5, 1.0, 1.5, 2.0, 3.0, f64::NAN]),
+            [0, 0, 0, 1, 1, 1, 1, 0]
         );
     }
 }

@@ -388,43 +388,44 @@ impl Avx2 {
     }
 }
 
-/// The lanes' pieces for [`Avx2`]: each piece, and the `vpermd` index that moves a column's
-/// value at it into its lane.
+/// The lanes' pieces for [`Avx2`]: each piece, and per four lanes the `vpermd` index that
+/// moves a column's value at it into its lane.
 #[cfg(target_arch = "x86_64")]
 #[derive(Clone, Copy, Debug)]
 pub struct Avx2Pieces {
     piece: [usize; LANES],
-    index: std::arch::x86_64::__m256i,
+    index: [std::arch::x86_64::__m256i; LANES / 4],
 }
 
 #[cfg(target_arch = "x86_64")]
 impl Gather for Avx2 {
     type At = Avx2Pieces;
 
-    /// [`intervals_lanes`]'s count in one register: per interior knot one compare of all lanes
-    /// (`k <= s`, false for NaN) and one subtraction of its all-ones mask.
+    /// [`intervals_lanes`]'s count in registers of four lanes: per interior knot one compare
+    /// of four lanes (`k <= s`, false for NaN) and one subtraction of its all-ones mask.
     #[inline(always)]
     fn pieces(self, knots: &[f64], s: Lanes) -> Avx2Pieces {
         use std::arch::x86_64::*;
         let interior = &knots[1..knots.len() - 1];
+        let mut piece = [0usize; LANES];
         // SAFETY: `Avx2` exists only where the CPU runs AVX2 (see `new_unchecked`); the loads
-        // and stores are of 4 f64 or i64 in arrays of 4.
+        // and stores are of 4 f64 or i64 in arrays of a multiple of 4.
         unsafe {
-            let s = _mm256_loadu_pd(s.as_ptr());
-            let mut count = _mm256_setzero_si256();
-            for &k in interior {
-                let at_or_below = _mm256_cmp_pd::<_CMP_LE_OQ>(_mm256_set1_pd(k), s);
-                count = _mm256_sub_epi64(count, _mm256_castpd_si256(at_or_below));
+            let mut index = [_mm256_setzero_si256(); LANES / 4];
+            for (q, index) in index.iter_mut().enumerate() {
+                let s = _mm256_loadu_pd(s.as_ptr().add(4 * q));
+                let mut count = _mm256_setzero_si256();
+                for &k in interior {
+                    let at_or_below = _mm256_cmp_pd::<_CMP_LE_OQ>(_mm256_set1_pd(k), s);
+                    count = _mm256_sub_epi64(count, _mm256_castpd_si256(at_or_below));
+                }
+                _mm256_storeu_si256(piece.as_mut_ptr().add(4 * q).cast(), count);
+                // Each f64 as two 32-bit halves: 2 p in the low one, 2 p + 1 in the high one.
+                let low = _mm256_add_epi64(count, count);
+                let high = _mm256_slli_epi64::<32>(_mm256_add_epi64(low, _mm256_set1_epi64x(1)));
+                *index = _mm256_or_si256(low, high);
             }
-            let mut piece = [0usize; LANES];
-            _mm256_storeu_si256(piece.as_mut_ptr().cast(), count);
-            // Each f64 as two 32-bit halves: 2 p in the low one, 2 p + 1 in the high one.
-            let low = _mm256_add_epi64(count, count);
-            let high = _mm256_slli_epi64::<32>(_mm256_add_epi64(low, _mm256_set1_epi64x(1)));
-            Avx2Pieces {
-                piece,
-                index: _mm256_or_si256(low, high),
-            }
+            Avx2Pieces { piece, index }
         }
     }
 
@@ -439,9 +440,11 @@ impl Gather for Avx2 {
         // reads the column's 4 values, and `vpermd` reads only the low 3 bits of each index.
         unsafe {
             let values = _mm256_castpd_si256(_mm256_loadu_pd(column.as_ptr()));
-            let lanes = _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(values, at.index));
             let mut out = [0.0; LANES];
-            _mm256_storeu_pd(out.as_mut_ptr(), lanes);
+            for (q, index) in at.index.iter().enumerate() {
+                let lanes = _mm256_castsi256_pd(_mm256_permutevar8x32_epi32(values, *index));
+                _mm256_storeu_pd(out.as_mut_ptr().add(4 * q), lanes);
+            }
             out
         }
     }
@@ -490,8 +493,11 @@ mod tests {
             let pieces = n - 1;
             let column: Vec<f64> = (0..stride(pieces)).map(|p| 10.0 + p as f64).collect();
             let s = awkward(&knots);
-            for (i, &a) in s.iter().enumerate() {
-                let lanes: Lanes = [a, s[(i + 1) % s.len()], s[(i + 7) % s.len()], 0.25];
+            for i in 0..s.len() {
+                let lanes: Lanes = std::array::from_fn(|l| match l {
+                    3 => 0.25,
+                    l => s[(i + [0, 1, 7, 0, 2, 5, 11, 13][l]) % s.len()],
+                });
                 let want: [usize; LANES] = lanes.map(|s| interval(&knots, s));
                 let at = Loads.pieces(&knots, lanes);
                 assert_eq!(at, want, "{n} knots at {lanes:?}");
@@ -570,8 +576,11 @@ mod tests {
             );
             let width = 13;
             let s = awkward(&knots);
-            for (i, &first) in s.iter().enumerate() {
-                let lanes: Lanes = [first, s[(i + 3) % s.len()], s[(i + 11) % s.len()], 0.7];
+            for i in 0..s.len() {
+                let lanes: Lanes = std::array::from_fn(|l| match l {
+                    3 => 0.7,
+                    l => s[(i + [0, 3, 11, 0, 1, 6, 9, 14][l]) % s.len()],
+                });
                 let mut got = vec![[f64::NAN; LANES]; width];
                 table.fill_lanes(lanes, &mut got, Loads);
                 let mut copies = vec![got.clone()];

@@ -525,7 +525,7 @@ struct Scratch {
 }
 
 /// [`check_metric`] on the cross-section at `all[index]`. The tangents and the metric come
-/// four thetas at a time (each lane the scalar kernel's bits, what does not read theta once per
+/// eight thetas at a time (each lane the scalar kernel's bits, what does not read theta once per
 /// cross-section), the checks run theta by theta in order.
 fn check_cross_section(
     surface: &crate::surface::jets::Surface,

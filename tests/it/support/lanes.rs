@@ -1,5 +1,5 @@
 //! Random points for the lane kernels' tests: each lane's jets and coordinates, mostly on a
-//! preset's surface, some far off it, and four of them as the runtime passes them to a lane
+//! preset's surface, some far off it, and `LANES` of them as the runtime passes them to a lane
 //! kernel.
 
 use peristome_runtime::{Lanes, Lcg, Surface, LANES};
@@ -18,6 +18,19 @@ pub const ODD: [f64; 10] = [
     -750.0,
     -3.0,
 ];
+
+/// The bits of a value, every NaN as one: Rust leaves the sign and payload of a NaN that
+/// arithmetic makes unspecified, and where two NaNs of different signs meet (at points far off
+/// the surface) which one a sum or product passes on is the compiler's choice of operand
+/// order, in the scalar kernel and in the lanes alike. The integrator reads a NaN only as
+/// "not finite", so that the lanes' outcomes are the scalar ones whatever its bits.
+pub fn bits(x: f64) -> u64 {
+    if x.is_nan() {
+        f64::NAN.to_bits()
+    } else {
+        x.to_bits()
+    }
+}
 
 /// One lane's point: its jets and its first `C` coordinates of (s, theta, s', theta').
 #[derive(Clone)]
@@ -55,7 +68,7 @@ pub fn point<const C: usize>(surface: &Surface, n_inputs: usize, rng: &mut Lcg) 
     Point { jets, state }
 }
 
-/// Four points as the runtime passes them: `jets[slot][lane]`, and each coordinate by lane.
+/// `LANES` points as the runtime passes them: `jets[slot][lane]`, and each coordinate by lane.
 pub fn in_lanes<const C: usize>(points: &[Point<C>; LANES]) -> (Vec<Lanes>, [Lanes; C]) {
     let n = points[0].jets.len();
     let jets = (0..n)
