@@ -16,9 +16,9 @@ use std::ops::{Add, Div, Mul, Neg, Sub};
 /// The number of lanes: one AVX-512 register of f64.
 pub const LANES: usize = 8;
 
-/// `[e(0), ..., e(7)]` with `$lane` bound to each lane's index, written out: a loop over the
-/// lanes stays a loop at the tests' `opt-level = 1` (with loops, the README's help examples
-/// took 80 s there instead of 20 s); at `opt-level = 3` both are one vector instruction.
+/// `[e(0), ..., e(7)]` with `$lane` bound to each lane's index, written out: a lane function
+/// applied over `iter_mut()` stays a loop of calls at the tests' `opt-level = 1` (with that and
+/// the operators over `iter_mut().zip`, the README's help examples took 80 s there, not 20 s).
 macro_rules! each_lane {
     ($lane:ident => $e:expr) => {
         [
@@ -171,13 +171,19 @@ pub fn exp(x: F64x8) -> F64x8 {
 }
 
 macro_rules! binary {
-    ($trait:ident, $method:ident, $op:tt) => {
+    ($trait:ident, $method:ident, $op:tt, $assign:tt) => {
         impl $trait for F64x8 {
             type Output = F64x8;
             #[inline(always)]
             fn $method(self, b: F64x8) -> F64x8 {
-                let (a, b) = (self.0, b.0);
-                F64x8(each_lane!(l => a[l] $op b[l]))
+                // An indexed loop: one 512-bit instruction at opt-level 3 (11.0 ns a lane for
+                // the lane accel, against 13.5 written out with `each_lane` and 12.0 with
+                // `iter_mut().zip`, which at opt-level 1 also stays a loop of calls).
+                let mut a = self.0;
+                for l in 0..LANES {
+                    a[l] $assign b.0[l];
+                }
+                F64x8(a)
             }
         }
 
@@ -199,10 +205,10 @@ macro_rules! binary {
     };
 }
 
-binary!(Add, add, +);
-binary!(Sub, sub, -);
-binary!(Mul, mul, *);
-binary!(Div, div, /);
+binary!(Add, add, +, +=);
+binary!(Sub, sub, -, -=);
+binary!(Mul, mul, *, *=);
+binary!(Div, div, /, /=);
 
 impl Neg for F64x8 {
     type Output = F64x8;

@@ -1598,9 +1598,9 @@ pub mod f64x8 {
     use std::ops::{Add, Div, Mul, Neg, Sub};
     /// The number of lanes: one AVX-512 register of f64.
     pub const LANES: usize = 8;
-    /// `[e(0), ..., e(7)]` with `$lane` bound to each lane's index, written out: a loop over the
-    /// lanes stays a loop at the tests' `opt-level = 1` (with loops, the README's help examples
-    /// took 80 s there instead of 20 s); at `opt-level = 3` both are one vector instruction.
+    /// `[e(0), ..., e(7)]` with `$lane` bound to each lane's index, written out: a lane function
+    /// applied over `iter_mut()` stays a loop of calls at the tests' `opt-level = 1` (with that and
+    /// the operators over `iter_mut().zip`, the README's help examples took 80 s there, not 20 s).
     macro_rules! each_lane {
         ($lane:ident => $e:expr) => {
             [{ let $lane = 0; $e }, { let $lane = 1; $e }, { let $lane = 2; $e }, { let
@@ -1711,20 +1711,20 @@ pub mod f64x8 {
         F64x8(super::exp::exp_lanes(x.0))
     }
     macro_rules! binary {
-        ($trait:ident, $method:ident, $op:tt) => {
+        ($trait:ident, $method:ident, $op:tt, $assign:tt) => {
             impl $trait for F64x8 { type Output = F64x8; #[inline(always)] fn $method
-            (self, b : F64x8) -> F64x8 { let (a, b) = (self.0, b.0); F64x8(each_lane!(l
-            => a[l] $op b[l])) } } impl $trait < f64 > for F64x8 { type Output = F64x8;
-            #[inline(always)] fn $method (self, b : f64) -> F64x8 { self $op
+            (self, b : F64x8) -> F64x8 { let mut a = self.0; for l in 0..LANES { a[l]
+            $assign b.0[l]; } F64x8(a) } } impl $trait < f64 > for F64x8 { type Output =
+            F64x8; #[inline(always)] fn $method (self, b : f64) -> F64x8 { self $op
             F64x8::splat(b) } } impl $trait < F64x8 > for f64 { type Output = F64x8;
             #[inline(always)] fn $method (self, b : F64x8) -> F64x8 { F64x8::splat(self)
             $op b } }
         };
     }
-    binary!(Add, add, +);
-    binary!(Sub, sub, -);
-    binary!(Mul, mul, *);
-    binary!(Div, div, /);
+    binary!(Add, add, +, +=);
+    binary!(Sub, sub, -, -=);
+    binary!(Mul, mul, *, *=);
+    binary!(Div, div, /, /=);
     impl Neg for F64x8 {
         type Output = F64x8;
         #[inline(always)]
