@@ -1,5 +1,5 @@
 //! The lane-batched integrator against the scalar one: every preset's trajectories, run by
-//! `run_trajectories` (four at a time in lanes, refilled per seed, in rayon chunks) and one by
+//! `run_trajectories` (eight at a time in lanes, refilled per seed, in rayon chunks) and one by
 //! one by `run_trajectory`, agree in every field to the bit, RHS counts included; a batch
 //! stopped part way ends its unstarted seeds as interrupted and keeps the finished ones.
 

@@ -265,7 +265,7 @@ impl Dop853 {
 
     /// [`Dop853::judge`] from the stages' error sums of each component, `[e5, e3]`: the
     /// 5th-order estimate `sum_j ER_j k_j` and the 3rd-order `sum_j (B_j - BH_j) k_j`, each
-    /// summed from 0 in stage order (the lanes compute them for four integrators at once).
+    /// summed from 0 in stage order (the lanes compute them for all their integrators at once).
     pub(crate) fn judge_from(&mut self, y_new: &State, sums: &[[f64; 2]; 4]) -> Judgement {
         let h = self.h;
         self.evaluations += 11;
