@@ -114,7 +114,7 @@ fn main() {
     let mut lanes = vec![[0.0; LANES]; surface.len()];
     surface.fill_constants_lanes(&mut lanes);
     // Points on different pieces of the knots, as independent trajectories are.
-    let lane_s: Lanes = std::array::from_fn(|l| 1.1 + 0.37 * l as f64 - 0.5);
+    let lane_s: Lanes = std::array::from_fn(|l| 0.6 + 0.33 * l as f64);
     for _ in 0..rounds {
         for ((_, set, point), times) in rows.iter().zip(&mut accel_times) {
             times.push(match set {

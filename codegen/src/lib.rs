@@ -43,7 +43,7 @@ mod back {
 }
 
 /// The elementary functions generated code calls instead of libm's: batched sines and
-/// cosines, a table-driven exponential, integer powers and four f64 lanes (the crate
+/// cosines, a table-driven exponential, integer powers and eight f64 lanes (the crate
 /// `peristome-math`, which the runtime shares).
 pub use peristome_math as math;
 

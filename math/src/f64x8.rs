@@ -140,7 +140,7 @@ impl From<f64> for F64x8 {
 }
 
 /// `(sin x, cos x)` of every lane of `K` values by `lanes`, as one call over their `N = LANES K`
-/// lanes (so that a 4-wide implementation fills whole registers); each lane's result does not
+/// lanes (so that an implementation filling whole registers sees them all); each lane's result does not
 /// depend on the others (see [`super::sincos`]).
 #[inline(always)]
 #[allow(clippy::needless_range_loop)] // One loop body per value, two arrays written.

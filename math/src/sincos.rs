@@ -1,7 +1,7 @@
 //! Sine and cosine of several arguments at once, for the emitted kernels: one call in place of
 //! a libm call per argument, which keeps the kernel's registers live (a libm call spills every
 //! vector register): lane by lane on any target, two lanes to a register with SSE2 (every
-//! x86-64 CPU) or four with AVX2.
+//! x86-64 CPU), four with AVX2 or eight with AVX-512.
 //!
 //! This file is compiled twice: as a module of the crate `peristome-math` (its tests are the
 //! code generator's, in `codegen/tests/`) and, verbatim, as a module of every generated file
@@ -191,8 +191,7 @@ impl SinCos for Avx2 {
     }
 }
 
-/// Eight lanes to a 512-bit register; a value of this type is proof that the CPU runs AVX-512 F
-/// (and so AVX2).
+/// Eight lanes to a 512-bit register; a value of this type is proof that the CPU runs AVX-512 F.
 #[cfg(target_arch = "x86_64")]
 #[derive(Clone, Copy, Debug)]
 pub struct Avx512(());

@@ -699,7 +699,7 @@ pub mod sincos {
     //! Sine and cosine of several arguments at once, for the emitted kernels: one call in place of
     //! a libm call per argument, which keeps the kernel's registers live (a libm call spills every
     //! vector register): lane by lane on any target, two lanes to a register with SSE2 (every
-    //! x86-64 CPU) or four with AVX2.
+    //! x86-64 CPU), four with AVX2 or eight with AVX-512.
     //!
     //! This file is compiled twice: as a module of the crate `peristome-math` (its tests are the
     //! code generator's, in `codegen/tests/`) and, verbatim, as a module of every generated file
@@ -867,8 +867,7 @@ pub mod sincos {
             unsafe { vector::in_registers::<std::arch::x86_64::__m256d, N>(x) }
         }
     }
-    /// Eight lanes to a 512-bit register; a value of this type is proof that the CPU runs AVX-512 F
-    /// (and so AVX2).
+    /// Eight lanes to a 512-bit register; a value of this type is proof that the CPU runs AVX-512 F.
     #[cfg(target_arch = "x86_64")]
     #[derive(Clone, Copy, Debug)]
     pub struct Avx512(());
@@ -1682,7 +1681,7 @@ pub mod f64x8 {
         }
     }
     /// `(sin x, cos x)` of every lane of `K` values by `lanes`, as one call over their `N = LANES K`
-    /// lanes (so that a 4-wide implementation fills whole registers); each lane's result does not
+    /// lanes (so that an implementation filling whole registers sees them all); each lane's result does not
     /// depend on the others (see [`super::sincos`]).
     #[inline(always)]
     #[allow(clippy::needless_range_loop)]

@@ -1,4 +1,4 @@
-//! The accel at four points at once (`accel_lanes`, what the batched integrator calls) against
+//! The accel at eight points at once (`accel_lanes`, what the batched integrator calls) against
 //! the scalar `accel` at each lane's point: the same bits in every lane, for every model, every
 //! instruction set this CPU runs, points on the presets' surfaces and far off them (jets
 //! scaled, NaN, infinite and huge values in some lanes), and whatever the other lanes hold.
@@ -10,7 +10,7 @@ use peristome_runtime::{Lcg, SurfaceKernels, LANES};
 use crate::support::lanes::{as_model, bits, in_lanes, point, Point};
 
 /// Checks `$ty`'s `accel_lanes` against its scalar `accel` in every set at `$trials` random
-/// quadruples of points of the config `$text`.
+/// groups of [`LANES`] points of the config `$text`.
 macro_rules! check_model {
     ($ty:ident, $label:expr, $text:expr, $trials:expr) => {{
         let loaded = Loaded::from_text($text, $label).expect("the config loads");
@@ -62,17 +62,21 @@ macro_rules! check_model {
                         p.state
                     );
                 }
-                // The same point in lane 0 and lane 3 (the others different): the same bits.
+                // The same point in lane 0, lane 3 and the last lane (the others different;
+                // the last in the second register of two): the same bits.
                 let mut moved = points.clone();
                 moved[3] = points[0].clone();
+                moved[LANES - 1] = points[0].clone();
                 let again = lanes(set, &moved);
-                assert_eq!(
-                    again[3],
-                    got[0],
-                    "{}, {}, trial {trial}",
-                    $label,
-                    set.name()
-                );
+                for lane in [3, LANES - 1] {
+                    assert_eq!(
+                        again[lane],
+                        got[0],
+                        "{}, {}, trial {trial}, lane {lane}",
+                        $label,
+                        set.name()
+                    );
+                }
                 assert_eq!(
                     again[0],
                     got[0],

@@ -1,4 +1,4 @@
-//! The jets of 4 points at once (`fill_varying_lanes`, for the lane-batched integrator) equal
+//! The jets of 8 points at once (`fill_varying_lanes`, for the lane-batched integrator) equal
 //! the scalar `fill_varying` at each lane's s to the bit, on every preset and on a base curve
 //! through points, at random s and at the awkward ones (knots, ends, beyond them, NaN), in
 //! every lane position, in the dispatched (AVX2 where the CPU has it) and the baseline copy,

@@ -148,7 +148,7 @@ fn the_area_by_lanes_is_the_scalar_area_to_the_bit_on_every_preset() {
                 [scalar.value.to_bits(), scalar.error.to_bits()],
                 "{label}: {lanes:?} against {scalar:?}"
             );
-            // An odd number of panels: a panel's 8 nodes straddle two calls of four.
+            // An odd number of panels and a larger even one (each panel's 8 nodes one call).
             for panels in [5, 16] {
                 let (lanes, scalar) = (
                     area(&surface, kernels, panels),

@@ -94,20 +94,21 @@ fn lane_kernels_give_the_scalar_kernels_bits_in_every_lane() {
     };
     let checks = checks_of("got", "lanes");
     let checks_at = checks_of("from", "split");
-    // Eight points a call: the ordinary ones, then the odd ones beside them.
+    // Eight points a call: the ordinary ones, then the odd ones beside them in either half.
     let odd = [
         [f64::NAN, 0.7, 1.1],
         [1.25, f64::INFINITY, 0.6],
         [0.8, 1.2, 0.35],
         [1.0e6, -0.0, -750.0],
     ];
-    let groups: [[[f64; 3]; LANES]; 2] = [
+    let groups: [[[f64; 3]; LANES]; 3] = [
         std::array::from_fn(|l| POINTS[l % 4].map(|v| v + 0.05 * (l / 4) as f64)),
         std::array::from_fn(|l| if l < 4 { odd[l] } else { POINTS[l - 4] }),
+        std::array::from_fn(|l| if l < 4 { POINTS[l] } else { odd[l - 4] }),
     ];
     let main = format!(
         "{code}\nfn bits(x: f64) -> u64 {{ if x.is_nan() {{ f64::NAN.to_bits() }} else {{ x.to_bits() }} }}\n\
-         fn main() {{\n let groups: [[[f64; 3]; {LANES}]; 2] = {groups:?};\n let mut bad = 0;\n\
+         fn main() {{\n let groups: [[[f64; 3]; {LANES}]; 3] = {groups:?};\n let mut bad = 0;\n\
          for p in groups {{\n\
           let lane = |c: usize| f64x8::F64x8(std::array::from_fn(|l| p[l][c]));\n\
           let got = all_lanes(&InputsLanes {{ a: lane(2) }}, lane(0), lane(1));\n\

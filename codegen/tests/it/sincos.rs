@@ -244,6 +244,7 @@ fn every_implementation_gives_the_portable_bits() {
             same_bits_everywhere([a, b]);
             same_bits_everywhere([1.5, -0.25, 3.0, 0.125, a, b, 9.0]);
             same_bits_everywhere([1.5, -0.25, 3.0, 0.125, 2.0, 0.5, -9.0, a, b, 4.0]);
+            same_bits_everywhere([1.5, -0.25, 3.0, a, 0.125, 2.0, b, -9.0, 4.0]);
         }
     }
     same_bits_everywhere::<0>([]);

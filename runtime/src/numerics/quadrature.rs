@@ -114,7 +114,14 @@ mod tests {
     fn the_lanes_give_the_scalar_composite_rule_to_the_bit() {
         for panels in [1, 3, 5, 16] {
             let scalar = GAUSS_LEGENDRE_8.integrate(-0.4, 2.9, panels, f);
-            // 4 lanes fill whole calls; 3 leave a last call with spare lanes.
+            // 8 lanes (the runtime's) and 4 fill whole calls; 3 leave a last call with spare
+            // lanes.
+            let eight = GAUSS_LEGENDRE_8.integrate_lanes(-0.4, 2.9, panels, |x: [f64; 8]| x.map(f));
+            assert_eq!(
+                eight.to_bits(),
+                scalar.to_bits(),
+                "{panels} panels, 8 lanes"
+            );
             let four = GAUSS_LEGENDRE_8.integrate_lanes(-0.4, 2.9, panels, |x: [f64; 4]| x.map(f));
             let three = GAUSS_LEGENDRE_8.integrate_lanes(-0.4, 2.9, panels, |x: [f64; 3]| x.map(f));
             assert_eq!(four.to_bits(), scalar.to_bits(), "{panels} panels");

@@ -4,8 +4,8 @@
 /// The most kernel inputs a model may read (the jets live on the stack in the step loop).
 pub const MAX_INPUTS: usize = 96;
 
-/// How many trajectories the batched integrator advances together: the f64 lanes of one AVX2
-/// register.
+/// How many trajectories the batched integrator advances together: the f64 lanes of one
+/// AVX-512 register (two AVX2 ones), as many as the generated lane kernels take.
 pub const LANES: usize = peristome_math::f64x8::LANES;
 
 /// One value per lane.

@@ -142,7 +142,7 @@ pub fn check_table(knots: &[f64], values: &[f64]) -> Result<(), SplineError> {
 /// knots at or below s, so the piece is the number of interior knots at or below s (0 below
 /// the second knot and for NaN, the last piece from the last interior knot on): the same
 /// piece as `interval`'s (tested). One compare of all lanes per interior knot, cheaper than
-/// four binary searches over the few knots of a surface's parameters.
+/// a binary search a lane over the few knots of a surface's parameters.
 // Inlined into the AVX2 copy of `Surface::fill_varying_lanes`, so compiled for it there.
 #[inline(always)]
 pub fn intervals_lanes(knots: &[f64], s: Lanes) -> [usize; LANES] {

@@ -372,7 +372,8 @@ impl Gather for Loads {
 }
 
 /// With at most 4 pieces, one vector load of the column and one AVX2 permute (`vpermd`,
-/// each f64 as two 32-bit halves) instead of 4 loads and 3 inserts; [`Loads`] otherwise.
+/// each f64 as two 32-bit halves) per four lanes instead of a load per lane; [`Loads`]
+/// otherwise.
 /// Only for code compiled for AVX2 (hand-written: no crate permutes by a run-time index).
 #[cfg(target_arch = "x86_64")]
 #[derive(Clone, Copy, Debug)]
@@ -387,6 +388,12 @@ impl Avx2 {
         Avx2(())
     }
 }
+
+#[cfg(target_arch = "x86_64")]
+const _: () = assert!(
+    LANES.is_multiple_of(4),
+    "the AVX2 gather works four lanes at a time"
+);
 
 /// The lanes' pieces for [`Avx2`]: each piece, and per four lanes the `vpermd` index that
 /// moves a column's value at it into its lane.
@@ -477,7 +484,7 @@ mod tests {
 
     /// Each lane's piece and the values gathered at it (a column of distinct values per
     /// piece, and the knots' column) equal `interval`'s piece and the column's value there,
-    /// with [`Loads`] and, where the CPU runs AVX2, with [`Avx2`] (its count in one register,
+    /// with [`Loads`] and, where the CPU runs AVX2, with [`Avx2`] (its count in registers of four lanes,
     /// its permute with at most 4 pieces, loads beyond), for 2 to 9 knots.
     #[test]
     fn the_gathers_find_intervals_pieces_and_read_the_columns_there() {

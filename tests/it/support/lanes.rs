@@ -22,8 +22,9 @@ pub const ODD: [f64; 10] = [
 /// The bits of a value, every NaN as one: Rust leaves the sign and payload of a NaN that
 /// arithmetic makes unspecified, and where two NaNs of different signs meet (at points far off
 /// the surface) which one a sum or product passes on is the compiler's choice of operand
-/// order, in the scalar kernel and in the lanes alike. The integrator reads a NaN only as
-/// "not finite", so that the lanes' outcomes are the scalar ones whatever its bits.
+/// order, in the scalar kernel and in the lanes alike. The integrator, the area and the fold
+/// check read a NaN only as "not finite" (or a comparison that fails), so that their results
+/// are the scalar ones whatever its bits.
 pub fn bits(x: f64) -> u64 {
     if x.is_nan() {
         f64::NAN.to_bits()
