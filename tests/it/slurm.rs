@@ -1,8 +1,8 @@
 //! `scripts/slurm-capture.sh` on a real Slurm cluster, run exactly as README.md documents it:
 //! its merged result is byte for byte an unsharded run, and a failed shard cancels the merge
-//! instead of leaving it pending. Needs `sbatch` on PATH (`bash scripts/slurm-up.sh` stands up
-//! a single-node cluster; `.ci/run` does); without it these tests say loudly that they were
-//! skipped, and fail under `CI=true`.
+//! instead of leaving it pending. Needs `sbatch` on PATH and a controller that answers
+//! (`bash scripts/slurm-up.sh` stands up a single-node cluster; `.ci/run` does); without them
+//! these tests say loudly that they were skipped, and fail under `CI=true`.
 
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -23,27 +23,37 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// True when Slurm's `sbatch` is here; otherwise says so (and fails under CI=true).
+/// True when Slurm's `sbatch` is here and a controller answers `sinfo`; otherwise says so (and
+/// fails under CI=true).
 fn have_slurm(test: &str) -> bool {
-    let found = Command::new("sh")
-        .args(["-c", "command -v sbatch"])
-        .output()
-        .is_ok_and(|o| o.status.success());
-    if !found {
-        assert!(
-            std::env::var("CI").as_deref() != Ok("true"),
-            "{test}: sbatch is not on PATH under CI=true; .ci/run starts a cluster with \
-             `bash scripts/slurm-up.sh`"
-        );
-        // Straight to stderr, past the test harness's capture, so it shows in a passing run.
-        let _ = writeln!(
-            std::io::stderr(),
-            "\n*** SKIPPED {test}: sbatch is not on PATH, so scripts/slurm-capture.sh was not \
-             tested. A single-node Slurm here: `bash scripts/slurm-up.sh` (as root; stop it with \
-             `bash scripts/slurm-down.sh`). ***\n"
-        );
-    }
-    found
+    let shell = |command: &str| {
+        Command::new("sh")
+            .args(["-c", command])
+            .output()
+            .is_ok_and(|o| o.status.success())
+    };
+    let missing = if !shell("command -v sbatch") {
+        "sbatch is not on PATH"
+    } else if !shell("timeout 20 sinfo -h >/dev/null 2>&1") {
+        // Installed but not running (after a reboot, or `scripts/slurm-down.sh`): `sbatch`
+        // would fail, and the tests with it.
+        "sbatch is on PATH but no Slurm controller answers `sinfo`"
+    } else {
+        return true;
+    };
+    assert!(
+        std::env::var("CI").as_deref() != Ok("true"),
+        "{test}: {missing} under CI=true; .ci/run starts a cluster with \
+         `bash scripts/slurm-up.sh`"
+    );
+    // Straight to stderr, past the test harness's capture, so it shows in a passing run.
+    let _ = writeln!(
+        std::io::stderr(),
+        "\n*** SKIPPED {test}: {missing}, so scripts/slurm-capture.sh was not tested. A \
+         single-node Slurm here: `bash scripts/slurm-up.sh` (as root; stop it with \
+         `bash scripts/slurm-down.sh`). ***\n"
+    );
+    false
 }
 
 /// Runs a command line with bash in the repository's root, with PERISTOME_BIN set to the
