@@ -75,11 +75,11 @@ impl InstructionSet {
 /// copy `sincos::$wide`: `Avx512` for the lane kernels, whose batches fill 512-bit registers,
 /// `Avx2` for the scalar ones, whose batches of a few values fit one 256-bit register and ran
 /// slower in 512 bits); it is compiled once per set, inside that set's target features (the
-/// jets are read there too, so that they go from the runtime's slice to registers unstored). Rust never contracts `a * b + c` into a
-/// fused multiply-add (AVX-512 enables the instruction, but only an explicit `mul_add` would use
-/// it, and the generated code has none), and every `sincos` implementation performs the
-/// portable lanes' operations in their order, so every version gives the same results to the
-/// bit.
+/// jets are read there too, so that they go from the runtime's slice to registers unstored).
+/// Rust never contracts `a * b + c` into a fused multiply-add (AVX-512 enables the
+/// instruction, but only an explicit `mul_add` would use it, and the generated code has none),
+/// and every `sincos` implementation performs the portable lanes' operations in their order,
+/// so every version gives the same results to the bit.
 macro_rules! dispatch {
     (
         $module:ident,

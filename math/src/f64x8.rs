@@ -4,12 +4,13 @@
 //! to the bit, and LLVM turns the element-wise array operations into one 512-bit instruction
 //! where the caller is compiled for AVX-512 (two 256-bit ones for AVX2, four for SSE2).
 //! Eight, not four: the lane kernels are bound by their dependency chains, and eight
-//! independent lanes in one chain cut its cost a lane by 40 % (BENCHMARKS.md, "2026-12-24: issue 18,
-//! fifth round"). Hand-written: the portable SIMD crates either need nightly
+//! independent lanes in one chain cut its cost a lane by 40 % (BENCHMARKS.md, "2026-12-24:
+//! issue 18, fifth round"). Hand-written: the portable SIMD crates either need nightly
 //! (`std::simd`) or do not promise the element-wise IEEE operations with no contraction.
 //!
-//! Like `sincos.rs`, this file is compiled twice: as a module of the crate `peristome-math` (tested
-//! there) and verbatim as a module of every generated file, beside `sincos`, `exp` and `powi`.
+//! Like `sincos.rs`, this file is compiled twice: as a module of the crate `peristome-math`
+//! (tested there) and verbatim as a module of every generated file, beside `sincos`, `exp` and
+//! `powi`.
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
@@ -139,9 +140,9 @@ impl From<f64> for F64x8 {
     }
 }
 
-/// `(sin x, cos x)` of every lane of `K` values by `lanes`, as one call over their `N = LANES K`
-/// lanes (so that an implementation filling whole registers sees them all); each lane's result does not
-/// depend on the others (see [`super::sincos`]).
+/// `(sin x, cos x)` of every lane of `K` values by `lanes`, as one call over their
+/// `N = LANES K` lanes (so that an implementation filling whole registers sees them all); each
+/// lane's result does not depend on the others (see [`super::sincos`]).
 #[inline(always)]
 #[allow(clippy::needless_range_loop)] // One loop body per value, two arrays written.
 pub fn sin_cos<L: super::sincos::SinCos, const K: usize, const N: usize>(

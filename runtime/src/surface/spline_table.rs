@@ -484,8 +484,8 @@ mod tests {
 
     /// Each lane's piece and the values gathered at it (a column of distinct values per
     /// piece, and the knots' column) equal `interval`'s piece and the column's value there,
-    /// with [`Loads`] and, where the CPU runs AVX2, with [`Avx2`] (its count in registers of four lanes,
-    /// its permute with at most 4 pieces, loads beyond), for 2 to 9 knots.
+    /// with [`Loads`] and, where the CPU runs AVX2, with [`Avx2`] (its count in registers of
+    /// four lanes, its permute with at most 4 pieces, loads beyond), for 2 to 9 knots.
     #[test]
     fn the_gathers_find_intervals_pieces_and_read_the_columns_there() {
         #[cfg(target_arch = "x86_64")]
