@@ -23,7 +23,8 @@ impl BaseCurve {
             BaseCurve::Ellipse { a, b } => {
                 // The generated kernels' fdlibm-style sine and cosine (within 2 ulp of libm's,
                 // whose `sin_cos` costs about 21 ns a point), as `jets_lanes` computes them for
-                // several points in one register: every implementation gives the same bits.
+                // all lanes at once, a register of four or two at a time: every implementation
+                // gives the same bits.
                 let ([sn], [cs]) = sincos::sin_cos([s]);
                 (
                     [a * sn, a * cs, -a * sn, -a * cs],
