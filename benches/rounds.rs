@@ -6,7 +6,9 @@
 //! calls it), the jets of `LANES` (8) points at once as the lane-batched integrator fills them (per lane),
 //! one right-hand side (the jets then the dispatched accel, as the integrator's right-hand side
 //! runs them), and the example preset's median trajectory at rtol 1e-10. And the accel at `LANES`
-//! points at once (the batched integrator's `accel_lanes`, dispatched), per point.
+//! points at once (the batched integrator's `accel_lanes`, dispatched), per point. The rows
+//! marked "chained" make each call wait for the one before, as the integrator's stages do
+//! (the others let the processor overlap consecutive calls).
 
 mod common;
 
@@ -92,6 +94,10 @@ fn main() {
         ("accel, smooth point, dispatched", None, &fields),
     ];
     let mut accel_times: [Vec<f64>; 4] = Default::default();
+    // The chained rows: each call at a point that waits for the last call's result (theta
+    // plus 1e-30 times it, which leaves theta's bits as they are), as the integrator's stages
+    // wait for each other, so that a call's latency counts and not only its throughput.
+    let (mut accel_chained, mut rhs_chained) = (Vec::new(), Vec::new());
     // The lanes rows: each point's jets in every lane, theta different in each lane.
     let in_lanes = |f: &[f64; k::INPUT_FIELDS.len()]| -> [Lanes; k::INPUT_FIELDS.len()] {
         f.map(|v| [v; LANES])
@@ -139,6 +145,12 @@ fn main() {
                 }),
             });
         }
+        let mut theta = 0.4;
+        accel_chained.push(round(2000, || {
+            let a = Peristome::dispatched_accel(black_box(&fields), 1.1, theta, 0.2, -0.3);
+            theta = 0.4 + 1e-30 * a.thetadd;
+        }));
+        black_box(theta);
         for ((_, point), times) in lane_rows.iter().zip(&mut lane_times) {
             times.push(round(2000, || {
                 black_box(Peristome::dispatched_accel_lanes(
@@ -170,6 +182,14 @@ fn main() {
                 -0.3,
             ));
         }));
+        let mut s = 1.1;
+        rhs_chained.push(round(2000, || {
+            surface.fill_varying(s, &mut jets);
+            let fields = jets.as_slice().try_into().expect("sized");
+            let a = Peristome::dispatched_accel(fields, s, 0.4, 0.2, -0.3);
+            s = 1.1 + 1e-30 * a.thetadd;
+        }));
+        black_box(s);
         trajectory.push(round(10, || {
             black_box(run_trajectory(
                 &surface,
@@ -186,6 +206,12 @@ fn main() {
     for ((what, _, _), times) in rows.iter().zip(&mut accel_times) {
         report(what, 1.0, "ns", times);
     }
+    report(
+        "accel, smooth point, dispatched, chained",
+        1.0,
+        "ns",
+        &mut accel_chained,
+    );
     for ((what, _), times) in lane_rows.iter().zip(&mut lane_times) {
         report(what, LANES as f64, "ns", times);
     }
@@ -203,6 +229,7 @@ fn main() {
         "ns",
         &mut rhs_times,
     );
+    report("one RHS, chained", 1.0, "ns", &mut rhs_chained);
     report(
         &format!("median trajectory ({rhs} RHS)"),
         1000.0,
