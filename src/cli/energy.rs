@@ -10,7 +10,7 @@ use peristome::study::energy::{energetics, flaring_study, write_files, Source, V
 use peristome::study::provenance::Provenance;
 use peristome::study::sweep::{read_flaring_sweep, Row};
 
-use super::input::{out_dir, stopped_by_user, Bar};
+use super::input::{out_dir, print_written, stopped_by_user, Bar};
 use super::options::{ConfigArg, Format, SeedArgs};
 
 #[derive(Debug, clap::Args)]
@@ -69,15 +69,17 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Verdict>> {
         }
     };
     let curves = energetics(&rows)?;
-    if let Some(dir) = &out {
-        write_files(dir, &source, &rows, &curves)?;
-    }
+    let written = match &out {
+        Some(dir) => write_files(dir, &source, &rows, &curves)?,
+        None => Vec::new(),
+    };
     if args.format.json {
         println!("{}", serde_json::to_string_pretty(&curves)?);
     }
     let verdicts: Vec<Verdict> = curves.into_iter().map(|c| c.verdict).collect();
     if !args.format.json {
         print_verdicts(&rows, &verdicts, start.elapsed().as_secs_f64());
+        print_written(&written);
     }
     Ok(verdicts)
 }

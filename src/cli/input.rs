@@ -1,6 +1,6 @@
 //! What the commands share: loading a model config (a file or the embedded default) with the
-//! model it selects, progress bars, runs that stop at Ctrl-C, and writing an output whole or not
-//! at all.
+//! model it selects, progress bars, runs that stop at Ctrl-C, writing an output whole or not
+//! at all, and saying what was written.
 
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -112,3 +112,11 @@ pub fn out_dir(dir: &Path) -> anyhow::Result<PathBuf> {
 /// Writes `bytes` to a temporary file beside `path`, syncs it and renames it over `path`, so a
 /// reader sees the old file or the whole new one (`peristome::output::write_atomically`).
 pub use peristome::output::write_atomically;
+
+/// The lines after a command's table that name every file it wrote, one a line (not with
+/// `--json`, whose stdout is the JSON alone).
+pub fn print_written<P: AsRef<Path>>(paths: &[P]) {
+    for path in paths {
+        println!("  wrote {}", path.as_ref().display());
+    }
+}

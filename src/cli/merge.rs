@@ -7,7 +7,7 @@ use peristome::study::capture::{draw_maps, write_files};
 use peristome::study::merge::{merge, read_shard, Shard};
 
 use super::capture::print_summary;
-use super::input::{load, out_dir};
+use super::input::{load, out_dir, print_written};
 use super::options::Format;
 
 #[derive(Debug, clap::Args)]
@@ -32,7 +32,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     let dir = out_dir(&args.out)?;
     // One set: the CSV, the summary and the maps replace the earlier ones together.
     let set = peristome::output::OneSet::begin();
-    write_files(&dir, &merged, &rows)?;
+    let mut written = write_files(&dir, &merged, &rows)?.to_vec();
     // The maps need the surface: from the config the shards name, if it is the same model.
     match load(Some(Path::new(&merged.config))) {
         Ok(loaded)
@@ -40,7 +40,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
                 && loaded.config_hash() == merged.config_hash =>
         {
             let (surface, _) = loaded.surface()?;
-            draw_maps(&dir, &surface, loaded.kernels(), &rows, &merged)?;
+            written.extend(draw_maps(&dir, &surface, loaded.kernels(), &rows, &merged)?);
         }
         _ => eprintln!(
             "note: {} is not here (or has changed), so the maps were not drawn",
@@ -52,6 +52,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         println!("{}", serde_json::to_string_pretty(&merged)?);
     } else {
         print_summary(&merged);
+        print_written(&written);
     }
     Ok(())
 }

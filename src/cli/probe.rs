@@ -1,9 +1,11 @@
 //! `peristome probe`: every kernel of the selected surface model at one point of a model config.
 
+use std::path::PathBuf;
+
 use peristome::format::shortest;
 use peristome::study::probe::{probe, Probe};
 
-use super::input::{out_dir, write_atomically};
+use super::input::{out_dir, print_written, write_atomically};
 use super::options::{ConfigArg, Format, PointArgs};
 
 #[derive(Debug, clap::Args)]
@@ -33,13 +35,15 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         args.point.thetadot,
     )?;
     let json = serde_json::to_string_pretty(&probe)?;
-    if let Some(dir) = &dir {
-        write_atomically(&dir.join("probe.json"), (json.clone() + "\n").as_bytes())?;
+    let written: Vec<PathBuf> = dir.iter().map(|dir| dir.join("probe.json")).collect();
+    for path in &written {
+        write_atomically(path, (json.clone() + "\n").as_bytes())?;
     }
     if args.format.json {
         println!("{json}");
     } else {
         print_table(&probe);
+        print_written(&written);
     }
     Ok(())
 }

@@ -19,7 +19,7 @@ use peristome::study::sweep::{
     check_steps, sweep, values, Identity, Param, Row, Spec, StoppedAfter, SweepFile, CHECKPOINT,
 };
 
-use super::input::{out_dir, write_atomically, Bar};
+use super::input::{out_dir, print_written, write_atomically, Bar};
 use super::options::{ConfigArg, SeedArgs};
 use super::{energy, prey, ribs};
 
@@ -179,10 +179,11 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         identity: Identity::of(&loaded, &spec, &flaring_values),
         rows,
     };
-    peristome::study::sweep::write_files(&flaring_dir, Param::Flaring, &file)?;
+    let written = peristome::study::sweep::write_files(&flaring_dir, Param::Flaring, &file)?;
     let rows = file.rows;
     if show {
         super::sweep::print_table(&loaded.label(), Param::Flaring, &flaring_values, &rows);
+        print_written(&written);
     }
     figures.push(flaring_figure(&rows, args));
     timings.push(("flaring study", started.elapsed().as_secs_f64()));
@@ -196,10 +197,16 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         provenance: provenance.clone(),
         sweep: None,
     };
-    peristome::study::energy::write_files(&out_dir(&dir.join("energy"))?, &source, &rows, &curves)?;
+    let written = peristome::study::energy::write_files(
+        &out_dir(&dir.join("energy"))?,
+        &source,
+        &rows,
+        &curves,
+    )?;
     let verdicts: Vec<Verdict> = curves.into_iter().map(|c| c.verdict).collect();
     if show {
         energy::print_verdicts(&rows, &verdicts, started.elapsed().as_secs_f64());
+        print_written(&written);
     }
     figures.push(energy_figure(&verdicts, &rows));
     timings.push(("energetics", started.elapsed().as_secs_f64()));
@@ -219,9 +226,11 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         peristome::study::ribs::DEFAULT_MAX_WORK,
         quiet,
     )?;
-    peristome::study::ribs::write_files(&out_dir(&dir.join("ribs"))?, &loaded, &plan, &steps)?;
+    let written =
+        peristome::study::ribs::write_files(&out_dir(&dir.join("ribs"))?, &loaded, &plan, &steps)?;
     if show {
         ribs::print_steps(&loaded.label(), &plan, &steps);
+        print_written(&written);
     }
     figures.push(ribs_figure(&steps, args));
     timings.push(("ribs and teeth", started.elapsed().as_secs_f64()));
@@ -256,7 +265,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         ),
     )?;
     if show {
-        println!("  wrote {}", picture.display());
+        print_written(&[picture]);
     }
     // First in the index: the reference's figures all start from the surface.
     figures.insert(0, surface_figure(&loaded.label(), mu));

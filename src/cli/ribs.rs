@@ -7,7 +7,7 @@ use peristome::study::ribs::{
     check_work, net_energy_of, ribs_study, ribs_work, write_files, RibsPlan, Step, DEFAULT_MAX_WORK,
 };
 
-use super::input::{out_dir, stopped_by_user, Bar, Loaded};
+use super::input::{out_dir, print_written, stopped_by_user, Bar, Loaded};
 use super::options::{ConfigArg, Format, SeedArgs};
 
 #[derive(Debug, clap::Args)]
@@ -51,13 +51,15 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Step>> {
         valleys: args.seeding.valleys(),
     };
     let steps = study(&loaded, &plan, args.max_work, quiet)?;
-    if let Some(dir) = &dir {
-        write_files(dir, &loaded, &plan, &steps)?;
-    }
+    let written = match &dir {
+        Some(dir) => write_files(dir, &loaded, &plan, &steps)?,
+        None => Vec::new(),
+    };
     if args.format.json {
         println!("{}", serde_json::to_string_pretty(&steps)?);
     } else {
         print_steps(&loaded.label(), &plan, &steps);
+        print_written(&written);
     }
     Ok(steps)
 }

@@ -9,7 +9,7 @@ use peristome::study::sweep::{
     StoppedAfter, SweepFile, CHECKPOINT,
 };
 
-use super::input::{out_dir, stopped_by_user, Bar};
+use super::input::{out_dir, print_written, stopped_by_user, Bar};
 use super::options::{ConfigArg, Format, SeedArgs};
 
 /// The parameters a sweep steps, as the command line names them.
@@ -168,8 +168,11 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Row>> {
             identity,
             rows,
         };
-        write_files(dir, param, &file)?;
+        let written = write_files(dir, param, &file)?;
         show(args, &loaded.label(), param, &values, &file.rows)?;
+        if !args.format.json {
+            print_written(&written);
+        }
         return Ok(file.rows);
     }
     show(args, &loaded.label(), param, &values, &rows)?;

@@ -1,9 +1,11 @@
 //! `peristome verify`: re-checks the generated kernels of the selected model against finite
 //! differences at random points of a model config, and fails when an error is too large.
 
+use std::path::PathBuf;
+
 use peristome::verify::verify;
 
-use super::input::{out_dir, write_atomically};
+use super::input::{out_dir, print_written, write_atomically};
 use super::options::{ConfigArg, Format};
 
 #[derive(Debug, clap::Args)]
@@ -39,8 +41,9 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     );
     let worst = verify(&surface, loaded.kernels(), args.points, args.seed);
     let json = serde_json::to_string_pretty(&worst)?;
-    if let Some(dir) = &dir {
-        write_atomically(&dir.join("verify.json"), (json.clone() + "\n").as_bytes())?;
+    let written: Vec<PathBuf> = dir.iter().map(|dir| dir.join("verify.json")).collect();
+    for path in &written {
+        write_atomically(path, (json.clone() + "\n").as_bytes())?;
     }
     if args.format.json {
         println!("{json}");
@@ -61,6 +64,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
                 w.kernel, w.relative_error, w.s, w.theta
             );
         }
+        print_written(&written);
     }
     let bad: Vec<&str> = worst
         .iter()

@@ -2,7 +2,7 @@
 //! A_in^beta_g - c_c A^beta_c for (beta_g, beta_c) in {0.2, 1, 2.5}^2, c_c = 1 and c_g from 1
 //! to 2.25, with the shape of each curve against W2/W1 (rises, falls, interior extremum).
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use serde::Serialize;
@@ -141,13 +141,13 @@ struct EnergyFile<'a> {
 }
 
 /// Writes energy.csv (long form), energy.json (the source and the curves) and the 3 x 3
-/// figure into `dir`.
+/// figure into `dir`; returns the paths written.
 pub fn write_files(
     dir: &Path,
     source: &Source,
     rows: &[Row],
     curves: &[Curve],
-) -> anyhow::Result<()> {
+) -> anyhow::Result<Vec<PathBuf>> {
     let mut table = csv::Writer::from_writer(Vec::new());
     table.write_record([
         "beta_g",
@@ -167,14 +167,15 @@ pub fn write_files(
         }
     }
     let csv = table.into_inner().context("the energy table")?;
-    write_atomically(&dir.join("energy.csv"), &csv)?;
+    let mut written = vec![dir.join("energy.csv"), dir.join("energy.json")];
+    write_atomically(&written[0], &csv)?;
     let file = EnergyFile {
         source,
         flaring_values: rows.iter().map(|r| r.value).collect(),
         curves,
     };
     write_atomically(
-        &dir.join("energy.json"),
+        &written[1],
         (serde_json::to_string_pretty(&file)? + "\n").as_bytes(),
     )?;
     let panels: Vec<Panel> = curves
@@ -192,11 +193,11 @@ pub fn write_files(
             y: "dE",
         })
         .collect();
-    panel_grid(
+    written.extend(panel_grid(
         &dir.join("energy"),
         "net energy dE = c_g A_in^beta_g - A^beta_c against flaring W2/W1 (c_c = 1)",
         (3, 3),
         &panels,
-    )?;
-    Ok(())
+    )?);
+    Ok(written)
 }

@@ -86,10 +86,10 @@ fn table<const N: usize>(columns: [&str; N], rows: &[[f64; N]]) -> anyhow::Resul
 
 /// The three panels of the reference's Fig. S7 in `dir` for the prey of half-angle `alpha`
 /// and leg length `rho` (the reference's figure: pi/4 and rho*), each with its data as CSV and
-/// a title naming that prey; returns the figures' paths.
+/// a title naming that prey; returns the paths written (each panel's CSV, PNG and SVG).
 pub fn write_figures(dir: &Path, alpha: f64, rho: f64) -> anyhow::Result<Vec<String>> {
     let mut files = Vec::new();
-    let mut keep = |paths: [PathBuf; 2]| files.extend(paths.map(|p| p.display().to_string()));
+    let mut keep = |paths: &[PathBuf]| files.extend(paths.iter().map(|p| p.display().to_string()));
     // (a) theta_c against mu for this prey.
     let prey = Prey::new(alpha, rho)?;
     let curve: Vec<(f64, f64)> = (0..=400)
@@ -111,13 +111,14 @@ pub fn write_figures(dir: &Path, alpha: f64, rho: f64) -> anyhow::Result<Vec<Str
         &dir.join("prey-theta-c.csv"),
         &table(["mu", "theta_c", "theta_c_point_mass"], &rows)?,
     )?;
+    keep(&[dir.join("prey-theta-c.csv")]);
     let title = format!(
         "theta_c against mu (alpha = {}, rho = {}); mu_c = {:.3}",
         short(alpha),
         short(rho),
         prey.mu_c()
     );
-    keep(line_plot(
+    keep(&line_plot(
         &dir.join("prey-theta-c"),
         &Labels {
             title: &title,
@@ -144,6 +145,7 @@ pub fn write_figures(dir: &Path, alpha: f64, rho: f64) -> anyhow::Result<Vec<Str
         &dir.join("prey-efficiency.csv"),
         &table(["alpha", "rho", "f"], &rows)?,
     )?;
+    keep(&[dir.join("prey-efficiency.csv")]);
     let path: Vec<(f64, f64)> = (1..80)
         .map(|i| FRAC_PI_2 * i as f64 / 80.0)
         .map(|alpha| (alpha, rho_star(alpha)))
@@ -173,7 +175,7 @@ pub fn write_figures(dir: &Path, alpha: f64, rho: f64) -> anyhow::Result<Vec<Str
             });
         }
     }
-    keep(map(
+    keep(&map(
         &dir.join("prey-efficiency"),
         &Map {
             labels: Labels {
@@ -208,12 +210,13 @@ pub fn write_figures(dir: &Path, alpha: f64, rho: f64) -> anyhow::Result<Vec<Str
         &dir.join("prey-gain.csv"),
         &table(["alpha", "gain"], &rows)?,
     )?;
+    keep(&[dir.join("prey-gain.csv")]);
     let title = format!(
         "relative gain G = (1 - sin alpha)/(1 + sin alpha), mu << 1; G({}) = {:.4}",
         short(alpha),
         gain(alpha)
     );
-    keep(line_plot(
+    keep(&line_plot(
         &dir.join("prey-gain"),
         &Labels {
             title: &title,

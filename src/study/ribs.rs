@@ -2,7 +2,7 @@
 //! (m = 1), ridges (m = 4) and teeth (m = 40), seeding in the valleys; each step gives the
 //! fall-in fraction, the surface area A(eps) and dE = c_g A_in - A(eps).
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use peristome_runtime::{
@@ -222,13 +222,13 @@ struct RibsFile<'a> {
 }
 
 /// Writes ribs.csv, ribs.json and the figure of the study of `loaded` as `plan` says into
-/// `dir`.
+/// `dir`; returns the paths written.
 pub fn write_files(
     dir: &Path,
     loaded: &Loaded,
     plan: &RibsPlan,
     steps: &[Step],
-) -> anyhow::Result<()> {
+) -> anyhow::Result<Vec<PathBuf>> {
     let mut table = csv::Writer::from_writer(Vec::new());
     let mut header: Vec<String> = [
         "sharpness",
@@ -267,7 +267,8 @@ pub fn write_files(
         table.write_record(&record)?;
     }
     let csv = table.into_inner().context("the ribs table")?;
-    write_atomically(&dir.join("ribs.csv"), &csv)?;
+    let mut written = vec![dir.join("ribs.csv"), dir.join("ribs.json")];
+    write_atomically(&written[0], &csv)?;
     let file = RibsFile {
         config: &loaded.file,
         provenance: &Provenance::of(loaded, Some(plan.delta), None),
@@ -277,7 +278,7 @@ pub fn write_files(
         steps,
     };
     write_atomically(
-        &dir.join("ribs.json"),
+        &written[1],
         (serde_json::to_string_pretty(&file)? + "\n").as_bytes(),
     )?;
     let per_family = |f: &dyn Fn(&Row) -> f64| -> Vec<Series> {
@@ -326,11 +327,11 @@ pub fn write_files(
             y: "dE",
         },
     ];
-    panel_grid(
+    written.extend(panel_grid(
         &dir.join("ribs"),
         "ribs and teeth: valley seeding, wavenumber as given",
         (1, 3),
         &panels,
-    )?;
-    Ok(())
+    )?);
+    Ok(written)
 }

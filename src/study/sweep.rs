@@ -5,7 +5,7 @@
 //! result.
 
 use std::ops::RangeInclusive;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use anyhow::Context;
 use peristome_runtime::{
@@ -469,8 +469,8 @@ pub const SWEEP_JSON: &str = "sweep.json";
 
 /// Writes sweep.csv, sweep.json and the plot of the sweep over `param` into `dir`, and
 /// removes the checkpoint there, which they replace (sweep.json identifies the run, so a
-/// `--resume` finds it finished).
-pub fn write_files(dir: &Path, param: Param, file: &SweepFile) -> anyhow::Result<()> {
+/// `--resume` finds it finished); returns the paths written.
+pub fn write_files(dir: &Path, param: Param, file: &SweepFile) -> anyhow::Result<Vec<PathBuf>> {
     let rows = &file.rows;
     let mut table = csv::Writer::from_writer(Vec::new());
     table.write_record(CSV_HEADER)?;
@@ -502,9 +502,10 @@ pub fn write_files(dir: &Path, param: Param, file: &SweepFile) -> anyhow::Result
         ))?;
     }
     let csv = table.into_inner().context("the sweep table")?;
-    write_atomically(&dir.join("sweep.csv"), &csv)?;
+    let mut written = vec![dir.join("sweep.csv"), dir.join(SWEEP_JSON)];
+    write_atomically(&written[0], &csv)?;
     write_atomically(
-        &dir.join(SWEEP_JSON),
+        &written[1],
         (serde_json::to_string_pretty(file)? + "\n").as_bytes(),
     )?;
     let name = param.describe();
@@ -514,10 +515,14 @@ pub fn write_files(dir: &Path, param: Param, file: &SweepFile) -> anyhow::Result
         x: name,
         y: "percent of seeds / of area",
     };
-    line_plot(&dir.join("sweep"), &labels, &capture_series(rows))?;
+    written.extend(line_plot(
+        &dir.join("sweep"),
+        &labels,
+        &capture_series(rows),
+    )?);
     // Everything is in sweep.csv and sweep.json now.
     let _ = std::fs::remove_file(dir.join(CHECKPOINT));
-    Ok(())
+    Ok(written)
 }
 
 /// The series of a sweep's plot: fall-in and fall-out with error bars of one binomial

@@ -769,3 +769,108 @@ fn codegen_counts_only_prints_the_counts_on_stdout() {
     assert!(text.contains("target") && text.contains("ops:"), "{text}");
     assert!(!text.contains("pub fn"), "no code with --counts-only");
 }
+
+/// Every file under `dir`, as the paths a command prints.
+fn files_under(dir: &std::path::Path) -> Vec<String> {
+    let mut files = Vec::new();
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.is_dir() {
+            files.extend(files_under(&path));
+        } else {
+            files.push(path.display().to_string());
+        }
+    }
+    files.sort();
+    files
+}
+
+#[test]
+fn every_command_with_out_names_each_file_it_writes_and_no_other() {
+    let dir = scratch("wrote");
+    let d = |name: &str| dir.join(name).display().to_string();
+    let small = ["--delta", "0.3"];
+    let runs: Vec<(String, Vec<&str>)> = vec![
+        (d("capture"), [&["capture"][..], &small].concat()),
+        (
+            d("stability"),
+            vec!["stability", "--mu", "0.3", "--grid", "5", "3"],
+        ),
+        (
+            d("trajectory"),
+            vec!["trajectory", "--s", "0.4", "--theta", "1"],
+        ),
+        (d("surface"), vec!["surface", "--grid", "5", "3"]),
+        (
+            d("sweep"),
+            [
+                &["sweep", "--param", "flaring", "--from", "0", "--to", "1"][..],
+                &["--steps", "2"],
+                &small,
+            ]
+            .concat(),
+        ),
+        (d("energy"), vec!["energy", "--sweep"]),
+        (
+            d("ribs"),
+            [&["ribs", "--to", "0.01", "--steps", "2"][..], &small].concat(),
+        ),
+        (d("prey"), vec!["prey"]),
+        (d("verify"), vec!["verify", "--points", "3"]),
+        (d("probe"), vec!["probe", "--s", "1.2", "--theta", "0.5"]),
+        (
+            d("shard1"),
+            [&["capture", "--shard", "1/2"][..], &small].concat(),
+        ),
+        (
+            d("shard2"),
+            [&["capture", "--shard", "2/2"][..], &small].concat(),
+        ),
+        (d("merge"), vec!["merge"]),
+        (
+            d("reproduce"),
+            [
+                &["reproduce", "--flaring-steps", "2", "--ribs-steps", "2"][..],
+                &small,
+            ]
+            .concat(),
+        ),
+    ];
+    let (sweep, shards) = (d("sweep"), [d("shard1"), d("shard2")]);
+    for (out_dir, args) in &runs {
+        let mut command = peristome();
+        command.args(args);
+        // The commands that read the folders of the runs before them.
+        match args[0] {
+            "energy" => command.arg(&sweep),
+            "merge" => command.args(&shards),
+            _ => &mut command,
+        };
+        let out = command.arg("--out").arg(out_dir).output().unwrap();
+        assert_success(&out);
+        let stdout = String::from_utf8(out.stdout).unwrap();
+        let mut named: Vec<String> = stdout
+            .lines()
+            .filter_map(|l| l.trim_start().strip_prefix("wrote "))
+            .map(|path| path.trim().to_string())
+            .collect();
+        if args[0] == "reproduce" {
+            // Its last line names the index it wrote last.
+            let index = [
+                format!("{out_dir}/index.html"),
+                format!("{out_dir}/index.md"),
+            ];
+            let last = stdout.lines().last().unwrap_or_default();
+            assert!(index.iter().all(|i| last.contains(i.as_str())), "{stdout}");
+            named.extend(index);
+        }
+        named.sort();
+        let found = files_under(std::path::Path::new(out_dir));
+        assert!(!found.is_empty(), "{args:?} wrote nothing");
+        assert_eq!(
+            named, found,
+            "{args:?}: the wrote lines against the files\n{stdout}"
+        );
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
