@@ -85,8 +85,8 @@ fn main() {
     for _ in 0..rounds {
         scalar_rhs.push(round(2000, || {
             for p in &points {
-                surface.fill_varying(black_box(p[0]), &mut jets);
-                black_box(kernels.accel(&jets, p[0], black_box(p[1]), p[2], p[3]));
+                let (s, theta) = (black_box(p[0]), black_box(p[1]));
+                black_box(kernels.rhs(&surface, &mut jets, s, theta, p[2], p[3]));
             }
         }));
         lanes_rhs.push(round(2000, || {

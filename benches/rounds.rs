@@ -4,8 +4,8 @@
 //! version and the one dispatched to this CPU, as the integrator calls them), the jets of one
 //! point, the base curve's sine and cosine inside them (the kernels' `sincos`, as the ellipse
 //! calls it), the jets of `LANES` (8) points at once as the lane-batched integrator fills them (per lane),
-//! one right-hand side (the jets then the dispatched accel, as the integrator's right-hand side
-//! runs them), and the example preset's median trajectory at rtol 1e-10. And the accel at `LANES`
+//! one right-hand side (the jets then the accel, `SurfaceKernels::rhs`, as the integrator's
+//! right-hand side runs them), and the example preset's median trajectory at rtol 1e-10. And the accel at `LANES`
 //! points at once (the batched integrator's `accel_lanes`, dispatched), per point. The rows
 //! marked "chained" make each call wait for the one before, as the integrator's stages do
 //! (the others let the processor overlap consecutive calls).
@@ -18,7 +18,9 @@ use std::time::Instant;
 use common::example;
 use peristome::generated::peristome as k;
 use peristome::kernels::{InstructionSet, Peristome};
-use peristome_runtime::{run_trajectory, seed_surface, Lanes, Seed, Settings, Surface, LANES};
+use peristome_runtime::{
+    run_trajectory, seed_surface, Lanes, Seed, Settings, Surface, SurfaceKernels, LANES,
+};
 
 /// The seed with the median number of RHS evaluations among every 20th seed (the
 /// `trajectory` bench's choice).
@@ -171,12 +173,12 @@ fn main() {
         sin_cos.push(round(2000, || {
             black_box(k::sincos::sin_cos([black_box(1.1f64)]));
         }));
+        // As the integrator calls it: the jets at s, then the accel, in one dispatched function.
         rhs_times.push(round(2000, || {
-            surface.fill_varying(black_box(1.1), &mut jets);
-            let fields = jets.as_slice().try_into().expect("sized");
-            black_box(Peristome::dispatched_accel(
-                fields,
-                1.1,
+            black_box(Peristome.rhs(
+                &surface,
+                &mut jets,
+                black_box(1.1),
                 black_box(0.4),
                 0.2,
                 -0.3,
@@ -184,10 +186,8 @@ fn main() {
         }));
         let mut s = 1.1;
         rhs_chained.push(round(2000, || {
-            surface.fill_varying(s, &mut jets);
-            let fields = jets.as_slice().try_into().expect("sized");
-            let a = Peristome::dispatched_accel(fields, s, 0.4, 0.2, -0.3);
-            s = 1.1 + 1e-30 * a.thetadd;
+            let [_, thetadd] = Peristome.rhs(&surface, &mut jets, s, 0.4, 0.2, -0.3);
+            s = 1.1 + 1e-30 * thetadd;
         }));
         black_box(s);
         trajectory.push(round(10, || {
@@ -223,12 +223,7 @@ fn main() {
         "ns",
         &mut fill_lanes,
     );
-    report(
-        "one RHS (jets, dispatched accel)",
-        1.0,
-        "ns",
-        &mut rhs_times,
-    );
+    report("one RHS (jets, then accel: rhs)", 1.0, "ns", &mut rhs_times);
     report("one RHS, chained", 1.0, "ns", &mut rhs_chained);
     report(
         &format!("median trajectory ({rhs} RHS)"),

@@ -80,6 +80,11 @@ impl InstructionSet {
 /// instruction, but only an explicit `mul_add` would use it, and the generated code has none),
 /// and every `sincos` implementation performs the portable lanes' operations in their order,
 /// so every version gives the same results to the bit.
+///
+/// With `fallbacks: speculative`, each set's copy runs `$body` over `sincos::Speculative` (no
+/// call to libm in it) and, when an argument was outside the fast paths' ranges, runs it again
+/// in a cold copy of that set with the fallbacks (`fallbacks: inline`, the default, has only
+/// the latter): the same bits either way.
 macro_rules! dispatch {
     (
         $module:ident,
@@ -89,6 +94,29 @@ macro_rules! dispatch {
         $unchecked:ident,
         ($($arg:ident: $arg_type:ty),* $(,)?) -> $output:ty,
         avx512_sincos: $wide:ident,
+        |$lanes:ident| $body:block
+    ) => {
+        dispatch!(
+            $module,
+            $(#[$doc])*
+            $dispatched,
+            $with,
+            $unchecked,
+            ($($arg: $arg_type),*) -> $output,
+            avx512_sincos: $wide,
+            fallbacks: inline,
+            |$lanes| $body
+        );
+    };
+    (
+        $module:ident,
+        $(#[$doc:meta])*
+        $dispatched:ident,
+        $with:ident,
+        $unchecked:ident,
+        ($($arg:ident: $arg_type:ty),* $(,)?) -> $output:ty,
+        avx512_sincos: $wide:ident,
+        fallbacks: $fallbacks:ident,
         |$lanes:ident| $body:block
     ) => {
         $(#[$doc])*
@@ -116,25 +144,36 @@ macro_rules! dispatch {
         unsafe fn $unchecked(set: InstructionSet, $($arg: $arg_type),*) -> $output {
             use generated::$module::sincos;
             fn baseline($($arg: $arg_type),*) -> $output {
-                let $lanes = sincos::Baseline::default();
-                $body
+                dispatch!(@run $fallbacks, sincos::Baseline::default(), |$lanes| $body,
+                    baseline_exact($($arg),*))
             }
+            dispatch!(@exact $fallbacks, baseline_exact, (), ($($arg: $arg_type),*) -> $output,
+                sincos::Baseline::default(), |$lanes| $body);
             #[cfg(target_arch = "x86_64")]
             {
                 #[target_feature(enable = "avx512f", enable = "avx512vl")]
                 fn avx512($($arg: $arg_type),*) -> $output {
-                    // SAFETY: compiled for AVX-512, run only where the CPU has it (the
-                    // callers' promise).
-                    let $lanes = unsafe { sincos::$wide::new_unchecked() };
-                    $body
+                    // SAFETY: compiled for AVX-512, run only where the CPU has it (the callers'
+                    // promise). The exact copy has the same features: a safe call.
+                    dispatch!(@run $fallbacks, unsafe { sincos::$wide::new_unchecked() },
+                        |$lanes| $body, avx512_exact($($arg),*))
                 }
+                dispatch!(@exact $fallbacks, avx512_exact,
+                    (#[target_feature(enable = "avx512f", enable = "avx512vl")]),
+                    ($($arg: $arg_type),*) -> $output,
+                    // SAFETY: as in `avx512`.
+                    unsafe { sincos::$wide::new_unchecked() }, |$lanes| $body);
                 #[target_feature(enable = "avx2")]
                 fn avx2($($arg: $arg_type),*) -> $output {
                     // SAFETY: compiled for AVX2, run only where the CPU has it (the callers'
-                    // promise).
-                    let $lanes = unsafe { sincos::Avx2::new_unchecked() };
-                    $body
+                    // promise). The exact copy has the same features: a safe call.
+                    dispatch!(@run $fallbacks, unsafe { sincos::Avx2::new_unchecked() },
+                        |$lanes| $body, avx2_exact($($arg),*))
                 }
+                dispatch!(@exact $fallbacks, avx2_exact, (#[target_feature(enable = "avx2")]),
+                    ($($arg: $arg_type),*) -> $output,
+                    // SAFETY: as in `avx2`.
+                    unsafe { sincos::Avx2::new_unchecked() }, |$lanes| $body);
                 match set {
                     // SAFETY: the caller promises the CPU runs AVX-512 F, VL, AVX2, FMA.
                     InstructionSet::Avx512 => unsafe { avx512($($arg),*) },
@@ -148,6 +187,41 @@ macro_rules! dispatch {
                 let _ = set; // Only the baseline exists here.
                 baseline($($arg),*)
             }
+        }
+    };
+    // One set's body: as it is, or speculated with a cold exact copy to fall back on.
+    (@run inline, $set_lanes:expr, |$lanes:ident| $body:block, $exact:expr) => {{
+        let $lanes = $set_lanes;
+        $body
+    }};
+    (@run speculative, $set_lanes:expr, |$lanes:ident| $body:block, $exact:expr) => {{
+        let in_range = std::cell::Cell::new(true);
+        let out = {
+            let $lanes = sincos::Speculative::new($set_lanes, &in_range);
+            $body
+        };
+        if in_range.get() {
+            out
+        } else {
+            $exact
+        }
+    }};
+    // The cold copy with the fallbacks, for `speculative` only.
+    (@exact inline, $($rest:tt)*) => {};
+    (
+        @exact speculative,
+        $name:ident,
+        ($($feature:tt)*),
+        ($($arg:ident: $arg_type:ty),*) -> $output:ty,
+        $set_lanes:expr,
+        |$lanes:ident| $body:block
+    ) => {
+        #[cold]
+        #[inline(never)]
+        $($feature)*
+        fn $name($($arg: $arg_type),*) -> $output {
+            let $lanes = $set_lanes;
+            $body
         }
     };
 }
@@ -184,8 +258,33 @@ macro_rules! surface_kernels {
                     thetadot: f64,
                 ) -> generated::$module::Accel,
                 avx512_sincos: Avx2,
+                fallbacks: speculative,
                 |lanes| {
                     let jets = generated::$module::Jets::from_fields(fields);
+                    generated::$module::accel_using(lanes, &jets, s, theta, sdot, thetadot)
+                }
+            );
+
+            dispatch!(
+                $module,
+                /// [`SurfaceKernels::rhs`]: the jets at s from `surface`, then the generated
+                /// `accel`, both compiled for the widest instruction set this CPU has.
+                dispatched_rhs,
+                rhs_with,
+                rhs_unchecked,
+                (
+                    surface: &peristome_runtime::Surface,
+                    jets: &mut [f64; generated::$module::INPUT_FIELDS.len()],
+                    s: f64,
+                    theta: f64,
+                    sdot: f64,
+                    thetadot: f64,
+                ) -> generated::$module::Accel,
+                avx512_sincos: Avx2,
+                fallbacks: speculative,
+                |lanes| {
+                    surface.fill_varying(s, jets);
+                    let jets = generated::$module::Jets::from_fields(jets);
                     generated::$module::accel_using(lanes, &jets, s, theta, sdot, thetadot)
                 }
             );
@@ -206,6 +305,7 @@ macro_rules! surface_kernels {
                     thetadot: Lanes,
                 ) -> generated::$module::AccelLanes,
                 avx512_sincos: Avx512,
+                fallbacks: speculative,
                 |lanes| {
                     use generated::$module::f64x8::F64x8;
                     let jets = generated::$module::JetsLanes::from_fields(fields);
@@ -467,6 +567,22 @@ macro_rules! surface_kernels {
                 thetadot: f64,
             ) -> [f64; 2] {
                 let a = Self::dispatched_accel(Self::fields(jets), s, theta, sdot, thetadot);
+                [a.sdd, a.thetadd]
+            }
+
+            fn rhs(
+                &self,
+                surface: &peristome_runtime::Surface,
+                jets: &mut [f64],
+                s: f64,
+                theta: f64,
+                sdot: f64,
+                thetadot: f64,
+            ) -> [f64; 2] {
+                let fields = jets
+                    .try_into()
+                    .expect("the runtime fills one value per input");
+                let a = Self::dispatched_rhs(surface, fields, s, theta, sdot, thetadot);
                 [a.sdd, a.thetadd]
             }
 

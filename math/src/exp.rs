@@ -295,6 +295,20 @@ pub fn exp(x: f64) -> f64 {
     }
 }
 
+/// [`exp`] without the fallback to libm: the table's value, and whether |x| was below
+/// [`LIMIT`] (not for infinities and NaN), where it is [`exp`]'s to the bit.
+#[inline(always)]
+pub fn exp_reduced(x: f64) -> (f64, bool) {
+    (tabulated(x), x.abs() < LIMIT)
+}
+
+/// [`exp_lanes`] without the fallback to libm: [`tabulated_lanes`], and whether every lane was
+/// below [`LIMIT`] (not for infinities and NaN), where it is `exp_lanes`'s to the bit.
+#[inline(always)]
+pub fn exp_lanes_reduced<const N: usize>(x: [f64; N]) -> ([f64; N], bool) {
+    (tabulated_lanes(x), x.iter().all(|v| v.abs() < LIMIT))
+}
+
 /// [`exp`] of every lane: when every lane is below [`LIMIT`], [`tabulated`]'s operations on
 /// every lane ([`tabulated_lanes`]), else [`exp`] lane by lane.
 #[inline(always)]

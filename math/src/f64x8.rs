@@ -164,11 +164,11 @@ pub fn sin_cos<L: super::sincos::SinCos, const K: usize, const N: usize>(
     (s, c)
 }
 
-/// `exp::exp` of every lane: the same operations as the scalar function lane by lane (see
-/// [`super::exp::exp_lanes`]).
+/// `exp::exp` of every lane, as `lanes` computes it ([`super::sincos::SinCos::exp_lanes`]): the
+/// same operations as the scalar function lane by lane (see [`super::exp::exp_lanes`]).
 #[inline(always)]
-pub fn exp(x: F64x8) -> F64x8 {
-    F64x8(super::exp::exp_lanes(x.0))
+pub fn exp<L: super::sincos::SinCos>(lanes: L, x: F64x8) -> F64x8 {
+    F64x8(lanes.exp_lanes(x.0))
 }
 
 macro_rules! binary {

@@ -716,10 +716,78 @@ pub mod sincos {
     //! that, infinite or NaN is libm's own answer, and the other lanes do not depend on it. Every
     //! implementation performs the same operations in the same order (no fused multiply-add), so
     //! they agree to the bit (tested).
-    /// How a kernel computes a batch of sines and cosines.
+    /// How a kernel computes a batch of sines and cosines (and its exponentials: see
+    /// [`Speculative`]).
     pub trait SinCos: Copy {
         /// `(sin x, cos x)` for every lane of `x`.
         fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]);
+        /// [`SinCos::sin_cos`] without the fallback to libm: the reduction's values in every lane,
+        /// and whether every lane was below [`LIMIT`] (not for infinities and NaN), where they are
+        /// `sin_cos`'s to the bit. Where it says no, some lane's values are not its sine and cosine.
+        fn sin_cos_reduced<const N: usize>(
+            self,
+            x: [f64; N],
+        ) -> ([f64; N], [f64; N], bool);
+        /// e^x (the kernels call it here, so that [`Speculative`] can note its range too).
+        #[inline(always)]
+        fn exp(self, x: f64) -> f64 {
+            super::exp::exp(x)
+        }
+        /// e^x of every lane (the lane kernels' [`super::f64x8::exp`]).
+        #[inline(always)]
+        fn exp_lanes<const N: usize>(self, x: [f64; N]) -> [f64; N] {
+            super::exp::exp_lanes(x)
+        }
+    }
+    /// `L`'s sines, cosines and exponentials without their fallbacks to libm: each call notes in
+    /// `in_range` whether its arguments were inside the ranges where the fast paths are tested
+    /// ([`SinCos::sin_cos_reduced`], [`super::exp::exp_reduced`], [`super::exp::exp_lanes_reduced`]). A kernel computed with it stands
+    /// only if `in_range` is still true after it; else its caller computes it again with `L`, whose
+    /// fallbacks give those arguments libm's answers. While it holds, every value is `L`'s to the
+    /// bit; and the kernel has no call that it almost never makes (a call clobbers every vector
+    /// register, so the compiler would keep the kernel's values on the stack around it).
+    #[derive(Clone, Copy, Debug)]
+    pub struct Speculative<'a, L> {
+        lanes: L,
+        in_range: &'a std::cell::Cell<bool>,
+    }
+    impl<'a, L: SinCos> Speculative<'a, L> {
+        /// `lanes` noting into `in_range` (start it at true).
+        #[inline(always)]
+        pub fn new(lanes: L, in_range: &'a std::cell::Cell<bool>) -> Speculative<'a, L> {
+            Speculative { lanes, in_range }
+        }
+        #[inline(always)]
+        fn note(self, inside: bool) {
+            self.in_range.set(self.in_range.get() & inside);
+        }
+    }
+    impl<L: SinCos> SinCos for Speculative<'_, L> {
+        #[inline(always)]
+        fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]) {
+            let (sin, cos, inside) = self.lanes.sin_cos_reduced(x);
+            self.note(inside);
+            (sin, cos)
+        }
+        #[inline(always)]
+        fn sin_cos_reduced<const N: usize>(
+            self,
+            x: [f64; N],
+        ) -> ([f64; N], [f64; N], bool) {
+            self.lanes.sin_cos_reduced(x)
+        }
+        #[inline(always)]
+        fn exp(self, x: f64) -> f64 {
+            let (e, inside) = super::exp::exp_reduced(x);
+            self.note(inside);
+            e
+        }
+        #[inline(always)]
+        fn exp_lanes<const N: usize>(self, x: [f64; N]) -> [f64; N] {
+            let (e, inside) = super::exp::exp_lanes_reduced(x);
+            self.note(inside);
+            e
+        }
     }
     /// Lane by lane, on any target.
     #[derive(Clone, Copy, Debug, Default)]
@@ -728,6 +796,19 @@ pub mod sincos {
         #[inline(always)]
         fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]) {
             sin_cos(x)
+        }
+        #[inline(always)]
+        #[allow(clippy::needless_range_loop)]
+        fn sin_cos_reduced<const N: usize>(
+            self,
+            x: [f64; N],
+        ) -> ([f64; N], [f64; N], bool) {
+            let mut sin = [0.0; N];
+            let mut cos = [0.0; N];
+            for i in 0..N {
+                (sin[i], cos[i]) = reduced(x[i]);
+            }
+            (sin, cos, x.iter().all(|v| v.abs() < LIMIT))
         }
     }
     /// pi/2 in four parts: fdlibm's `pio2_1`, `pio2_2`, `pio2_3` (at most 33 significant bits)
@@ -841,6 +922,13 @@ pub mod sincos {
         fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]) {
             unsafe { vector::in_registers::<std::arch::x86_64::__m128d, N>(x) }
         }
+        #[inline(always)]
+        fn sin_cos_reduced<const N: usize>(
+            self,
+            x: [f64; N],
+        ) -> ([f64; N], [f64; N], bool) {
+            unsafe { vector::reduced_in_registers::<std::arch::x86_64::__m128d, N>(x) }
+        }
     }
     /// Four lanes to a 256-bit register; a value of this type is proof that the CPU runs AVX2.
     #[cfg(target_arch = "x86_64")]
@@ -866,6 +954,13 @@ pub mod sincos {
         fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]) {
             unsafe { vector::in_registers::<std::arch::x86_64::__m256d, N>(x) }
         }
+        #[inline(always)]
+        fn sin_cos_reduced<const N: usize>(
+            self,
+            x: [f64; N],
+        ) -> ([f64; N], [f64; N], bool) {
+            unsafe { vector::reduced_in_registers::<std::arch::x86_64::__m256d, N>(x) }
+        }
     }
     /// Eight lanes to a 512-bit register; a value of this type is proof that the CPU runs AVX-512 F.
     #[cfg(target_arch = "x86_64")]
@@ -890,6 +985,13 @@ pub mod sincos {
         #[inline(always)]
         fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]) {
             unsafe { vector::in_registers::<std::arch::x86_64::__m512d, N>(x) }
+        }
+        #[inline(always)]
+        fn sin_cos_reduced<const N: usize>(
+            self,
+            x: [f64; N],
+        ) -> ([f64; N], [f64; N], bool) {
+            unsafe { vector::reduced_in_registers::<std::arch::x86_64::__m512d, N>(x) }
         }
     }
     /// [`reduced`] for a register of lanes at once, operation for operation, over the register
@@ -951,9 +1053,37 @@ pub mod sincos {
             }
             (sin, cos)
         }
+        /// [`in_registers`] without the fallback: the reduction's values, and whether every lane
+        /// was below [`LIMIT`] (see [`super::SinCos::sin_cos_reduced`]).
+        ///
+        /// # Safety
+        /// The CPU must run `R`'s instruction set.
+        #[inline(always)]
+        pub(super) unsafe fn reduced_in_registers<R: Register, const N: usize>(
+            x: [f64; N],
+        ) -> ([f64; N], [f64; N], bool) {
+            let mut sin = [0.0; N];
+            let mut cos = [0.0; N];
+            let mut inside = true;
+            for start in (0..N).step_by(R::LANES) {
+                let end = (start + R::LANES).min(N);
+                let (s, c, all_below) = sin_cos_and_range(R::from_lanes(&x[start..end]));
+                s.to_lanes(&mut sin[start..end]);
+                c.to_lanes(&mut cos[start..end]);
+                inside &= all_below;
+            }
+            (sin, cos, inside)
+        }
         /// `(sin x, cos x)` lane by lane, or `None` if a lane is beyond [`LIMIT`], infinite or NaN.
         #[inline(always)]
         unsafe fn sin_cos<R: Register>(x: R) -> Option<(R, R)> {
+            let (sin, cos, inside) = sin_cos_and_range(x);
+            inside.then_some((sin, cos))
+        }
+        /// The reduction's `(sin x, cos x)` lane by lane, and whether every lane is below
+        /// [`LIMIT`] (where they are the sine and cosine).
+        #[inline(always)]
+        unsafe fn sin_cos_and_range<R: Register>(x: R) -> (R, R, bool) {
             let k = |c| R::splat(c);
             let sign_bit = k(-0.0);
             let ax = sign_bit.and_not(x);
@@ -983,7 +1113,7 @@ pub mod sincos {
             let b = R::select_odd(t, c, s);
             let sin = a.xor(R::bit1_to_sign(t)).xor(sign_bit.and(x));
             let cos = b.xor(R::bit1_to_sign(R::plus_one(t)));
-            inside.then_some((sin, cos))
+            (sin, cos, inside)
         }
         impl Register for __m128d {
             const LANES: usize = 2;
@@ -1481,6 +1611,18 @@ pub mod exp {
     pub fn exp(x: f64) -> f64 {
         if x.abs() < LIMIT { tabulated(x) } else { beyond(x) }
     }
+    /// [`exp`] without the fallback to libm: the table's value, and whether |x| was below
+    /// [`LIMIT`] (not for infinities and NaN), where it is [`exp`]'s to the bit.
+    #[inline(always)]
+    pub fn exp_reduced(x: f64) -> (f64, bool) {
+        (tabulated(x), x.abs() < LIMIT)
+    }
+    /// [`exp_lanes`] without the fallback to libm: [`tabulated_lanes`], and whether every lane was
+    /// below [`LIMIT`] (not for infinities and NaN), where it is `exp_lanes`'s to the bit.
+    #[inline(always)]
+    pub fn exp_lanes_reduced<const N: usize>(x: [f64; N]) -> ([f64; N], bool) {
+        (tabulated_lanes(x), x.iter().all(|v| v.abs() < LIMIT))
+    }
     /// [`exp`] of every lane: when every lane is below [`LIMIT`], [`tabulated`]'s operations on
     /// every lane ([`tabulated_lanes`]), else [`exp`] lane by lane.
     #[inline(always)]
@@ -1704,11 +1846,11 @@ pub mod f64x8 {
         }
         (s, c)
     }
-    /// `exp::exp` of every lane: the same operations as the scalar function lane by lane (see
-    /// [`super::exp::exp_lanes`]).
+    /// `exp::exp` of every lane, as `lanes` computes it ([`super::sincos::SinCos::exp_lanes`]): the
+    /// same operations as the scalar function lane by lane (see [`super::exp::exp_lanes`]).
     #[inline(always)]
-    pub fn exp(x: F64x8) -> F64x8 {
-        F64x8(super::exp::exp_lanes(x.0))
+    pub fn exp<L: super::sincos::SinCos>(lanes: L, x: F64x8) -> F64x8 {
+        F64x8(lanes.exp_lanes(x.0))
     }
     macro_rules! binary {
         ($trait:ident, $method:ident, $op:tt, $assign:tt) => {

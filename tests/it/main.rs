@@ -26,6 +26,7 @@ mod prey;
 mod provenance;
 mod readme;
 mod resume;
+mod rhs;
 mod seeding;
 mod shards;
 mod slurm;

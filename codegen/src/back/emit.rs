@@ -550,7 +550,14 @@ fn emit_kernel(
             }
             Op::Call(Func::Exp, a) if lane => {
                 let a = name(a, &names);
-                quote!(f64x8::exp(#a))
+                uses_sincos = true;
+                quote!(f64x8::exp(lanes, #a))
+            }
+            // Through the `SinCos`, which may note its range (`sincos::Speculative`).
+            Op::Call(Func::Exp, a) if mode == Mode::Scalar => {
+                let a = name(a, &names);
+                uses_sincos = true;
+                quote!(lanes.exp(#a))
             }
             Op::Call(Func::Exp, a) => {
                 let a = name(a, &names);

@@ -90,13 +90,98 @@ fn sin_cos_and_exp_are_the_scalar_functions_in_every_lane() {
     ];
     let (s, c) = sin_cos::<_, 3, { 3 * LANES }>(sincos::Portable, x);
     for k in 0..3 {
-        let e = exp(x[k]);
+        let e = exp(sincos::Portable, x[k]);
         for l in 0..LANES {
             let v = x[k].0[l];
             let (ws, wc) = sincos::sin_cos([v]);
             assert_eq!(s[k].0[l].to_bits(), ws[0].to_bits());
             assert_eq!(c[k].0[l].to_bits(), wc[0].to_bits());
             assert_eq!(e.0[l].to_bits(), peristome_codegen::exp::exp(v).to_bits());
+        }
+    }
+}
+
+/// `sincos::Speculative` (what the dispatched kernels compute first): inside the fast paths'
+/// ranges the same bits as the implementation it wraps, with `in_range` left true; one value
+/// past a range (or NaN) anywhere in a call turns it false, and it stays false.
+#[test]
+fn speculative_functions_are_the_fallbacks_bits_inside_their_ranges_and_note_the_rest() {
+    use sincos::{SinCos, Speculative};
+    use std::cell::Cell;
+    fn check<L: SinCos>(lanes: L, name: &str) {
+        let inside = F64x8([0.25, -40.0, 699.0, -1.0e-12, 1.5, -3.25, 0.0, -650.0]);
+        let in_range = Cell::new(true);
+        let spec = Speculative::new(lanes, &in_range);
+        let (s, c) = sin_cos::<_, 1, LANES>(spec, [inside]);
+        let (ws, wc) = sin_cos::<_, 1, LANES>(lanes, [inside]);
+        let e = exp(spec, inside);
+        let we = exp(lanes, inside);
+        for l in 0..LANES {
+            assert_eq!(
+                s[0].0[l].to_bits(),
+                ws[0].0[l].to_bits(),
+                "{name}, lane {l}"
+            );
+            assert_eq!(
+                c[0].0[l].to_bits(),
+                wc[0].0[l].to_bits(),
+                "{name}, lane {l}"
+            );
+            assert_eq!(e.0[l].to_bits(), we.0[l].to_bits(), "{name}, lane {l}");
+            let v = inside.0[l];
+            assert_eq!(spec.exp(v).to_bits(), lanes.exp(v).to_bits(), "{name}, {v}");
+        }
+        // The sine's range reaches further than exp's.
+        let far = F64x8([9.99e4, -9.99e4, 5.0e4, 1.0e3, -777.0, 3.0e4, 1.0, 0.5]);
+        let (s, c) = sin_cos::<_, 1, LANES>(spec, [far]);
+        let (ws, wc) = sin_cos::<_, 1, LANES>(lanes, [far]);
+        assert_eq!(
+            s[0].0.map(f64::to_bits),
+            ws[0].0.map(f64::to_bits),
+            "{name}"
+        );
+        assert_eq!(
+            c[0].0.map(f64::to_bits),
+            wc[0].0.map(f64::to_bits),
+            "{name}"
+        );
+        assert!(in_range.get(), "{name}: all inside");
+        // Each range on its own, at each position: the sine's past 1e5, exp's past 700.
+        for l in 0..LANES {
+            for (odd, sine) in [
+                (1.0e5, true),
+                (-2.0e5, true),
+                (f64::NAN, true),
+                (701.0, false),
+            ] {
+                let mut x = inside;
+                x.0[l] = odd;
+                let in_range = Cell::new(true);
+                let spec = Speculative::new(lanes, &in_range);
+                if sine {
+                    let _ = sin_cos::<_, 1, LANES>(spec, [x]);
+                } else {
+                    let _ = exp(spec, x);
+                    assert!(!in_range.get(), "{name}: exp of {odd} in lane {l}");
+                    in_range.set(true);
+                    let _ = spec.exp(odd);
+                }
+                assert!(!in_range.get(), "{name}: {odd} in lane {l}");
+                // Once out, out: a later call inside the ranges does not reset it.
+                let _ = sin_cos::<_, 1, LANES>(spec, [inside]);
+                assert!(!in_range.get(), "{name}: stays out");
+            }
+        }
+    }
+    check(sincos::Portable, "portable");
+    check(sincos::Baseline::default(), "baseline");
+    #[cfg(target_arch = "x86_64")]
+    {
+        if let Some(avx2) = sincos::Avx2::new() {
+            check(avx2, "AVX2");
+        }
+        if let Some(avx512) = sincos::Avx512::new() {
+            check(avx512, "AVX-512");
         }
     }
 }

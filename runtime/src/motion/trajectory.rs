@@ -171,8 +171,7 @@ impl<'a> PointMass<'a> {
 
     pub(crate) fn eval(&mut self, y: &State) -> State {
         let jets = &mut self.jets[..self.surface.len()];
-        self.surface.fill_varying(y[0], jets);
-        let [sdd, thetadd] = self.kernels.accel(jets, y[0], y[1], y[2], y[3]);
+        let [sdd, thetadd] = self.kernels.rhs(self.surface, jets, y[0], y[1], y[2], y[3]);
         [y[2], y[3], sdd, thetadd]
     }
 }

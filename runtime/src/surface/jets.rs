@@ -163,6 +163,9 @@ impl Surface {
 
     /// Fills only the inputs that depend on s; the constant slots of `out` are left as they
     /// are (see [`Surface::fill_constants`]).
+    // Inlined where it is called, so that `SurfaceKernels::rhs` compiles it into each of its
+    // instruction sets.
+    #[inline(always)]
     pub fn fill_varying(&self, s: f64, out: &mut [f64]) {
         let ellipse = &self.varying.ellipse;
         if !ellipse.is_empty() {

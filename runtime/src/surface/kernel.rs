@@ -1,6 +1,8 @@
 //! The kernel trait: what the runtime needs from a generated surface model. Generated code
 //! implements it (in the root crate); the runtime never sees generated code.
 
+use crate::surface::jets::Surface;
+
 /// The most kernel inputs a model may read (the jets live on the stack in the step loop).
 pub const MAX_INPUTS: usize = 96;
 
@@ -135,6 +137,25 @@ pub trait SurfaceKernels: Sync {
     fn normal(&self, jets: &[f64], s: f64, theta: f64) -> Normal;
     /// (s'', theta'') of a point mass on the frictionless surface.
     fn accel(&self, jets: &[f64], s: f64, theta: f64, sdot: f64, thetadot: f64) -> [f64; 2];
+
+    /// One right-hand side of the equations of motion, as the integrator evaluates it:
+    /// `surface`'s inputs that vary with s, at `s`, into `jets` (whose constant slots are filled
+    /// already: [`Surface::fill_constants`]), then [`SurfaceKernels::accel`] there. The result
+    /// must be `accel`'s to the bit. Generated models override this default with one function
+    /// per instruction set that does both, so that the jets are computed in the accel's
+    /// instruction set and reach it in registers.
+    fn rhs(
+        &self,
+        surface: &Surface,
+        jets: &mut [f64],
+        s: f64,
+        theta: f64,
+        sdot: f64,
+        thetadot: f64,
+    ) -> [f64; 2] {
+        surface.fill_varying(s, jets);
+        self.accel(jets, s, theta, sdot, thetadot)
+    }
     /// The energy E = (1/2) q'^T G q' + g P_z.
     fn energy(&self, jets: &[f64], s: f64, theta: f64, sdot: f64, thetadot: f64) -> f64;
 

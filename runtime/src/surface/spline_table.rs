@@ -164,7 +164,7 @@ impl SplineTable {
     }
 
     /// Writes every spline-read slot of `out` at `s` (one knot search for all).
-    #[inline]
+    #[inline(always)]
     pub fn fill(&self, s: f64, out: &mut [f64]) {
         assert!(
             self.slot_end <= out.len(),
