@@ -154,7 +154,8 @@ macro_rules! dispatch {
                 #[target_feature(enable = "avx512f", enable = "avx512vl")]
                 fn avx512($($arg: $arg_type),*) -> $output {
                     // SAFETY: compiled for AVX-512, run only where the CPU has it (the callers'
-                    // promise). The exact copy has the same features: a safe call.
+                    // promise). An exact copy (`speculative`) has the same features: a safe
+                    // call.
                     dispatch!(@run $fallbacks, unsafe { sincos::$wide::new_unchecked() },
                         |$lanes| $body, avx512_exact($($arg),*))
                 }
@@ -166,7 +167,8 @@ macro_rules! dispatch {
                 #[target_feature(enable = "avx2")]
                 fn avx2($($arg: $arg_type),*) -> $output {
                     // SAFETY: compiled for AVX2, run only where the CPU has it (the callers'
-                    // promise). The exact copy has the same features: a safe call.
+                    // promise). An exact copy (`speculative`) has the same features: a safe
+                    // call.
                     dispatch!(@run $fallbacks, unsafe { sincos::Avx2::new_unchecked() },
                         |$lanes| $body, avx2_exact($($arg),*))
                 }
@@ -194,6 +196,9 @@ macro_rules! dispatch {
         let $lanes = $set_lanes;
         $body
     }};
+    // The exact copy runs the whole body again: what the speculative one wrote (the RHS's
+    // jets, whose ellipse terms are the sine's fast path's) is written again, with the
+    // fallbacks' values.
     (@run speculative, $set_lanes:expr, |$lanes:ident| $body:block, $exact:expr) => {{
         let in_range = std::cell::Cell::new(true);
         let out = {
@@ -283,7 +288,7 @@ macro_rules! surface_kernels {
                 avx512_sincos: Avx2,
                 fallbacks: speculative,
                 |lanes| {
-                    surface.fill_varying(s, jets);
+                    surface.fill_varying_using(lanes, s, jets);
                     let jets = generated::$module::Jets::from_fields(jets);
                     generated::$module::accel_using(lanes, &jets, s, theta, sdot, thetadot)
                 }

@@ -305,11 +305,14 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         println!("{}", serde_json::to_string_pretty(&index)?);
         return Ok(());
     }
+    let index = [dir.join("index.md"), dir.join("index.html")];
+    println!("\n== the index ==");
+    print_written(&index);
     println!(
         "\n{} figures with captions: {} and {}",
         figures.len(),
-        dir.join("index.md").display(),
-        dir.join("index.html").display()
+        index[0].display(),
+        index[1].display()
     );
     Ok(())
 }

@@ -728,7 +728,9 @@ pub mod sincos {
             self,
             x: [f64; N],
         ) -> ([f64; N], [f64; N], bool);
-        /// e^x (the kernels call it here, so that [`Speculative`] can note its range too).
+        /// e^x (the kernels call it here, so that [`Speculative`] can note its range too). Every
+        /// implementation keeps this default and the next (`Speculative` takes the fast path of
+        /// this one, [`super::exp::exp_reduced`], whatever `L`).
         #[inline(always)]
         fn exp(self, x: f64) -> f64 {
             super::exp::exp(x)
@@ -741,9 +743,10 @@ pub mod sincos {
     }
     /// `L`'s sines, cosines and exponentials without their fallbacks to libm: each call notes in
     /// `in_range` whether its arguments were inside the ranges where the fast paths are tested
-    /// ([`SinCos::sin_cos_reduced`], [`super::exp::exp_reduced`], [`super::exp::exp_lanes_reduced`]). A kernel computed with it stands
-    /// only if `in_range` is still true after it; else its caller computes it again with `L`, whose
-    /// fallbacks give those arguments libm's answers. While it holds, every value is `L`'s to the
+    /// ([`SinCos::sin_cos_reduced`], [`super::exp::exp_reduced`],
+    /// [`super::exp::exp_lanes_reduced`]). A kernel computed with it stands only if `in_range` is
+    /// still true after it; else its caller computes it again with `L`, whose fallbacks give those
+    /// arguments libm's answers (and whatever the kernel wrote, such as jets, is written again). While it holds, every value is `L`'s to the
     /// bit; and the kernel has no call that it almost never makes (a call clobbers every vector
     /// register, so the compiler would keep the kernel's values on the stack around it).
     #[derive(Clone, Copy, Debug)]

@@ -1,5 +1,6 @@
 //! The accel at eight points at once (`accel_lanes`, what the batched integrator calls) against
-//! the scalar `accel` at each lane's point: the same bits in every lane, for every model, every
+//! the scalar `accel` at each lane's point, and both against the portable accel with its
+//! fallbacks: the same bits in every lane, for every model, every
 //! instruction set this CPU runs, points on the presets' surfaces and far off them (jets
 //! scaled, NaN, infinite and huge values in some lanes), and whatever the other lanes hold.
 
@@ -9,10 +10,13 @@ use peristome_runtime::{Lcg, SurfaceKernels, LANES};
 
 use crate::support::lanes::{as_model, bits, in_lanes, point, Point};
 
-/// Checks `$ty`'s `accel_lanes` against its scalar `accel` in every set at `$trials` random
-/// groups of [`LANES`] points of the config `$text`.
+/// Checks `$ty`'s `accel_lanes` against its scalar `accel` in every set, and both against
+/// `$module`'s portable `accel_using` (whose sines and `exp` keep their fallbacks: no
+/// `sincos::Speculative`), at `$trials` random groups of [`LANES`] points of the config
+/// `$text`.
 macro_rules! check_model {
-    ($ty:ident, $label:expr, $text:expr, $trials:expr) => {{
+    ($ty:ident, $module:ident, $label:expr, $text:expr, $trials:expr) => {{
+        use peristome::generated::$module as k;
         let loaded = Loaded::from_text($text, $label).expect("the config loads");
         let kernels = loaded.kernels();
         assert_eq!(
@@ -48,9 +52,27 @@ macro_rules! check_model {
                 .iter()
                 .filter(|p| !p.jets.iter().chain(&p.state).all(|v| v.abs() < 1.0e5))
                 .count();
+            let portable: Vec<[u64; 2]> = points
+                .iter()
+                .map(|p| {
+                    let fields = p.jets.as_slice().try_into().unwrap();
+                    let [s, theta, sdot, thetadot] = p.state;
+                    let jets = k::Jets::from_fields(fields);
+                    let a = k::accel_using(k::sincos::Portable, &jets, s, theta, sdot, thetadot);
+                    [bits(a.sdd), bits(a.thetadd)]
+                })
+                .collect();
             for &set in &sets {
                 let got = lanes(set, &points);
                 for (lane, p) in points.iter().enumerate() {
+                    assert_eq!(
+                        got[lane],
+                        portable[lane],
+                        "{} ({}), {}, trial {trial}, lane {lane}: against the portable accel",
+                        $label,
+                        stringify!($ty),
+                        set.name(),
+                    );
                     assert_eq!(
                         got[lane],
                         scalar(set, p),
@@ -111,7 +133,7 @@ macro_rules! check_model {
 fn every_lane_of_the_peristome_accel_is_the_scalar_accel() {
     for name in ["example", "ribbed", "toothed", "raised"] {
         let (_, text) = peristome::presets::by_name(name).unwrap();
-        check_model!(Peristome, name, text, 150);
+        check_model!(Peristome, peristome, name, text, 150);
     }
 }
 
@@ -121,13 +143,14 @@ fn every_lane_of_the_other_models_accel_is_the_scalar_accel() {
         let (_, text) = peristome::presets::by_name(name).unwrap();
         check_model!(
             PeristomeExpanded,
+            peristome_expanded,
             name,
             &as_model(text, "peristome_expanded"),
             150
         );
     }
     let elliptic = include_str!("../../presets/elliptic.toml");
-    check_model!(Elliptic, "elliptic", elliptic, 150);
+    check_model!(Elliptic, elliptic, "elliptic", elliptic, 150);
     let torus = include_str!("../../presets/torus.toml");
-    check_model!(Torus, "torus", torus, 150);
+    check_model!(Torus, torus, "torus", torus, 150);
 }

@@ -854,16 +854,6 @@ fn every_command_with_out_names_each_file_it_writes_and_no_other() {
             .filter_map(|l| l.trim_start().strip_prefix("wrote "))
             .map(|path| path.trim().to_string())
             .collect();
-        if args[0] == "reproduce" {
-            // Its last line names the index it wrote last.
-            let index = [
-                format!("{out_dir}/index.html"),
-                format!("{out_dir}/index.md"),
-            ];
-            let last = stdout.lines().last().unwrap_or_default();
-            assert!(index.iter().all(|i| last.contains(i.as_str())), "{stdout}");
-            named.extend(index);
-        }
         named.sort();
         let found = files_under(std::path::Path::new(out_dir));
         assert!(!found.is_empty(), "{args:?} wrote nothing");

@@ -5,6 +5,8 @@
 //! instruction set this CPU runs, points on the presets' surfaces and far off them (theta huge,
 //! infinite or NaN in some points; s beyond the knots).
 
+use std::cell::Cell;
+
 use peristome::kernels::{Elliptic, InstructionSet, Peristome, PeristomeExpanded, Torus};
 use peristome::loaded::Loaded;
 use peristome_runtime::{Lcg, SurfaceKernels};
@@ -12,8 +14,9 @@ use peristome_runtime::{Lcg, SurfaceKernels};
 use crate::support::lanes::{as_model, bits, point, Point};
 
 /// Checks `$ty`'s `rhs` in every set (and through the trait) against `$module`'s portable
-/// `accel_using` at `$trials` random points of the config `$text`, and returns how many of
-/// them sent some argument past the fast paths' ranges.
+/// `accel_using` at `$trials` random points of the config `$text`; returns at how many of them
+/// some argument was past the fast paths' ranges (so that the exact copy ran), as
+/// `sincos::Speculative` over the portable functions notes it.
 macro_rules! check_model {
     ($ty:ident, $module:ident, $label:expr, $text:expr, $trials:expr) => {{
         use peristome::generated::$module as k;
@@ -25,73 +28,90 @@ macro_rules! check_model {
         let mut rng = Lcg(0x5eed ^ n as u64);
         let mut jets = vec![0.0; n];
         let mut reference_jets = vec![0.0; n];
-        surface.fill_constants(&mut jets);
+        // Each call starts from jets that are NaN but for the constants, so that each must fill
+        // them itself.
+        let refill = |jets: &mut Vec<f64>| {
+            jets.fill(f64::NAN);
+            surface.fill_constants(jets);
+        };
         let mut far = 0;
         for trial in 0..$trials {
             let p: Point<4> = point(&surface, n, &mut rng);
             let [s, mut theta, sdot, thetadot] = p.state;
-            // Every fifth point far off: exp's range (f theta past 700) or the sine's (past
-            // 1e5), or no number at all.
+            // Every fifth point far off: exp's range (f theta past 700, where f is not 0) or
+            // the sine's (past 1e5), or no number at all.
             let odd = [1.0e4, -3.0e4, 2.0e5, -1.0e300, f64::INFINITY, f64::NAN];
             if trial % 5 == 0 {
                 theta = odd[(trial / 5) % odd.len()];
-                far += 1;
             }
             surface.fill(s, &mut reference_jets);
             let fields: &[f64; k::INPUT_FIELDS.len()] =
                 reference_jets.as_slice().try_into().unwrap();
-            let portable = k::accel_using(
-                k::sincos::Portable,
-                &k::Jets::from_fields(fields),
-                s,
-                theta,
-                sdot,
-                thetadot,
-            );
+            let inputs = k::Jets::from_fields(fields);
+            let portable = k::accel_using(k::sincos::Portable, &inputs, s, theta, sdot, thetadot);
             let want = [bits(portable.sdd), bits(portable.thetadd)];
+            let in_range = Cell::new(true);
+            let speculative = k::sincos::Speculative::new(k::sincos::Portable, &in_range);
+            let _ = k::accel_using(speculative, &inputs, s, theta, sdot, thetadot);
+            far += usize::from(!in_range.get());
             let at = format!(
                 "{} ({}), trial {trial}: (s, theta, sdot, thetadot) = {:?}",
                 $label,
                 stringify!($ty),
                 [s, theta, sdot, thetadot]
             );
+            let filled: Vec<u64> = reference_jets.iter().map(|&v| bits(v)).collect();
             for set in InstructionSet::ALL
                 .into_iter()
                 .filter(|set| set.runs_here())
             {
+                refill(&mut jets);
                 let out: &mut [f64; k::INPUT_FIELDS.len()] =
                     jets.as_mut_slice().try_into().unwrap();
                 let a = $ty::rhs_with(set, &surface, out, s, theta, sdot, thetadot).unwrap();
                 assert_eq!([bits(a.sdd), bits(a.thetadd)], want, "{at}, {}", set.name());
                 // The jets it left are the ones filled on their own.
                 let left: Vec<u64> = jets.iter().map(|&v| bits(v)).collect();
-                let filled: Vec<u64> = reference_jets.iter().map(|&v| bits(v)).collect();
                 assert_eq!(left, filled, "{at}, {}: the jets", set.name());
             }
+            refill(&mut jets);
             let [sdd, thetadd] = kernels.rhs(&surface, &mut jets, s, theta, sdot, thetadot);
             assert_eq!([bits(sdd), bits(thetadd)], want, "{at}, through the trait");
+            let left: Vec<u64> = jets.iter().map(|&v| bits(v)).collect();
+            assert_eq!(left, filled, "{at}, through the trait: the jets");
         }
         far
     }};
 }
 
+/// Asserts that some of a model's `trials` points, but not most, reached its exact copy.
+fn some_fell_back(far: usize, trials: usize, what: &str) {
+    assert!(
+        far >= trials / 20 && far < trials / 2,
+        "{what}: {far} of {trials} points past the fast paths' ranges"
+    );
+}
+
 #[test]
 fn the_right_hand_side_is_the_jets_then_the_portable_accel_on_every_model() {
-    let mut far = 0;
     for name in ["example", "ribbed", "toothed"] {
         let (_, text) = peristome::presets::by_name(name).unwrap();
-        far += check_model!(Peristome, peristome, name, text, 200);
-        far += check_model!(
-            PeristomeExpanded,
-            peristome_expanded,
+        some_fell_back(
+            check_model!(Peristome, peristome, name, text, 200),
+            200,
             name,
-            &as_model(text, "peristome_expanded"),
-            60
         );
+        let expanded = &as_model(text, "peristome_expanded");
+        let far = check_model!(PeristomeExpanded, peristome_expanded, name, expanded, 60);
+        some_fell_back(far, 60, name);
     }
     let elliptic = include_str!("../../presets/elliptic.toml");
-    far += check_model!(Elliptic, elliptic, "elliptic", elliptic, 100);
+    let far = check_model!(Elliptic, elliptic, "elliptic", elliptic, 100);
+    some_fell_back(far, 100, "elliptic");
     let torus = include_str!("../../presets/torus.toml");
-    far += check_model!(Torus, torus, "torus", torus, 100);
-    assert!(far > 100, "{far} points far off the surfaces");
+    some_fell_back(
+        check_model!(Torus, torus, "torus", torus, 100),
+        100,
+        "torus",
+    );
 }

@@ -173,6 +173,32 @@ fn speculative_functions_are_the_fallbacks_bits_inside_their_ranges_and_note_the
             }
         }
     }
+    // exp's own edges: inside strictly below 700; NaN and infinities outside.
+    for (x, inside) in [
+        (699.999, true),
+        (-699.999, true),
+        (700.0, false),
+        (-700.0, false),
+        (f64::INFINITY, false),
+        (f64::NEG_INFINITY, false),
+        (f64::NAN, false),
+    ] {
+        let in_range = Cell::new(true);
+        let spec = Speculative::new(sincos::Portable, &in_range);
+        let e = spec.exp(x);
+        assert_eq!(in_range.get(), inside, "exp({x})");
+        if inside {
+            assert_eq!(
+                e.to_bits(),
+                peristome_codegen::exp::exp(x).to_bits(),
+                "exp({x})"
+            );
+        }
+        let in_range = Cell::new(true);
+        let spec = Speculative::new(sincos::Portable, &in_range);
+        let _ = exp(spec, F64x8::splat(x));
+        assert_eq!(in_range.get(), inside, "exp of lanes of {x}");
+    }
     check(sincos::Portable, "portable");
     check(sincos::Baseline::default(), "baseline");
     #[cfg(target_arch = "x86_64")]

@@ -163,10 +163,17 @@ impl Surface {
 
     /// Fills only the inputs that depend on s; the constant slots of `out` are left as they
     /// are (see [`Surface::fill_constants`]).
+    pub fn fill_varying(&self, s: f64, out: &mut [f64]) {
+        self.fill_varying_using(sincos::Portable, s, out);
+    }
+
+    /// [`Surface::fill_varying`] with an ellipse's sine and cosine computed by `lanes` (every
+    /// implementation gives the same bits; `SurfaceKernels::rhs` passes the accel's, so that
+    /// a `sincos::Speculative` sees this argument too).
     // Inlined where it is called, so that `SurfaceKernels::rhs` compiles it into each of its
     // instruction sets.
     #[inline(always)]
-    pub fn fill_varying(&self, s: f64, out: &mut [f64]) {
+    pub fn fill_varying_using<L: SinCos>(&self, lanes: L, s: f64, out: &mut [f64]) {
         let ellipse = &self.varying.ellipse;
         if !ellipse.is_empty() {
             assert!(
@@ -174,7 +181,7 @@ impl Surface {
                 "the ellipse's slots in `out`"
             );
             // Straight into the slots, as `BaseCurve::jets` multiplies them.
-            let ([sn], [cs]) = sincos::sin_cos([s]);
+            let ([sn], [cs]) = lanes.sin_cos([s]);
             for (terms, trig) in [(&ellipse.sin, sn), (&ellipse.cos, cs)] {
                 for &(slot, factor) in terms {
                     // SAFETY: every slot is below `slot_end`, checked above.
