@@ -3,12 +3,12 @@
 //! and the median what a user sees. One acceleration evaluation given its jets (the baseline
 //! version and the one dispatched to this CPU, as the integrator calls them), the jets of one
 //! point, the base curve's sine and cosine inside them (the kernels' `sincos`, as the ellipse
-//! calls it), the jets of `LANES` (8) points at once as the lane-batched integrator fills them (per lane),
-//! one right-hand side (the jets then the accel, `SurfaceKernels::rhs`, as the integrator's
-//! right-hand side runs them), and the example preset's median trajectory at rtol 1e-10. And the accel at `LANES`
-//! points at once (the batched integrator's `accel_lanes`, dispatched), per point. The rows
-//! marked "chained" make each call wait for the one before, as the integrator's stages do
-//! (the others let the processor overlap consecutive calls).
+//! calls it), the jets of `LANES` (8) points at once as the lane-batched integrator fills them
+//! (per lane), one right-hand side (the jets then the accel, `SurfaceKernels::rhs`, as the
+//! integrator's right-hand side runs them), and the example preset's median trajectory at rtol
+//! 1e-10. And the accel at `LANES` points at once (the batched integrator's `accel_lanes`,
+//! dispatched), per point. The rows marked "chained" make each call wait for the one before,
+//! as the integrator's stages do (the others let the processor overlap consecutive calls).
 
 mod common;
 

@@ -22,13 +22,25 @@
 /// How a kernel computes a batch of sines and cosines (and its exponentials: see
 /// [`Speculative`]).
 pub trait SinCos: Copy {
-    /// `(sin x, cos x)` for every lane of `x`.
-    fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]);
-
-    /// [`SinCos::sin_cos`] without the fallback to libm: the reduction's values in every lane,
-    /// and whether every lane was below [`LIMIT`] (not for infinities and NaN), where they are
-    /// `sin_cos`'s to the bit. Where it says no, some lane's values are not its sine and cosine.
+    /// The reduction's `(sin x, cos x)` in every lane of `x`, and whether every lane was below
+    /// [`LIMIT`] (not for infinities and NaN), where they are the sine and cosine. Where it
+    /// says no, some lane's values are not its sine and cosine.
     fn sin_cos_reduced<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N], bool);
+
+    /// `(sin x, cos x)` for every lane of `x`: [`SinCos::sin_cos_reduced`]'s values when every
+    /// lane is inside its range, else each lane on its own, libm's beyond the range (so that no
+    /// lane depends on another).
+    #[inline(always)]
+    fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]) {
+        // Checked after the lanes are computed, so that the argument stays in registers until
+        // here.
+        let (sin, cos, inside) = self.sin_cos_reduced(x);
+        if inside {
+            (sin, cos)
+        } else {
+            sin_cos_mixed(x)
+        }
+    }
 
     /// e^x (the kernels call it here, so that [`Speculative`] can note its range too). Every
     /// implementation keeps this default and the next (`Speculative` takes the fast path of
@@ -50,9 +62,10 @@ pub trait SinCos: Copy {
 /// ([`SinCos::sin_cos_reduced`], [`super::exp::exp_reduced`],
 /// [`super::exp::exp_lanes_reduced`]). A kernel computed with it stands only if `in_range` is
 /// still true after it; else its caller computes it again with `L`, whose fallbacks give those
-/// arguments libm's answers (and whatever the kernel wrote, such as jets, is written again). While it holds, every value is `L`'s to the
-/// bit; and the kernel has no call that it almost never makes (a call clobbers every vector
-/// register, so the compiler would keep the kernel's values on the stack around it).
+/// arguments libm's answers (and whatever the kernel wrote, such as jets, is written again).
+/// While it holds, every value is `L`'s to the bit; and the kernel has no call that it almost
+/// never makes (a call clobbers every vector register, so the compiler would keep the
+/// kernel's values on the stack around it).
 #[derive(Clone, Copy, Debug)]
 pub struct Speculative<'a, L> {
     lanes: L,
@@ -106,11 +119,6 @@ pub struct Portable;
 
 impl SinCos for Portable {
     #[inline(always)]
-    fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]) {
-        sin_cos(x)
-    }
-
-    #[inline(always)]
     #[allow(clippy::needless_range_loop)] // One loop body per lane, two arrays written.
     fn sin_cos_reduced<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N], bool) {
         let mut sin = [0.0; N];
@@ -157,17 +165,8 @@ const LIMIT: f64 = 1.0e5;
 
 /// `(sin x, cos x)` for every lane of `x`, lane by lane (what [`Portable`] computes).
 #[inline(always)]
-#[allow(clippy::needless_range_loop)] // One loop body per lane, two arrays written.
 pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
-    if !x.iter().all(|v| v.abs() < LIMIT) {
-        return sin_cos_mixed(x);
-    }
-    let mut sin = [0.0; N];
-    let mut cos = [0.0; N];
-    for i in 0..N {
-        (sin[i], cos[i]) = reduced(x[i]);
-    }
-    (sin, cos)
+    Portable.sin_cos(x)
 }
 
 /// Some lane is beyond [`LIMIT`], infinite or NaN: those lanes are libm's, the others as
@@ -175,24 +174,18 @@ pub fn sin_cos<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
 /// path's arrays out of memory.
 #[cold]
 #[inline(never)]
+#[allow(clippy::needless_range_loop)] // One loop body per lane, two arrays written.
 fn sin_cos_mixed<const N: usize>(x: [f64; N]) -> ([f64; N], [f64; N]) {
     let mut sin = [0.0; N];
     let mut cos = [0.0; N];
-    mixed_lanes(&x, &mut sin, &mut cos);
-    (sin, cos)
-}
-
-/// [`sin_cos_mixed`] over slices of one length.
-#[cold]
-#[inline(never)]
-fn mixed_lanes(x: &[f64], sin: &mut [f64], cos: &mut [f64]) {
-    for i in 0..x.len() {
+    for i in 0..N {
         (sin[i], cos[i]) = if x[i].abs() < LIMIT {
             reduced(x[i])
         } else {
             x[i].sin_cos()
         };
     }
+    (sin, cos)
 }
 
 /// `(sin x, cos x)` for |x| < [`LIMIT`].
@@ -241,12 +234,6 @@ pub struct Sse2;
 #[cfg(target_arch = "x86_64")]
 impl SinCos for Sse2 {
     #[inline(always)]
-    fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]) {
-        // SAFETY: every x86-64 CPU runs SSE2.
-        unsafe { vector::in_registers::<std::arch::x86_64::__m128d, N>(x) }
-    }
-
-    #[inline(always)]
     fn sin_cos_reduced<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N], bool) {
         // SAFETY: every x86-64 CPU runs SSE2.
         unsafe { vector::reduced_in_registers::<std::arch::x86_64::__m128d, N>(x) }
@@ -276,12 +263,6 @@ impl Avx2 {
 
 #[cfg(target_arch = "x86_64")]
 impl SinCos for Avx2 {
-    #[inline(always)]
-    fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]) {
-        // SAFETY: `self` exists only where the CPU runs AVX2.
-        unsafe { vector::in_registers::<std::arch::x86_64::__m256d, N>(x) }
-    }
-
     #[inline(always)]
     fn sin_cos_reduced<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N], bool) {
         // SAFETY: `self` exists only where the CPU runs AVX2.
@@ -313,12 +294,6 @@ impl Avx512 {
 #[cfg(target_arch = "x86_64")]
 impl SinCos for Avx512 {
     #[inline(always)]
-    fn sin_cos<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N]) {
-        // SAFETY: `self` exists only where the CPU runs AVX-512 F.
-        unsafe { vector::in_registers::<std::arch::x86_64::__m512d, N>(x) }
-    }
-
-    #[inline(always)]
     fn sin_cos_reduced<const N: usize>(self, x: [f64; N]) -> ([f64; N], [f64; N], bool) {
         // SAFETY: `self` exists only where the CPU runs AVX-512 F.
         unsafe { vector::reduced_in_registers::<std::arch::x86_64::__m512d, N>(x) }
@@ -332,8 +307,8 @@ mod vector {
     use super::{COS, LIMIT, PIO2, ROUND, SIN};
     use std::arch::x86_64::*;
 
-    /// A register of doubles and the operations [`sin_cos`] needs; every method needs the CPU
-    /// to run the register's instruction set (the callers' promise).
+    /// A register of doubles and the operations [`sin_cos_and_range`] needs; every method needs
+    /// the CPU to run the register's instruction set (the callers' promise).
     pub(super) trait Register: Copy {
         const LANES: usize;
         /// The first `LANES` values of `x` (zero beyond its end), from registers: a load of
@@ -357,36 +332,8 @@ mod vector {
         unsafe fn plus_one(q: Self) -> Self;
     }
 
-    /// `sin_cos` of `x`, `R::LANES` lanes at a time.
-    ///
-    /// # Safety
-    /// The CPU must run `R`'s instruction set.
-    #[inline(always)]
-    pub(super) unsafe fn in_registers<R: Register, const N: usize>(
-        x: [f64; N],
-    ) -> ([f64; N], [f64; N]) {
-        let mut sin = [0.0; N];
-        let mut cos = [0.0; N];
-        for start in (0..N).step_by(R::LANES) {
-            let end = (start + R::LANES).min(N);
-            let lanes = R::from_lanes(&x[start..end]);
-            match sin_cos(lanes) {
-                Some((s, c)) => {
-                    s.to_lanes(&mut sin[start..end]);
-                    c.to_lanes(&mut cos[start..end]);
-                }
-                None => {
-                    // Checked after the lanes are computed, so that the argument stays in
-                    // registers until here.
-                    super::mixed_lanes(&x[start..end], &mut sin[start..end], &mut cos[start..end]);
-                }
-            }
-        }
-        (sin, cos)
-    }
-
-    /// [`in_registers`] without the fallback: the reduction's values, and whether every lane
-    /// was below [`LIMIT`] (see [`super::SinCos::sin_cos_reduced`]).
+    /// The reduction's values of `x`, `R::LANES` lanes at a time, and whether every lane was
+    /// below [`LIMIT`] (see [`super::SinCos::sin_cos_reduced`]).
     ///
     /// # Safety
     /// The CPU must run `R`'s instruction set.
@@ -405,13 +352,6 @@ mod vector {
             inside &= all_below;
         }
         (sin, cos, inside)
-    }
-
-    /// `(sin x, cos x)` lane by lane, or `None` if a lane is beyond [`LIMIT`], infinite or NaN.
-    #[inline(always)]
-    unsafe fn sin_cos<R: Register>(x: R) -> Option<(R, R)> {
-        let (sin, cos, inside) = sin_cos_and_range(x);
-        inside.then_some((sin, cos))
     }
 
     /// The reduction's `(sin x, cos x)` lane by lane, and whether every lane is below
