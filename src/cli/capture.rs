@@ -13,7 +13,7 @@ use peristome::study::convergence::{
     converge, discretisation, ladder, ConvergePlan, Refinement, DEFAULT_CONVERGE_SEEDS,
 };
 
-use super::input::{out_dir, stopped_by_user, Bar};
+use super::input::{out_dir, print_written, stopped_by_user, Bar};
 use super::options::{ConfigArg, Format, SeedArgs};
 
 #[derive(Debug, clap::Args)]
@@ -190,10 +190,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
             run.seconds * 1e3,
             if threads == 1 { "" } else { "s" }
         );
-        // As the other commands say what they wrote.
-        for path in &written {
-            println!("  wrote      {}", path.display());
-        }
+        print_written(&written, 10);
     }
     match not_converged {
         Some(message) => Err(anyhow::anyhow!(message)),

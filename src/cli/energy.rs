@@ -79,7 +79,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Verdict>> {
     let verdicts: Vec<Verdict> = curves.into_iter().map(|c| c.verdict).collect();
     if !args.format.json {
         print_verdicts(&rows, &verdicts, start.elapsed().as_secs_f64());
-        print_written(&written);
+        print_written(&written, 5);
     }
     Ok(verdicts)
 }

@@ -114,9 +114,10 @@ pub fn out_dir(dir: &Path) -> anyhow::Result<PathBuf> {
 pub use peristome::output::write_atomically;
 
 /// The lines after a command's table that name every file it wrote, one a line (not with
-/// `--json`, whose stdout is the JSON alone).
-pub fn print_written<P: AsRef<Path>>(paths: &[P]) {
+/// `--json`, whose stdout is the JSON alone): `wrote` in a label column `width` wide (so that
+/// the paths line up with the table's values; 5 for none), then the path.
+pub fn print_written<P: AsRef<Path>>(paths: &[P], width: usize) {
     for path in paths {
-        println!("  wrote {}", path.as_ref().display());
+        println!("  {:<width$} {}", "wrote", path.as_ref().display());
     }
 }

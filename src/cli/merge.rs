@@ -52,7 +52,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         println!("{}", serde_json::to_string_pretty(&merged)?);
     } else {
         print_summary(&merged);
-        print_written(&written);
+        print_written(&written, 5);
     }
     Ok(())
 }

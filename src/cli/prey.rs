@@ -6,7 +6,7 @@ use std::path::PathBuf;
 
 use peristome::study::prey::{prey_report, write_figures, PreyReport};
 
-use super::input::out_dir;
+use super::input::{out_dir, print_written};
 use super::options::Format;
 
 #[derive(Debug, clap::Args)]
@@ -73,7 +73,5 @@ pub fn print_report(r: &PreyReport) {
         fixed(r.gain, 9),
         100.0 * r.gain
     );
-    for f in &r.files {
-        println!("  wrote                      {f}");
-    }
+    print_written(&r.files, 26);
 }

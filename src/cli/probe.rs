@@ -43,7 +43,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         println!("{json}");
     } else {
         print_table(&probe);
-        print_written(&written);
+        print_written(&written, 5);
     }
     Ok(())
 }

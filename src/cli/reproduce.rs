@@ -183,7 +183,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let rows = file.rows;
     if show {
         super::sweep::print_table(&loaded.label(), Param::Flaring, &flaring_values, &rows);
-        print_written(&written);
+        print_written(&written, 5);
     }
     figures.push(flaring_figure(&rows, args));
     timings.push(("flaring study", started.elapsed().as_secs_f64()));
@@ -206,7 +206,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let verdicts: Vec<Verdict> = curves.into_iter().map(|c| c.verdict).collect();
     if show {
         energy::print_verdicts(&rows, &verdicts, started.elapsed().as_secs_f64());
-        print_written(&written);
+        print_written(&written, 5);
     }
     figures.push(energy_figure(&verdicts, &rows));
     timings.push(("energetics", started.elapsed().as_secs_f64()));
@@ -230,7 +230,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         peristome::study::ribs::write_files(&out_dir(&dir.join("ribs"))?, &loaded, &plan, &steps)?;
     if show {
         ribs::print_steps(&loaded.label(), &plan, &steps);
-        print_written(&written);
+        print_written(&written, 5);
     }
     figures.push(ribs_figure(&steps, args));
     timings.push(("ribs and teeth", started.elapsed().as_secs_f64()));
@@ -265,7 +265,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
         ),
     )?;
     if show {
-        print_written(&[picture]);
+        print_written(&[picture], 5);
     }
     // First in the index: the reference's figures all start from the surface.
     figures.insert(0, surface_figure(&loaded.label(), mu));
@@ -307,7 +307,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     }
     let index = [dir.join("index.md"), dir.join("index.html")];
     println!("\n== the index ==");
-    print_written(&index);
+    print_written(&index, 5);
     println!(
         "\n{} figures with captions: {} and {}",
         figures.len(),

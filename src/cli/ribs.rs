@@ -59,7 +59,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Step>> {
         println!("{}", serde_json::to_string_pretty(&steps)?);
     } else {
         print_steps(&loaded.label(), &plan, &steps);
-        print_written(&written);
+        print_written(&written, 5);
     }
     Ok(steps)
 }

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use peristome::study::stability::{draw_maps, stability, StabilityReport};
 use serde::Serialize;
 
-use super::input::{out_dir, write_atomically};
+use super::input::{out_dir, print_written, write_atomically};
 use super::options::{ConfigArg, Format, MapArgs};
 
 #[derive(Debug, clap::Args)]
@@ -77,9 +77,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             "  grid                   {} of {} points stable",
             r.grid_stable, r.grid_points
         );
-        for f in &report.files {
-            println!("  wrote                  {f}");
-        }
+        print_written(&report.files, 22);
     }
     Ok(())
 }

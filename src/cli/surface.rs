@@ -14,7 +14,7 @@ use serde::Serialize;
 
 use peristome::study::control::run_trajectories;
 
-use super::input::{out_dir, stopped_by_user, write_atomically, Bar};
+use super::input::{out_dir, print_written, stopped_by_user, write_atomically, Bar};
 use super::options::{ConfigArg, Format, MapArgs};
 
 #[derive(Debug, clap::Args)]
@@ -199,7 +199,5 @@ fn print_report(r: &Report) {
         "  mesh                {} vertices, {} triangles (both halves, welded), {} x {} per half",
         r.vertices, r.triangles, r.grid[0], r.grid[1]
     );
-    for f in &r.files {
-        println!("  wrote               {f}");
-    }
+    print_written(&r.files, 19);
 }

@@ -171,7 +171,7 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<Vec<Row>> {
         let written = write_files(dir, param, &file)?;
         show(args, &loaded.label(), param, &values, &file.rows)?;
         if !args.format.json {
-            print_written(&written);
+            print_written(&written, 5);
         }
         return Ok(file.rows);
     }

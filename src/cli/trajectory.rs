@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use peristome::study::trajectory::{draw, record};
 use serde::Serialize;
 
-use super::input::{out_dir, write_atomically};
+use super::input::{out_dir, print_written, write_atomically};
 use super::options::{ConfigArg, Format, PointArgs};
 
 #[derive(Debug, clap::Args)]
@@ -133,9 +133,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
             "  steps          {} accepted, {} rejected, {} RHS evaluations",
             report.accepted_steps, report.rejected_steps, report.rhs_evaluations
         );
-        for f in &report.files {
-            println!("  wrote          {f}");
-        }
+        print_written(&report.files, 14);
     }
     Ok(())
 }

@@ -64,7 +64,7 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
                 w.kernel, w.relative_error, w.s, w.theta
             );
         }
-        print_written(&written);
+        print_written(&written, 5);
     }
     let bad: Vec<&str> = worst
         .iter()
