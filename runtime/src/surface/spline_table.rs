@@ -29,12 +29,15 @@ struct Row<const N: usize> {
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct SplineTable {
     knots: Vec<f64>,
-    /// Piece after piece, the rows of each order: `counts[k]` rows per piece.
+    /// Piece after piece, the rows of each order: `counts[k]` rows per piece, the first
+    /// `unscaled[k]` of them with scale 1 (a product with 1 gives its factor's bits, so
+    /// [`SplineTable::fill`] leaves it out of their values and of their path to the kernel).
     values: Vec<Row<4>>,
     first: Vec<Row<3>>,
     second: Vec<Row<2>>,
     third: Vec<Row<1>>,
     counts: [usize; 4],
+    unscaled: [usize; 4],
     /// The same slots laid out for [`SplineTable::fill_lanes`].
     lanes: LaneSplines,
     /// One more than the largest slot (0 without slots): `fill_lanes` checks `out` once.
@@ -93,12 +96,16 @@ impl SplineTable {
             knots: knots.to_vec(),
             ..SplineTable::default()
         };
-        for &(_, spline, order, _) in slots {
+        for &(_, spline, order, scale) in slots {
             debug_assert_eq!(spline.knots(), knots, "the splines share their knots");
             table.counts[order.min(3)] += 1;
+            table.unscaled[order.min(3)] += usize::from(scale == 1.0);
         }
+        // The rows with scale 1 first in each order (a stable sort keeps the rest in order).
+        let mut in_rows = slots.to_vec();
+        in_rows.sort_by_key(|&(_, _, _, scale)| scale != 1.0);
         for piece in 0..knots.len().saturating_sub(1) {
-            for &(slot, spline, order, scale) in slots {
+            for &(slot, spline, order, scale) in &in_rows {
                 let c = coefficients_of(order, spline.pieces()[piece]);
                 match order {
                     0 => table.values.push(Row { slot, c, scale }),
@@ -174,26 +181,43 @@ impl SplineTable {
         );
         let piece = interval_counted(&self.knots, s);
         let u = s - self.knots[piece];
-        let rows = |k: usize| piece * self.counts[k]..(piece + 1) * self.counts[k];
+        // The rows of order k on this piece: those with scale 1, then the others.
+        let rows = |k: usize| {
+            let start = piece * self.counts[k];
+            let split = start + self.unscaled[k];
+            (start..split, split..start + self.counts[k])
+        };
+        let value = |[c0, c1, c2, c3]: [f64; 4]| c0 + u * (c1 + u * (c2 + u * c3));
+        let first = |[c1, d2, d3]: [f64; 3]| c1 + u * (d2 + d3 * u);
+        let second = |[d2, d3]: [f64; 2]| d2 + d3 * u;
+        let (plain, scaled) = rows(0);
         // SAFETY (each store): every slot is below `slot_end`, checked above.
-        for r in &self.values[rows(0)] {
-            let [c0, c1, c2, c3] = r.c;
-            let value = r.scale * (c0 + u * (c1 + u * (c2 + u * c3)));
-            unsafe { *out.get_unchecked_mut(r.slot) = value };
+        for r in &self.values[plain] {
+            unsafe { *out.get_unchecked_mut(r.slot) = value(r.c) };
         }
-        for r in &self.first[rows(1)] {
-            let [c1, d2, d3] = r.c;
-            let value = r.scale * (c1 + u * (d2 + d3 * u));
-            unsafe { *out.get_unchecked_mut(r.slot) = value };
+        for r in &self.values[scaled] {
+            unsafe { *out.get_unchecked_mut(r.slot) = r.scale * value(r.c) };
         }
-        for r in &self.second[rows(2)] {
-            let [d2, d3] = r.c;
-            let value = r.scale * (d2 + d3 * u);
-            unsafe { *out.get_unchecked_mut(r.slot) = value };
+        let (plain, scaled) = rows(1);
+        for r in &self.first[plain] {
+            unsafe { *out.get_unchecked_mut(r.slot) = first(r.c) };
         }
-        for r in &self.third[rows(3)] {
-            let value = r.scale * r.c[0];
-            unsafe { *out.get_unchecked_mut(r.slot) = value };
+        for r in &self.first[scaled] {
+            unsafe { *out.get_unchecked_mut(r.slot) = r.scale * first(r.c) };
+        }
+        let (plain, scaled) = rows(2);
+        for r in &self.second[plain] {
+            unsafe { *out.get_unchecked_mut(r.slot) = second(r.c) };
+        }
+        for r in &self.second[scaled] {
+            unsafe { *out.get_unchecked_mut(r.slot) = r.scale * second(r.c) };
+        }
+        let (plain, scaled) = rows(3);
+        for r in &self.third[plain] {
+            unsafe { *out.get_unchecked_mut(r.slot) = r.c[0] };
+        }
+        for r in &self.third[scaled] {
+            unsafe { *out.get_unchecked_mut(r.slot) = r.scale * r.c[0] };
         }
     }
 }
