@@ -283,6 +283,29 @@ pub fn hold(dir: &Path) -> anyhow::Result<PathBuf> {
     Ok(dir.to_path_buf())
 }
 
+/// The folders that creating `dir` would make: `dir` and each missing parent, deepest first
+/// (none when `dir` exists).
+pub fn missing_folders(dir: &Path) -> Vec<PathBuf> {
+    dir.ancestors()
+        .filter(|a| !a.as_os_str().is_empty())
+        .take_while(|a| !a.exists())
+        .map(Path::to_path_buf)
+        .collect()
+}
+
+/// Lets go of every folder [`hold`] took and removes `made` (the folders [`missing_folders`]
+/// listed before they were held, deepest first) where they are still empty: what a run that
+/// writes nothing leaves as it found it.
+pub fn release_and_remove_empty(made: &[PathBuf]) {
+    release_all();
+    for dir in made {
+        // Fails, and stops, at the first folder that holds something.
+        if std::fs::remove_dir(dir).is_err() {
+            break;
+        }
+    }
+}
+
 /// Lets go of every folder [`hold`] took (their lock files are removed).
 pub fn release_all() {
     let held = std::mem::take(&mut *locked(&HELD));

@@ -76,6 +76,21 @@ fn parse_shard(text: &str) -> Result<(usize, usize), String> {
 }
 
 pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
+    // The folders --out makes: removed again (where still empty) after --check, which
+    // writes nothing, and after an error.
+    let made = args
+        .out
+        .as_deref()
+        .map(peristome::output::missing_folders)
+        .unwrap_or_default();
+    let result = run_made(args, quiet);
+    if args.check || result.is_err() {
+        peristome::output::release_and_remove_empty(&made);
+    }
+    result
+}
+
+fn run_made(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let loaded = args.config.load()?;
     args.seeding.check_applies(&loaded)?;
     let seeding = match &args.seeds {
@@ -113,6 +128,9 @@ pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
                 .map(|(d, n)| format!("{d} ({n} seeds)"))
                 .collect();
             println!("  --converge would run delta {}", listed.join(", "));
+        }
+        if let Some(dir) = &dir {
+            println!("  --out {} can be written", dir.display());
         }
         return Ok(());
     }
@@ -258,7 +276,7 @@ pub fn print_summary(s: &Summary) {
         ),
     }
     if let Some(valleys) = &s.valleys {
-        println!("  seeds in   the {valleys} valleys of the ribs");
+        println!("  seeds in   the valleys of the ribs (--valleys {valleys})");
     }
     if let Some(d) = &s.discretisation {
         println!("  at delta / 2 (the discretisation error of the seed lattice):");

@@ -90,7 +90,8 @@ pub fn study(
 pub fn print_steps(file: &str, plan: &RibsPlan, steps: &[Step]) {
     {
         println!(
-            "{file}: rib height 0 to {} in {} steps, wavenumber {}, seeds in the {} valleys",
+            "{file}: rib height 0 to {} in {} steps, wavenumber {}, seeds in the valleys \
+             (--valleys {})",
             shortest(plan.to),
             plan.steps,
             shortest(plan.wavenumber),

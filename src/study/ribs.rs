@@ -129,7 +129,12 @@ pub fn check_work(work: &Work, plan: &RibsPlan, max_work: f64) -> anyhow::Result
     let per_height = work.rhs_evaluations / plan.steps as f64;
     let steps = (max_work / per_height).floor() as usize;
     let fewer = if steps >= 2 && !work.lower_bound {
-        format!("--steps {steps} (or fewer) fits; ")
+        if steps == 2 {
+            // 2 is the fewest heights a study takes.
+            "--steps 2 fits; ".to_string()
+        } else {
+            format!("--steps {steps} (or fewer) fits; ")
+        }
     } else {
         format!(
             "{} heights need {:.1e}; a smaller --wavenumber (fewer valleys, shorter \

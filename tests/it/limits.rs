@@ -109,6 +109,12 @@ fn a_ribs_study_past_its_work_limit_is_refused_up_front() {
     many.steps = 3;
     let three = ribs_work(&loaded, &many, tight).unwrap();
     check_work(&three, &many, tight).unwrap();
+    // Where only the fewest heights (2) fit, the advice says so without "or fewer".
+    let two_fit = work.rhs_evaluations * 1.2;
+    many.steps = 4;
+    let e = check_work(&four, &many, two_fit).unwrap_err().to_string();
+    assert!(e.contains("--steps 2 fits;"), "{e}");
+    assert!(!e.contains("or fewer"), "{e}");
 }
 
 #[test]

@@ -210,6 +210,51 @@ fn an_unwritable_out_fails_before_computing() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+#[test]
+fn check_and_a_refused_run_leave_no_folder_they_made_and_keep_those_that_were() {
+    let dir = scratch("output-check");
+    let made = dir.join("new").join("sub");
+    let checked = Command::new(binary())
+        .args(["capture", "--check", "--out"])
+        .arg(&made)
+        .output()
+        .unwrap();
+    assert_success(&checked);
+    let stdout = String::from_utf8_lossy(&checked.stdout);
+    assert!(
+        stdout.contains(&format!("--out {} can be written", made.display())),
+        "{stdout}"
+    );
+    assert!(!dir.exists(), "--check left {}", dir.display());
+    // A folder that was there stays, empty: the lock is gone too.
+    let kept = dir.join("kept");
+    std::fs::create_dir_all(&kept).unwrap();
+    let checked = Command::new(binary())
+        .args(["capture", "--check", "--out"])
+        .arg(&kept)
+        .output()
+        .unwrap();
+    assert_success(&checked);
+    assert!(kept.is_dir());
+    assert_eq!(std::fs::read_dir(&kept).unwrap().count(), 0, "{kept:?}");
+    // A run refused before any work removes what it made, not what was there.
+    let refused = Command::new(binary())
+        .args(["capture", "--delta", "1e-5", "--out"])
+        .arg(kept.join("a").join("b"))
+        .output()
+        .unwrap();
+    assert!(!refused.status.success());
+    let err = String::from_utf8_lossy(&refused.stderr);
+    assert!(err.contains("delta = 0.0013 fits"), "{err}");
+    assert!(
+        !kept.join("a").exists(),
+        "the refused run left {}",
+        kept.display()
+    );
+    assert!(kept.is_dir());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
 /// Mounts a tmpfs at `dir` with `options`, or says loudly why not (not root, no mount).
 fn mount_tmpfs(dir: &Path, options: &str) -> bool {
     std::fs::create_dir_all(dir).unwrap();

@@ -214,14 +214,26 @@ fn advice(
 
 /// `x` rounded up to two significant digits.
 fn significant_up(x: f64) -> f64 {
-    let scale = 10f64.powf(x.abs().log10().floor() - 1.0);
-    (x / scale).ceil() * scale
+    two_digits(x, f64::ceil)
 }
 
 /// `x` rounded down to two significant digits.
 fn significant_down(x: f64) -> f64 {
-    let scale = 10f64.powf(x.abs().log10().floor() - 1.0);
-    (x / scale).floor() * scale
+    two_digits(x, f64::floor)
+}
+
+/// `x` to two significant digits, `round` choosing the whole number of hundredths of its
+/// leading power of ten: below 10 as that number over a power of ten (a quotient that prints
+/// as written, where a product with 0.0001 would print 0.0013000000000000002).
+fn two_digits(x: f64, round: fn(f64) -> f64) -> f64 {
+    let exponent = x.abs().log10().floor() as i32 - 1;
+    if exponent < 0 {
+        let inverse = 10f64.powi(-exponent);
+        round(x * inverse) / inverse
+    } else {
+        let scale = 10f64.powi(exponent);
+        round(x / scale) * scale
+    }
 }
 
 /// The seeds of [`seed_surface_in`], or `Overflow::Limit` past `limit`.
@@ -378,4 +390,25 @@ pub fn read_seeds_csv(
         });
     }
     Ok(seeds)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{significant_down, significant_up};
+
+    /// The advice's numbers print as two digits (the product with 0.0001 printed
+    /// 0.0013000000000000002), rounded the way each is advised.
+    #[test]
+    fn two_significant_digits_print_as_written() {
+        let shown = |x: f64| format!("{x}");
+        assert_eq!(shown(significant_up(0.001234)), "0.0013");
+        assert_eq!(shown(significant_up(0.0013)), "0.0013");
+        assert_eq!(shown(significant_up(0.071)), "0.071");
+        assert_eq!(shown(significant_up(5.01)), "5.1");
+        assert_eq!(shown(significant_up(1234.0)), "1300");
+        assert_eq!(shown(significant_down(0.0987)), "0.098");
+        assert_eq!(shown(significant_down(0.0013999)), "0.0013");
+        assert_eq!(shown(significant_down(56789.0)), "56000");
+        assert_eq!(shown(significant_down(3.0)), "3");
+    }
 }
