@@ -81,10 +81,13 @@ impl Loaded {
         Loaded::from_text(&text, &file)
     }
 
-    /// The config and its model, as printed tables name them: `presets/example.toml, model
-    /// peristome`.
+    /// The config, its name and its model, as printed tables name them:
+    /// `presets/example.toml (example), model peristome`.
     pub fn label(&self) -> String {
-        format!("{}, model {}", self.file, self.model.name)
+        format!(
+            "{} ({}), model {}",
+            self.file, self.config.name, self.model.name
+        )
     }
 
     /// The kernels of the selected model.

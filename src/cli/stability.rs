@@ -62,8 +62,10 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
     } else {
         let r = &report.map;
         println!(
-            "{}, model {} {}, config {}",
-            r.config, r.model, r.model_hash, r.config_hash
+            "{} {}, config {}",
+            loaded.label(),
+            r.model_hash,
+            r.config_hash
         );
         println!("  area A                 {}", fixed(r.area, 9));
         println!(

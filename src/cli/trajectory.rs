@@ -106,9 +106,8 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
         println!("{}", serde_json::to_string_pretty(&report)?);
     } else {
         println!(
-            "{}, model {} from (s, theta) = ({}, {})",
-            report.config,
-            report.model,
+            "{} from (s, theta) = ({}, {})",
+            loaded.label(),
             shortest(args.point.s),
             shortest(args.point.theta)
         );
