@@ -1,7 +1,9 @@
 //! The kernel inputs that come from the parameter splines as one table: for each piece of the
 //! shared knots, one row per spline-read input slot (where it goes, the coefficients of its
 //! derivative, the scale), grouped by derivative order so that each order is one branch-free
-//! loop of independent multiply-adds over contiguous rows.
+//! loop of independent multiply-adds over contiguous rows. Slots of one order with scale 1
+//! that are four in a row are a [`Quad`] instead: their four values computed side by side and
+//! stored together (one 256-bit register in the RHS's AVX2 and AVX-512 copies).
 //!
 //! Each slot performs the same floating-point operations in the same order as
 //! [`Spline::jet_in`] followed by the flaring scale, so the values are the same to the bit.
@@ -25,6 +27,62 @@ struct Row<const N: usize> {
     scale: f64,
 }
 
+/// Four input slots in a row (`start` to `start + 3`), of one derivative order on one piece and
+/// with scale 1: `c[i][j]` is coefficient `i` of the derivative slot `start + j` reads (see
+/// [`coefficients_of`]). Their values are one element-wise loop and four consecutive stores,
+/// which the compiler keeps in one 256-bit register (two of 128 bits in the baseline).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Quad<const N: usize> {
+    start: usize,
+    c: [[f64; 4]; N],
+}
+
+impl<const N: usize> Quad<N> {
+    /// The quad of `reads` (four slots in a row, one order, scale 1) on `piece`.
+    fn of(reads: &[Read; 4], piece: usize) -> Quad<N> {
+        let per_slot =
+            reads.map(|(_, spline, order, _)| coefficients_of(order, spline.pieces()[piece]));
+        Quad {
+            start: reads[0].0,
+            c: std::array::from_fn(|i| std::array::from_fn(|j| per_slot[j][i])),
+        }
+    }
+}
+
+/// A slot a spline fills: (input slot, spline, derivative order, scale).
+type Read<'a> = (usize, &'a Spline, usize, f64);
+
+/// The reads of each order below 3 with scale 1 that are four slots in a row (in the order of
+/// the slots), as quads; and every other read, as rows: those with scale 1 first, order by
+/// order, then the others in their order.
+fn layout<'a>(slots: &[Read<'a>]) -> ([Vec<[Read<'a>; 4]>; 3], Vec<Read<'a>>) {
+    let mut quads: [Vec<[Read; 4]>; 3] = Default::default();
+    let mut rows = Vec::new();
+    for k in 0..4 {
+        let mut plain: Vec<Read> = slots
+            .iter()
+            .filter(|&&(_, _, order, scale)| order.min(3) == k && scale == 1.0)
+            .copied()
+            .collect();
+        plain.sort_by_key(|&(slot, ..)| slot);
+        let mut at = 0;
+        while at < plain.len() {
+            let run = 1 + plain[at..]
+                .windows(2)
+                .take_while(|w| w[1].0 == w[0].0 + 1)
+                .count();
+            let in_quads = if k < 3 { run / 4 * 4 } else { 0 };
+            for q in plain[at..at + in_quads].chunks_exact(4) {
+                quads[k].push([q[0], q[1], q[2], q[3]]);
+            }
+            rows.extend_from_slice(&plain[at + in_quads..at + run]);
+            at += run;
+        }
+    }
+    rows.extend(slots.iter().filter(|&&(.., scale)| scale != 1.0));
+    (quads, rows)
+}
+
 /// The spline-read slots of a surface's inputs, all pieces in one contiguous table per order.
 #[derive(Clone, Debug, PartialEq, Default)]
 pub struct SplineTable {
@@ -38,6 +96,12 @@ pub struct SplineTable {
     third: Vec<Row<1>>,
     counts: [usize; 4],
     unscaled: [usize; 4],
+    /// Piece after piece, the slots of each order with scale 1 that are four in a row, taken
+    /// out of the rows above: `quads[k]` per piece.
+    values4: Vec<Quad<4>>,
+    first4: Vec<Quad<3>>,
+    second4: Vec<Quad<2>>,
+    quads: [usize; 3],
     /// The same slots laid out for [`SplineTable::fill_lanes`].
     lanes: LaneSplines,
     /// One more than the largest slot (0 without slots): `fill_lanes` checks `out` once.
@@ -91,20 +155,31 @@ fn coefficients_of(order: usize, [c0, c1, c2, c3]: [f64; 4]) -> [f64; 4] {
 impl SplineTable {
     /// The table for `slots`: (input slot, spline, derivative order 0 to 3, scale). Every
     /// spline must have the knots `knots`.
-    pub fn new(knots: &[f64], slots: &[(usize, &Spline, usize, f64)]) -> SplineTable {
+    pub fn new(knots: &[f64], slots: &[Read]) -> SplineTable {
         let mut table = SplineTable {
             knots: knots.to_vec(),
             ..SplineTable::default()
         };
-        for &(_, spline, order, scale) in slots {
+        for &(_, spline, _, _) in slots {
             debug_assert_eq!(spline.knots(), knots, "the splines share their knots");
+        }
+        let (in_quads, in_rows) = layout(slots);
+        for &(_, _, order, scale) in &in_rows {
             table.counts[order.min(3)] += 1;
             table.unscaled[order.min(3)] += usize::from(scale == 1.0);
         }
-        // The rows with scale 1 first in each order (a stable sort keeps the rest in order).
-        let mut in_rows = slots.to_vec();
-        in_rows.sort_by_key(|&(_, _, _, scale)| scale != 1.0);
+        table.quads = in_quads.each_ref().map(Vec::len);
         for piece in 0..knots.len().saturating_sub(1) {
+            let [values, first, second] = &in_quads;
+            table
+                .values4
+                .extend(values.iter().map(|q| Quad::of(q, piece)));
+            table
+                .first4
+                .extend(first.iter().map(|q| Quad::of(q, piece)));
+            table
+                .second4
+                .extend(second.iter().map(|q| Quad::of(q, piece)));
             for &(slot, spline, order, scale) in &in_rows {
                 let c = coefficients_of(order, spline.pieces()[piece]);
                 match order {
@@ -190,6 +265,20 @@ impl SplineTable {
         let value = |[c0, c1, c2, c3]: [f64; 4]| c0 + u * (c1 + u * (c2 + u * c3));
         let first = |[c1, d2, d3]: [f64; 3]| c1 + u * (d2 + d3 * u);
         let second = |[d2, d3]: [f64; 2]| d2 + d3 * u;
+        let quads = |k: usize| piece * self.quads[k]..(piece + 1) * self.quads[k];
+        // SAFETY (each quad's stores): its slots are below `slot_end`, checked above.
+        for q in &self.values4[quads(0)] {
+            let v: [f64; 4] = std::array::from_fn(|j| value(q.c.map(|c| c[j])));
+            unsafe { store4(out, q.start, v) };
+        }
+        for q in &self.first4[quads(1)] {
+            let v: [f64; 4] = std::array::from_fn(|j| first(q.c.map(|c| c[j])));
+            unsafe { store4(out, q.start, v) };
+        }
+        for q in &self.second4[quads(2)] {
+            let v: [f64; 4] = std::array::from_fn(|j| second(q.c.map(|c| c[j])));
+            unsafe { store4(out, q.start, v) };
+        }
         let (plain, scaled) = rows(0);
         // SAFETY (each store): every slot is below `slot_end`, checked above.
         for r in &self.values[plain] {
@@ -315,6 +404,18 @@ impl SplineTable {
                 put(slot, scaled(scale, third(&c)));
             }
         }
+    }
+}
+
+/// `out[start..start + 4] = v`, as four consecutive stores.
+///
+/// # Safety
+/// `start + 3` must be below `out.len()`.
+#[inline(always)]
+unsafe fn store4(out: &mut [f64], start: usize, v: [f64; 4]) {
+    for (j, v) in v.into_iter().enumerate() {
+        // SAFETY: the caller promises `start + 3` below `out.len()`.
+        unsafe { *out.get_unchecked_mut(start + j) = v };
     }
 }
 
@@ -504,6 +605,64 @@ mod tests {
             s.extend([k, k.next_down(), k.next_up(), k - 0.1, k + 0.1]);
         }
         s
+    }
+
+    /// Slots four in a row with scale 1 are filled as quads, and every slot of [`SplineTable::fill`]
+    /// equals the scale times the spline's own jet to the bit: a run of five (a quad and a row),
+    /// a run broken by a scaled slot (rows only) and one that is not, a run of eight (two quads), a run of order 3
+    /// (rows: no quads for the third derivative), at awkward s on 2, 5 and 7 knots.
+    #[test]
+    fn slots_four_in_a_row_are_quads_and_every_slot_is_the_splines_jet() {
+        for n in [2, 5, 7] {
+            let knots: Vec<f64> = (0..n)
+                .map(|i| 0.3 * f64::from(i) + 0.02 * f64::from(i * i))
+                .collect();
+            let spline = |k: f64| {
+                let values: Vec<f64> = knots.iter().map(|s| (k * s).cos() - 0.2 * k * s).collect();
+                Spline::new(
+                    &knots,
+                    &values,
+                    crate::surface::spline::EndCondition::Natural,
+                )
+                .unwrap()
+            };
+            let splines: Vec<Spline> = (0..8).map(|i| spline(0.4 + 0.3 * f64::from(i))).collect();
+            let mut slots: Vec<Read> = Vec::new();
+            for j in 0..5 {
+                slots.push((10 + j, &splines[j], 0, 1.0));
+            }
+            for j in 0..4 {
+                slots.push((20 + j, &splines[j + 1], 1, if j == 1 { 2.0 } else { 1.0 }));
+            }
+            for j in 0..8 {
+                slots.push((37 - j, &splines[j], 2, 1.0));
+            }
+            for j in 0..4 {
+                slots.push((50 + j, &splines[7 - j], 1, 1.0));
+            }
+            for j in 0..4 {
+                slots.push((40 + j, &splines[j], 3, 1.0));
+            }
+            // Shuffled: the layout sorts by slot.
+            slots.swap(0, 7);
+            slots.swap(3, 12);
+            let table = SplineTable::new(&knots, &slots);
+            assert_eq!(table.quads, [1, 1, 2], "{n} knots");
+            assert_eq!(table.counts, [1, 4, 0, 4], "{n} knots");
+            assert_eq!(table.unscaled, [1, 3, 0, 4], "{n} knots");
+            for s in awkward(&knots) {
+                let mut got = vec![f64::NAN; 54];
+                table.fill(s, &mut got);
+                for &(slot, spline, order, scale) in &slots {
+                    let want = scale * spline.jet(s)[order];
+                    assert_eq!(
+                        got[slot].to_bits(),
+                        want.to_bits(),
+                        "slot {slot} at {s}, {n} knots"
+                    );
+                }
+            }
+        }
     }
 
     /// Each lane's piece and the values gathered at it (a column of distinct values per
