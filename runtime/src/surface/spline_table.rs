@@ -56,9 +56,9 @@ type Read<'a> = (usize, &'a Spline, usize, f64);
 /// the slots), as quads; and every other read, as rows: those with scale 1 first, order by
 /// order, then the others in their order.
 fn layout<'a>(slots: &[Read<'a>]) -> ([Vec<[Read<'a>; 4]>; 3], Vec<Read<'a>>) {
-    let mut quads: [Vec<[Read; 4]>; 3] = Default::default();
+    let mut quads: [Vec<[Read; 4]>; 4] = Default::default();
     let mut rows = Vec::new();
-    for k in 0..4 {
+    for (k, quads) in quads.iter_mut().enumerate() {
         let mut plain: Vec<Read> = slots
             .iter()
             .filter(|&&(_, _, order, scale)| order.min(3) == k && scale == 1.0)
@@ -73,14 +73,15 @@ fn layout<'a>(slots: &[Read<'a>]) -> ([Vec<[Read<'a>; 4]>; 3], Vec<Read<'a>>) {
                 .count();
             let in_quads = if k < 3 { run / 4 * 4 } else { 0 };
             for q in plain[at..at + in_quads].chunks_exact(4) {
-                quads[k].push([q[0], q[1], q[2], q[3]]);
+                quads.push([q[0], q[1], q[2], q[3]]);
             }
             rows.extend_from_slice(&plain[at + in_quads..at + run]);
             at += run;
         }
     }
     rows.extend(slots.iter().filter(|&&(.., scale)| scale != 1.0));
-    (quads, rows)
+    let [values, first, second, _] = quads;
+    ([values, first, second], rows)
 }
 
 /// The spline-read slots of a surface's inputs, all pieces in one contiguous table per order.
@@ -628,20 +629,20 @@ mod tests {
             };
             let splines: Vec<Spline> = (0..8).map(|i| spline(0.4 + 0.3 * f64::from(i))).collect();
             let mut slots: Vec<Read> = Vec::new();
-            for j in 0..5 {
-                slots.push((10 + j, &splines[j], 0, 1.0));
+            for (j, spline) in splines.iter().enumerate().take(5) {
+                slots.push((10 + j, spline, 0, 1.0));
             }
             for j in 0..4 {
                 slots.push((20 + j, &splines[j + 1], 1, if j == 1 { 2.0 } else { 1.0 }));
             }
-            for j in 0..8 {
-                slots.push((37 - j, &splines[j], 2, 1.0));
+            for (j, spline) in splines.iter().enumerate() {
+                slots.push((37 - j, spline, 2, 1.0));
             }
             for j in 0..4 {
                 slots.push((50 + j, &splines[7 - j], 1, 1.0));
             }
-            for j in 0..4 {
-                slots.push((40 + j, &splines[j], 3, 1.0));
+            for (j, spline) in splines.iter().enumerate().take(4) {
+                slots.push((40 + j, spline, 3, 1.0));
             }
             // Shuffled: the layout sorts by slot.
             slots.swap(0, 7);
