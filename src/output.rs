@@ -295,9 +295,17 @@ pub fn missing_folders(dir: &Path) -> Vec<PathBuf> {
 
 /// Lets go of every folder [`hold`] took and removes `made` (the folders [`missing_folders`]
 /// listed before they were held, deepest first) where they are still empty: what a run that
-/// writes nothing leaves as it found it.
+/// writes nothing leaves as it found it. Only if this process holds the deepest (else another
+/// run may have made it and be about to lock it).
 pub fn release_and_remove_empty(made: &[PathBuf]) {
+    let ours = made.first().is_some_and(|dir| {
+        dir.canonicalize()
+            .is_ok_and(|canonical| locked(&HELD).iter().any(|(path, _)| *path == canonical))
+    });
     release_all();
+    if !ours {
+        return;
+    }
     for dir in made {
         // Fails, and stops, at the first folder that holds something.
         if std::fs::remove_dir(dir).is_err() {

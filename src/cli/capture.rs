@@ -77,14 +77,15 @@ fn parse_shard(text: &str) -> Result<(usize, usize), String> {
 
 pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
     // The folders --out makes: removed again (where still empty) after --check, which
-    // writes nothing, and after an error.
+    // writes nothing, and after a refusal or an error. An interrupted run keeps its folder,
+    // empty: it was stopped while working in it.
     let made = args
         .out
         .as_deref()
         .map(peristome::output::missing_folders)
         .unwrap_or_default();
     let result = run_made(args, quiet);
-    if args.check || result.is_err() {
+    if args.check || (result.is_err() && !super::input::interrupted()) {
         peristome::output::release_and_remove_empty(&made);
     }
     result
