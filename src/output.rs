@@ -264,52 +264,67 @@ fn locked<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
         .unwrap_or_else(|poisoned| poisoned.into_inner())
 }
 
-/// The folders this process holds, for the command line.
-static HELD: Mutex<Vec<(PathBuf, OutputDir)>> = Mutex::new(Vec::new());
+/// The folders this process holds, for the command line, each with the folders its [`hold`]
+/// created (deepest first).
+static HELD: Mutex<Vec<(PathBuf, OutputDir, Vec<PathBuf>)>> = Mutex::new(Vec::new());
 
 /// Creates `dir`, takes its lock and holds it until [`release_all`]; holding a folder twice is
 /// holding it once. Returns `dir`.
 pub fn hold(dir: &Path) -> anyhow::Result<PathBuf> {
-    std::fs::create_dir_all(dir)
+    let made = create_folders(dir)
         .with_context(|| format!("cannot create the output folder {}", dir.display()))?;
     let canonical = dir
         .canonicalize()
         .with_context(|| format!("cannot resolve {}", dir.display()))?;
     let mut held = locked(&HELD);
-    if !held.iter().any(|(path, _)| *path == canonical) {
-        let output = OutputDir::open(dir)?;
-        held.push((canonical, output));
+    if !held.iter().any(|(path, ..)| *path == canonical) {
+        let output = OutputDir::open(dir).inspect_err(|_| {
+            for dir in &made {
+                if std::fs::remove_dir(dir).is_err() {
+                    break;
+                }
+            }
+        })?;
+        held.push((canonical, output, made));
     }
     Ok(dir.to_path_buf())
 }
 
-/// The folders that creating `dir` would make: `dir` and each missing parent, deepest first
-/// (none when `dir` exists).
-pub fn missing_folders(dir: &Path) -> Vec<PathBuf> {
-    dir.ancestors()
+/// Creates `dir` and its missing parents, and returns those this call created (deepest
+/// first): one `create_dir` a folder, so that one another process made at the same time is
+/// not counted.
+fn create_folders(dir: &Path) -> std::io::Result<Vec<PathBuf>> {
+    let missing: Vec<&Path> = dir
+        .ancestors()
         .filter(|a| !a.as_os_str().is_empty())
         .take_while(|a| !a.exists())
-        .map(Path::to_path_buf)
-        .collect()
+        .collect();
+    let mut made = Vec::new();
+    for folder in missing.into_iter().rev() {
+        match std::fs::create_dir(folder) {
+            Ok(()) => made.push(folder.to_path_buf()),
+            // Made by someone else meanwhile, or `.` and `..` naming a folder made above.
+            Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists && folder.is_dir() => {}
+            Err(e) => return Err(e),
+        }
+    }
+    std::fs::create_dir_all(dir)?;
+    made.reverse();
+    Ok(made)
 }
 
-/// Lets go of every folder [`hold`] took and removes `made` (the folders [`missing_folders`]
-/// listed before they were held, deepest first) where they are still empty: what a run that
-/// writes nothing leaves as it found it. Only if this process holds the deepest (else another
-/// run may have made it and be about to lock it).
-pub fn release_and_remove_empty(made: &[PathBuf]) {
-    let ours = made.first().is_some_and(|dir| {
-        dir.canonicalize()
-            .is_ok_and(|canonical| locked(&HELD).iter().any(|(path, _)| *path == canonical))
-    });
-    release_all();
-    if !ours {
-        return;
-    }
-    for dir in made {
-        // Fails, and stops, at the first folder that holds something.
-        if std::fs::remove_dir(dir).is_err() {
-            break;
+/// Lets go of every folder [`hold`] took and removes the folders its calls created where they
+/// are still empty: what a run that wrote nothing leaves as it found it.
+pub fn release_and_remove_empty() {
+    let held = std::mem::take(&mut *locked(&HELD));
+    for (_, output, made) in held {
+        // The lock file goes first.
+        drop(output);
+        for dir in made {
+            // Fails, and stops, at the first folder that holds something.
+            if std::fs::remove_dir(&dir).is_err() {
+                break;
+            }
         }
     }
 }

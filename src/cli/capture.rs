@@ -51,9 +51,19 @@ pub struct Args {
     #[arg(long, value_name = "TOL", allow_hyphen_values = true,
           conflicts_with_all = ["seeds", "shard", "discretisation"])]
     pub converge: Option<f64>,
-    /// The most seeds one run of --converge may have.
-    #[arg(long, value_name = "N", default_value_t = DEFAULT_CONVERGE_SEEDS, requires = "converge")]
+    /// The most seeds one run of --converge may have (at least 1).
+    #[arg(long, value_name = "N", default_value_t = DEFAULT_CONVERGE_SEEDS, requires = "converge",
+          value_parser = parse_max_seeds)]
     pub max_seeds: usize,
+}
+
+/// A whole number of seeds, at least 1.
+fn parse_max_seeds(text: &str) -> Result<usize, String> {
+    match text.parse::<usize>() {
+        Ok(0) => Err("at least 1 seed is needed".to_string()),
+        Ok(n) => Ok(n),
+        Err(_) => Err(format!("`{text}` is not a whole number of seeds")),
+    }
 }
 
 /// `K/N` with 1 <= K <= N.
@@ -76,22 +86,17 @@ fn parse_shard(text: &str) -> Result<(usize, usize), String> {
 }
 
 pub fn run(args: &Args, quiet: bool) -> anyhow::Result<()> {
-    // The folders --out makes: removed again (where still empty) after --check, which
+    // The folders --out made are removed again (where still empty) after --check, which
     // writes nothing, and after a refusal or an error. An interrupted run keeps its folder,
     // empty: it was stopped while working in it.
-    let made = args
-        .out
-        .as_deref()
-        .map(peristome::output::missing_folders)
-        .unwrap_or_default();
-    let result = run_made(args, quiet);
+    let result = run_and_write(args, quiet);
     if args.check || (result.is_err() && !super::input::interrupted()) {
-        peristome::output::release_and_remove_empty(&made);
+        peristome::output::release_and_remove_empty();
     }
     result
 }
 
-fn run_made(args: &Args, quiet: bool) -> anyhow::Result<()> {
+fn run_and_write(args: &Args, quiet: bool) -> anyhow::Result<()> {
     let loaded = args.config.load()?;
     args.seeding.check_applies(&loaded)?;
     let seeding = match &args.seeds {

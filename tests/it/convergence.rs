@@ -145,4 +145,23 @@ fn converge_refuses_up_front_what_cannot_finish_and_keeps_what_did_not_settle() 
             .output()
             .unwrap(),
     );
+    // No seeds at all is refused by the parser, naming the flag (it had reached the advice's
+    // rounding of 0, which overflowed in a debug build).
+    let none = peristome()
+        .args([
+            "capture",
+            "ribbed",
+            "--converge",
+            "0.01",
+            "--max-seeds",
+            "0",
+        ])
+        .output()
+        .unwrap();
+    assert!(!none.status.success());
+    let err = String::from_utf8_lossy(&none.stderr);
+    assert!(
+        err.contains("--max-seeds") && err.contains("at least 1 seed"),
+        "{err}"
+    );
 }

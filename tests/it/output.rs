@@ -226,6 +226,15 @@ fn check_and_a_refused_run_leave_no_folder_they_made_and_keep_those_that_were() 
         "{stdout}"
     );
     assert!(!dir.exists(), "--check left {}", dir.display());
+    // `..` in the path: the folders made on the way go too.
+    let dots = dir.join("dots").join("sub").join("..");
+    let checked = Command::new(binary())
+        .args(["capture", "--check", "--out"])
+        .arg(&dots)
+        .output()
+        .unwrap();
+    assert_success(&checked);
+    assert!(!dir.exists(), "--check left {}", dir.display());
     // A folder that was there stays, empty: the lock is gone too.
     let kept = dir.join("kept");
     std::fs::create_dir_all(&kept).unwrap();

@@ -19,7 +19,8 @@ pub enum SeedingError {
     TooMany {
         delta: f64,
         limit: usize,
-        /// What brings the count under the limit (checked by seeding with it).
+        /// What brings the count under the limit (checked by seeding with the spacing that
+        /// the advice rounds up).
         advice: String,
     },
     #[error("{file}: no seeds: expected lines `s,theta` (after an optional header line; blank lines and # comments are skipped)")]
@@ -214,25 +215,42 @@ fn advice(
 
 /// `x` rounded up to two significant digits.
 fn significant_up(x: f64) -> f64 {
-    two_digits(x, f64::ceil)
+    two_digits(x, true)
 }
 
 /// `x` rounded down to two significant digits.
 fn significant_down(x: f64) -> f64 {
-    two_digits(x, f64::floor)
+    two_digits(x, false)
 }
 
-/// `x` to two significant digits, `round` choosing the whole number of hundredths of its
-/// leading power of ten: below 10 as that number over a power of ten (a quotient that prints
-/// as written, where a product with 0.0001 would print 0.0013000000000000002).
-fn two_digits(x: f64, round: fn(f64) -> f64) -> f64 {
-    let exponent = x.abs().log10().floor() as i32 - 1;
-    if exponent < 0 {
-        let inverse = 10f64.powi(-exponent);
-        round(x * inverse) / inverse
+/// `x` rounded to two significant digits, up or down: a whole number n of units of the
+/// second digit (0.0013 is 13 units of 0.0001), as n over a power of ten where the unit is
+/// below 1 (a quotient that prints as written, where the product 13 * 0.0001 prints
+/// 0.0013000000000000002), and never on the wrong side of `x` (the product that finds n
+/// rounds, so one unit more or less is taken where it did). 0 and what is not finite are
+/// returned as they are.
+fn two_digits(x: f64, up: bool) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    let exponent = (x.abs().log10().floor() as i32).saturating_sub(1);
+    let of = |n: f64| {
+        if exponent < 0 {
+            n / 10f64.powi(-exponent)
+        } else {
+            n * 10f64.powi(exponent)
+        }
+    };
+    let units = if exponent < 0 {
+        x * 10f64.powi(-exponent)
     } else {
-        let scale = 10f64.powi(exponent);
-        round(x / scale) * scale
+        x / 10f64.powi(exponent)
+    };
+    let n = if up { units.ceil() } else { units.floor() };
+    match of(n) {
+        r if up && r < x => of(n + 1.0),
+        r if !up && r > x => of(n - 1.0),
+        r => r,
     }
 }
 
@@ -410,5 +428,17 @@ mod tests {
         assert_eq!(shown(significant_down(0.0013999)), "0.0013");
         assert_eq!(shown(significant_down(56789.0)), "56000");
         assert_eq!(shown(significant_down(3.0)), "3");
+        // One ulp beside a two-digit value: the product that finds the digits rounds onto
+        // it, and the result must still be on the side asked for.
+        let above = 0.95f64.next_up();
+        assert!(significant_up(above) >= above);
+        assert_eq!(shown(significant_up(above)), "0.96");
+        let below = 1.7e-12f64.next_down();
+        assert!(significant_down(below) <= below);
+        assert_eq!(significant_down(below), 1.6e-12);
+        // Nothing to round: as they are, without a panic.
+        assert_eq!(significant_up(0.0), 0.0);
+        assert!(significant_down(f64::NAN).is_nan());
+        assert_eq!(significant_up(f64::INFINITY), f64::INFINITY);
     }
 }

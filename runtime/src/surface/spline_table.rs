@@ -1,9 +1,10 @@
 //! The kernel inputs that come from the parameter splines as one table: for each piece of the
 //! shared knots, one row per spline-read input slot (where it goes, the coefficients of its
-//! derivative, the scale), grouped by derivative order so that each order is one branch-free
-//! loop of independent multiply-adds over contiguous rows. Slots of one order with scale 1
-//! that are four in a row are a [`Quad`] instead: their four values computed side by side and
-//! stored together (one 256-bit register in the RHS's AVX2 and AVX-512 copies).
+//! derivative, the scale), grouped by derivative order so that each order is a few
+//! branch-free loops of independent multiply-adds over contiguous rows (those with scale 1
+//! first, without the product). Slots of one order with scale 1 that are four in a row are a
+//! [`Quad`] instead: their four values computed side by side and stored together (one 256-bit
+//! register in the RHS's AVX2 and AVX-512 copies).
 //!
 //! Each slot performs the same floating-point operations in the same order as
 //! [`Spline::jet_in`] followed by the flaring scale, so the values are the same to the bit.
@@ -50,7 +51,7 @@ impl<const N: usize> Quad<N> {
 }
 
 /// A slot a spline fills: (input slot, spline, derivative order, scale).
-type Read<'a> = (usize, &'a Spline, usize, f64);
+pub type Read<'a> = (usize, &'a Spline, usize, f64);
 
 /// The reads of each order below 3 with scale 1 that are four slots in a row (in the order of
 /// the slots), as quads; and every other read, as rows: those with scale 1 first, order by
@@ -89,7 +90,8 @@ fn layout<'a>(slots: &[Read<'a>]) -> ([Vec<[Read<'a>; 4]>; 3], Vec<Read<'a>>) {
 pub struct SplineTable {
     knots: Vec<f64>,
     /// Piece after piece, the rows of each order: `counts[k]` rows per piece, the first
-    /// `unscaled[k]` of them with scale 1 (a product with 1 gives its factor's bits, so
+    /// `unscaled[k]` of them with scale 1 (a product with 1 gives its factor's bits, for every
+    /// value a spline computes: only a signalling NaN would change, and none arises; so
     /// [`SplineTable::fill`] leaves it out of their values and of their path to the kernel).
     values: Vec<Row<4>>,
     first: Vec<Row<3>>,
@@ -608,10 +610,11 @@ mod tests {
         s
     }
 
-    /// Slots four in a row with scale 1 are filled as quads, and every slot of [`SplineTable::fill`]
-    /// equals the scale times the spline's own jet to the bit: a run of five (a quad and a row),
-    /// a run broken by a scaled slot (rows only) and one that is not, a run of eight (two quads), a run of order 3
-    /// (rows: no quads for the third derivative), at awkward s on 2, 5 and 7 knots.
+    /// Slots four in a row with scale 1 are filled as quads, and every slot of
+    /// [`SplineTable::fill`] equals the scale times the spline's own jet to the bit: a run of
+    /// five (a quad and a row), a run broken by a scaled slot (rows only) and one that is not,
+    /// a run of eight (two quads), a run of order 3 (rows: no quads for the third
+    /// derivative), at awkward s on 2, 5 and 7 knots.
     #[test]
     fn slots_four_in_a_row_are_quads_and_every_slot_is_the_splines_jet() {
         for n in [2, 5, 7] {
