@@ -269,47 +269,15 @@ impl SplineTable {
         let first = |[c1, d2, d3]: [f64; 3]| c1 + u * (d2 + d3 * u);
         let second = |[d2, d3]: [f64; 2]| d2 + d3 * u;
         let quads = |k: usize| piece * self.quads[k]..(piece + 1) * self.quads[k];
-        // SAFETY (each quad's stores): its slots are below `slot_end`, checked above.
-        for q in &self.values4[quads(0)] {
-            let v: [f64; 4] = std::array::from_fn(|j| value(q.c.map(|c| c[j])));
-            unsafe { store4(out, q.start, v) };
-        }
-        for q in &self.first4[quads(1)] {
-            let v: [f64; 4] = std::array::from_fn(|j| first(q.c.map(|c| c[j])));
-            unsafe { store4(out, q.start, v) };
-        }
-        for q in &self.second4[quads(2)] {
-            let v: [f64; 4] = std::array::from_fn(|j| second(q.c.map(|c| c[j])));
-            unsafe { store4(out, q.start, v) };
-        }
-        let (plain, scaled) = rows(0);
-        // SAFETY (each store): every slot is below `slot_end`, checked above.
-        for r in &self.values[plain] {
-            unsafe { *out.get_unchecked_mut(r.slot) = value(r.c) };
-        }
-        for r in &self.values[scaled] {
-            unsafe { *out.get_unchecked_mut(r.slot) = r.scale * value(r.c) };
-        }
-        let (plain, scaled) = rows(1);
-        for r in &self.first[plain] {
-            unsafe { *out.get_unchecked_mut(r.slot) = first(r.c) };
-        }
-        for r in &self.first[scaled] {
-            unsafe { *out.get_unchecked_mut(r.slot) = r.scale * first(r.c) };
-        }
-        let (plain, scaled) = rows(2);
-        for r in &self.second[plain] {
-            unsafe { *out.get_unchecked_mut(r.slot) = second(r.c) };
-        }
-        for r in &self.second[scaled] {
-            unsafe { *out.get_unchecked_mut(r.slot) = r.scale * second(r.c) };
-        }
-        let (plain, scaled) = rows(3);
-        for r in &self.third[plain] {
-            unsafe { *out.get_unchecked_mut(r.slot) = r.c[0] };
-        }
-        for r in &self.third[scaled] {
-            unsafe { *out.get_unchecked_mut(r.slot) = r.scale * r.c[0] };
+        // SAFETY (each call): every slot is below `slot_end`, checked above.
+        unsafe {
+            fill_quads(&self.values4[quads(0)], value, out);
+            fill_quads(&self.first4[quads(1)], first, out);
+            fill_quads(&self.second4[quads(2)], second, out);
+            fill_rows(&self.values, rows(0), value, out);
+            fill_rows(&self.first, rows(1), first, out);
+            fill_rows(&self.second, rows(2), second, out);
+            fill_rows(&self.third, rows(3), |[c]: [f64; 1]| c, out);
         }
     }
 }
@@ -407,6 +375,45 @@ impl SplineTable {
                 put(slot, scaled(scale, third(&c)));
             }
         }
+    }
+}
+
+/// Writes each quad's four values, `derivative` of its coefficients, into its slots.
+///
+/// # Safety
+/// Every quad's slots must be below `out.len()`.
+#[inline(always)]
+unsafe fn fill_quads<const N: usize>(
+    quads: &[Quad<N>],
+    derivative: impl Fn([f64; N]) -> f64,
+    out: &mut [f64],
+) {
+    for q in quads {
+        let v: [f64; 4] = std::array::from_fn(|j| derivative(q.c.map(|c| c[j])));
+        // SAFETY: the caller promises the quad's slots below `out.len()`.
+        unsafe { store4(out, q.start, v) };
+    }
+}
+
+/// Writes `derivative` of each row's coefficients into its slot: the rows of `plain` as they
+/// are (scale 1), those of `scaled` times their scale.
+///
+/// # Safety
+/// Every slot of those rows must be below `out.len()`.
+#[inline(always)]
+unsafe fn fill_rows<const N: usize>(
+    rows: &[Row<N>],
+    (plain, scaled): (std::ops::Range<usize>, std::ops::Range<usize>),
+    derivative: impl Fn([f64; N]) -> f64,
+    out: &mut [f64],
+) {
+    for r in &rows[plain] {
+        // SAFETY: the caller promises the slot below `out.len()`.
+        unsafe { *out.get_unchecked_mut(r.slot) = derivative(r.c) };
+    }
+    for r in &rows[scaled] {
+        // SAFETY: as above.
+        unsafe { *out.get_unchecked_mut(r.slot) = r.scale * derivative(r.c) };
     }
 }
 
