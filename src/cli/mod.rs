@@ -80,7 +80,7 @@ pub enum Command {
     /// one folder with an index page (index.md and index.html) of figures and captions.
     ///
     /// Examples:
-    ///   peristome reproduce                           # into figures/, about 15 s
+    ///   peristome reproduce                           # into figures/, 2 to 15 s
     ///   peristome reproduce flared --out flared-figures/ --delta 0.08
     #[command(verbatim_doc_comment)]
     Reproduce(reproduce::Args),

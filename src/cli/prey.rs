@@ -47,7 +47,7 @@ pub fn print_report(r: &PreyReport) {
         r.rho,
         shortest(r.mu)
     );
-    println!("  efficiency f(rho, alpha)   {}", fixed(r.efficiency_f, 9));
+    println!("  efficiency f(alpha, rho)   {}", fixed(r.efficiency_f, 9));
     println!(
         "  theta_c (closed form)      {} rad: {}",
         fixed(r.theta_c, 9),

@@ -52,6 +52,9 @@ impl ParsedConfig {
         };
         let document = toml_edit::ImDocument::parse(text.to_string())
             .map_err(|e| syntax(toml_edit::de::Error::from(e).to_string()))?;
+        // Before serde, whose message for a table that is not a list names neither the key
+        // nor its line (every other key of [parameters] is one).
+        crate::surface::validate::parameter_tables_are_lists(&document, file)?;
         let config: ModelConfig =
             serde::Deserialize::deserialize(toml_edit::de::Deserializer::from(document.clone()))
                 .map_err(|e| syntax(e.to_string()))?;

@@ -62,6 +62,39 @@ pub fn key_position(text: &str, table: &str, key: Option<&str>) -> (usize, usize
     Locator::new(text).position(table, key)
 }
 
+/// Every key of `[parameters]` but `s` and `end_condition` is a table of values at the knots:
+/// the first that is not a list is an error at its line (a mistyped `end_condition` is one).
+pub(crate) fn parameter_tables_are_lists(
+    document: &toml_edit::ImDocument<String>,
+    file: &str,
+) -> Result<(), ConfigError> {
+    let Some(parameters) = document.get("parameters").and_then(|p| p.as_table_like()) else {
+        return Ok(());
+    };
+    for (key, item) in parameters.iter() {
+        if matches!(key, "s" | "end_condition") || item.as_array().is_some() {
+            continue;
+        }
+        let locator = Locator::of(document.clone());
+        return Err(invalid(
+            file,
+            &locator,
+            "parameters",
+            key,
+            format!(
+                "a table of values at the knots is a list of numbers, such as [0.1, 0.2]; the \
+                 keys of [parameters] that are not tables are `s` and `end_condition`{}",
+                if key.starts_with("end") && key != "end_condition" {
+                    " (did you mean `end_condition`?)"
+                } else {
+                    ""
+                }
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// The error for `table.key`.
 fn invalid(file: &str, locator: &Locator, table: &str, key: &str, message: String) -> ConfigError {
     let (line, column) = locator.position(table, Some(key));

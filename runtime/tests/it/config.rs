@@ -45,6 +45,31 @@ fn wrong_types_and_missing_tables_are_errors() {
     ));
 }
 
+/// A key of [parameters] that is not a list (a mistyped `end_condition`, a table written as one
+/// number) is an error at its own line naming it, not one at the table's header.
+#[test]
+fn a_parameters_key_that_is_not_a_list_is_named_at_its_line() {
+    let typo = EXAMPLE.replace("end_condition =", "end_conditon =");
+    let e = ModelConfig::parse(&typo, "bad.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("bad.toml:23:"), "{e}");
+    assert!(
+        e.contains("parameters.end_conditon") && e.contains("did you mean `end_condition`?"),
+        "{e}"
+    );
+    let number = EXAMPLE.replace("r0     = [0.10, 0.11, 0.12, 0.14, 0.16]", "r0     = 0.1");
+    let e = ModelConfig::parse(&number, "bad.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("bad.toml:17:"), "{e}");
+    assert!(
+        e.contains("parameters.r0") && e.contains("list of numbers"),
+        "{e}"
+    );
+    assert!(!e.contains("did you mean"), "{e}");
+}
+
 /// An interface reading `inputs`, declaring the peristome's functions and `k`.
 fn reading(inputs: &'static [Input]) -> Reads {
     Reads(Box::leak(Box::new(Interface {
