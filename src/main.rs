@@ -29,6 +29,11 @@ fn main() -> ExitCode {
     let result = cli::run(args);
     drop(release);
     match result {
+        // A server (tune) ends with Ctrl-C or SIGTERM.
+        Ok(()) if cli::interrupted() && cli::is_serving() => {
+            eprintln!("stopped");
+            ExitCode::SUCCESS
+        }
         // Ctrl-C or SIGTERM while the outputs were being written: each file was finished
         // whole, but the run does not report success.
         Ok(()) if cli::interrupted() => {

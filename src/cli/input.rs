@@ -23,6 +23,20 @@ pub fn load(path: Option<&Path>) -> anyhow::Result<Loaded> {
 
 static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
+/// Set while a server runs (`tune`): Ctrl-C is then how it ends, not an interruption of work.
+static SERVING: AtomicBool = AtomicBool::new(false);
+
+/// Marks this process as a server that Ctrl-C (or SIGTERM) stops: the interrupt says so, and
+/// the process ends with success.
+pub fn serving() {
+    SERVING.store(true, Ordering::SeqCst);
+}
+
+/// Whether [`serving`] was called.
+pub fn is_serving() -> bool {
+    SERVING.load(Ordering::SeqCst)
+}
+
 /// Makes Ctrl-C and SIGTERM (what Slurm sends on `scancel` and at the time limit; SIGHUP too)
 /// set a flag that long runs poll (they stop launching work and write nothing unfinished); a
 /// second one ends the process at once (exit status 130), removing the temporary files being
@@ -34,10 +48,14 @@ pub fn catch_interrupts() {
             eprintln!("\ninterrupted again: quitting now");
             std::process::exit(130);
         }
-        eprintln!(
-            "\ninterrupted (Ctrl-C or SIGTERM): finishing the trajectories under way (Ctrl-C \
-             again to quit now)"
-        );
+        if is_serving() {
+            eprintln!("\nstopping the server (Ctrl-C again to quit now)");
+        } else {
+            eprintln!(
+                "\ninterrupted (Ctrl-C or SIGTERM): finishing the trajectories under way \
+                 (Ctrl-C again to quit now)"
+            );
+        }
     });
 }
 

@@ -21,7 +21,7 @@ mod trajectory;
 mod tune;
 mod verify;
 
-pub use input::interrupted;
+pub use input::{interrupted, is_serving};
 
 /// Mechanics of prey capture on the peristome of Nepenthes pitcher plants.
 #[derive(Debug, Parser)]

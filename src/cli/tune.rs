@@ -59,10 +59,12 @@ pub fn run(args: &Args) -> anyhow::Result<()> {
                     .to_string())
         );
         if !args.no_browser {
-            if let Err(e) = webbrowser::open(&url) {
-                eprintln!("could not open a browser ({e}); open the URL above yourself");
+            match webbrowser::open(&url) {
+                Ok(()) => eprintln!("opened the URL above in a browser"),
+                Err(e) => eprintln!("could not open a browser ({e}); open the URL above yourself"),
             }
         }
+        super::input::serving();
         serve(listener, session, token, async {
             while !super::input::interrupted() {
                 tokio::time::sleep(std::time::Duration::from_millis(200)).await;

@@ -306,3 +306,42 @@ fn tune_saves_only_its_config_and_keeps_its_comments() {
     );
     let _ = std::fs::remove_dir_all(dir);
 }
+
+/// SIGTERM (as Ctrl-C) ends the server with status 0 and says it is stopping the server, not
+/// that trajectories are being finished or that a run was interrupted.
+#[test]
+fn a_signal_stops_the_server_with_success() {
+    use std::io::{BufRead, BufReader, Read};
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_peristome"))
+        .args(["tune", "--no-browser", "--port", "0"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    // The URL line: the server is up.
+    let mut url = String::new();
+    BufReader::new(child.stdout.take().unwrap())
+        .read_line(&mut url)
+        .unwrap();
+    assert!(url.starts_with("http://127.0.0.1:"), "{url}");
+    let sent = Command::new("kill")
+        .args(["-TERM", &child.id().to_string()])
+        .status()
+        .unwrap();
+    assert!(sent.success());
+    let status = child.wait().unwrap();
+    let mut err = String::new();
+    child
+        .stderr
+        .take()
+        .unwrap()
+        .read_to_string(&mut err)
+        .unwrap();
+    assert!(status.success(), "{status:?}: {err}");
+    assert!(err.contains("stopping the server"), "{err}");
+    assert!(
+        !err.contains("trajectories") && !err.contains("interrupted"),
+        "{err}"
+    );
+}
