@@ -97,20 +97,23 @@ pub fn print_steps(file: &str, plan: &RibsPlan, steps: &[Step]) {
             shortest(plan.wavenumber),
             plan.valleys.name()
         );
+        // The percentages of every outcome, so that each row sums to 100.
         println!(
-            "  {:<20} {:>8} {:>8} {:>5} {:>8} {:>5} {:>10} {:>10}",
-            "family", "eps", "in %", "+-", "out %", "+-", "A(eps)", "dE(1.5)"
+            "  {:<20} {:>8} {:>8} {:>5} {:>8} {:>5} {:>6} {:>6} {:>10} {:>10}",
+            "family", "eps", "in %", "+-", "out %", "+-", "ret %", "fail %", "A(eps)", "dE(1.5)"
         );
         for s in steps {
             let r = &s.row;
             println!(
-                "  {:<20} {:>8.4} {:>8.2} {:>5.2} {:>8.2} {:>5.2} {:>10.6} {:>10.6}",
+                "  {:<20} {:>8.4} {:>8.2} {:>5.2} {:>8.2} {:>5.2} {:>6.2} {:>6.2} {:>10.6} {:>10.6}",
                 s.family,
                 r.value,
                 r.percent_in,
                 r.percent_in_error,
                 r.percent_out,
                 r.percent_out_error,
+                r.percent_retained,
+                r.percent_failed,
                 r.surface_area,
                 net_energy_of(r, 1.5)
             );
