@@ -278,13 +278,7 @@ pub fn hold(dir: &Path) -> anyhow::Result<PathBuf> {
         .with_context(|| format!("cannot resolve {}", dir.display()))?;
     let mut held = locked(&HELD);
     if !held.iter().any(|(path, ..)| *path == canonical) {
-        let output = OutputDir::open(dir).inspect_err(|_| {
-            for dir in &made {
-                if std::fs::remove_dir(dir).is_err() {
-                    break;
-                }
-            }
-        })?;
+        let output = OutputDir::open(dir).inspect_err(|_| remove_empty(&made))?;
         held.push((canonical, output, made));
     }
     Ok(dir.to_path_buf())
@@ -320,11 +314,15 @@ pub fn release_and_remove_empty() {
     for (_, output, made) in held {
         // The lock file goes first.
         drop(output);
-        for dir in made {
-            // Fails, and stops, at the first folder that holds something.
-            if std::fs::remove_dir(&dir).is_err() {
-                break;
-            }
+        remove_empty(&made);
+    }
+}
+
+/// Removes the folders `made` (deepest first) up to the first that holds something.
+fn remove_empty(made: &[PathBuf]) {
+    for dir in made {
+        if std::fs::remove_dir(dir).is_err() {
+            break;
         }
     }
 }

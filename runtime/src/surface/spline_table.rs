@@ -28,6 +28,18 @@ struct Row<const N: usize> {
     scale: f64,
 }
 
+impl<const N: usize> Row<N> {
+    /// The row of `read` on `piece`.
+    fn of(&(slot, spline, order, scale): &Read, piece: usize) -> Row<N> {
+        let c = coefficients_of(order, spline.pieces()[piece]);
+        Row {
+            slot,
+            c: std::array::from_fn(|i| c[i]),
+            scale,
+        }
+    }
+}
+
 /// Four input slots in a row (`start` to `start + 3`), of one derivative order on one piece and
 /// with scale 1: `c[i][j]` is coefficient `i` of the derivative slot `start + j` reads (see
 /// [`coefficients_of`]). Their values are one element-wise loop and four consecutive stores,
@@ -183,25 +195,12 @@ impl SplineTable {
             table
                 .second4
                 .extend(second.iter().map(|q| Quad::of(q, piece)));
-            for &(slot, spline, order, scale) in &in_rows {
-                let c = coefficients_of(order, spline.pieces()[piece]);
-                match order {
-                    0 => table.values.push(Row { slot, c, scale }),
-                    1 => table.first.push(Row {
-                        slot,
-                        c: [c[0], c[1], c[2]],
-                        scale,
-                    }),
-                    2 => table.second.push(Row {
-                        slot,
-                        c: [c[0], c[1]],
-                        scale,
-                    }),
-                    _ => table.third.push(Row {
-                        slot,
-                        c: [c[0]],
-                        scale,
-                    }),
+            for read in &in_rows {
+                match read.2 {
+                    0 => table.values.push(Row::of(read, piece)),
+                    1 => table.first.push(Row::of(read, piece)),
+                    2 => table.second.push(Row::of(read, piece)),
+                    _ => table.third.push(Row::of(read, piece)),
                 }
             }
         }
